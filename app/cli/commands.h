@@ -1,0 +1,15 @@
+#pragma once
+
+#include <QStringList>
+
+namespace bebal::cli {
+
+/// Exit codes of every command (SPEC §10).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRuntime = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// `bebal validate FILE…` / `bebal validate --list`. `args` excludes the program and command name.
+int validateCommand(const QStringList& args);
+
+} // namespace bebal::cli

@@ -1,0 +1,47 @@
+#include "app/cli/commands.h"
+#include "app/cli/console.h"
+
+#include <QCoreApplication>
+
+using namespace bebal::cli;
+
+namespace {
+
+const char* kUsage = R"(usage: bebal <command> [options]
+
+Design, run and evolve behaviour-based robot controllers (Bebal Studio).
+
+commands:
+  validate FILE…   check behaviours (.xml), variables (.var) and experiments (.exp)
+  validate --list  list every sensor, behaviour and constant the controller language knows
+
+Run 'bebal <command> --help' for the options of a command.
+exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("bebal"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(BEBAL_VERSION));
+    QStringList args = QCoreApplication::arguments().mid(1);
+    if (args.isEmpty()) {
+        err(QString::fromUtf8(kUsage));
+        return kExitBadInput;
+    }
+    const QString command = args.takeFirst();
+    if (command == QStringLiteral("--help") || command == QStringLiteral("-h") || command == QStringLiteral("help")) {
+        out(QString::fromUtf8(kUsage));
+        return kExitOk;
+    }
+    if (command == QStringLiteral("--version")) {
+        out(QStringLiteral("bebal %1").arg(QStringLiteral(BEBAL_VERSION)));
+        return kExitOk;
+    }
+    if (command == QStringLiteral("validate"))
+        return validateCommand(args);
+    err(QStringLiteral("bebal: unknown command '%1'").arg(command));
+    err(QString::fromUtf8(kUsage));
+    return kExitBadInput;
+}

@@ -1,0 +1,164 @@
+#include "app/cli/commands.h"
+#include "app/cli/console.h"
+#include "core/control/program.h"
+#include "core/control/registry.h"
+#include "core/control/validator.h"
+#include "core/formats/behaviourdocument.h"
+#include "core/formats/experimentfile.h"
+#include "core/formats/varfile.h"
+
+#include <QFileInfo>
+#include <optional>
+
+namespace bebal::cli {
+
+namespace {
+
+const char* kHelp = R"(usage: bebal validate FILE…
+       bebal validate --list
+
+Checks each file and prints every problem as file:line:column: message.
+  .xml  behaviours: resolved against the .var files given on the same command line,
+        otherwise against the .var of the same name beside it
+  .var  variables
+  .exp  experiment: also checks the behaviours and variables files it names and its genes
+exit codes: 0 all files valid (warnings allowed), 2 errors found or bad usage)";
+
+struct Result {
+    Diagnostics diagnostics;
+    QString summary;
+};
+
+std::optional<VarFile> loadVars(const QString& path, Diagnostics* sink)
+{
+    auto vars = VarFile::load(path);
+    if (!vars) {
+        *sink << vars.error();
+        return std::nullopt;
+    }
+    return *vars;
+}
+
+Result checkXml(const QString& path, const VarFile* vars, const Registry& registry)
+{
+    Result r;
+    auto doc = BehaviourDocument::load(path);
+    if (!doc) {
+        r.diagnostics = doc.error();
+        return r;
+    }
+    Validator validator(std::shared_ptr<const Registry>(&registry, [](const Registry*) {}));
+    r.diagnostics = validator.check(*doc, vars);
+    r.summary = QStringLiteral("%1: %2 robot(s), %3 behaviour(s)").arg(path).arg(doc->robots.size()).arg(doc->behaviours.size());
+    return r;
+}
+
+Result checkExp(const QString& path, const Registry& registry)
+{
+    Result r;
+    auto exp = ExperimentFile::load(path);
+    if (!exp) {
+        r.diagnostics = exp.error();
+        return r;
+    }
+    r.diagnostics << exp->notices();
+    std::optional<VarFile> vars;
+    if (exp->varFile.isEmpty()) {
+        r.diagnostics << makeError(path, 0, 0, QStringLiteral("no VAR-FILE is set"));
+    } else {
+        vars = loadVars(exp->resolve(exp->varFile), &r.diagnostics);
+        if (vars)
+            r.diagnostics << exp->checkGenes(*vars);
+    }
+    if (exp->behavioursFile.isEmpty()) {
+        r.diagnostics << makeError(path, 0, 0, QStringLiteral("no BEHAVIOURS-FILE (or RULES-FILE) is set"));
+    } else {
+        const Result xml = checkXml(exp->resolve(exp->behavioursFile), vars ? &*vars : nullptr, registry);
+        r.diagnostics << xml.diagnostics;
+    }
+    if (exp->world.isEmpty() && exp->playerConfig.isEmpty())
+        r.diagnostics << makeError(path, 0, 0, QStringLiteral("no WORLD or PLAYER_CONFIG is set: the experiment has nothing to simulate"));
+    r.summary = QStringLiteral("%1: %2 gene(s), population %3, %4 generation(s)")
+                    .arg(path).arg(exp->genes.size()).arg(exp->populationSize).arg(exp->generations);
+    return r;
+}
+
+} // namespace
+
+int validateCommand(const QStringList& args)
+{
+    if (args.isEmpty()) {
+        err(QString::fromUtf8(kHelp));
+        return kExitBadInput;
+    }
+    if (args.contains(QStringLiteral("--help")) || args.contains(QStringLiteral("-h"))) {
+        out(QString::fromUtf8(kHelp));
+        return kExitOk;
+    }
+    const std::shared_ptr<Registry> registry = Registry::createDefault();
+    if (args.contains(QStringLiteral("--list"))) {
+        out(registry->describe());
+        return kExitOk;
+    }
+
+    Diagnostics all;
+    QStringList summaries;
+    // Variables given on the command line resolve every .xml given with them.
+    std::optional<VarFile> sharedVars;
+    for (const QString& path : args) {
+        if (path.startsWith(u'-')) {
+            err(QStringLiteral("bebal validate: unknown option '%1'").arg(path));
+            return kExitBadInput;
+        }
+        if (QFileInfo(path).suffix().toLower() != QStringLiteral("var"))
+            continue;
+        Diagnostics d;
+        auto vars = loadVars(path, &d);
+        all << d;
+        if (vars) {
+            summaries << QStringLiteral("%1: %2 variable(s)").arg(path).arg(vars->names().size());
+            if (!sharedVars)
+                sharedVars = std::move(vars);
+            else
+                for (const QString& n : vars->names())
+                    if (!sharedVars->contains(n))
+                        sharedVars->setValue(n, *vars->value(n));
+        }
+    }
+    for (const QString& path : args) {
+        const QString suffix = QFileInfo(path).suffix().toLower();
+        Result r;
+        if (suffix == QStringLiteral("var")) {
+            continue;
+        } else if (suffix == QStringLiteral("xml")) {
+            std::optional<VarFile> beside;
+            const VarFile* vars = sharedVars ? &*sharedVars : nullptr;
+            if (!vars) {
+                const QFileInfo info(path);
+                const QString besidePath = info.dir().filePath(info.completeBaseName() + QStringLiteral(".var"));
+                if (QFileInfo::exists(besidePath)) {
+                    beside = loadVars(besidePath, &r.diagnostics);
+                    vars = beside ? &*beside : nullptr;
+                }
+            }
+            const Result x = checkXml(path, vars, *registry);
+            r.diagnostics << x.diagnostics;
+            r.summary = x.summary;
+        } else if (suffix == QStringLiteral("exp")) {
+            r = checkExp(path, *registry);
+        } else {
+            r.diagnostics << makeError(path, 0, 0, QStringLiteral("unknown file type '.%1': expected .xml, .var or .exp").arg(suffix));
+        }
+        all << r.diagnostics;
+        if (!hasErrors(r.diagnostics) && !r.summary.isEmpty())
+            summaries << r.summary;
+    }
+    printDiagnostics(all);
+    if (hasErrors(all))
+        return kExitBadInput;
+    for (const QString& s : summaries)
+        out(QStringLiteral("ok: ") + s);
+    return kExitOk;
+}
+
+} // namespace bebal::cli

@@ -1,0 +1,12 @@
+add_library(bebal_control STATIC
+  registry.h registry.cpp
+  robotio.h
+  program.h
+  random.h random.cpp
+  custombehaviour.h
+  validator.h validator.cpp
+  builtins.h builtins.cpp
+  prioritycontroller.h prioritycontroller.cpp
+)
+add_library(bebal::control ALIAS bebal_control)
+target_link_libraries(bebal_control PUBLIC bebal::formats Qt6::Core)

@@ -1,0 +1,233 @@
+#include "core/control/builtins.h"
+
+#include "core/control/registry.h"
+#include "core/control/robotio.h"
+
+#include <cmath>
+#include <limits>
+
+namespace bebal {
+
+namespace {
+
+using namespace constants;
+
+ArgSpec constantArg(const QString& name, const QString& group, const QString& description)
+{
+    return ArgSpec{name, ArgKind::Constant, group, QString(), description};
+}
+ArgSpec numberArg(const QString& name, const QString& unit, const QString& description)
+{
+    return ArgSpec{name, ArgKind::Number, QString(), unit, description};
+}
+
+int asInt(double v) { return static_cast<int>(std::lround(v)); }
+
+/// Threshold test on a minimum-range reading with the lazy `limit` contract of RobotIO.
+template<typename Read>
+bool compareRange(int comparator, double threshold, Read read)
+{
+    if (!(threshold == threshold)) // NaN threshold: nothing compares
+        return false;
+    if (comparator == kSmallerThan || comparator == kRobotSmallerThan)
+        return read(threshold) < threshold;
+    // greater-than: cast just past the threshold; a reading ≥ that limit is "greater".
+    const double limit = std::nextafter(threshold, std::numeric_limits<double>::infinity());
+    return read(limit) > threshold;
+}
+
+void registerSonar(Registry& r)
+{
+    const char* dirs[] = {"FRONT", "NE", "E", "SE", "BACK", "SW", "W", "NW", "ALL"};
+    const char* what[] = {"the two front transducers (±10°)", "front-right (−30°, −50°)", "right side (−90°)",
+                          "rear-right (−130°, −150°)", "the two rear transducers (±170°)", "rear-left (130°, 150°)",
+                          "left side (90°)", "front-left (30°, 50°)", "all 16 transducers"};
+    for (int i = 0; i < 9; ++i)
+        r.registerConstant({QStringLiteral("SONAR_DIRECTION_%1").arg(QLatin1String(dirs[i])), double(i),
+                            QStringLiteral("SONAR_DIRECTION"), QStringLiteral("minimum over %1").arg(QLatin1String(what[i]))});
+    r.registerConstant({QStringLiteral("SONAR_MIN_RANGE_SMALLER_THAN"), double(kSmallerThan), QStringLiteral("SONAR_COMPARE"),
+                        QStringLiteral("holds if the group's minimum range is below the threshold")});
+    r.registerConstant({QStringLiteral("SONAR_MIN_RANGE_GREATER_THAN"), double(kGreaterThan), QStringLiteral("SONAR_COMPARE"),
+                        QStringLiteral("holds if the group's minimum range is above the threshold")});
+    SensorInfo s;
+    s.name = QStringLiteral("sonar");
+    s.description = QStringLiteral("ring of 16 sonars at the Pioneer 2DX poses, 0–5 m");
+    s.forms = {{{constantArg(QStringLiteral("direction"), QStringLiteral("SONAR_DIRECTION"), QStringLiteral("transducer group")),
+                 constantArg(QStringLiteral("comparison"), QStringLiteral("SONAR_COMPARE"), QStringLiteral("smaller or greater")),
+                 numberArg(QStringLiteral("range"), QStringLiteral("m"), QStringLiteral("threshold"))},
+                QStringLiteral("minimum range of a transducer group compared with a threshold")}};
+    s.evaluate = [](RobotIO& io, std::span<const double> a) {
+        const auto group = static_cast<SonarGroup>(std::clamp(asInt(a[0]), 0, 8));
+        return compareRange(asInt(a[1]), a[2], [&](double limit) { return io.sonarMin(group, limit); });
+    };
+    r.registerSensor(std::move(s));
+}
+
+void registerLaser(Registry& r)
+{
+    const char* dirs[] = {"FRONT", "LEFT", "RIGHT", "ALL"};
+    const char* what[] = {"the middle 60° of the scan", "the left 60°", "the right 60°", "the whole 180° scan"};
+    for (int i = 0; i < 4; ++i)
+        r.registerConstant({QStringLiteral("LASER_DIRECTION_%1").arg(QLatin1String(dirs[i])), double(i),
+                            QStringLiteral("LASER_DIRECTION"), QStringLiteral("minimum over %1").arg(QLatin1String(what[i]))});
+    r.registerConstant({QStringLiteral("LASER_MIN_RANGE_SMALLER_THAN"), double(kSmallerThan), QStringLiteral("LASER_COMPARE"),
+                        QStringLiteral("holds if the sector's minimum range is below the threshold")});
+    r.registerConstant({QStringLiteral("LASER_MIN_RANGE_GREATER_THAN"), double(kGreaterThan), QStringLiteral("LASER_COMPARE"),
+                        QStringLiteral("holds if the sector's minimum range is above the threshold")});
+    r.registerConstant({QStringLiteral("LASER_ROBOT_MIN_RANGE_SMALLER_THAN"), double(kRobotSmallerThan), QStringLiteral("LASER_COMPARE"),
+                        QStringLiteral("holds if another robot (a bright return) is closer than the threshold")});
+    r.registerConstant({QStringLiteral("LASER_ROBOT_MIN_RANGE_GREATER_THAN"), double(kRobotGreaterThan), QStringLiteral("LASER_COMPARE"),
+                        QStringLiteral("holds if no other robot is within the threshold")});
+    SensorInfo s;
+    s.name = QStringLiteral("laser");
+    s.description = QStringLiteral("SICK-like laser scanner, 180°, 181 samples, 0–8 m; robots are bright returns");
+    s.forms = {{{constantArg(QStringLiteral("direction"), QStringLiteral("LASER_DIRECTION"), QStringLiteral("scan sector")),
+                 constantArg(QStringLiteral("comparison"), QStringLiteral("LASER_COMPARE"), QStringLiteral("smaller or greater, all or robots only")),
+                 numberArg(QStringLiteral("range"), QStringLiteral("m"), QStringLiteral("threshold"))},
+                QStringLiteral("minimum range of a scan sector compared with a threshold")}};
+    s.evaluate = [](RobotIO& io, std::span<const double> a) {
+        const auto sector = static_cast<LaserSector>(std::clamp(asInt(a[0]), 0, 3));
+        const int cmp = asInt(a[1]);
+        const bool robots = cmp == kRobotSmallerThan || cmp == kRobotGreaterThan;
+        return compareRange(cmp, a[2], [&](double limit) { return io.laserMin(sector, limit, robots); });
+    };
+    r.registerSensor(std::move(s));
+}
+
+void registerBlob(Registry& r)
+{
+    r.registerConstant({QStringLiteral("BLOB_MIN_RANGE_SMALLER_THAN"), double(kSmallerThan), QStringLiteral("BLOB_COMPARE"),
+                        QStringLiteral("holds if the nearest blob of the colour is closer than the threshold")});
+    r.registerConstant({QStringLiteral("BLOB_MIN_RANGE_GREATER_THAN"), double(kGreaterThan), QStringLiteral("BLOB_COMPARE"),
+                        QStringLiteral("holds if a blob of the colour is seen and the nearest is farther than the threshold")});
+    SensorInfo s;
+    s.name = QStringLiteral("blob");
+    s.aliases = {QStringLiteral("blobfinder")};
+    s.description = QStringLiteral("colour camera, 60° field of view, 80×60 px, 0–8 m, occluded by walls and objects");
+    const ArgSpec colour{QStringLiteral("colour"), ArgKind::Colour, QString(), QString(), QStringLiteral("0xRRGGBB or COLOR_*")};
+    s.forms = {{{colour}, QStringLiteral("sees a blob of the colour")},
+               {{colour, constantArg(QStringLiteral("comparison"), QStringLiteral("BLOB_COMPARE"), QStringLiteral("smaller or greater")),
+                 numberArg(QStringLiteral("range"), QStringLiteral("m"), QStringLiteral("threshold"))},
+                QStringLiteral("the nearest blob of the colour compared with a threshold")}};
+    s.evaluate = [](RobotIO& io, std::span<const double> a) {
+        const auto wanted = static_cast<std::uint32_t>(std::llabs(std::llround(a[0]))) & 0xFFFFFFu;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (const Blob& b : io.blobs())
+            if ((b.colour & 0xFFFFFFu) == wanted && b.range < nearest)
+                nearest = b.range;
+        if (a.size() == 1)
+            return nearest < std::numeric_limits<double>::infinity();
+        if (nearest == std::numeric_limits<double>::infinity())
+            return false; // the colour must be seen for either comparison
+        return asInt(a[1]) == kSmallerThan ? nearest < a[2] : nearest > a[2];
+    };
+    r.registerSensor(std::move(s));
+}
+
+void registerGripper(Registry& r)
+{
+    const char* names[] = {"GRIPPER_HOLDING_OBJECT", "GRIPPER_NOT_HOLDING_OBJECT", "GRIPPER_IS_OPEN", "GRIPPER_IS_CLOSED",
+                           "GRIPPER_BEAM_BROKEN"};
+    const char* what[] = {"an object is grasped", "no object is grasped", "the paddles are open", "the paddles are closed",
+                          "something is between the paddles"};
+    for (int i = 0; i < 5; ++i)
+        r.registerConstant({QLatin1String(names[i]), double(i), QStringLiteral("GRIPPER_STATE"), QStringLiteral("holds if %1").arg(QLatin1String(what[i]))});
+    r.registerConstant({QStringLiteral("GRIPPER_OPEN"), double(kGripperOpen), QStringLiteral("GRIPPER_COMMAND"),
+                        QStringLiteral("open the paddles (releases a held object in front)")});
+    r.registerConstant({QStringLiteral("GRIPPER_CLOSE"), double(kGripperClose), QStringLiteral("GRIPPER_COMMAND"),
+                        QStringLiteral("close the paddles (grasps an object between them)")});
+    SensorInfo s;
+    s.name = QStringLiteral("gripper");
+    s.description = QStringLiteral("two-paddle gripper at the front, with a break-beam");
+    s.forms = {{{constantArg(QStringLiteral("state"), QStringLiteral("GRIPPER_STATE"), QStringLiteral("what to test"))},
+                QStringLiteral("tests the gripper's state")}};
+    s.evaluate = [](RobotIO& io, std::span<const double> a) {
+        return io.gripper(static_cast<GripperQuery>(std::clamp(asInt(a[0]), 0, 4)));
+    };
+    r.registerSensor(std::move(s));
+}
+
+void registerMotorAndSimulation(Registry& r)
+{
+    r.registerConstant({QStringLiteral("MOTOR_STALLED"), double(kMotorStalled), QStringLiteral("MOTOR_STATE"),
+                        QStringLiteral("holds if the robot is commanded to move but does not")});
+    SensorInfo m;
+    m.name = QStringLiteral("motor");
+    m.description = QStringLiteral("the differential drive");
+    m.forms = {{{constantArg(QStringLiteral("state"), QStringLiteral("MOTOR_STATE"), QStringLiteral("what to test"))},
+                QStringLiteral("tests the drive")}};
+    m.evaluate = [](RobotIO& io, std::span<const double>) { return io.motorStalled(); };
+    r.registerSensor(std::move(m));
+
+    r.registerConstant({QStringLiteral("SIM_TIME_GREATER_THAN"), double(kSimTimeGreaterThan), QStringLiteral("SIM_QUERY"),
+                        QStringLiteral("holds once the simulated time exceeds the given seconds")});
+    r.registerConstant({QStringLiteral("SIM_ROBOT_IN_ZONE"), double(kSimRobotInZone), QStringLiteral("SIM_QUERY"),
+                        QStringLiteral("holds while the robot's centre is inside the given zone")});
+    SensorInfo s;
+    s.name = QStringLiteral("simulation");
+    s.description = QStringLiteral("the simulated world itself");
+    s.forms = {{{constantArg(QStringLiteral("query"), QStringLiteral("SIM_QUERY"), QStringLiteral("SIM_TIME_GREATER_THAN")),
+                 numberArg(QStringLiteral("time"), QStringLiteral("s"), QStringLiteral("simulated seconds"))},
+                QStringLiteral("simulated time compared with a threshold")},
+               {{constantArg(QStringLiteral("query"), QStringLiteral("SIM_QUERY"), QStringLiteral("SIM_ROBOT_IN_ZONE")),
+                 constantArg(QStringLiteral("zone"), QStringLiteral("ZONE"), QStringLiteral("a zone of the world"))},
+                QStringLiteral("the robot is inside a zone")}};
+    s.evaluate = [](RobotIO& io, std::span<const double> a) {
+        if (asInt(a[0]) == kSimRobotInZone)
+            return io.inZone(asInt(a[1]));
+        return io.simTime() > a[1];
+    };
+    r.registerSensor(std::move(s));
+}
+
+void registerColours(Registry& r)
+{
+    struct C { const char* name; int rgb; };
+    const C colours[] = {{"RED", 0xFF0000},    {"GREEN", 0x00FF00},  {"BLUE", 0x0000FF},  {"YELLOW", 0xFFFF00},
+                         {"CYAN", 0x00FFFF},   {"MAGENTA", 0xFF00FF}, {"WHITE", 0xFFFFFF}, {"BLACK", 0x000000},
+                         {"ORANGE", 0xFFA500}, {"PURPLE", 0xA020F0}, {"GREY", 0xBEBEBE},  {"BROWN", 0xA52A2A}};
+    for (const C& c : colours)
+        r.registerConstant({QStringLiteral("COLOR_%1").arg(QLatin1String(c.name)), double(c.rgb), QStringLiteral("COLOR"),
+                            QStringLiteral("X11 %1").arg(QLatin1String(c.name).toString().toLower())});
+}
+
+void registerActions(Registry& r)
+{
+    auto action = [&](const char* name, BuiltinAction a, QList<ArgSpec> args, const char* description) {
+        BehaviourInfo b;
+        b.name = QLatin1String(name);
+        b.action = a;
+        b.args = std::move(args);
+        b.description = QLatin1String(description);
+        r.registerBuiltin(std::move(b));
+    };
+    action("move", BuiltinAction::Move,
+           {numberArg(QStringLiteral("speed"), QStringLiteral("m/s"), QStringLiteral("forward speed, clamped to the robot's limit")),
+            numberArg(QStringLiteral("turn"), QStringLiteral("deg/s"), QStringLiteral("turn rate, positive = left (counter-clockwise)"))},
+           "drive: the command persists until replaced");
+    action("gripper", BuiltinAction::Gripper,
+           {constantArg(QStringLiteral("command"), QStringLiteral("GRIPPER_COMMAND"), QStringLiteral("GRIPPER_OPEN or GRIPPER_CLOSE"))},
+           "open or close the gripper");
+    action("stop", BuiltinAction::Stop, {}, "stand still");
+    action("wait", BuiltinAction::Wait, {numberArg(QStringLiteral("duration"), QStringLiteral("s"), QStringLiteral("simulated seconds"))},
+           "stand still; arbitration is suspended for the duration, then the remaining calls run");
+    action("random_wait", BuiltinAction::RandomWait,
+           {numberArg(QStringLiteral("min"), QStringLiteral("s"), QStringLiteral("shortest wait")),
+            numberArg(QStringLiteral("max"), QStringLiteral("s"), QStringLiteral("longest wait"))},
+           "like wait, for a uniformly random duration in [min, max]");
+}
+
+} // namespace
+
+void registerBuiltins(Registry& registry)
+{
+    registerSonar(registry);
+    registerLaser(registry);
+    registerBlob(registry);
+    registerGripper(registry);
+    registerMotorAndSimulation(registry);
+    registerColours(registry);
+    registerActions(registry);
+}
+
+} // namespace bebal

@@ -1,0 +1,71 @@
+#pragma once
+
+#include "core/control/custombehaviour.h"
+#include "core/control/program.h"
+#include "core/control/random.h"
+
+#include <QString>
+#include <memory>
+#include <vector>
+
+namespace bebal {
+
+class RobotIO;
+
+/// The vertical (priority) arbiter of SPEC §2: one instance per robot, each with its own state
+/// (wait timers, running custom behaviours, RNG). Not thread-safe; a trial steps its
+/// controllers on one thread. No allocation in cycle() after construction.
+class PriorityController {
+public:
+    /// `robotIndex` selects the Program's RobotSpec (timeout, max_cycles). `seed` feeds random_wait.
+    PriorityController(std::shared_ptr<const Program> program, int robotIndex, std::uint64_t seed);
+    ~PriorityController();
+    PriorityController(PriorityController&&) noexcept;
+    PriorityController& operator=(PriorityController&&) noexcept;
+
+    /// One control cycle: arbitrates (or continues a wait / running custom behaviour) and
+    /// commands the robot. `variables` are the live values (Program::variableNames order).
+    /// `dt` is the simulated step in seconds. Exceptions from custom behaviours propagate.
+    void cycle(RobotIO& io, const double* variables, double dt);
+
+    /// Behaviour that had control in the last cycle (fired, waiting, or running), -1 if none.
+    [[nodiscard]] int activeBehaviour() const { return m_active; }
+    /// Name of activeBehaviour(), or an empty string.
+    [[nodiscard]] QString activeBehaviourName() const;
+    /// How many cycles each behaviour had control (index = behaviour index).
+    [[nodiscard]] const std::vector<qint64>& activeCounts() const { return m_counts; }
+    /// Cycles run so far.
+    [[nodiscard]] qint64 cycles() const { return m_cycles; }
+    /// True once the robot's timeout or max_cycles is reached: it stands still from then on.
+    [[nodiscard]] bool finished() const { return m_finished; }
+    [[nodiscard]] const Program& program() const { return *m_program; }
+
+private:
+    struct Frame {
+        int behaviour = -1; ///< whose calls are executing
+        int nextCall = 0;   ///< index of the next call to run
+    };
+    enum class Outcome { Completed, Suspended };
+
+    Outcome runFrames(RobotIO& io, const double* variables, double dt);
+    Outcome startCustom(int behaviour, const std::vector<Operand>& args, RobotIO& io, const double* variables, double dt);
+    bool conditionsHold(int behaviour, RobotIO& io, const double* variables) const;
+    void loadArgs(const std::vector<Operand>& args, const double* variables);
+
+    std::shared_ptr<const Program> m_program;
+    int m_robot = 0;
+    Random m_random;
+    std::vector<Frame> m_stack;          ///< reserved to the number of behaviours
+    std::vector<double> m_argBuffer;     ///< reserved: resolved arguments of one call
+    std::vector<std::unique_ptr<CustomBehaviour>> m_custom; ///< per behaviour, null if not custom
+    std::vector<qint64> m_counts;
+    double m_waitUntil = -1;             ///< sim time when a wait ends, < 0 = not waiting
+    int m_runningCustom = -1;            ///< behaviour whose custom code returned Running
+    std::vector<double> m_runningArgs;   ///< its arguments
+    int m_holder = -1;                   ///< behaviour holding control while suspended
+    int m_active = -1;
+    qint64 m_cycles = 0;
+    bool m_finished = false;
+};
+
+} // namespace bebal

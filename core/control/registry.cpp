@@ -1,0 +1,173 @@
+#include "core/control/registry.h"
+
+#include "core/control/custombehaviour.h"
+#include "core/control/builtins.h"
+
+namespace bebal {
+
+std::shared_ptr<Registry> Registry::createDefault()
+{
+    auto registry = std::make_shared<Registry>();
+    registerBuiltins(*registry);
+    return registry;
+}
+
+void Registry::registerSensor(SensorInfo sensor)
+{
+    const auto existing = m_sensorIndex.constFind(sensor.name);
+    qsizetype index = m_sensors.size();
+    if (existing != m_sensorIndex.constEnd()) {
+        index = *existing;
+        m_sensors[index] = std::move(sensor);
+    } else {
+        m_sensors.append(std::move(sensor));
+    }
+    const SensorInfo& s = m_sensors[index];
+    m_sensorIndex.insert(s.name, index);
+    for (const QString& alias : s.aliases)
+        m_sensorIndex.insert(alias, index);
+}
+
+bool Registry::registerConstant(ConstantInfo constant)
+{
+    const auto existing = m_constantIndex.constFind(constant.name);
+    if (existing != m_constantIndex.constEnd())
+        return m_constants[*existing].value == constant.value;
+    m_constantIndex.insert(constant.name, m_constants.size());
+    m_constants.append(std::move(constant));
+    return true;
+}
+
+void Registry::registerBuiltin(BehaviourInfo behaviour)
+{
+    const auto existing = m_behaviourIndex.constFind(behaviour.name);
+    if (existing != m_behaviourIndex.constEnd()) {
+        m_behaviours[*existing] = std::move(behaviour);
+        return;
+    }
+    m_behaviourIndex.insert(behaviour.name, m_behaviours.size());
+    m_behaviours.append(std::move(behaviour));
+}
+
+void Registry::registerCustomBehaviour(const QString& name, const QString& description, QList<ArgSpec> args,
+                                       std::function<std::unique_ptr<CustomBehaviour>()> factory)
+{
+    BehaviourInfo info;
+    info.name = name;
+    info.description = description;
+    info.args = std::move(args);
+    info.custom = true;
+    info.create = std::move(factory);
+    registerBuiltin(std::move(info));
+}
+
+const SensorInfo* Registry::sensor(const QString& nameOrAlias) const
+{
+    const auto it = m_sensorIndex.constFind(nameOrAlias);
+    return it == m_sensorIndex.constEnd() ? nullptr : &m_sensors[*it];
+}
+
+const ConstantInfo* Registry::constant(const QString& name) const
+{
+    const auto it = m_constantIndex.constFind(name);
+    return it == m_constantIndex.constEnd() ? nullptr : &m_constants[*it];
+}
+
+const BehaviourInfo* Registry::behaviour(const QString& name) const
+{
+    const auto it = m_behaviourIndex.constFind(name);
+    return it == m_behaviourIndex.constEnd() ? nullptr : &m_behaviours[*it];
+}
+
+QStringList Registry::sensorNames() const
+{
+    QStringList names;
+    for (const SensorInfo& s : m_sensors) {
+        names << s.name;
+        names << s.aliases;
+    }
+    return names;
+}
+
+QStringList Registry::constantNames() const
+{
+    QStringList names;
+    names.reserve(m_constants.size());
+    for (const ConstantInfo& c : m_constants)
+        names << c.name;
+    return names;
+}
+
+QStringList Registry::behaviourNames() const
+{
+    QStringList names;
+    for (const BehaviourInfo& b : m_behaviours)
+        names << b.name;
+    return names;
+}
+
+QStringList Registry::constantsOfGroup(const QString& group) const
+{
+    QStringList names;
+    for (const ConstantInfo& c : m_constants)
+        if (c.group == group)
+            names << c.name;
+    return names;
+}
+
+namespace {
+
+QString describeArg(const ArgSpec& a)
+{
+    QString text = a.name;
+    if (a.kind == ArgKind::Constant)
+        text += QStringLiteral(": %1_*").arg(a.group);
+    else if (a.kind == ArgKind::Colour)
+        text += QStringLiteral(": colour");
+    if (!a.unit.isEmpty())
+        text += QStringLiteral(" [%1]").arg(a.unit);
+    return text;
+}
+
+QString describeArgs(const QList<ArgSpec>& args)
+{
+    QStringList parts;
+    for (const ArgSpec& a : args)
+        parts << describeArg(a);
+    return parts.join(QStringLiteral(", "));
+}
+
+} // namespace
+
+QString Registry::describe() const
+{
+    QString out;
+    out += QStringLiteral("Sensors (Condition type):\n");
+    for (const SensorInfo& s : m_sensors) {
+        out += QStringLiteral("  %1").arg(s.name);
+        if (!s.aliases.isEmpty())
+            out += QStringLiteral(" (alias %1)").arg(s.aliases.join(QStringLiteral(", ")));
+        out += QStringLiteral(" — %1\n").arg(s.description);
+        for (const ConditionForm& f : s.forms)
+            out += QStringLiteral("      [%1] — %2\n").arg(describeArgs(f.args), f.description);
+    }
+    out += QStringLiteral("\nBehaviours (Call behaviour):\n");
+    for (const BehaviourInfo& b : m_behaviours)
+        out += QStringLiteral("  %1(%2)%3 — %4\n")
+                   .arg(b.name, describeArgs(b.args), b.custom ? QStringLiteral(" [custom]") : QString(), b.description);
+    out += QStringLiteral("\nConstants:\n");
+    QString group;
+    for (const ConstantInfo& c : m_constants) {
+        if (c.group != group) {
+            group = c.group;
+            out += QStringLiteral("  %1_*\n").arg(group);
+        }
+        const bool colour = c.group == QStringLiteral("COLOR");
+        const QString value = colour ? QStringLiteral("0x%1").arg(static_cast<qint64>(c.value), 6, 16, QLatin1Char('0')).toUpper().replace(QStringLiteral("0X"), QStringLiteral("0x"))
+                                     : QString::number(c.value);
+        out += QStringLiteral("      %1 = %2 — %3\n").arg(c.name, value, c.description);
+    }
+    return out;
+}
+
+} // namespace bebal

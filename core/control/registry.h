@@ -1,0 +1,117 @@
+#pragma once
+
+#include <QHash>
+#include <QList>
+#include <QString>
+#include <QStringList>
+#include <functional>
+#include <memory>
+#include <span>
+
+namespace bebal {
+
+class RobotIO;
+class CustomBehaviour;
+
+/// What a condition constraint or call argument accepts.
+enum class ArgKind {
+    Number,   ///< a number or a variable (metres, seconds, m/s …: see ArgSpec::unit)
+    Constant, ///< a registered constant of ArgSpec::group (e.g. "SONAR_DIRECTION")
+    Colour,   ///< 0xRRGGBB number, a variable, or a COLOR_* constant
+};
+
+/// One argument of a sensor form, built-in behaviour or custom behaviour.
+struct ArgSpec {
+    QString name;        ///< e.g. "direction", "range"
+    ArgKind kind = ArgKind::Number;
+    QString group;       ///< constant group for ArgKind::Constant
+    QString unit;        ///< "m", "s", "m/s", "deg/s", "" …
+    QString description;
+};
+
+/// Evaluates a condition of a sensor: `args` are the constraint values, resolved to numbers
+/// (constants to their values). Returns whether the condition holds (before `negate`).
+using SensorEvaluator = std::function<bool(RobotIO& io, std::span<const double> args)>;
+
+/// One accepted shape of a sensor's constraint list.
+struct ConditionForm {
+    QList<ArgSpec> args;
+    QString description;
+};
+
+/// A sensor: the `type` of a Condition.
+struct SensorInfo {
+    QString name;
+    QStringList aliases;      ///< other accepted names (e.g. "blobfinder" for "blob")
+    QString description;
+    QList<ConditionForm> forms;
+    SensorEvaluator evaluate;
+};
+
+/// A named integer constant usable as a value (directions, comparators, colours, zones …).
+struct ConstantInfo {
+    QString name;
+    double value = 0;
+    QString group;       ///< e.g. "SONAR_DIRECTION", "COLOR"
+    QString description;
+};
+
+/// Built-in actions the controller itself executes.
+enum class BuiltinAction { Move, Gripper, Stop, Wait, RandomWait };
+
+/// A behaviour that can be called without being defined in the XML.
+struct BehaviourInfo {
+    QString name;
+    QString description;
+    QList<ArgSpec> args;
+    bool custom = false;       ///< C++ custom behaviour (else a built-in action)
+    BuiltinAction action = BuiltinAction::Stop;
+    /// Factory for custom behaviours: a fresh instance per robot.
+    std::function<std::unique_ptr<CustomBehaviour>()> create;
+};
+
+/// The single source of truth for sensors, behaviours and constants: validation, the editor's
+/// palettes and `bebal validate --list` all read it. Not thread-safe for writes: fill it at
+/// start-up, then share it read-only (e.g. as `std::shared_ptr<const Registry>`).
+class Registry {
+public:
+    /// A registry with the six built-in sensors, the five built-in behaviours, their constants
+    /// and the built-in custom behaviours.
+    [[nodiscard]] static std::shared_ptr<Registry> createDefault();
+
+    /// Adds (or replaces) a sensor; its aliases become names too.
+    void registerSensor(SensorInfo sensor);
+    /// Adds a constant; returns false if the name is taken by a different value.
+    bool registerConstant(ConstantInfo constant);
+    /// Adds a built-in action (used by createDefault()).
+    void registerBuiltin(BehaviourInfo behaviour);
+    /// Registers a C++ behaviour under `name`; XML refers to it with `<Behaviour name="…" type="custom">`
+    /// or calls it directly. `factory` makes one instance per robot.
+    void registerCustomBehaviour(const QString& name, const QString& description, QList<ArgSpec> args,
+                                 std::function<std::unique_ptr<CustomBehaviour>()> factory);
+
+    [[nodiscard]] const SensorInfo* sensor(const QString& nameOrAlias) const;
+    [[nodiscard]] const ConstantInfo* constant(const QString& name) const;
+    [[nodiscard]] const BehaviourInfo* behaviour(const QString& name) const;
+
+    [[nodiscard]] QStringList sensorNames() const;    ///< names and aliases, registration order
+    [[nodiscard]] QStringList constantNames() const;  ///< registration order
+    [[nodiscard]] QStringList behaviourNames() const; ///< built-ins then custom, registration order
+    [[nodiscard]] QStringList constantsOfGroup(const QString& group) const;
+    [[nodiscard]] const QList<SensorInfo>& sensors() const { return m_sensors; }
+    [[nodiscard]] const QList<ConstantInfo>& constants() const { return m_constants; }
+    [[nodiscard]] const QList<BehaviourInfo>& behaviours() const { return m_behaviours; }
+
+    /// Human-readable listing of everything registered (for `bebal validate --list`).
+    [[nodiscard]] QString describe() const;
+
+private:
+    QList<SensorInfo> m_sensors;
+    QList<ConstantInfo> m_constants;
+    QList<BehaviourInfo> m_behaviours;
+    QHash<QString, qsizetype> m_sensorIndex;
+    QHash<QString, qsizetype> m_constantIndex;
+    QHash<QString, qsizetype> m_behaviourIndex;
+};
+
+} // namespace bebal

@@ -1,0 +1,9 @@
+add_library(bebal_formats STATIC
+  diagnostic.h diagnostic.cpp
+  nearestname.h nearestname.cpp
+  varfile.h varfile.cpp
+  experimentfile.h experimentfile.cpp
+  behaviourdocument.h behaviourdocument.cpp
+)
+add_library(bebal::formats ALIAS bebal_formats)
+target_link_libraries(bebal_formats PUBLIC bebal::settings Qt6::Core)

@@ -1,0 +1,113 @@
+#pragma once
+
+#include "core/formats/diagnostic.h"
+
+#include <QList>
+#include <QString>
+#include <expected>
+#include <optional>
+
+namespace bebal {
+
+/// Where something was written in the XML (1-based; 0 = created in memory).
+struct SourcePos {
+    int line = 0;
+    int column = 0;
+    friend bool operator==(const SourcePos&, const SourcePos&) = default;
+};
+
+/// A `value` attribute as written: resolution (number, variable, constant, behaviour name)
+/// happens in control/validator, not here.
+struct ValueRef {
+    QString text;
+    SourcePos pos; ///< position of the element that carries the value
+    friend bool operator==(const ValueRef& a, const ValueRef& b) { return a.text == b.text; }
+};
+
+/// `<Condition type="sensor" [negate="true"]>` with its `<Constraint value=…/>` list.
+struct ConditionDecl {
+    QString type;          ///< sensor name
+    bool negate = false;   ///< extension: the condition holds when the sensor test fails
+    QList<ValueRef> constraints;
+    SourcePos pos;
+    friend bool operator==(const ConditionDecl& a, const ConditionDecl& b)
+    { return a.type == b.type && a.negate == b.negate && a.constraints == b.constraints; }
+};
+
+/// `<Call behaviour="name">` with its `<Argument value=…/>` list.
+struct CallDecl {
+    QString behaviour;
+    QList<ValueRef> arguments;
+    SourcePos pos;
+    friend bool operator==(const CallDecl& a, const CallDecl& b)
+    { return a.behaviour == b.behaviour && a.arguments == b.arguments; }
+};
+
+/// `<Behaviour name type>`: a candidate if it has conditions, a procedure otherwise.
+struct BehaviourDecl {
+    QString name;
+    QString type;                  ///< "" or "custom" (any other value is kept and reported by the validator)
+    QList<ValueRef> arguments;     ///< `<Argument>` children directly under the behaviour
+    bool hasConditionsElement = false; ///< `<Conditions>` present (even if empty): keeps round-trips exact
+    bool hasCallsElement = false;
+    QList<ConditionDecl> conditions;
+    QList<CallDecl> calls;
+    SourcePos pos;
+    [[nodiscard]] bool isCandidate() const { return !conditions.isEmpty(); }
+    friend bool operator==(const BehaviourDecl& a, const BehaviourDecl& b)
+    {
+        return a.name == b.name && a.type == b.type && a.arguments == b.arguments
+            && a.conditions == b.conditions && a.calls == b.calls;
+    }
+};
+
+/// `<Robot name host port [log_movement] [timeout] [max_cycles]>`, values as written.
+struct RobotDecl {
+    QString name;
+    QString host;
+    QString port;
+    QString logMovement; ///< "" = not set; "true"/"false"/"1"/"0"
+    QString timeout;     ///< seconds of simulated time, "" = not set
+    QString maxCycles;   ///< "" = not set
+    SourcePos pos;
+    friend bool operator==(const RobotDecl& a, const RobotDecl& b)
+    {
+        return a.name == b.name && a.host == b.host && a.port == b.port && a.logMovement == b.logMovement
+            && a.timeout == b.timeout && a.maxCycles == b.maxCycles;
+    }
+};
+
+/// A behaviours file (SPEC §2, thesis DTD §4.7): root `bbl` → `Robots`, `Behaviours`.
+/// Syntax and structure only; symbols are resolved by control/validator.
+class BehaviourDocument {
+public:
+    QList<RobotDecl> robots;
+    QList<BehaviourDecl> behaviours; ///< document order = priority
+
+    /// Parses XML text. Structural errors (not well-formed XML, wrong root, unknown element or
+    /// attribute, missing required attribute, element in the wrong place, duplicate sections,
+    /// nesting deeper than the DTD allows) are reported with line:column. Returns every error
+    /// it can find before the first fatal XML syntax error. Lines and columns are 1-based, columns
+    /// in UTF-16 code units: an element is reported at the '<' of its start tag, an attribute at
+    /// the first character of its name, a syntax error where the XML reader stopped.
+    [[nodiscard]] static std::expected<BehaviourDocument, Diagnostics> parse(const QString& text, const QString& fileName);
+    [[nodiscard]] static std::expected<BehaviourDocument, Diagnostics> load(const QString& path);
+
+    /// Canonical XML (UTF-8 declaration, 2-space indent, DTD element order, attributes in DTD order).
+    [[nodiscard]] QString toXml() const;
+    /// Atomic save (QSaveFile); returns an error message on failure.
+    [[nodiscard]] std::optional<QString> save(const QString& path) const;
+
+    /// Index of the behaviour with that name, or -1.
+    [[nodiscard]] int indexOf(const QString& behaviourName) const;
+    [[nodiscard]] const QString& fileName() const { return m_fileName; }
+    void setFileName(const QString& f) { m_fileName = f; }
+
+    friend bool operator==(const BehaviourDocument& a, const BehaviourDocument& b)
+    { return a.robots == b.robots && a.behaviours == b.behaviours; }
+
+private:
+    QString m_fileName;
+};
+
+} // namespace bebal
