@@ -3,6 +3,7 @@ add_executable(bebal
   commands.h
   console.h console.cpp
   validatecommand.cpp
+  runcommand.cpp
 )
 target_link_libraries(bebal PRIVATE bebal::core)
 set_target_properties(bebal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -11,5 +11,7 @@ inline constexpr int kExitBadInput = 2;
 
 /// `bebal validate FILE…` / `bebal validate --list`. `args` excludes the program and command name.
 int validateCommand(const QStringList& args);
+/// `bebal run …` (SPEC §10).
+int runCommand(const QStringList& args);
 
 } // namespace bebal::cli

@@ -14,6 +14,7 @@ Design, run and evolve behaviour-based robot controllers (Bebal Studio).
 commands:
   validate FILE…   check behaviours (.xml), variables (.var) and experiments (.exp)
   validate --list  list every sensor, behaviour and constant the controller language knows
+  run              run a controller in the embedded simulator (headless, as fast as possible)
 
 Run 'bebal <command> --help' for the options of a command.
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
@@ -41,6 +42,8 @@ int main(int argc, char** argv)
     }
     if (command == QStringLiteral("validate"))
         return validateCommand(args);
+    if (command == QStringLiteral("run"))
+        return runCommand(args);
     err(QStringLiteral("bebal: unknown command '%1'").arg(command));
     err(QString::fromUtf8(kUsage));
     return kExitBadInput;

@@ -7,6 +7,7 @@
 #include "core/formats/experimentfile.h"
 #include "core/formats/varfile.h"
 
+#include <QDir>
 #include <QFileInfo>
 #include <optional>
 

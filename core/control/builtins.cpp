@@ -159,17 +159,17 @@ void registerMotorAndSimulation(Registry& r)
     m.evaluate = [](RobotIO& io, std::span<const double>) { return io.motorStalled(); };
     r.registerSensor(std::move(m));
 
-    r.registerConstant({QStringLiteral("SIM_TIME_GREATER_THAN"), double(kSimTimeGreaterThan), QStringLiteral("SIM_QUERY"),
+    r.registerConstant({QStringLiteral("SIM_TIME_GREATER_THAN"), double(kSimTimeGreaterThan), QStringLiteral("SIM_TIME"),
                         QStringLiteral("holds once the simulated time exceeds the given seconds")});
-    r.registerConstant({QStringLiteral("SIM_ROBOT_IN_ZONE"), double(kSimRobotInZone), QStringLiteral("SIM_QUERY"),
+    r.registerConstant({QStringLiteral("SIM_ROBOT_IN_ZONE"), double(kSimRobotInZone), QStringLiteral("SIM_ROBOT"),
                         QStringLiteral("holds while the robot's centre is inside the given zone")});
     SensorInfo s;
     s.name = QStringLiteral("simulation");
     s.description = QStringLiteral("the simulated world itself");
-    s.forms = {{{constantArg(QStringLiteral("query"), QStringLiteral("SIM_QUERY"), QStringLiteral("SIM_TIME_GREATER_THAN")),
+    s.forms = {{{constantArg(QStringLiteral("query"), QStringLiteral("SIM_TIME"), QStringLiteral("SIM_TIME_GREATER_THAN")),
                  numberArg(QStringLiteral("time"), QStringLiteral("s"), QStringLiteral("simulated seconds"))},
                 QStringLiteral("simulated time compared with a threshold")},
-               {{constantArg(QStringLiteral("query"), QStringLiteral("SIM_QUERY"), QStringLiteral("SIM_ROBOT_IN_ZONE")),
+               {{constantArg(QStringLiteral("query"), QStringLiteral("SIM_ROBOT"), QStringLiteral("SIM_ROBOT_IN_ZONE")),
                  constantArg(QStringLiteral("zone"), QStringLiteral("ZONE"), QStringLiteral("a zone of the world"))},
                 QStringLiteral("the robot is inside a zone")}};
     s.evaluate = [](RobotIO& io, std::span<const double> a) {

@@ -30,10 +30,13 @@ class RobotIO {
 public:
     virtual ~RobotIO() = default;
 
-    /// Minimum sonar range (m) over a group. Exact when the minimum is below `limit`;
-    /// otherwise any value ≥ `limit` (so an implementation may stop casting at `limit`).
+    /// Sonar range (m) over a group, answering "is anything closer than `limit`?": the result
+    /// is below `limit` exactly when some transducer of the group reads below it (it is then
+    /// that transducer's reading, not necessarily the minimum); otherwise any value ≥ `limit`.
+    /// So an implementation casts each beam only to `limit` and stops at the first hit.
+    /// Pass +infinity for the exact minimum.
     [[nodiscard]] virtual double sonarMin(SonarGroup group, double limit) = 0;
-    /// Minimum laser range (m) over a sector, same `limit` contract as sonarMin.
+    /// Laser range (m) over a sector, with the same `limit` contract as sonarMin.
     /// `robotsOnly`: only bright returns (other robots) count.
     [[nodiscard]] virtual double laserMin(LaserSector sector, double limit, bool robotsOnly) = 0;
     /// Every blob the camera sees this cycle (occlusion applied), nearest first.

@@ -108,7 +108,7 @@ private:
             if (!r.maxCycles.isEmpty()) {
                 const qlonglong c = r.maxCycles.trimmed().toLongLong(&ok);
                 if (!ok || c <= 0)
-                    error(r.pos, QStringLiteral("robot '%1': max_cycles must be a positive whole number, not '%2'").arg(r.name, r.maxCycles));
+                    error(r.pos, QStringLiteral("robot '%1': max_cycles must be a whole number ≥ 1, not '%2'").arg(r.name, r.maxCycles));
                 spec.maxCycles = c;
             }
             m_program->robots << spec;
@@ -278,6 +278,7 @@ private:
         QList<int> counts;
         const ConditionForm* best = nullptr;
         Diagnostics bestErrors;
+        int bestLeading = -1;
         for (const ConditionForm& form : sensor->forms) {
             if (!counts.contains(static_cast<int>(form.args.size())))
                 counts << static_cast<int>(form.args.size());
@@ -290,9 +291,19 @@ private:
                 cb.conditions.push_back(std::move(cc));
                 return;
             }
-            if (!best || errs.size() < bestErrors.size()) {
+            // Report against the form that matches the longest prefix (the leading constants
+            // usually say which form was meant, e.g. SIM_ROBOT_IN_ZONE).
+            int leading = 0;
+            for (qsizetype i = 0; i < form.args.size(); ++i) {
+                Operand probe;
+                if (!resolve(c.constraints[i], form.args[i], &probe, nullptr))
+                    break;
+                ++leading;
+            }
+            if (!best || leading > bestLeading) {
                 best = &form;
                 bestErrors = errs;
+                bestLeading = leading;
             }
         }
         if (!best) {

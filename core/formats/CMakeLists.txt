@@ -4,6 +4,8 @@ add_library(bebal_formats STATIC
   varfile.h varfile.cpp
   experimentfile.h experimentfile.cpp
   behaviourdocument.h behaviourdocument.cpp
+  worldfile.h worldfile.cpp
+  playerconfig.h playerconfig.cpp
 )
 add_library(bebal::formats ALIAS bebal_formats)
 target_link_libraries(bebal_formats PUBLIC bebal::settings Qt6::Core)

@@ -124,6 +124,25 @@ QString readerMessage(const QString& qtMessage)
     return m;
 }
 
+/// Index of the first character XML 1.0 forbids everywhere (most C0 controls, U+FFFE, U+FFFF,
+/// unpaired surrogates), or -1.
+qsizetype firstInvalidXmlChar(QStringView text)
+{
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const char16_t c = text[i].unicode();
+        if (c < 0x20 && c != u'\t' && c != u'\n' && c != u'\r')
+            return i;
+        if (c == 0xFFFE || c == 0xFFFF || QChar::isLowSurrogate(c))
+            return i;
+        if (QChar::isHighSurrogate(c)) {
+            if (i + 1 == text.size() || !QChar::isLowSurrogate(text[i + 1].unicode()))
+                return i;
+            ++i;
+        }
+    }
+    return -1;
+}
+
 /// Maps character offsets of a text to 1-based line and column.
 class LineIndex {
 public:
@@ -174,8 +193,18 @@ public:
     {
         if (isBlank(m_text))
             return std::unexpected(Diagnostics{makeError(m_file, 0, 0, u"empty file: expected a <bbl> document"_qs)});
+        // The reader stops at most forbidden characters but quietly turns an unpaired surrogate
+        // into '?', and its message omits the character ("Unexpected ''"): find it ourselves.
+        const qsizetype bad = firstInvalidXmlChar(m_text);
         while (!m_stop && !m_reader.atEnd()) {
             const QXmlStreamReader::TokenType token = m_reader.readNext();
+            if (bad >= 0 && (token == QXmlStreamReader::Invalid ? m_reader.characterOffset() >= bad
+                                                                : m_reader.characterOffset() > bad)) {
+                report(bad, u"not well-formed XML: invalid character U+"_qs
+                                + QString::number(m_text[bad].unicode(), 16).toUpper().rightJustified(4, u'0'));
+                m_stop = true;
+                break;
+            }
             switch (token) {
             case QXmlStreamReader::StartElement: startElement(); break;
             case QXmlStreamReader::EndElement: endElement(); break;

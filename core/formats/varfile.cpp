@@ -51,8 +51,14 @@ QString shown(QStringView s)
     for (qsizetype i = 0; i < n; ++i) {
         const QChar c = s[i];
         if (c.isHighSurrogate() && i + 1 < n && s[i + 1].isLowSurrogate()) {
-            out += c;
-            out += s[++i];
+            const char32_t code = QChar::surrogateToUcs4(c, s[i + 1]);
+            if (QChar::isPrint(code)) {
+                out += c;
+                out += s[i + 1];
+            } else {
+                out += u'?';
+            }
+            ++i;
         } else {
             out += (c.isPrint() && !c.isSurrogate()) ? c : QChar(u'?');
         }
@@ -216,7 +222,7 @@ std::expected<VarFile, Diagnostics> VarFile::parse(const QString& text, const QS
                                   "not starting with a digit)").arg(shown(name)));
         } else if (const auto first = firstLine.constFind(name.toString()); first != firstLine.constEnd()) {
             report(lineNumber, nameColumn,
-                   QStringLiteral("duplicate variable '%1' (first defined on line %2)").arg(name.toString()).arg(*first));
+                   QStringLiteral("duplicate variable '%1' (first defined on line %2)").arg(shown(name)).arg(*first));
         } else {
             firstLine.insert(name.toString(), lineNumber);
         }
@@ -224,7 +230,7 @@ std::expected<VarFile, Diagnostics> VarFile::parse(const QString& text, const QS
         if (tokens.size() < 2) {
             // A lone bad token is probably not meant as a variable: one message is enough.
             if (validName)
-                report(lineNumber, nameColumn, QStringLiteral("missing value for variable '%1'").arg(name.toString()));
+                report(lineNumber, nameColumn, QStringLiteral("missing value for variable '%1'").arg(shown(name)));
             continue;
         }
 

@@ -1,0 +1,214 @@
+#include "app/cli/commands.h"
+#include "app/cli/console.h"
+#include "core/control/program.h"
+#include "core/control/registry.h"
+#include "core/experiment/setup.h"
+#include "core/experiment/trial.h"
+#include "core/sim/simrobot.h"
+#include "core/sim/world.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QSaveFile>
+#include <QTextStream>
+#include <memory>
+#include <optional>
+
+namespace bebal::cli {
+
+namespace {
+
+const char* kHelp = R"(usage: bebal run [-c player.cfg | -w file.world] -b behaviours.xml [-v vars.var]
+                 [-d [LEVEL]] [--time S] [--seed N] [--trail out.csv] [--log-dir DIR]
+
+Runs the controller in the embedded simulator, headless and as fast as possible.
+  -c FILE        Player config: its worldfile is simulated, Robot@port maps to its models
+  -w FILE        a Stage world file (instead of -c)
+  -b FILE        behaviours (.xml)
+  -v FILE        variables (.var)
+  -d [LEVEL]     debug: print every change of active behaviour
+  --time S       simulated seconds to run (default: the world's quit_time, else 60)
+  --seed N       seed for sensor noise and random_wait (default 1)
+  --trail FILE   write every robot's pose each step: time,robot,x,y,heading,behaviour
+  --log-dir DIR  where log_movement="true" robots write <robot>_movement.csv (default .)
+  -h HOST, -p PORT  accepted for compatibility with the thesis's programs, ignored
+exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
+
+/// A CSV trail written through QSaveFile (so a failed run leaves the old file intact).
+class TrailWriter {
+public:
+    bool open(const QString& path)
+    {
+        m_file = std::make_unique<QSaveFile>(path);
+        if (!m_file->open(QIODevice::WriteOnly | QIODevice::Text))
+            return false;
+        m_out.setDevice(m_file.get());
+        m_out << "time,robot,x,y,heading,behaviour\n";
+        return true;
+    }
+    void write(double time, const QString& robot, const SimRobot& r, const QString& behaviour)
+    {
+        m_out << QString::number(time, 'f', 3) << ',' << robot << ',' << QString::number(r.position().x, 'f', 4) << ','
+              << QString::number(r.position().y, 'f', 4) << ',' << QString::number(r.heading() * 180.0 / 3.14159265358979323846, 'f', 2)
+              << ',' << behaviour << '\n';
+    }
+    bool commit()
+    {
+        m_out.flush();
+        return m_file->commit();
+    }
+    [[nodiscard]] QString errorString() const { return m_file->errorString(); }
+
+private:
+    std::unique_ptr<QSaveFile> m_file;
+    QTextStream m_out;
+};
+
+} // namespace
+
+int runCommand(const QStringList& args)
+{
+    RunFiles files;
+    QString trailPath, logDir = QStringLiteral(".");
+    std::optional<double> time;
+    quint64 seed = 1;
+    bool debug = false;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        auto value = [&](QString* out) {
+            if (i + 1 >= args.size()) {
+                err(QStringLiteral("bebal run: option '%1' needs a value").arg(a));
+                return false;
+            }
+            *out = args[++i];
+            return true;
+        };
+        QString v;
+        if (a == QStringLiteral("--help")) {
+            out(QString::fromUtf8(kHelp));
+            return kExitOk;
+        } else if (a == QStringLiteral("-c")) {
+            if (!value(&files.playerConfig)) return kExitBadInput;
+        } else if (a == QStringLiteral("-w")) {
+            if (!value(&files.world)) return kExitBadInput;
+        } else if (a == QStringLiteral("-b")) {
+            if (!value(&files.behaviours)) return kExitBadInput;
+        } else if (a == QStringLiteral("-v")) {
+            if (!value(&files.variables)) return kExitBadInput;
+        } else if (a == QStringLiteral("--trail")) {
+            if (!value(&trailPath)) return kExitBadInput;
+        } else if (a == QStringLiteral("--log-dir")) {
+            if (!value(&logDir)) return kExitBadInput;
+        } else if (a == QStringLiteral("-h") || a == QStringLiteral("-p")) {
+            if (!value(&v)) return kExitBadInput; // Player host/port: nothing to connect to
+        } else if (a == QStringLiteral("-d")) {
+            debug = true;
+            if (i + 1 < args.size() && !args[i + 1].startsWith(u'-'))
+                ++i; // the thesis wrote "-d 1"
+        } else if (a == QStringLiteral("--time")) {
+            if (!value(&v)) return kExitBadInput;
+            bool ok = false;
+            const double t = v.toDouble(&ok);
+            if (!ok || !(t > 0) || t > 1e7) {
+                err(QStringLiteral("bebal run: --time must be a positive number of seconds, not '%1'").arg(v));
+                return kExitBadInput;
+            }
+            time = t;
+        } else if (a == QStringLiteral("--seed")) {
+            if (!value(&v)) return kExitBadInput;
+            bool ok = false;
+            seed = v.toULongLong(&ok);
+            if (!ok) {
+                err(QStringLiteral("bebal run: --seed must be a whole number ≥ 0, not '%1'").arg(v));
+                return kExitBadInput;
+            }
+        } else {
+            err(QStringLiteral("bebal run: unknown option '%1' (see bebal run --help)").arg(a));
+            return kExitBadInput;
+        }
+    }
+    if (files.behaviours.isEmpty() || (files.world.isEmpty() && files.playerConfig.isEmpty())) {
+        err(QStringLiteral("bebal run: need -b behaviours.xml and -c player.cfg or -w file.world"));
+        err(QString::fromUtf8(kHelp));
+        return kExitBadInput;
+    }
+
+    auto loaded = loadRun(files, Registry::createDefault());
+    if (!loaded) {
+        printDiagnostics(loaded.error());
+        return kExitBadInput;
+    }
+    printDiagnostics(loaded->warnings);
+    TrialSetup& setup = *loaded->setup;
+    setup.maxSimTime = time ? *time : (setup.maxSimTime > 0 ? setup.maxSimTime : 60.0);
+    const Program& program = *setup.program;
+
+    TrailWriter trail;
+    if (!trailPath.isEmpty() && !trail.open(trailPath)) {
+        err(QStringLiteral("bebal run: cannot write '%1': %2").arg(trailPath, trail.errorString()));
+        return kExitRuntime;
+    }
+    std::vector<std::unique_ptr<TrailWriter>> movement(setup.robotOfController.size());
+    for (size_t i = 0; i < movement.size(); ++i) {
+        if (!program.robots[static_cast<qsizetype>(i)].logMovement)
+            continue;
+        movement[i] = std::make_unique<TrailWriter>();
+        const QString path = QDir(logDir).filePath(program.robots[static_cast<qsizetype>(i)].name + QStringLiteral("_movement.csv"));
+        if (!movement[i]->open(path)) {
+            err(QStringLiteral("bebal run: cannot write '%1': %2").arg(path, movement[i]->errorString()));
+            return kExitRuntime;
+        }
+    }
+
+    Trial trialRun(loaded->setup, program.variableValues, seed);
+    const World& world = trialRun.world();
+    std::vector<int> lastActive(setup.robotOfController.size(), -2);
+    QElapsedTimer clock;
+    clock.start();
+    try {
+        while (trialRun.step()) {
+            for (int i = 0; i < trialRun.controllerCount(); ++i) {
+                const PriorityController& c = trialRun.controller(i);
+                const SimRobot& robot = world.robot(setup.robotOfController[static_cast<size_t>(i)]);
+                const QString name = program.robots[i].name;
+                if (!trailPath.isEmpty())
+                    trail.write(world.time(), name, robot, c.activeBehaviourName());
+                if (movement[static_cast<size_t>(i)])
+                    movement[static_cast<size_t>(i)]->write(world.time(), name, robot, c.activeBehaviourName());
+                if (debug && c.activeBehaviour() != lastActive[static_cast<size_t>(i)]) {
+                    lastActive[static_cast<size_t>(i)] = c.activeBehaviour();
+                    out(QStringLiteral("%1 s  %2: %3").arg(world.time(), 8, 'f', 1).arg(name, c.activeBehaviour() < 0 ? QStringLiteral("(none)") : c.activeBehaviourName()));
+                }
+            }
+        }
+    } catch (const std::exception& e) {
+        err(QStringLiteral("bebal run: the controller failed at %1 s: %2").arg(world.time()).arg(QString::fromUtf8(e.what())));
+        return kExitRuntime;
+    }
+    const double wall = static_cast<double>(clock.nsecsElapsed()) / 1e9;
+    if (!trailPath.isEmpty() && !trail.commit()) {
+        err(QStringLiteral("bebal run: cannot write '%1': %2").arg(trailPath, trail.errorString()));
+        return kExitRuntime;
+    }
+    for (auto& m : movement)
+        if (m && !m->commit())
+            err(QStringLiteral("bebal run: cannot write a movement log: %1").arg(m->errorString()));
+
+    const TrialMetrics m = trialRun.metrics();
+    out(QStringLiteral("simulated %1 s in %2 s wall (%3× real time), %4 step(s)")
+            .arg(m.actualRuntime, 0, 'f', 1).arg(wall, 0, 'f', 3).arg(wall > 0 ? m.actualRuntime / wall : 0, 0, 'f', 0).arg(world.steps()));
+    for (int i = 0; i < trialRun.controllerCount(); ++i) {
+        const PriorityController& c = trialRun.controller(i);
+        const SimRobot& robot = world.robot(setup.robotOfController[static_cast<size_t>(i)]);
+        out(QStringLiteral("robot %1: distance %2 m, collisions %3, holding %4")
+                .arg(program.robots[i].name).arg(robot.distance(), 0, 'f', 2).arg(robot.collisions()).arg(robot.held() >= 0 ? QStringLiteral("yes") : QStringLiteral("no")));
+        for (size_t b = 0; b < c.activeCounts().size(); ++b)
+            if (c.activeCounts()[b] > 0)
+                out(QStringLiteral("  %1: %2 cycle(s)").arg(program.behaviours[b].name, -24).arg(c.activeCounts()[b]));
+    }
+    out(QStringLiteral("blocks dropped in a zone: %1, held: %2").arg(m.blocksDropped).arg(m.blocksHeld));
+    return kExitOk;
+}
+
+} // namespace bebal::cli

@@ -1,0 +1,16 @@
+# The genetic algorithm: operators, worker pool, run logs, checkpoints, the evolution loop.
+add_library(bebal_evolve STATIC
+  evaluator.h evaluator.cpp
+  geneticoperators.h geneticoperators.cpp
+  generationstats.h
+  evaluatorpool.h evaluatorpool.cpp
+  runlog.h runlog.cpp
+  checkpoint.h checkpoint.cpp
+  evolution.h evolution.cpp
+)
+add_library(bebal::evolve ALIAS bebal_evolve)
+find_package(Threads REQUIRED)
+target_link_libraries(bebal_evolve PUBLIC bebal::formats bebal::control Qt6::Core Threads::Threads)
+if(TARGET bebal_experiment)
+  target_link_libraries(bebal_evolve PUBLIC bebal::experiment)
+endif()

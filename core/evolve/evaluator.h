@@ -1,0 +1,39 @@
+#pragma once
+
+#include <QString>
+
+#include <cstdint>
+#include <span>
+
+namespace bebal {
+
+/// The outcome of one trial of one individual (or, combined, of all its trials).
+struct Evaluation {
+    double fitness = 0;  ///< >= 0 and finite when !failed; anything else fails the individual
+    bool failed = false; ///< the trial could not be run or scored; the individual gets fitness 0
+    QString failure;     ///< why, for run.log (lower-case start, no trailing period)
+    double simTime = 0;  ///< seconds of simulated time the trial ran (informational)
+    double wallMs = 0;   ///< wall time of the evaluate() call in ms; measured and set by EvaluatorPool
+};
+
+/// Scores a genome: one trial of an experiment (SPEC §8). The GA engine knows nothing else
+/// about what is being evolved.
+class Evaluator {
+public:
+    virtual ~Evaluator() = default;
+
+    /// Runs one trial of the genome `genes` (in GENES order) and scores it.
+    /// Thread-safe: called concurrently from the pool's worker threads, with distinct arguments.
+    /// `seed` is derived from SEED, generation, individual and trial; the result must depend only
+    /// on `genes` and `seed` (this is what makes a run identical for any THREADS).
+    /// An exception thrown here is caught at the worker boundary and fails the trial.
+    [[nodiscard]] virtual Evaluation evaluate(std::span<const double> genes, std::uint64_t seed) const = 0;
+};
+
+/// Folds the trials of one individual into its evaluation: fitness = mean over the trials,
+/// wallMs and simTime = sums. Any failed trial, or a trial fitness that is NaN, infinite or
+/// negative, fails the individual: fitness 0 and `failure` names the first bad trial,
+/// e.g. "trial 1: fitness is nan". An empty span is a failure ("no trials").
+[[nodiscard]] Evaluation combineTrials(std::span<const Evaluation> trials);
+
+} // namespace bebal

@@ -1,0 +1,141 @@
+#include "core/evolve/evaluatorpool.h"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+
+namespace bebal {
+
+EvaluatorPool::EvaluatorPool(std::shared_ptr<const Evaluator> evaluator, int threads)
+    : m_evaluator(std::move(evaluator))
+{
+    Q_ASSERT(m_evaluator);
+    int count = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+    count = std::max(count, 1);
+    m_workers.reserve(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i)
+        m_workers.emplace_back([this] { work(); });
+}
+
+EvaluatorPool::~EvaluatorPool()
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_quit = true;
+        m_cancelled = true;
+    }
+    m_wake.notify_all();
+    for (std::thread& t : m_workers)
+        t.join();
+}
+
+bool EvaluatorPool::run(std::span<const Job> jobs, std::span<Evaluation> results, const JobDone& onDone)
+{
+    Q_ASSERT(jobs.size() == results.size());
+    std::unique_lock lock(m_mutex);
+    Q_ASSERT(!m_active);
+    if (m_cancelled)
+        return false;
+    if (jobs.empty())
+        return true;
+    m_jobs = jobs;
+    m_results = results;
+    m_onDone = onDone ? &onDone : nullptr;
+    m_next = 0;
+    m_done = 0;
+    m_running = 0;
+    m_active = true;
+    m_wake.notify_all();
+    m_finished.wait(lock, [&] { return m_done == m_jobs.size() || (m_cancelled && m_running == 0); });
+    const bool complete = m_done == m_jobs.size();
+    m_active = false;
+    m_jobs = {};
+    m_results = {};
+    m_onDone = nullptr;
+    return complete;
+}
+
+void EvaluatorPool::cancel()
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_cancelled = true;
+    }
+    m_wake.notify_all();
+    m_finished.notify_all();
+}
+
+bool EvaluatorPool::isCancelled() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_cancelled;
+}
+
+void EvaluatorPool::setPaused(bool paused)
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_paused = paused;
+    }
+    m_wake.notify_all();
+}
+
+bool EvaluatorPool::isPaused() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_paused;
+}
+
+void EvaluatorPool::work()
+{
+    std::unique_lock lock(m_mutex);
+    for (;;) {
+        m_wake.wait(lock, [&] {
+            return m_quit || (m_active && !m_cancelled && !m_paused && m_next < m_jobs.size());
+        });
+        if (m_quit)
+            return;
+        const std::size_t index = m_next++;
+        ++m_running;
+        const Job job = m_jobs[index];
+        Evaluation* slot = &m_results[index];
+        const JobDone* onDone = m_onDone;
+        lock.unlock();
+
+        *slot = evaluateSafely(job);
+        if (onDone) {
+            try {
+                (*onDone)(index, *slot);
+            } catch (...) {
+                // A progress callback must not take a worker down; its result is already stored.
+            }
+        }
+
+        lock.lock();
+        --m_running;
+        ++m_done;
+        if (m_done == m_jobs.size() || (m_cancelled && m_running == 0))
+            m_finished.notify_all();
+    }
+}
+
+Evaluation EvaluatorPool::evaluateSafely(const Job& job) const
+{
+    const auto start = std::chrono::steady_clock::now();
+    Evaluation e;
+    try {
+        e = m_evaluator->evaluate(job.genes, job.seed);
+    } catch (const std::exception& ex) {
+        e = Evaluation{};
+        e.failed = true;
+        e.failure = QStringLiteral("evaluation threw: %1").arg(QString::fromLocal8Bit(ex.what()));
+    } catch (...) {
+        e = Evaluation{};
+        e.failed = true;
+        e.failure = QStringLiteral("evaluation threw an unknown exception");
+    }
+    e.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return e;
+}
+
+} // namespace bebal

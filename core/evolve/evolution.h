@@ -1,0 +1,98 @@
+#pragma once
+
+#include "core/evolve/evaluator.h"
+#include "core/evolve/generationstats.h"
+#include "core/formats/experimentfile.h"
+#include "core/formats/varfile.h"
+
+#include <QString>
+#include <expected>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace bebal {
+
+/// The genetic algorithm of SPEC §8 / thesis §2.5 over an abstract Evaluator.
+///
+/// Generation g's population is evaluated (TRIALS trials per individual, each seeded
+/// trialSeed(SEED, g, individual, trial), fitness averaged; a failed, NaN, infinite or negative
+/// trial gives the individual fitness 0 and a line in run.log), logged, checkpointed, and bred
+/// into generation g + 1 (breed() with a Random seeded breedingSeed(SEED, g + 1)). The initial
+/// population comes from the `.var` values (initialPopulation(), Random seeded
+/// breedingSeed(SEED, 0)). The run stops after GENERATIONS generations or when a generation's
+/// best reaches TARGET_FITNESS. The results are the same for any THREADS and any order in
+/// which evaluations finish, and a resumed run ends exactly as an uninterrupted one.
+///
+/// Threads: run() blocks the thread that calls it (the CLI's main thread, or a QThread in
+/// the studio) and evaluates on its own worker pool. requestStop() and setPaused() may be
+/// called from any thread. Everything else: not while run() is running. No QObject.
+class Evolution {
+public:
+    enum class Outcome {
+        Finished,      ///< GENERATIONS generations were evaluated
+        TargetReached, ///< a generation's best reached TARGET_FITNESS
+        Stopped,       ///< requestStop(): the checkpoint holds the last completed generation
+    };
+    /// Called when all trials of one individual are done, on a worker thread (concurrently,
+    /// in no particular order). The evaluation is the combined one (mean fitness, 0 if failed).
+    using IndividualCallback = std::function<void(int generation, int individual, const Evaluation& evaluation)>;
+    /// Called on run()'s thread after a generation is written and checkpointed.
+    using GenerationCallback = std::function<void(const GenerationStats& stats)>;
+    /// Called on run()'s thread with each run.log message (without the timestamp).
+    using LogCallback = std::function<void(const QString& message)>;
+
+    /// A new run: checks the settings against `vars` (every gene must be a variable, one range
+    /// per gene), makes `LOG_FOLDER/run_NNNN/` (LOG_FOLDER resolved against the `.exp`'s
+    /// folder; "log" if unset) and the initial population. Errors are messages for the user.
+    /// `vars` is the experiment's `.var`: the genes' start values, and best.var's template.
+    [[nodiscard]] static std::expected<Evolution, QString> create(ExperimentFile settings, VarFile vars,
+                                                                  std::shared_ptr<const Evaluator> evaluator);
+    /// Continues the run in `runDirectory` from its checkpoint.json. Refused (with the keys
+    /// that differ) if the experiment changed in anything but GENERATIONS, TARGET_FITNESS and
+    /// THREADS (see Checkpoint::fingerprint()). results.csv is cut back to the checkpoint.
+    [[nodiscard]] static std::expected<Evolution, QString> resume(const QString& runDirectory, ExperimentFile settings,
+                                                                  VarFile vars,
+                                                                  std::shared_ptr<const Evaluator> evaluator);
+
+    Evolution(Evolution&& other) noexcept;
+    Evolution& operator=(Evolution&& other) noexcept;
+    ~Evolution();
+
+    void setOnIndividual(IndividualCallback callback);
+    void setOnGeneration(GenerationCallback callback);
+    void setOnLog(LogCallback callback);
+
+    /// Runs generations until the run finishes, reaches the target or is stopped. May be called
+    /// again after Stopped to go on (the abandoned generation is bred again identically).
+    /// An error is an I/O failure (disk full …); the last checkpoint is intact.
+    [[nodiscard]] std::expected<Outcome, QString> run();
+    /// Asks run() to return Stopped: evaluations already running finish, the rest of the
+    /// generation is abandoned; the checkpoint keeps the last completed generation.
+    /// Applies to the current run() call, or to the next one if none is running.
+    void requestStop();
+    /// Pauses or resumes evaluation between jobs (running evaluations finish).
+    void setPaused(bool paused);
+    [[nodiscard]] bool isPaused() const;
+
+    /// The run folder (absolute).
+    [[nodiscard]] const QString& runDirectory() const;
+    /// The last completed generation, -1 if none.
+    [[nodiscard]] int lastGeneration() const;
+    /// One entry per completed generation.
+    [[nodiscard]] const std::vector<GenerationStats>& history() const;
+    /// The best individual so far (generation -1 before the first generation).
+    [[nodiscard]] const BestIndividual& best() const;
+    /// The population of the last completed generation (the initial one if none).
+    [[nodiscard]] const Population& population() const;
+    [[nodiscard]] const ExperimentFile& settings() const;
+    /// The number of evaluation threads run() uses (THREADS, 0 = all cores).
+    [[nodiscard]] int threadCount() const;
+
+private:
+    struct State;
+    explicit Evolution(std::unique_ptr<State> state);
+    std::unique_ptr<State> m_state;
+};
+
+} // namespace bebal

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "core/evolve/geneticoperators.h"
+
+namespace bebal {
+
+// Two plain records of a run's progress, shared by Evolution, RunLog and Checkpoint.
+
+/// What one evaluated generation came to: a row of results.csv plus its best individual.
+struct GenerationStats {
+    int generation = 0;      ///< 0-based
+    double minFitness = 0;   ///< over all individuals, failed ones counting as 0
+    double avgFitness = 0;
+    double maxFitness = 0;
+    double timeSeconds = 0;  ///< summed wall time of the generation's evaluations (all trials), s
+    int bestIndividual = 0;  ///< index of the fittest (lowest index on a tie)
+    Genome best;             ///< its genes
+    int failures = 0;        ///< individuals that failed (fitness set to 0)
+    friend bool operator==(const GenerationStats&, const GenerationStats&) = default;
+};
+
+/// The fittest individual of a run so far (the first to reach that fitness wins ties).
+struct BestIndividual {
+    int generation = -1; ///< -1 until a generation has been evaluated
+    int individual = -1;
+    double fitness = 0;
+    Genome genes;
+    friend bool operator==(const BestIndividual&, const BestIndividual&) = default;
+};
+
+} // namespace bebal

@@ -1,0 +1,161 @@
+#include "core/evolve/runlog.h"
+
+#include "core/formats/varfile.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QSaveFile>
+
+namespace bebal {
+
+namespace {
+
+QString number(double v) { return VarFile::formatNumber(v); }
+
+std::optional<QString> saveText(const QString& path, const QString& text)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly))
+        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    const QByteArray bytes = text.toUtf8();
+    if (f.write(bytes) != bytes.size() || !f.commit())
+        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    return std::nullopt;
+}
+
+std::optional<QString> appendText(const QString& path, const QString& text)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Append))
+        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    const QByteArray bytes = text.toUtf8();
+    if (f.write(bytes) != bytes.size() || !f.flush())
+        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    return std::nullopt;
+}
+
+const QRegularExpression& runFolderPattern()
+{
+    static const QRegularExpression re(QStringLiteral("^run_(\\d{4,9})$"));
+    return re;
+}
+
+const QRegularExpression& generationFilePattern()
+{
+    static const QRegularExpression re(QStringLiteral("^(\\d{4,9})\\.gen$"));
+    return re;
+}
+
+} // namespace
+
+RunLog::RunLog(QString directory, QStringList geneNames)
+    : m_directory(std::move(directory)), m_geneNames(std::move(geneNames))
+{
+}
+
+std::expected<RunLog, QString> RunLog::create(const QString& logFolder, const QStringList& geneNames)
+{
+    QDir folder(logFolder);
+    if (!folder.mkpath(QStringLiteral(".")))
+        return std::unexpected(QStringLiteral("cannot create the log folder '%1'").arg(logFolder));
+    int highest = 0;
+    for (const QString& name : folder.entryList({u"run_*"_qs}, QDir::Dirs | QDir::NoDotAndDotDot)) {
+        if (const auto m = runFolderPattern().match(name); m.hasMatch())
+            highest = std::max(highest, m.captured(1).toInt());
+    }
+    // mkdir() fails if the folder exists, so two runs started at once never share a folder.
+    for (int n = highest + 1; n < highest + 1000; ++n) {
+        const QString name = QStringLiteral("run_%1").arg(n, 4, 10, QLatin1Char('0'));
+        if (!folder.mkdir(name)) {
+            if (folder.exists(name))
+                continue;
+            return std::unexpected(QStringLiteral("cannot create the run folder '%1'").arg(folder.filePath(name)));
+        }
+        RunLog log(QFileInfo(folder.filePath(name)).absoluteFilePath(), geneNames);
+        if (auto error = log.writeResults({}))
+            return std::unexpected(*error);
+        return log;
+    }
+    return std::unexpected(QStringLiteral("cannot create a run folder in '%1'").arg(logFolder));
+}
+
+std::expected<RunLog, QString> RunLog::reopen(const QString& runDirectory, const QStringList& geneNames,
+                                              std::span<const GenerationStats> history)
+{
+    const QFileInfo info(runDirectory);
+    if (!info.isDir())
+        return std::unexpected(QStringLiteral("run folder '%1' does not exist").arg(runDirectory));
+    RunLog log(info.absoluteFilePath(), geneNames);
+    if (auto error = log.writeResults(history))
+        return std::unexpected(*error);
+    const int last = history.empty() ? -1 : history.back().generation;
+    QDir dir(log.m_directory);
+    for (const QString& name : dir.entryList({u"*.gen"_qs}, QDir::Files)) {
+        const auto m = generationFilePattern().match(name);
+        if (m.hasMatch() && m.captured(1).toInt() > last && !dir.remove(name))
+            return std::unexpected(QStringLiteral("cannot remove '%1'").arg(dir.filePath(name)));
+    }
+    return log;
+}
+
+QString RunLog::path(const QString& fileName) const { return m_directory + u'/' + fileName; }
+
+QString RunLog::generationFileName(int generation)
+{
+    return QStringLiteral("%1.gen").arg(generation, 4, 10, QLatin1Char('0'));
+}
+
+QString RunLog::resultsHeader() { return QStringLiteral("generation,min_fitness,avg_fitness,max_fitness,time"); }
+
+QString RunLog::resultsRow(const GenerationStats& s)
+{
+    return QString::number(s.generation) + u',' + number(s.minFitness) + u',' + number(s.avgFitness) + u',' +
+           number(s.maxFitness) + u',' + QString::number(s.timeSeconds, 'f', 6);
+}
+
+std::optional<QString> RunLog::writeResults(std::span<const GenerationStats> history) const
+{
+    QString text = resultsHeader() + u'\n';
+    for (const GenerationStats& s : history)
+        text += resultsRow(s) + u'\n';
+    return saveText(path(u"results.csv"_qs), text);
+}
+
+std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, const Population& population,
+                                               std::span<const Evaluation> evaluations) const
+{
+    Q_ASSERT(population.size() == evaluations.size());
+    QString text = QStringLiteral("individual,time_ms,fitness");
+    for (const QString& gene : m_geneNames)
+        text += u',' + gene;
+    text += u'\n';
+    for (std::size_t i = 0; i < population.size() && i < evaluations.size(); ++i) {
+        text += QString::number(i) + u',' + QString::number(evaluations[i].wallMs, 'f', 3) + u',' +
+                number(evaluations[i].fitness);
+        for (double g : population[i])
+            text += u',' + number(g);
+        text += u'\n';
+    }
+    if (auto error = saveText(path(generationFileName(stats.generation)), text))
+        return error;
+    return appendText(path(u"results.csv"_qs), resultsRow(stats) + u'\n');
+}
+
+std::optional<QString> RunLog::writeBest(const VarFile& vars, const Genome& genes) const
+{
+    VarFile best = vars;
+    for (qsizetype i = 0; i < m_geneNames.size() && i < static_cast<qsizetype>(genes.size()); ++i)
+        best.setValue(m_geneNames[i], genes[static_cast<std::size_t>(i)]);
+    return best.save(path(u"best.var"_qs));
+}
+
+std::optional<QString> RunLog::log(const QString& message) const
+{
+    return appendText(path(u"run.log"_qs),
+                      QDateTime::currentDateTime().toString(Qt::ISODateWithMs) + u' ' + message + u'\n');
+}
+
+} // namespace bebal

@@ -1,0 +1,64 @@
+#pragma once
+
+#include "core/evolve/evaluator.h"
+#include "core/evolve/generationstats.h"
+
+#include <QString>
+#include <QStringList>
+#include <expected>
+#include <optional>
+#include <span>
+
+namespace bebal {
+
+class VarFile;
+
+/// The files of one run (SPEC §8), in `LOG_FOLDER/run_NNNN/`:
+/// - `results.csv`: `generation,min_fitness,avg_fitness,max_fitness,time`, one row per
+///   generation, time in seconds (summed evaluation wall time);
+/// - `NNNN.gen` per generation: `individual,time_ms,fitness,<gene names…>`;
+/// - `run.log`: timestamped log lines; `best.var`: the `.var` with the best genes.
+/// Fitness and genes are written in the shortest form that reads back to the same double.
+/// Not thread-safe: used from the engine thread only.
+class RunLog {
+public:
+    /// Makes `logFolder` (and missing parents) and a new run folder in it, numbered one more
+    /// than the highest existing `run_NNNN` (the first is run_0001), and writes the
+    /// results.csv header. Errors name the folder that could not be made.
+    [[nodiscard]] static std::expected<RunLog, QString> create(const QString& logFolder, const QStringList& geneNames);
+    /// Opens an existing run folder to continue it after `history` (the checkpoint's
+    /// generations): rewrites results.csv from `history` (a kill may have left a row the
+    /// checkpoint does not have) and deletes `.gen` files of later generations.
+    [[nodiscard]] static std::expected<RunLog, QString> reopen(const QString& runDirectory, const QStringList& geneNames,
+                                                               std::span<const GenerationStats> history);
+
+    /// The run folder (absolute path).
+    [[nodiscard]] const QString& directory() const { return m_directory; }
+    /// `directory()/fileName`.
+    [[nodiscard]] QString path(const QString& fileName) const;
+    /// "0007.gen" for generation 7 (at least four digits).
+    [[nodiscard]] static QString generationFileName(int generation);
+    /// The header line of results.csv (without newline).
+    [[nodiscard]] static QString resultsHeader();
+    /// One results.csv row (without newline).
+    [[nodiscard]] static QString resultsRow(const GenerationStats& stats);
+
+    /// Writes `NNNN.gen` (atomically) and appends the generation's results.csv row.
+    /// `population[i]` and `evaluations[i]` are individual i (combined over its trials).
+    /// Returns an error message if a file cannot be written.
+    [[nodiscard]] std::optional<QString> writeGeneration(const GenerationStats& stats, const Population& population,
+                                                         std::span<const Evaluation> evaluations) const;
+    /// Writes best.var: `vars` with the genes set to `genes` (comments and order kept).
+    [[nodiscard]] std::optional<QString> writeBest(const VarFile& vars, const Genome& genes) const;
+    /// Appends "<ISO local time with ms> <message>" to run.log.
+    [[nodiscard]] std::optional<QString> log(const QString& message) const;
+
+private:
+    RunLog(QString directory, QStringList geneNames);
+    [[nodiscard]] std::optional<QString> writeResults(std::span<const GenerationStats> history) const;
+
+    QString m_directory;
+    QStringList m_geneNames;
+};
+
+} // namespace bebal

@@ -1,0 +1,9 @@
+# Trial runner, metrics and fitness expressions (sits on sim, below evolve).
+set(BEBAL_EXPERIMENT_SOURCES
+  fitnessexpression.h fitnessexpression.cpp
+  trial.h trial.cpp
+  setup.h setup.cpp
+)
+add_library(bebal_experiment STATIC ${BEBAL_EXPERIMENT_SOURCES})
+add_library(bebal::experiment ALIAS bebal_experiment)
+target_link_libraries(bebal_experiment PUBLIC bebal::control bebal::sim Qt6::Core PRIVATE muparser::muparser)

@@ -1,0 +1,75 @@
+#pragma once
+
+#include "core/control/prioritycontroller.h"
+#include "core/sim/scene.h"
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace bebal {
+
+class Program;
+class World;
+
+/// Everything a trial needs that does not change between trials: shared read-only by every
+/// trial on every thread.
+struct TrialSetup {
+    std::shared_ptr<const Scene> scene;
+    std::shared_ptr<const Program> program;
+    std::vector<int> robotOfController; ///< program robot i → scene robot index
+    std::vector<int> zoneMap;           ///< program zone i → scene zone index
+    double interval = 0.1;              ///< seconds per step (SIM_INTERVAL_SIM or the world's)
+    double maxSimTime = 0;              ///< seconds, 0 = until every controller finished
+};
+
+/// The metrics of SPEC §4, as the fitness and abort expressions read them.
+struct TrialMetrics {
+    double maximalRuntime = 0; ///< MAXIMAL_RUNTIME: the trial's time limit, s
+    double actualRuntime = 0;  ///< ACTUAL_RUNTIME: simulated time when it ended, s
+    int robots = 0;            ///< NR_OF_ROBOTS (controlled robots)
+    int blocksDropped = 0;     ///< NR_OF_BLOCKS_DROPPED
+    int blocksHeld = 0;        ///< BLOCKS_HELD
+    double distance = 0;       ///< DISTANCE_TRAVELLED, summed over robots, m
+    int collisions = 0;        ///< COLLISIONS, summed over robots
+    bool gripperHolding = false; ///< GRIPPER_HOLDING: any robot holds something
+
+    /// Values in FitnessExpression::metricNames() order.
+    [[nodiscard]] std::vector<double> values() const;
+};
+
+/// One run of a world with one controller per robot, stepped on the caller's thread.
+/// Each control cycle: every controller reads its robot's sensors and commands it, then the
+/// world advances one step. Owns its world; shares only the read-only setup.
+class Trial {
+public:
+    /// `variables` are the values of Program::variableNames (the GA's genes applied). `seed`
+    /// drives sensor noise and random_wait.
+    Trial(std::shared_ptr<const TrialSetup> setup, std::vector<double> variables, std::uint64_t seed);
+    ~Trial();
+
+    /// One control cycle and one physics step. Returns false once the trial is over (time
+    /// limit, or every controller finished); then it does nothing.
+    bool step();
+    /// Steps until over or `abort` returns true (checked after every step). Returns the metrics.
+    TrialMetrics run(const std::function<bool(const TrialMetrics&)>& abort = {});
+
+    [[nodiscard]] TrialMetrics metrics() const;
+    [[nodiscard]] bool over() const { return m_over; }
+    [[nodiscard]] World& world() { return *m_world; }
+    [[nodiscard]] const World& world() const { return *m_world; }
+    [[nodiscard]] const TrialSetup& setup() const { return *m_setup; }
+    [[nodiscard]] int controllerCount() const { return static_cast<int>(m_controllers.size()); }
+    [[nodiscard]] const PriorityController& controller(int i) const { return m_controllers[static_cast<size_t>(i)]; }
+    /// Live variables (the studio edits them while the trial runs; same thread only).
+    [[nodiscard]] std::vector<double>& variables() { return m_variables; }
+
+private:
+    std::shared_ptr<const TrialSetup> m_setup;
+    std::vector<double> m_variables;
+    std::unique_ptr<World> m_world;
+    std::vector<PriorityController> m_controllers;
+    bool m_over = false;
+};
+
+} // namespace bebal

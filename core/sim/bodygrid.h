@@ -1,0 +1,65 @@
+#pragma once
+
+#include "core/sim/geometry.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace bebal {
+
+/// Ray casting against the moving bodies (robots, blocks) of one world. Each body is a convex
+/// polygon in world coordinates, refreshed once per step with update(); a uniform grid of
+/// 1 m cells keeps casts cheap for many bodies, and small worlds are tested exhaustively.
+/// Not thread-safe: one per world, used on the world's thread. No allocation after the first update().
+class BodyGrid {
+public:
+    /// Bodies are identified by index; `vertexCount` ≤ kMaxVertices.
+    static constexpr int kMaxVertices = 8;
+
+    /// Sets the area covered by the grid (bodies outside it are still found, exhaustively).
+    void setBounds(Vec2 min, Vec2 max);
+    /// Starts a new step with `count` bodies (all disabled until set()).
+    void begin(int count);
+    /// Sets body `index`'s outline (world frame, convex, counter-clockwise) and whether rays see it.
+    void set(int index, const Vec2* vertices, int vertexCount, bool enabled);
+    /// Finishes the step: rebuilds the grid.
+    void end();
+
+    /// Nearest body hit by the ray within maxRange, ignoring body `ignore` (-1 = none).
+    /// Returns the distance (maxRange if none) and the body in *body (-1 if none).
+    /// `filter`, if given, limits the test to bodies for which filter[index] is true.
+    [[nodiscard]] double cast(Vec2 origin, Vec2 dir, double maxRange, int ignore, int* body, const std::vector<char>* filter = nullptr) const;
+
+    /// Centre and bounding radius of a body (for quick angular tests by sensors).
+    [[nodiscard]] Vec2 centre(int index) const { return m_bodies[static_cast<size_t>(index)].centre; }
+    [[nodiscard]] double radius(int index) const { return m_bodies[static_cast<size_t>(index)].radius; }
+    [[nodiscard]] bool enabled(int index) const { return m_bodies[static_cast<size_t>(index)].enabled; }
+    [[nodiscard]] int count() const { return static_cast<int>(m_bodies.size()); }
+    /// Distance from `origin` along `dir` to body `index`, or maxRange if the ray misses it.
+    [[nodiscard]] double castOne(int index, Vec2 origin, Vec2 dir, double maxRange) const;
+
+private:
+    struct Body {
+        Vec2 v[kMaxVertices];
+        int n = 0;
+        Vec2 centre;
+        double radius = 0;
+        bool enabled = false;
+    };
+    static constexpr int kExhaustiveBelow = 24;
+    static constexpr double kCell = 1.0;
+
+    std::vector<Body> m_bodies;
+    Vec2 m_min{0, 0};
+    Vec2 m_max{1, 1};
+    int m_cols = 1;
+    int m_rows = 1;
+    std::vector<int> m_cellStart; ///< CSR offsets, m_cols*m_rows + 1
+    std::vector<int> m_cellItems;
+    std::vector<int> m_outside;   ///< bodies not fully inside the grid: always tested
+    std::vector<int> m_fill;      ///< per-cell cursor while filling
+    mutable std::vector<std::uint32_t> m_stamp; ///< per body: last query that tested it
+    mutable std::uint32_t m_query = 0;
+};
+
+} // namespace bebal

@@ -1,0 +1,61 @@
+#include "core/sim/colours.h"
+
+#include <QStringList>
+
+namespace bebal {
+
+namespace {
+
+struct Named {
+    const char* name;
+    std::uint32_t rgb;
+};
+
+// The X11 colours worlds commonly use (Stage looks them up in rgb.txt).
+constexpr Named kColours[] = {
+    {"black", 0x000000},     {"white", 0xFFFFFF},        {"red", 0xFF0000},         {"green", 0x00FF00},
+    {"blue", 0x0000FF},      {"yellow", 0xFFFF00},       {"cyan", 0x00FFFF},        {"magenta", 0xFF00FF},
+    {"orange", 0xFFA500},    {"purple", 0xA020F0},       {"brown", 0xA52A2A},       {"pink", 0xFFC0CB},
+    {"gray", 0xBEBEBE},      {"grey", 0xBEBEBE},         {"darkgray", 0xA9A9A9},    {"darkgrey", 0xA9A9A9},
+    {"lightgray", 0xD3D3D3}, {"lightgrey", 0xD3D3D3},    {"darkgreen", 0x006400},   {"darkblue", 0x00008B},
+    {"darkred", 0x8B0000},   {"navy", 0x000080},         {"gold", 0xFFD700},        {"violet", 0xEE82EE},
+    {"maroon", 0xB03060},    {"khaki", 0xF0E68C},        {"beige", 0xF5F5DC},       {"tan", 0xD2B48C},
+    {"salmon", 0xFA8072},    {"coral", 0xFF7F50},        {"turquoise", 0x40E0D0},   {"orchid", 0xDA70D6},
+    {"limegreen", 0x32CD32}, {"forestgreen", 0x228B22},  {"skyblue", 0x87CEEB},     {"steelblue", 0x4682B4},
+    {"royalblue", 0x4169E1}, {"lightblue", 0xADD8E6},    {"darkorange", 0xFF8C00},  {"orangered", 0xFF4500},
+    {"firebrick", 0xB22222}, {"chocolate", 0xD2691E},    {"sienna", 0xA0522D},      {"darkslategray", 0x2F4F4F},
+    {"dimgray", 0x696969},   {"dimgrey", 0x696969},      {"slategray", 0x708090},   {"lightgreen", 0x90EE90},
+};
+
+} // namespace
+
+std::optional<std::uint32_t> colourFromName(const QString& name)
+{
+    QString key = name.toLower();
+    key.remove(u' ');
+    for (const Named& c : kColours)
+        if (key == QLatin1String(c.name))
+            return c.rgb;
+    // grayN / greyN: N percent of white.
+    for (const char* prefix : {"gray", "grey"}) {
+        if (key.startsWith(QLatin1String(prefix))) {
+            bool ok = false;
+            const int percent = key.mid(4).toInt(&ok);
+            if (ok && percent >= 0 && percent <= 100) {
+                const auto v = static_cast<std::uint32_t>((percent * 255 + 50) / 100);
+                return (v << 16) | (v << 8) | v;
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+QStringList colourNames()
+{
+    QStringList names;
+    for (const Named& c : kColours)
+        names << QLatin1String(c.name);
+    return names;
+}
+
+} // namespace bebal

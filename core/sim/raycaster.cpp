@@ -1,0 +1,251 @@
+#include "core/sim/raycaster.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace bebal {
+
+namespace {
+
+/// A ray passing within this distance (m) of a segment point touches it.
+constexpr double kOnLine = 1e-9;
+/// Hits this little behind the origin (m) are rounding: they count as distance 0.
+constexpr double kBehind = 1e-9;
+/// sin² of the angle below which a segment counts as parallel to the ray.
+constexpr double kParallelSquared = 1e-20;
+/// Direction components smaller than this are treated as exactly 0 by the walk: over any grid
+/// a ray can cross, the drift stays far below the cells' fattening.
+constexpr double kTinyComponent = 1e-15;
+/// Grids larger than this get coarser cells (memory stays below ~4 MB of offsets).
+constexpr long long kMaxCells = 1 << 20;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// The exact ray-versus-segment test shared by the grid walk and intersect().
+/// Ray p + t·d (|d| = 1), segment a + s·e, s ∈ [0, 1]. Returns t ≥ 0 or -1 for a miss.
+inline double hitSegment(double px, double py, double dx, double dy, double ax, double ay, double ex, double ey)
+{
+    const double wx = ax - px;
+    const double wy = ay - py;
+    // Signed distances of a and b from the ray's line (d is a unit vector).
+    const double offA = dx * wy - dy * wx;
+    const double den = dx * ey - dy * ex; // cross(d, e)
+    const double offB = offA + den;
+    if ((offA > kOnLine && offB > kOnLine) || (offA < -kOnLine && offB < -kOnLine))
+        return -1;
+    const double ta = wx * dx + wy * dy; // where a projects onto the ray
+    const double te = ex * dx + ey * dy;
+    double t;
+    if (den * den > kParallelSquared * (ex * ex + ey * ey)) {
+        // The crossing of the two lines, clamped onto the segment: a ray that grazes an endpoint
+        // within kOnLine gets that endpoint, not a point on the segment's extension.
+        const double s = std::clamp(-offA / den, 0.0, 1.0);
+        t = ta + s * te;
+    } else {
+        // Parallel (or a point): the ray runs along the segment; it hits where it first touches.
+        const double lo = std::min(ta, ta + te);
+        const double hi = std::max(ta, ta + te);
+        if (hi < -kBehind)
+            return -1;
+        t = std::max(lo, 0.0); // an origin on the segment touches it at once
+    }
+    if (t < -kBehind)
+        return -1;
+    return t > 0 ? t : 0;
+}
+
+} // namespace
+
+RayCaster::RayCaster(std::vector<Segment> segments, double cellSize)
+    : m_segments(std::move(segments))
+    , m_cellSize(std::isfinite(cellSize) && cellSize > 0 ? cellSize : kDefaultCellSize)
+{
+    build();
+}
+
+double RayCaster::intersect(Vec2 origin, Vec2 dir, const Segment& segment)
+{
+    return hitSegment(origin.x, origin.y, dir.x, dir.y, segment.a.x, segment.a.y, segment.b.x - segment.a.x,
+                      segment.b.y - segment.a.y);
+}
+
+void RayCaster::build()
+{
+    if (m_segments.empty()) {
+        m_cellStart.assign(1, 0);
+        return;
+    }
+    Vec2 lo{kInfinity, kInfinity};
+    Vec2 hi{-kInfinity, -kInfinity};
+    double longest = 0;
+    for (const Segment& s : m_segments) {
+        lo = {std::min({lo.x, s.a.x, s.b.x}), std::min({lo.y, s.a.y, s.b.y})};
+        hi = {std::max({hi.x, s.a.x, s.b.x}), std::max({hi.y, s.a.y, s.b.y})};
+        longest = std::max(longest, (s.b - s.a).length());
+    }
+    m_bounds = {lo, hi};
+
+    // Cells list every segment passing within `fatten` of them: far more than the rounding of the
+    // walk or the kOnLine tolerance, so a hit is always found in the cell the ray is in.
+    const double scale = std::max({1.0, std::abs(lo.x), std::abs(lo.y), std::abs(hi.x), std::abs(hi.y), longest});
+    const double fatten = 1e-6 * std::max(1.0, scale * 1e-3);
+    const double margin = 4 * fatten;
+    m_gridMin = lo - Vec2{margin, margin};
+    const Vec2 extent = hi - lo + Vec2{2 * margin, 2 * margin};
+    for (;;) {
+        const double cols = std::max(1.0, std::ceil(extent.x / m_cellSize));
+        const double rows = std::max(1.0, std::ceil(extent.y / m_cellSize));
+        if (cols * rows <= double(kMaxCells)) {
+            m_columns = int(cols);
+            m_rows = int(rows);
+            break;
+        }
+        m_cellSize *= std::sqrt(cols * rows / double(kMaxCells)) * 1.01;
+    }
+    m_inverseCell = 1 / m_cellSize;
+
+    const auto cellOf = [this](double v, double origin, int count) {
+        const double c = std::floor((v - origin) * m_inverseCell);
+        return int(std::clamp(c, 0.0, double(count - 1)));
+    };
+    // Visits each cell whose fattened box the segment really crosses (separating-axis test on the
+    // segment's normal; the bounding box does the two axis tests).
+    const auto forEachCell = [&](const Segment& s, auto&& visit) {
+        const int c0 = cellOf(std::min(s.a.x, s.b.x) - fatten, m_gridMin.x, m_columns);
+        const int c1 = cellOf(std::max(s.a.x, s.b.x) + fatten, m_gridMin.x, m_columns);
+        const int r0 = cellOf(std::min(s.a.y, s.b.y) - fatten, m_gridMin.y, m_rows);
+        const int r1 = cellOf(std::max(s.a.y, s.b.y) + fatten, m_gridMin.y, m_rows);
+        const Vec2 normal = (s.b - s.a).perpendicular();
+        const double half = m_cellSize / 2 + fatten;
+        const double reach = (std::abs(normal.x) + std::abs(normal.y)) * half;
+        for (int r = r0; r <= r1; ++r) {
+            for (int c = c0; c <= c1; ++c) {
+                const Vec2 centre = m_gridMin + Vec2{(c + 0.5) * m_cellSize, (r + 0.5) * m_cellSize};
+                if (std::abs(normal.dot(centre - s.a)) <= reach)
+                    visit(r * m_columns + c);
+            }
+        }
+    };
+
+    const std::size_t cellCount = std::size_t(m_columns) * std::size_t(m_rows);
+    std::vector<std::int32_t> counts(cellCount, 0);
+    for (const Segment& s : m_segments)
+        forEachCell(s, [&](int cell) { ++counts[std::size_t(cell)]; });
+    m_cellStart.assign(cellCount + 1, 0);
+    for (std::size_t i = 0; i < cellCount; ++i)
+        m_cellStart[i + 1] = m_cellStart[i] + counts[i];
+    m_items.resize(std::size_t(m_cellStart[cellCount]));
+    std::vector<std::int32_t> fill(m_cellStart.begin(), m_cellStart.end() - 1);
+    for (std::size_t i = 0; i < m_segments.size(); ++i) {
+        const Segment& s = m_segments[i];
+        const Item item{s.a.x, s.a.y, s.b.x - s.a.x, s.b.y - s.a.y, std::int32_t(i)};
+        forEachCell(s, [&](int cell) { m_items[std::size_t(fill[std::size_t(cell)]++)] = item; });
+    }
+}
+
+double RayCaster::cast(Vec2 origin, Vec2 dir, double maxRange) const
+{
+    return walk(origin, dir, maxRange, nullptr);
+}
+
+double RayCaster::cast(Vec2 origin, Vec2 dir, double maxRange, int* segment) const
+{
+    return walk(origin, dir, maxRange, segment);
+}
+
+double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment) const
+{
+    if (segment)
+        *segment = -1;
+    if (!(maxRange > 0))
+        return 0;
+    if (m_items.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(d.x) || !std::isfinite(d.y))
+        return maxRange;
+    assert(std::abs(d.lengthSquared() - 1) < 1e-6 && "RayCaster::cast needs a unit direction");
+
+    const double dx = std::abs(d.x) < kTinyComponent ? 0.0 : d.x;
+    const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;
+    const Vec2 gridMax = m_gridMin + Vec2{m_columns * m_cellSize, m_rows * m_cellSize};
+
+    // Clip the ray to the grid box (slabs), so origins outside the grid start where it enters.
+    double tEnter = 0;
+    double tLeave = maxRange;
+    const auto clip = [&](double o, double v, double lo, double hi) {
+        if (v == 0)
+            return o >= lo && o <= hi;
+        double t0 = (lo - o) / v;
+        double t1 = (hi - o) / v;
+        if (t0 > t1)
+            std::swap(t0, t1);
+        tEnter = std::max(tEnter, t0);
+        tLeave = std::min(tLeave, t1);
+        return tEnter <= tLeave;
+    };
+    if (!clip(p.x, dx, m_gridMin.x, gridMax.x) || !clip(p.y, dy, m_gridMin.y, gridMax.y))
+        return maxRange;
+
+    const auto cellOf = [this](double v, double origin, int count) {
+        const double c = std::floor((v - origin) * m_inverseCell);
+        return int(std::clamp(c, 0.0, double(count - 1)));
+    };
+    int ix = cellOf(p.x + dx * tEnter, m_gridMin.x, m_columns);
+    int iy = cellOf(p.y + dy * tEnter, m_gridMin.y, m_rows);
+
+    // Amanatides–Woo: tMax is the ray distance at which the next x (y) cell border is crossed,
+    // measured from the true origin so that it agrees with the hit distances.
+    const int stepX = dx > 0 ? 1 : -1;
+    const int stepY = dy > 0 ? 1 : -1;
+    double tMaxX = kInfinity;
+    double tMaxY = kInfinity;
+    double tDeltaX = kInfinity;
+    double tDeltaY = kInfinity;
+    if (dx != 0) {
+        tMaxX = (m_gridMin.x + (ix + (dx > 0 ? 1 : 0)) * m_cellSize - p.x) / dx;
+        tDeltaX = m_cellSize / std::abs(dx);
+    }
+    if (dy != 0) {
+        tMaxY = (m_gridMin.y + (iy + (dy > 0 ? 1 : 0)) * m_cellSize - p.y) / dy;
+        tDeltaY = m_cellSize / std::abs(dy);
+    }
+
+    double best = maxRange;
+    int bestIndex = -1;
+    const std::int32_t* start = m_cellStart.data();
+    const Item* items = m_items.data();
+    for (;;) {
+        const int cell = iy * m_columns + ix;
+        for (std::int32_t k = start[cell], end = start[cell + 1]; k < end; ++k) {
+            const Item& it = items[k];
+            const double t = hitSegment(p.x, p.y, dx, dy, it.ax, it.ay, it.ex, it.ey);
+            // Ties go to the lowest index, as a brute-force scan in index order would give.
+            if (t >= 0 && (t < best || (t == best && (bestIndex < 0 || it.index < bestIndex)))) {
+                best = t;
+                bestIndex = it.index;
+            }
+        }
+        // A hit on the border between this cell and the next is listed in both, so once the
+        // next cell starts at or beyond the best hit nothing nearer can follow.
+        if (tMaxX < tMaxY) {
+            if (tMaxX >= best)
+                break;
+            ix += stepX;
+            if (ix < 0 || ix >= m_columns)
+                break;
+            tMaxX += tDeltaX;
+        } else {
+            if (tMaxY >= best)
+                break;
+            iy += stepY;
+            if (iy < 0 || iy >= m_rows)
+                break;
+            tMaxY += tDeltaY;
+        }
+    }
+    if (segment)
+        *segment = bestIndex;
+    return best;
+}
+
+} // namespace bebal

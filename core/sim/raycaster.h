@@ -1,0 +1,77 @@
+#pragma once
+
+#include "core/sim/geometry.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace bebal {
+
+/// Closest-hit ray casting against static line segments (walls, map polygon edges), a faster
+/// stand-in for b2World::RayCast on the part of the world that never moves.
+///
+/// A uniform grid covers the segments' bounding box; each cell lists the segments that cross it
+/// (exact segment-versus-box test, slightly fattened so rounding never drops one), stored in one
+/// flat array. A ray walks the cells in order (Amanatides–Woo) and stops at the first cell that
+/// starts beyond the best hit. Results equal a brute-force test of every segment.
+///
+/// Segments are two-sided and have no thickness. A ray whose origin lies on a segment hits it at
+/// distance 0; a ray running along a segment hits it where it first touches it. Immutable after
+/// construction: every const member is safe to call from any number of threads at once.
+class RayCaster {
+public:
+    /// Builds the grid over all segments. `cellSize` is the grid pitch in metres (> 0; it grows
+    /// when the grid would exceed about a million cells). An empty list is allowed: every cast
+    /// then returns maxRange.
+    explicit RayCaster(std::vector<Segment> segments, double cellSize = kDefaultCellSize);
+
+    /// Distance in metres along the ray from `origin` in unit direction `dir` to the nearest
+    /// segment, or `maxRange` if none is within [0, maxRange]. Never negative, never NaN:
+    /// non-finite inputs count as no hit, maxRange ≤ 0 (or NaN) gives 0. Never allocates.
+    [[nodiscard]] double cast(Vec2 origin, Vec2 dir, double maxRange) const;
+    /// Same, also storing the index (into segments()) of the segment hit in `*segment`, or -1 if
+    /// none; of several segments hit at the same distance, the lowest index. `segment` may be null.
+    [[nodiscard]] double cast(Vec2 origin, Vec2 dir, double maxRange, int* segment) const;
+
+    /// The segments, in the order given to the constructor.
+    [[nodiscard]] const std::vector<Segment>& segments() const { return m_segments; }
+    /// The segments' extent (all-zero when there are none).
+    [[nodiscard]] Bounds bounds() const { return m_bounds; }
+    /// Lower-left corner of grid cell (0, 0), just outside bounds().
+    [[nodiscard]] Vec2 gridOrigin() const { return m_gridMin; }
+    /// Grid pitch actually used, in metres.
+    [[nodiscard]] double cellSize() const { return m_cellSize; }
+    /// Grid cells along x and y (0 when there are no segments).
+    [[nodiscard]] int columns() const { return m_columns; }
+    [[nodiscard]] int rows() const { return m_rows; }
+
+    /// Default grid pitch (m).
+    static constexpr double kDefaultCellSize = 0.5;
+
+    /// Distance along the ray to one segment, or a negative value if the ray misses it; the
+    /// exact test cast() applies to each candidate (exposed for brute-force comparisons).
+    [[nodiscard]] static double intersect(Vec2 origin, Vec2 dir, const Segment& segment);
+
+private:
+    /// A segment as stored in a cell: its data copied in, so the walk reads one array only.
+    struct Item {
+        double ax, ay; ///< start point
+        double ex, ey; ///< b - a
+        std::int32_t index;
+    };
+
+    void build();
+    [[nodiscard]] double walk(Vec2 origin, Vec2 dir, double maxRange, int* segment) const;
+
+    std::vector<Segment> m_segments;
+    Bounds m_bounds;
+    Vec2 m_gridMin;                 ///< lower-left corner of cell (0, 0)
+    double m_cellSize = kDefaultCellSize;
+    double m_inverseCell = 1 / kDefaultCellSize;
+    int m_columns = 0;
+    int m_rows = 0;
+    std::vector<std::int32_t> m_cellStart; ///< CSR offsets: cell c's items are [start[c], start[c+1])
+    std::vector<Item> m_items;
+};
+
+} // namespace bebal

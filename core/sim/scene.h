@@ -1,0 +1,132 @@
+#pragma once
+
+#include "core/sim/geometry.h"
+
+#include <QList>
+#include <QString>
+#include <cstdint>
+#include <vector>
+
+namespace bebal {
+
+/// A range transducer or laser beam in the robot's frame.
+struct Beam {
+    Vec2 origin;       ///< metres, robot frame (x forward, y left)
+    double angle = 0;  ///< radians, relative to the heading, positive = left
+};
+
+/// Ranges and noise of a ring of sonar transducers (one ray each).
+struct SonarSpec {
+    bool present = false;
+    std::vector<Beam> beams;
+    std::vector<int> groups; ///< per beam: the SonarGroup it belongs to (All is implicit)
+    double minRange = 0;
+    double maxRange = 5;
+    double noise = 0; ///< Gaussian standard deviation, metres
+};
+
+/// A scanning laser: `samples` beams spread evenly over `fov`, centred on `heading`.
+struct LaserSpec {
+    bool present = false;
+    Vec2 origin;
+    double heading = 0;
+    double fov = 3.14159265358979323846; ///< radians
+    int samples = 181;
+    double minRange = 0;
+    double maxRange = 8;
+    double noise = 0;
+};
+
+/// A colour camera (blobfinder).
+struct CameraSpec {
+    bool present = false;
+    Vec2 origin;
+    double heading = 0;
+    double fov = 60.0 * 3.14159265358979323846 / 180.0; ///< radians
+    int width = 80;
+    int height = 60;
+    double range = 8;
+    std::vector<std::uint32_t> colours; ///< colours it reports; empty = every colour
+    double noise = 0; ///< standard deviation of the reported range, metres
+};
+
+/// A two-paddle gripper at the front of the robot.
+struct GripperSpec {
+    bool present = false;
+    Vec2 origin;            ///< the paddles' centre, robot frame
+    double reach = 0.25;    ///< metres in front of `origin` that lie between the paddles
+    double width = 0.3;     ///< metres between the paddles
+    std::uint32_t colour = 0xFF0000;
+};
+
+/// A robot (`position` model) as the world file describes it.
+struct RobotSpecScene {
+    QString name;
+    Vec2 position;
+    double heading = 0;                 ///< radians
+    Polygon shape;                      ///< robot frame, metres, counter-clockwise
+    double radius = 0.3;                ///< bounding circle around the centre
+    std::uint32_t colour = 0x0000FF;
+    double maxSpeed = 1.0;              ///< m/s
+    double maxTurn = 100.0 * 3.14159265358979323846 / 180.0; ///< rad/s
+    double acceleration = 2.0;          ///< m/s²
+    double turnAcceleration = 8.0;      ///< rad/s²
+    SonarSpec sonar;
+    LaserSpec laser;
+    CameraSpec camera;
+    GripperSpec gripper;
+    QString file;
+    int line = 0;
+};
+
+/// A model that is not a robot: a static obstacle or a movable, graspable block.
+struct ObjectSpec {
+    QString name;
+    Vec2 position;
+    double heading = 0;
+    Polygon shape; ///< object frame
+    double radius = 0.1;
+    std::uint32_t colour = 0x808080;
+    bool movable = false;  ///< gripper_return 1
+    bool blob = true;      ///< cameras see it
+};
+
+/// A named, non-colliding marked area, transparent to sonar and laser.
+struct ZoneSpec {
+    QString name;          ///< as written
+    Vec2 position;
+    Vec2 size;
+    double heading = 0;
+    std::uint32_t colour = 0xFFFF00;
+};
+
+/// The initial view of the studio (`window` block).
+struct ViewSpec {
+    Vec2 size{700, 700}; ///< pixels
+    Vec2 centre;         ///< metres
+    double scale = 0;    ///< pixels per metre, 0 = fit
+};
+
+/// A world as the simulator builds it: everything from the world file, geometry already in
+/// metres and radians. Pure data, no Box2D.
+struct Scene {
+    QString fileName;
+    Vec2 size{24, 24};
+    double intervalSim = 0.1;   ///< seconds per step
+    double intervalReal = 0.1;  ///< seconds per step when watched in real time
+    double quitTime = 0;        ///< seconds, 0 = none
+    std::vector<Segment> walls; ///< every static edge (maps, static models), for ray casting
+    std::vector<Polygon> wallPolygons; ///< the same as closed loops, for drawing and Box2D chains
+    QList<RobotSpecScene> robots;
+    QList<ObjectSpec> objects;
+    QList<ZoneSpec> zones;
+    ViewSpec view;
+    std::uint64_t noiseSeed = 0;
+
+    /// Index of the robot called `name`, -1 if absent.
+    [[nodiscard]] int robotIndex(const QString& name) const;
+    /// Index of the zone whose upper-case name is `upper`, -1 if absent.
+    [[nodiscard]] int zoneIndex(const QString& upper) const;
+};
+
+} // namespace bebal

@@ -1,0 +1,542 @@
+#include "core/sim/scenebuilder.h"
+
+#include "core/control/robotio.h"
+#include "core/formats/nearestname.h"
+#include "core/formats/worldfile.h"
+#include "core/sim/colours.h"
+#include "core/sim/mapbuilder.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QSet>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace bebal {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+/// Properties Stage models accept that only affect Stage's own GUI or bookkeeping.
+const QSet<QString>& cosmeticProperties()
+{
+    static const QSet<QString> names{
+        QStringLiteral("gui_nose"), QStringLiteral("gui_grid"), QStringLiteral("gui_outline"), QStringLiteral("gui_move"),
+        QStringLiteral("gui_boundary"), QStringLiteral("gui_movemask"), QStringLiteral("gui_disable"), QStringLiteral("gui_interval"),
+        QStringLiteral("fiducial_return"), QStringLiteral("fiducial_key"), QStringLiteral("ranger_return"), QStringLiteral("laser_return"),
+        QStringLiteral("blob_return"), QStringLiteral("obstacle_return"), QStringLiteral("gripper_return"), QStringLiteral("visibility_mask"),
+        QStringLiteral("map_resolution"), QStringLiteral("mass"), QStringLiteral("watts"), QStringLiteral("stack_children"),
+        QStringLiteral("boundary"), QStringLiteral("origin"), QStringLiteral("name"), QStringLiteral("color"), QStringLiteral("color_rgba"),
+        QStringLiteral("pose"), QStringLiteral("size"), QStringLiteral("bitmap"), QStringLiteral("noise"), QStringLiteral("ctrl"),
+        QStringLiteral("say"), QStringLiteral("alwayson"), QStringLiteral("update_interval"), QStringLiteral("interval"),
+        QStringLiteral("drive"), QStringLiteral("localization"), QStringLiteral("localization_origin"), QStringLiteral("odom_error"),
+        QStringLiteral("velocity_bounds"), QStringLiteral("acceleration_bounds"), QStringLiteral("max_speed"), QStringLiteral("max_turn"),
+        QStringLiteral("velocity"), QStringLiteral("ranger_bounds"), QStringLiteral("blob_threshold"), QStringLiteral("obstacle_threshold"),
+        QStringLiteral("range"), QStringLiteral("range_max"), QStringLiteral("range_min"), QStringLiteral("fov"), QStringLiteral("samples"),
+        QStringLiteral("resolution"), QStringLiteral("colors_count"), QStringLiteral("colors"), QStringLiteral("image"),
+        QStringLiteral("paddle_size"), QStringLiteral("paddle_state"), QStringLiteral("autoclose"), QStringLiteral("points"),
+        QStringLiteral("z"), QStringLiteral("scount"), QStringLiteral("sview"), QStringLiteral("ssize"), QStringLiteral("view"),
+        QStringLiteral("laser_sample_skip"), QStringLiteral("ranger_sample_skip"), QStringLiteral("pantilt"),
+        QStringLiteral("width"), QStringLiteral("height"), QStringLiteral("center"), QStringLiteral("scale"), QStringLiteral("show_data"),
+        QStringLiteral("show_flags"), QStringLiteral("show_blocks"), QStringLiteral("show_clock"), QStringLiteral("show_follow"),
+        QStringLiteral("show_footprints"), QStringLiteral("show_grid"), QStringLiteral("show_status"), QStringLiteral("show_trailarrows"),
+        QStringLiteral("show_trailrise"), QStringLiteral("show_trailfast"), QStringLiteral("show_occupancy"), QStringLiteral("show_tree"),
+        QStringLiteral("pcam_on"), QStringLiteral("screenshots"), QStringLiteral("rotate"), QStringLiteral("ranger"), QStringLiteral("color_range"),
+    };
+    return names;
+}
+
+/// Warnings collected while building, deduplicated by position (inherited properties repeat).
+class Builder {
+public:
+    explicit Builder(const WorldFile& world) : m_world(world) {}
+
+    std::expected<Scene, Diagnostics> run(Diagnostics* warnings)
+    {
+        m_scene.fileName = m_world.fileName();
+        readTopLevel(m_world.root());
+        for (const WorldEntity& e : m_world.root().children)
+            readEntity(e, Vec2{0, 0}, 0.0);
+        checkNames();
+        if (warnings) {
+            *warnings << m_world.warnings();
+            *warnings << m_warnings;
+        }
+        if (hasErrors(m_errors))
+            return std::unexpected(m_errors);
+        return m_scene;
+    }
+
+private:
+    void warn(const QString& file, int line, int column, const QString& message)
+    {
+        const QString key = QStringLiteral("%1:%2:%3:%4").arg(file).arg(line).arg(column).arg(message);
+        if (m_seen.contains(key))
+            return;
+        m_seen.insert(key);
+        m_warnings << makeWarning(file, line, column, message);
+    }
+    void error(const WorldEntity& e, const QString& message) { m_errors << makeError(e.file, e.line, e.column, message); }
+    void error(const Diagnostic& d) { m_errors << d; }
+
+    double num(const WorldEntity& e, const QString& name, int index, double fallback)
+    {
+        auto v = e.numberAt(name, index, fallback);
+        if (!v) {
+            error(v.error());
+            return fallback;
+        }
+        return *v;
+    }
+
+    void warnUnused(const WorldEntity& e, const QSet<QString>& used)
+    {
+        for (const WorldProperty& p : e.properties) {
+            QString base = p.name;
+            const qsizetype bracket = base.indexOf(u'[');
+            if (bracket > 0)
+                base = base.left(bracket);
+            if (used.contains(base) || cosmeticProperties().contains(base))
+                continue;
+            warn(p.file, p.line, p.column, QStringLiteral("property '%1' of %2 is not simulated: ignored").arg(p.name, e.type));
+        }
+    }
+
+    void readTopLevel(const WorldEntity& root)
+    {
+        m_scene.size = Vec2{num(root, QStringLiteral("size"), 0, 24), num(root, QStringLiteral("size"), 1, 24)};
+        const double intervalSim = num(root, QStringLiteral("interval_sim"), 0, 100);
+        if (!(intervalSim > 0) || intervalSim > 10000)
+            if (const WorldProperty* p = root.property(QStringLiteral("interval_sim")))
+                m_errors << makeError(p->file, p->line, p->column, QStringLiteral("interval_sim must be between 0 and 10000 ms"));
+        m_scene.intervalSim = std::clamp(intervalSim, 1.0, 10000.0) / 1000.0;
+        m_scene.intervalReal = std::max(0.0, num(root, QStringLiteral("interval_real"), 0, intervalSim)) / 1000.0;
+        m_scene.quitTime = std::max(0.0, num(root, QStringLiteral("quit_time"), 0, 0));
+        warnUnused(root, {QStringLiteral("size"), QStringLiteral("interval_sim"), QStringLiteral("interval_real"), QStringLiteral("quit_time"),
+                          QStringLiteral("speedup"), QStringLiteral("paused"), QStringLiteral("threads"), QStringLiteral("lasttime")});
+    }
+
+    /// Pose [x y a] (Stage 2) or [x y z a] (Stage 3/4), relative to the parent.
+    std::pair<Vec2, double> pose(const WorldEntity& e)
+    {
+        const WorldProperty* p = e.property(QStringLiteral("pose"));
+        if (!p)
+            return {Vec2{0, 0}, 0.0};
+        const int angleIndex = p->values.size() >= 4 ? 3 : 2;
+        return {Vec2{num(e, QStringLiteral("pose"), 0, 0), num(e, QStringLiteral("pose"), 1, 0)},
+                num(e, QStringLiteral("pose"), angleIndex, 0) * kDeg};
+    }
+
+    Vec2 size(const WorldEntity& e, Vec2 fallback)
+    {
+        return Vec2{num(e, QStringLiteral("size"), 0, fallback.x), num(e, QStringLiteral("size"), 1, fallback.y)};
+    }
+
+    std::uint32_t colour(const WorldEntity& e, std::uint32_t fallback)
+    {
+        if (const WorldProperty* p = e.property(QStringLiteral("color_rgba")); p && p->values.size() >= 3) {
+            auto c = [&](int i) { return static_cast<std::uint32_t>(std::clamp(num(e, QStringLiteral("color_rgba"), i, 0), 0.0, 1.0) * 255.0 + 0.5); };
+            return (c(0) << 16) | (c(1) << 8) | c(2);
+        }
+        const WorldProperty* p = e.property(QStringLiteral("color"));
+        if (!p || p->values.isEmpty())
+            return fallback;
+        const QString name = p->values.front().text;
+        if (auto rgb = colourFromName(name))
+            return *rgb;
+        warn(p->file, p->line, p->column, QStringLiteral("unknown colour '%1'%2: using grey").arg(name, didYouMean(name, colourNames())));
+        return 0xBEBEBE;
+    }
+
+    /// The model's outline: its `block` polygons scaled to `sz` (Stage semantics), or a box.
+    std::vector<Polygon> outline(const WorldEntity& e, Vec2 sz)
+    {
+        std::vector<Polygon> polygons;
+        for (const WorldEntity& child : e.children) {
+            if (child.baseType() != QStringLiteral("block"))
+                continue;
+            const int n = static_cast<int>(num(child, QStringLiteral("points"), 0, 0));
+            Polygon poly;
+            for (int i = 0; i < n && i < 1000; ++i) {
+                const QString key = QStringLiteral("point[%1]").arg(i);
+                if (!child.has(key)) {
+                    error(child, QStringLiteral("block declares %1 points but point[%2] is missing").arg(n).arg(i));
+                    break;
+                }
+                poly.points.push_back(Vec2{num(child, key, 0, 0), num(child, key, 1, 0)});
+            }
+            if (poly.points.size() >= 3)
+                polygons.push_back(std::move(poly));
+        }
+        if (polygons.empty()) {
+            const double hx = sz.x / 2, hy = sz.y / 2;
+            polygons.push_back(Polygon{{Vec2{-hx, -hy}, Vec2{hx, -hy}, Vec2{hx, hy}, Vec2{-hx, hy}}});
+            return polygons;
+        }
+        // Stage scales the union of a model's blocks to fill its size, centred on its origin.
+        double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
+        for (const Polygon& poly : polygons)
+            for (const Vec2& p : poly.points) {
+                minX = std::min(minX, p.x);
+                maxX = std::max(maxX, p.x);
+                minY = std::min(minY, p.y);
+                maxY = std::max(maxY, p.y);
+            }
+        const double sx = maxX > minX ? sz.x / (maxX - minX) : 1;
+        const double sy = maxY > minY ? sz.y / (maxY - minY) : 1;
+        for (Polygon& poly : polygons) {
+            for (Vec2& p : poly.points)
+                p = Vec2{(p.x - minX) * sx - sz.x / 2, (p.y - minY) * sy - sz.y / 2};
+            double area = 0;
+            for (size_t i = 0; i < poly.points.size(); ++i) {
+                const Vec2& a = poly.points[i];
+                const Vec2& b = poly.points[(i + 1) % poly.points.size()];
+                area += a.x * b.y - b.x * a.y;
+            }
+            if (area < 0)
+                std::reverse(poly.points.begin(), poly.points.end());
+        }
+        return polygons;
+    }
+
+    static Vec2 toWorld(Vec2 p, Vec2 origin, double heading)
+    {
+        const double c = std::cos(heading), s = std::sin(heading);
+        return Vec2{origin.x + c * p.x - s * p.y, origin.y + s * p.x + c * p.y};
+    }
+
+    void addWalls(const std::vector<Polygon>& local, Vec2 origin, double heading)
+    {
+        for (const Polygon& poly : local) {
+            Polygon world;
+            for (const Vec2& p : poly.points)
+                world.points.push_back(toWorld(p, origin, heading));
+            for (size_t i = 0; i < world.points.size(); ++i)
+                m_scene.walls.push_back(Segment{world.points[i], world.points[(i + 1) % world.points.size()]});
+            m_scene.wallPolygons.push_back(std::move(world));
+        }
+    }
+
+    static Polygon convexHull(std::vector<Vec2> pts)
+    {
+        std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+        if (pts.size() < 3)
+            return Polygon{pts};
+        std::vector<Vec2> hull(2 * pts.size());
+        size_t k = 0;
+        auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+        for (const Vec2& p : pts) {
+            while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0)
+                --k;
+            hull[k++] = p;
+        }
+        for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+            while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0)
+                --k;
+            hull[k++] = pts[i - 1];
+        }
+        hull.resize(k - 1);
+        return Polygon{hull};
+    }
+
+    static double radiusOf(const Polygon& p)
+    {
+        double r = 0;
+        for (const Vec2& v : p.points)
+            r = std::max(r, std::hypot(v.x, v.y));
+        return r;
+    }
+
+    QString nameOf(const WorldEntity& e, const QString& fallbackPrefix, int index)
+    {
+        return e.name.isEmpty() ? QStringLiteral("%1%2").arg(fallbackPrefix).arg(index) : e.name;
+    }
+
+    void readEntity(const WorldEntity& e, Vec2 parentPos, double parentHeading)
+    {
+        const QString base = e.baseType();
+        auto [localPos, localHeading] = pose(e);
+        const Vec2 pos = toWorld(localPos, parentPos, parentHeading);
+        const double heading = parentHeading + localHeading;
+        if (base == QStringLiteral("window")) {
+            m_scene.view.size = Vec2{num(e, QStringLiteral("size"), 0, 700), num(e, QStringLiteral("size"), 1, 700)};
+            m_scene.view.centre = Vec2{num(e, QStringLiteral("center"), 0, 0), num(e, QStringLiteral("center"), 1, 0)};
+            m_scene.view.scale = num(e, QStringLiteral("scale"), 0, 0);
+            return;
+        }
+        if (base == QStringLiteral("position")) {
+            readRobot(e, pos, heading);
+            return;
+        }
+        if (base == QStringLiteral("zone") || e.isA(QStringLiteral("zone"))) {
+            ZoneSpec z;
+            z.name = nameOf(e, QStringLiteral("zone"), static_cast<int>(m_scene.zones.size()));
+            z.position = pos;
+            z.heading = heading;
+            z.size = size(e, Vec2{1, 1});
+            z.colour = colour(e, 0xFFFF00);
+            m_scene.zones << z;
+            return;
+        }
+        if (base == QStringLiteral("block"))
+            return; // handled by its parent's outline
+        if (base == QStringLiteral("model") || base == QStringLiteral("map") || base == QStringLiteral("floorplan")) {
+            readModel(e, pos, heading);
+            return;
+        }
+        warn(e.file, e.line, e.column, QStringLiteral("%1 models are not simulated here: ignored").arg(base));
+    }
+
+    void readModel(const WorldEntity& e, Vec2 pos, double heading)
+    {
+        const Vec2 sz = size(e, Vec2{1, 1});
+        const auto bitmap = e.stringAt(QStringLiteral("bitmap"), QString());
+        if (!bitmap) {
+            error(bitmap.error());
+            return;
+        }
+        const bool isMap = !bitmap->isEmpty();
+        if (isMap) {
+            // A floorplan is always a wall, whatever its obstacle_return says (Stage's map.inc sets 0).
+            const QString path = QDir(QFileInfo(e.file).absolutePath()).filePath(*bitmap);
+            const bool boundary = num(e, QStringLiteral("boundary"), 0, 0) != 0;
+            auto map = MapBuilder::build(path, sz, pos, boundary);
+            if (!map) {
+                const WorldProperty* p = e.property(QStringLiteral("bitmap"));
+                m_errors << makeError(p ? p->file : e.file, p ? p->line : e.line, p ? p->column : e.column, map.error());
+                return;
+            }
+            for (const Segment& s : map->edges)
+                m_scene.walls.push_back(s);
+            for (const Polygon& poly : map->obstacles)
+                m_scene.wallPolygons.push_back(poly);
+        }
+        const bool movable = num(e, QStringLiteral("gripper_return"), 0, 0) != 0;
+        const bool obstacle = num(e, QStringLiteral("obstacle_return"), 0, 1) != 0;
+        const bool hasBlocks = std::any_of(e.children.begin(), e.children.end(),
+                                           [](const WorldEntity& c) { return c.baseType() == QStringLiteral("block"); });
+        if (movable) {
+            ObjectSpec o;
+            o.name = nameOf(e, QStringLiteral("object"), static_cast<int>(m_scene.objects.size()));
+            o.position = pos;
+            o.heading = heading;
+            std::vector<Vec2> pts;
+            for (const Polygon& poly : outline(e, sz))
+                pts.insert(pts.end(), poly.points.begin(), poly.points.end());
+            o.shape = convexHull(pts);
+            o.radius = radiusOf(o.shape);
+            o.colour = colour(e, 0x00FF00);
+            o.movable = true;
+            o.blob = num(e, QStringLiteral("blob_return"), 0, 1) != 0;
+            m_scene.objects << o;
+        } else if (!isMap && obstacle && (hasBlocks || e.has(QStringLiteral("size")))) {
+            addWalls(outline(e, sz), pos, heading);
+        }
+        warnUnused(e, {});
+        for (const WorldEntity& child : e.children)
+            readEntity(child, pos, heading);
+    }
+
+    static int sonarGroupOf(double angleDeg)
+    {
+        const double a = std::remainder(angleDeg, 360.0);
+        if (std::abs(a) <= 20)
+            return static_cast<int>(SonarGroup::Front);
+        if (std::abs(a) >= 160)
+            return static_cast<int>(SonarGroup::Back);
+        if (a > 0)
+            return static_cast<int>(a <= 70 ? SonarGroup::NW : a <= 110 ? SonarGroup::W : SonarGroup::SW);
+        return static_cast<int>(a >= -70 ? SonarGroup::NE : a >= -110 ? SonarGroup::E : SonarGroup::SE);
+    }
+
+    /// Range [min max] of a Stage 4 sensor, or Stage 3 range_max / Stage 2 sview.
+    std::pair<double, double> rangeOf(const WorldEntity& s, double defMin, double defMax)
+    {
+        if (s.has(QStringLiteral("range")))
+            return {num(s, QStringLiteral("range"), 0, defMin), num(s, QStringLiteral("range"), 1, defMax)};
+        if (s.has(QStringLiteral("range_max")))
+            return {num(s, QStringLiteral("range_min"), 0, defMin), num(s, QStringLiteral("range_max"), 0, defMax)};
+        return {defMin, defMax};
+    }
+
+    void readLaser(const WorldEntity& s, Vec2 pos, double heading, RobotSpecScene& r, double defMin, double defMax, double fov, int samples)
+    {
+        auto [mn, mx] = rangeOf(s, defMin, defMax);
+        r.laser.present = true;
+        r.laser.origin = pos;
+        r.laser.heading = heading;
+        r.laser.minRange = std::max(0.0, mn);
+        r.laser.maxRange = std::max(r.laser.minRange + 0.01, mx);
+        r.laser.fov = std::clamp(num(s, QStringLiteral("fov"), 0, fov), 1.0, 360.0) * kDeg;
+        r.laser.samples = std::clamp(static_cast<int>(num(s, QStringLiteral("samples"), 0, samples)), 2, 4096);
+        r.laser.noise = std::max(0.0, num(s, QStringLiteral("noise"), 0, 0));
+    }
+
+    void readRanger(const WorldEntity& ranger, Vec2 rangerPos, double rangerHeading, RobotSpecScene& r)
+    {
+        // Stage 2 sonar array: scount, spose[i] [x y a], sview [min max fov].
+        if (ranger.has(QStringLiteral("scount"))) {
+            const int n = static_cast<int>(num(ranger, QStringLiteral("scount"), 0, 0));
+            r.sonar.present = true;
+            r.sonar.minRange = num(ranger, QStringLiteral("sview"), 0, 0);
+            r.sonar.maxRange = num(ranger, QStringLiteral("sview"), 1, 5);
+            for (int i = 0; i < n && i < 256; ++i) {
+                const QString key = QStringLiteral("spose[%1]").arg(i);
+                const Vec2 local{num(ranger, key, 0, 0), num(ranger, key, 1, 0)};
+                const double a = num(ranger, key, 2, 0);
+                r.sonar.beams.push_back(Beam{toWorld(local, rangerPos, rangerHeading), rangerHeading + a * kDeg});
+                r.sonar.groups.push_back(sonarGroupOf((rangerHeading + a * kDeg) / kDeg));
+            }
+            r.sonar.noise = std::max(0.0, num(ranger, QStringLiteral("noise"), 0, 0));
+            return;
+        }
+        // Stage 4: sensor(...) transducers. Many samples over a wide fov: a laser; else sonar.
+        bool any = false;
+        for (const WorldEntity& s : ranger.children) {
+            if (s.baseType() != QStringLiteral("sensor"))
+                continue;
+            any = true;
+            auto [lp, lh] = pose(s);
+            const Vec2 p = toWorld(lp, rangerPos, rangerHeading);
+            const double h = rangerHeading + lh;
+            const int samples = static_cast<int>(num(s, QStringLiteral("samples"), 0, 1));
+            if (samples > 1) {
+                readLaser(s, p, h, r, 0, 8, 180, 181);
+                continue;
+            }
+            auto [mn, mx] = rangeOf(s, 0, 5);
+            r.sonar.present = true;
+            r.sonar.minRange = mn;
+            r.sonar.maxRange = mx;
+            r.sonar.noise = std::max(r.sonar.noise, num(s, QStringLiteral("noise"), 0, 0));
+            r.sonar.beams.push_back(Beam{p, h});
+            r.sonar.groups.push_back(sonarGroupOf(h / kDeg));
+        }
+        if (!any)
+            warn(ranger.file, ranger.line, ranger.column, QStringLiteral("ranger without sensor blocks or scount: no transducers"));
+    }
+
+    void readDevices(const WorldEntity& parent, Vec2 parentPos, double parentHeading, RobotSpecScene& r)
+    {
+        for (const WorldEntity& d : parent.children) {
+            const QString base = d.baseType();
+            auto [lp, lh] = pose(d);
+            const Vec2 p = toWorld(lp, parentPos, parentHeading);
+            const double h = parentHeading + lh;
+            if (base == QStringLiteral("ranger")) {
+                readRanger(d, p, h, r);
+            } else if (base == QStringLiteral("laser")) {
+                // Stage 3 laser: range_max, fov, samples; Stage 2: range_min/range_max too.
+                readLaser(d, p, h, r, 0, 8, 180, 181);
+            } else if (base == QStringLiteral("blobfinder")) {
+                r.camera.present = true;
+                r.camera.origin = p;
+                r.camera.heading = h;
+                r.camera.range = std::max(0.01, num(d, QStringLiteral("range"), 0, 8));
+                r.camera.fov = std::clamp(num(d, QStringLiteral("fov"), 0, 60), 1.0, 360.0) * kDeg;
+                r.camera.width = std::clamp(static_cast<int>(num(d, QStringLiteral("image"), 0, 80)), 2, 4096);
+                r.camera.height = std::clamp(static_cast<int>(num(d, QStringLiteral("image"), 1, 60)), 2, 4096);
+                r.camera.noise = std::max(0.0, num(d, QStringLiteral("noise"), 0, 0));
+                if (const WorldProperty* c = d.property(QStringLiteral("colors")))
+                    for (const WorldToken& t : c->values) {
+                        if (auto rgb = colourFromName(t.text))
+                            r.camera.colours.push_back(*rgb);
+                        else
+                            warn(t.file, t.line, t.column, QStringLiteral("unknown colour '%1'%2").arg(t.text, didYouMean(t.text, colourNames())));
+                    }
+            } else if (base == QStringLiteral("gripper")) {
+                r.gripper.present = true;
+                const Vec2 gsz = size(d, Vec2{0.2, 0.3});
+                r.gripper.origin = p;
+                r.gripper.reach = std::max(0.05, gsz.x);
+                r.gripper.width = std::max(0.05, gsz.y);
+                r.gripper.colour = colour(d, 0xFF0000);
+            } else if (base == QStringLiteral("block")) {
+                continue;
+            } else if (base == QStringLiteral("model") || base == QStringLiteral("position")) {
+                readDevices(d, p, h, r);
+                continue;
+            } else {
+                warn(d.file, d.line, d.column, QStringLiteral("%1 devices are not simulated: ignored").arg(base));
+                continue;
+            }
+            warnUnused(d, {});
+        }
+    }
+
+    void readRobot(const WorldEntity& e, Vec2 pos, double heading)
+    {
+        RobotSpecScene r;
+        r.name = nameOf(e, QStringLiteral("robot"), static_cast<int>(m_scene.robots.size()));
+        r.position = pos;
+        r.heading = heading;
+        r.file = e.file;
+        r.line = e.line;
+        const Vec2 sz = size(e, Vec2{0.44, 0.38});
+        std::vector<Vec2> pts;
+        for (const Polygon& poly : outline(e, sz))
+            pts.insert(pts.end(), poly.points.begin(), poly.points.end());
+        r.shape = convexHull(pts);
+        r.radius = radiusOf(r.shape);
+        r.colour = colour(e, 0xFF0000);
+        // Stage 4 velocity_bounds [xmin xmax ymin ymax zmin zmax amin amax] (amax in deg/s).
+        r.maxSpeed = std::clamp(num(e, QStringLiteral("max_speed"), 0, num(e, QStringLiteral("velocity_bounds"), 1, 1.0)), 0.01, 10.0);
+        r.maxTurn = std::clamp(num(e, QStringLiteral("max_turn"), 0, num(e, QStringLiteral("velocity_bounds"), 7, 100.0)), 1.0, 1000.0) * kDeg;
+        r.acceleration = std::clamp(num(e, QStringLiteral("acceleration_bounds"), 1, 2.0), 0.01, 100.0);
+        r.turnAcceleration = std::clamp(num(e, QStringLiteral("acceleration_bounds"), 7, 460.0), 1.0, 10000.0) * kDeg;
+        readDevices(e, Vec2{0, 0}, 0.0, r);
+        warnUnused(e, {});
+        m_scene.robots << r;
+    }
+
+    void checkNames()
+    {
+        QSet<QString> names;
+        for (const RobotSpecScene& r : m_scene.robots) {
+            if (names.contains(r.name))
+                m_errors << makeError(r.file, r.line, 0, QStringLiteral("two robots are called '%1': robot names must be unique").arg(r.name));
+            names.insert(r.name);
+        }
+    }
+
+    const WorldFile& m_world;
+    Scene m_scene;
+    Diagnostics m_errors;
+    Diagnostics m_warnings;
+    QSet<QString> m_seen;
+};
+
+} // namespace
+
+int Scene::robotIndex(const QString& name) const
+{
+    for (qsizetype i = 0; i < robots.size(); ++i)
+        if (robots[i].name == name)
+            return static_cast<int>(i);
+    return -1;
+}
+
+int Scene::zoneIndex(const QString& upper) const
+{
+    for (qsizetype i = 0; i < zones.size(); ++i)
+        if (zones[i].name.toUpper() == upper)
+            return static_cast<int>(i);
+    return -1;
+}
+
+std::expected<Scene, Diagnostics> SceneBuilder::build(const WorldFile& world, Diagnostics* warnings)
+{
+    return Builder(world).run(warnings);
+}
+
+std::expected<Scene, Diagnostics> SceneBuilder::load(const QString& path, Diagnostics* warnings)
+{
+    auto world = WorldFile::load(path);
+    if (!world)
+        return std::unexpected(world.error());
+    return build(*world, warnings);
+}
+
+} // namespace bebal

@@ -1,0 +1,5 @@
+define good model ( size [ 1 1 ] )
+define bad model
+(
+  size [ 1 1
+)

@@ -1,0 +1,2 @@
+define thing model ( )
+include "sub/c.inc"

@@ -1,0 +1,2 @@
+# back up to the world: a cycle
+   include "../a.world"

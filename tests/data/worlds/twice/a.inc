@@ -1,0 +1,2 @@
+include "common.inc"
+define thing_a thing ( color "red" )

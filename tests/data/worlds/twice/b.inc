@@ -1,0 +1,2 @@
+include "./common.inc"
+define thing_b thing ( color "blue" )

@@ -1,0 +1,1 @@
+define thing model ( size [ 1 1 1 ] )

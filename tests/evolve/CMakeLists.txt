@@ -1,0 +1,10 @@
+bebal_add_test(tst_geneticoperators SOURCES tst_geneticoperators.cpp)
+bebal_add_test(tst_evaluatorpool SOURCES tst_evaluatorpool.cpp syntheticevaluator.h)
+bebal_add_test(tst_evolution SOURCES tst_evolution.cpp syntheticevaluator.h evolvetestutil.h)
+
+# tst_resume kills a child process running an evolution, then resumes its run folder.
+add_executable(evolve_child evolve_child.cpp syntheticevaluator.h)
+target_link_libraries(evolve_child PRIVATE bebal::evolve)
+bebal_add_test(tst_resume SOURCES tst_resume.cpp syntheticevaluator.h evolvetestutil.h)
+target_compile_definitions(tst_resume PRIVATE EVOLVE_CHILD="$<TARGET_FILE:evolve_child>")
+add_dependencies(tst_resume evolve_child)

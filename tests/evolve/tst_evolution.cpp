@@ -1,0 +1,405 @@
+#include "core/evolve/checkpoint.h"
+#include "core/evolve/evolution.h"
+#include "core/evolve/geneticoperators.h"
+#include "core/evolve/runlog.h"
+
+#include "evolvetestutil.h"
+#include "syntheticevaluator.h"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <atomic>
+#include <mutex>
+
+using namespace bebal;
+using namespace bebal::test;
+
+namespace {
+
+/// Runs a whole evolution; returns its run folder ("" and a failed check on error).
+QString runToEnd(ExperimentFile settings, std::shared_ptr<const Evaluator> evaluator,
+                 Evolution::Outcome expected = Evolution::Outcome::Finished)
+{
+    auto evo = Evolution::create(std::move(settings), quadraticVars(), std::move(evaluator));
+    if (!evo) {
+        qWarning("%s", qPrintable(evo.error()));
+        return {};
+    }
+    const auto outcome = evo->run();
+    if (!outcome || *outcome != expected) {
+        qWarning("unexpected outcome %s", outcome ? "" : qPrintable(outcome.error()));
+        return {};
+    }
+    return evo->runDirectory();
+}
+
+/// "finished", "target", "stopped" or "error: …", for readable comparisons.
+QString outcome(const std::expected<Evolution::Outcome, QString>& o)
+{
+    if (!o)
+        return u"error: "_qs + o.error();
+    switch (*o) {
+    case Evolution::Outcome::Finished: return u"finished"_qs;
+    case Evolution::Outcome::TargetReached: return u"target"_qs;
+    case Evolution::Outcome::Stopped: return u"stopped"_qs;
+    }
+    return {};
+}
+
+} // namespace
+
+class TestEvolution : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void combineTrialsAveragesAndFails()
+    {
+        const Evaluation ok[] = {{10, false, {}, 1, 2}, {20, false, {}, 3, 4}};
+        const Evaluation c = combineTrials(ok);
+        QCOMPARE(c.fitness, 15.0);
+        QVERIFY(!c.failed);
+        QCOMPARE(c.simTime, 4.0);
+        QCOMPARE(c.wallMs, 6.0);
+        const Evaluation bad[] = {{10, false, {}, 0, 1}, {-1, false, {}, 0, 1}, {qInf(), false, {}, 0, 1}};
+        const Evaluation b = combineTrials(bad);
+        QVERIFY(b.failed);
+        QCOMPARE(b.fitness, 0.0);
+        QCOMPARE(b.failure, u"trial 1: fitness -1 is negative"_qs);
+        QCOMPARE(b.wallMs, 3.0);
+        const Evaluation one[] = {{qQNaN(), false, {}, 0, 0}};
+        QCOMPARE(combineTrials(one).failure, u"fitness is nan"_qs);
+        const Evaluation inf[] = {{qInf(), false, {}, 0, 0}};
+        QCOMPARE(combineTrials(inf).failure, u"fitness is inf"_qs);
+        const Evaluation failed[] = {{5, false, {}, 0, 0}, {5, true, u"no world"_qs, 0, 0}};
+        QCOMPARE(combineTrials(failed).failure, u"trial 1: no world"_qs);
+        QCOMPARE(combineTrials({}).failure, u"no trials"_qs);
+        const double big = std::numeric_limits<double>::max();
+        const Evaluation huge[] = {{big, false, {}, 0, 0}, {big, false, {}, 0, 0}};
+        QCOMPARE(combineTrials(huge).failure, u"the mean fitness overflows"_qs);
+    }
+    void writesTheRunFolder()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path() + u"/logs/quadratic"_qs);
+        s.generations = 3;
+        std::vector<GenerationStats> seen;
+        QStringList messages;
+        auto evo = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY2(evo, qPrintable(evo.error()));
+        QCOMPARE(evo->runDirectory(), tmp.path() + u"/logs/quadratic/run_0001"_qs);
+        evo->setOnGeneration([&](const GenerationStats& g) { seen.push_back(g); });
+        evo->setOnLog([&](const QString& m) { messages << m; });
+        QCOMPARE(outcome(evo->run()), u"finished"_qs);
+        const QString dir = evo->runDirectory();
+
+        // results.csv: the exact header, one row per generation, values as the engine saw them.
+        const QStringList results = readLines(dir + u"/results.csv"_qs);
+        QCOMPARE(results.size(), 4);
+        QCOMPARE(results[0], u"generation,min_fitness,avg_fitness,max_fitness,time"_qs);
+        QCOMPARE(seen.size(), std::size_t{3});
+        QCOMPARE(evo->history(), seen);
+        for (int g = 0; g < 3; ++g) {
+            const QStringList cells = results[g + 1].split(u',');
+            QCOMPARE(cells.size(), 5);
+            QCOMPARE(cells[0], QString::number(g));
+            QCOMPARE(cells[1].toDouble(), seen[std::size_t(g)].minFitness);
+            QCOMPARE(cells[2].toDouble(), seen[std::size_t(g)].avgFitness);
+            QCOMPARE(cells[3].toDouble(), seen[std::size_t(g)].maxFitness);
+            QVERIFY(seen[std::size_t(g)].minFitness <= seen[std::size_t(g)].avgFitness);
+            QVERIFY(seen[std::size_t(g)].avgFitness <= seen[std::size_t(g)].maxFitness);
+        }
+
+        // 0000.gen: the first individual is the .var's values, its fitness the mean of its trials.
+        const QStringList gen0 = readLines(dir + u"/0000.gen"_qs);
+        QCOMPARE(gen0.size(), 13);
+        QCOMPARE(gen0[0], u"individual,time_ms,fitness,A,B,C"_qs);
+        const QStringList first = gen0[1].split(u',');
+        QCOMPARE(first[0], u"0"_qs);
+        QCOMPARE(first.mid(3), (QStringList{u"0"_qs, u"1"_qs, u"-2"_qs}));
+        const QuadraticEvaluator q;
+        const std::vector<double> genes{0, 1, -2};
+        const double expected = (q.evaluate(genes, trialSeed(42, 0, 0, 0)).fitness +
+                                 q.evaluate(genes, trialSeed(42, 0, 0, 1)).fitness) / 2;
+        QCOMPARE(first[2].toDouble(), expected);
+        QVERIFY(QFile::exists(dir + u"/0002.gen"_qs));
+        QVERIFY(!QFile::exists(dir + u"/0003.gen"_qs));
+
+        // best.var: the .var's text with the best genes, comments kept.
+        auto best = VarFile::load(dir + u"/best.var"_qs);
+        QVERIFY(best);
+        QCOMPARE(best->names(), (QStringList{u"A"_qs, u"B"_qs, u"OTHER"_qs, u"C"_qs}));
+        QCOMPARE(*best->value(u"A"_qs), evo->best().genes[0]);
+        QCOMPARE(*best->value(u"B"_qs), evo->best().genes[1]);
+        QCOMPARE(*best->value(u"C"_qs), evo->best().genes[2]);
+        const QStringList bestText = readLines(dir + u"/best.var"_qs);
+        QCOMPARE(bestText[0], u"# start values"_qs);
+        QCOMPARE(bestText[3], u"OTHER 5 # not a gene"_qs);
+        double bestMax = 0;
+        for (const auto& g : seen)
+            bestMax = std::max(bestMax, g.maxFitness);
+        QCOMPARE(evo->best().fitness, bestMax);
+
+        // run.log: timestamped copies of the log messages.
+        const QStringList log = readLines(dir + u"/run.log"_qs);
+        QVERIFY(log.size() >= messages.size());
+        QVERIFY(log.back().endsWith(messages.back()));
+        QVERIFY(messages.back().startsWith(u"finished after 3 generations; best fitness "_qs));
+        QVERIFY(messages.contains(u"generation 1: min %1, avg %2, max %3, %4 s"_qs
+                                      .arg(VarFile::formatNumber(seen[1].minFitness),
+                                           VarFile::formatNumber(seen[1].avgFitness),
+                                           VarFile::formatNumber(seen[1].maxFitness),
+                                           QString::number(seen[1].timeSeconds, 'f', 3))));
+
+        // checkpoint.json: the last generation exactly.
+        auto cp = Checkpoint::load(dir);
+        QVERIFY2(cp, qPrintable(cp.error()));
+        QCOMPARE(cp->generation, 2);
+        QCOMPARE(cp->population, evo->population());
+        QCOMPARE(cp->history, evo->history());
+        QCOMPARE(cp->best, evo->best());
+        QCOMPARE(cp->geneNames, s.genes);
+        QCOMPARE(cp->settings, Checkpoint::fingerprint(s, quadraticVars()));
+
+        // The next run in the same folder gets the next number; numbering follows the highest.
+        QVERIFY(QDir().mkpath(tmp.path() + u"/logs/quadratic/run_0007"_qs));
+        auto next = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(next);
+        QCOMPARE(next->runDirectory(), tmp.path() + u"/logs/quadratic/run_0008"_qs);
+    }
+    void sameResultsForAnyThreadsAndCompletionOrder()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        const QString one = runToEnd(s, std::make_shared<QuadraticEvaluator>());
+        s.threads = 4;
+        const QString four = runToEnd(s, std::make_shared<QuadraticEvaluator>(1500)); // shuffled finishing order
+        s.threads = 3;
+        const QString three = runToEnd(s, std::make_shared<QuadraticEvaluator>(700));
+        QVERIFY(!one.isEmpty() && !four.isEmpty() && !three.isEmpty());
+        QCOMPARE(fitnessColumns(four), fitnessColumns(one));
+        QCOMPARE(fitnessColumns(three), fitnessColumns(one));
+        QCOMPARE(generations(four), generations(one));
+        QCOMPARE(generations(three), generations(one));
+        QCOMPARE(readLines(four + u"/best.var"_qs), readLines(one + u"/best.var"_qs));
+        QCOMPARE(fitnessColumns(one).size(), 9);
+        QCOMPARE(generations(one).size(), 8 * 14); // 8 files: name + header + 12 rows
+        // The GA makes progress on this easy landscape.
+        const QStringList rows = fitnessColumns(one);
+        QVERIFY(rows.last().section(u',', 3).toDouble() > rows[1].section(u',', 3).toDouble());
+        // A different seed gives a different run.
+        s.seed = 43;
+        const QString other = runToEnd(s, std::make_shared<QuadraticEvaluator>());
+        QVERIFY(fitnessColumns(other) != fitnessColumns(one));
+    }
+    void failingIndividualsGetZeroAndAReason_data()
+    {
+        QTest::addColumn<double>("a");
+        QTest::addColumn<double>("b");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("nan") << 6.0 << 1.0 << u"trial 0: fitness is nan"_qs;
+        QTest::newRow("throws") << -6.0 << 1.0 << u"trial 0: evaluation threw: robot left the world"_qs;
+        QTest::newRow("failure") << 0.0 << 7.0 << u"trial 0: world file missing"_qs;
+        QTest::newRow("negative") << 0.0 << -7.0 << u"trial 0: fitness -2.5 is negative"_qs;
+    }
+    void failingIndividualsGetZeroAndAReason()
+    {
+        QFETCH(double, a);
+        QFETCH(double, b);
+        QFETCH(QString, reason);
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.generations = 3;
+        s.threads = 2;
+        VarFile vars = quadraticVars();
+        vars.setValue(u"A"_qs, a);
+        vars.setValue(u"B"_qs, b);
+        std::mutex m;
+        std::vector<Evaluation> reported;
+        auto evo = Evolution::create(s, vars, std::make_shared<FaultyEvaluator>());
+        QVERIFY(evo);
+        evo->setOnIndividual([&](int generation, int individual, const Evaluation& e) {
+            std::lock_guard lock(m);
+            if (generation == 0 && individual == 0)
+                reported.push_back(e);
+        });
+        QCOMPARE(outcome(evo->run()), u"finished"_qs); // the run completes
+        const QString dir = evo->runDirectory();
+        // Individual 0 of generation 0 is the .var's values unchanged, so it fails.
+        QCOMPARE(readLines(dir + u"/0000.gen"_qs)[1].section(u',', 2, 2), u"0"_qs);
+        QCOMPARE(reported.size(), std::size_t{1});
+        QVERIFY(reported[0].failed);
+        QCOMPARE(reported[0].failure, reason);
+        QVERIFY(evo->history()[0].failures >= 1);
+        const QString line = u"generation 0, individual 0 failed: %1; its fitness is 0"_qs.arg(reason);
+        bool found = false;
+        for (const QString& l : readLines(dir + u"/run.log"_qs))
+            found = found || l.endsWith(line);
+        QVERIFY2(found, qPrintable(line));
+    }
+    void stopsAtTheTargetFitness()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.generations = 200;
+        s.targetFitness = 97.5;
+        auto evo = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(evo);
+        QCOMPARE(outcome(evo->run()), u"target"_qs);
+        const auto& h = evo->history();
+        QVERIFY(h.size() < 200);
+        QVERIFY(h.back().maxFitness >= 97.5);
+        for (std::size_t g = 0; g + 1 < h.size(); ++g)
+            QVERIFY(h[g].maxFitness < 97.5);
+        // Resuming a run that reached its target has nothing left to do.
+        auto again = Evolution::resume(evo->runDirectory(), s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY2(again, qPrintable(again.error()));
+        QCOMPARE(outcome(again->run()), u"target"_qs);
+        QCOMPARE(again->history(), h);
+    }
+    void stopAndContinueGiveTheSameRun()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.threads = 2;
+        const QString reference = runToEnd(s, std::make_shared<QuadraticEvaluator>());
+
+        auto evo = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>(300));
+        QVERIFY(evo);
+        Evolution* e = &*evo;
+        // Stop after generation 2 from the engine thread …
+        evo->setOnGeneration([e](const GenerationStats& g) {
+            if (g.generation == 2)
+                e->requestStop();
+        });
+        QCOMPARE(outcome(evo->run()), u"stopped"_qs);
+        QCOMPARE(evo->lastGeneration(), 2);
+        evo->setOnGeneration({});
+        // … and in the middle of generation 5 from a worker thread: generation 5 is abandoned.
+        std::atomic<int> inGeneration5{0};
+        evo->setOnIndividual([&inGeneration5, e](int generation, int, const Evaluation&) {
+            if (generation == 5 && ++inGeneration5 == 3)
+                e->requestStop();
+        });
+        QCOMPARE(outcome(evo->run()), u"stopped"_qs);
+        QCOMPARE(evo->lastGeneration(), 4);
+        QVERIFY(!QFile::exists(evo->runDirectory() + u"/0005.gen"_qs));
+        evo->setOnIndividual({});
+        QCOMPARE(outcome(evo->run()), u"finished"_qs);
+        QCOMPARE(fitnessColumns(evo->runDirectory()), fitnessColumns(reference));
+        QCOMPARE(generations(evo->runDirectory()), generations(reference));
+    }
+    void pausedEvolutionEvaluatesNothing()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.generations = 2;
+        auto evo = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(evo);
+        std::atomic<int> evaluated{0};
+        evo->setOnIndividual([&](int, int, const Evaluation&) { ++evaluated; });
+        evo->setPaused(true);
+        QVERIFY(evo->isPaused());
+        std::expected<Evolution::Outcome, QString> result = std::unexpected(u"not run"_qs);
+        std::thread runner([&] { result = evo->run(); });
+        for (int i = 0; i < 50; ++i)
+            std::this_thread::yield();
+        QCOMPARE(evaluated.load(), 0);
+        evo->setPaused(false);
+        runner.join();
+        QCOMPARE(outcome(result), u"finished"_qs);
+        QCOMPARE(evaluated.load(), 24);
+    }
+    void resumeAfterAKillBetweenGenAndCheckpoint()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        const QString reference = runToEnd(s, std::make_shared<QuadraticEvaluator>());
+        // A run of 4 generations, then the debris a kill after writing 0004.gen leaves behind.
+        s.generations = 4;
+        const QString dir = runToEnd(s, std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!dir.isEmpty());
+        QFile results(dir + u"/results.csv"_qs);
+        QVERIFY(results.open(QIODevice::Append));
+        results.write("4,1,2,3,0.5\n5,1,2");
+        results.close();
+        QFile stale(dir + u"/0005.gen"_qs);
+        QVERIFY(stale.open(QIODevice::WriteOnly));
+        stale.close();
+        // GENERATIONS may grow: the run goes on to 8 as if it had been asked for 8 from the start.
+        s.generations = 8;
+        s.threads = 3;
+        auto evo = Evolution::resume(dir, s, quadraticVars(), std::make_shared<QuadraticEvaluator>(500));
+        QVERIFY2(evo, qPrintable(evo.error()));
+        QCOMPARE(evo->lastGeneration(), 3);
+        QCOMPARE(readLines(dir + u"/results.csv"_qs).size(), 5); // cut back to the checkpoint
+        QVERIFY(!QFile::exists(dir + u"/0005.gen"_qs));
+        QCOMPARE(outcome(evo->run()), u"finished"_qs);
+        QCOMPARE(fitnessColumns(dir), fitnessColumns(reference));
+        QCOMPARE(generations(dir), generations(reference));
+        QCOMPARE(readLines(dir + u"/best.var"_qs), readLines(reference + u"/best.var"_qs));
+        bool resumed = false;
+        for (const QString& l : readLines(dir + u"/run.log"_qs))
+            resumed = resumed || l.endsWith(u"resumed from the checkpoint of generation 3"_qs);
+        QVERIFY(resumed);
+    }
+    void resumeRefusesAChangedExperiment()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.generations = 2;
+        const QString dir = runToEnd(s, std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!dir.isEmpty());
+        ExperimentFile changed = s;
+        changed.seed = 7;
+        changed.creep = 0.3;
+        VarFile vars = quadraticVars();
+        vars.setValue(u"OTHER"_qs, 6);
+        vars.setValue(u"A"_qs, 2); // a gene's start value does not matter any more
+        auto evo = Evolution::resume(dir, changed, vars, std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!evo);
+        QCOMPARE(evo.error(), u"cannot resume '%1': the experiment changed since the run started "
+                              "(CREEP, SEED, variable OTHER); restore the old values or start a new run"_qs.arg(dir));
+        // THREADS, GENERATIONS and TARGET_FITNESS may change.
+        ExperimentFile fine = s;
+        fine.threads = 2;
+        fine.generations = 3;
+        fine.targetFitness = 1000;
+        QVERIFY(Evolution::resume(dir, fine, quadraticVars(), std::make_shared<QuadraticEvaluator>()));
+
+        auto missing = Evolution::resume(tmp.path() + u"/nothing"_qs, s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!missing);
+        QCOMPARE(missing.error(), tmp.path() + u"/nothing/checkpoint.json: no checkpoint (the run did not complete a "
+                                                "generation; start it again)"_qs);
+        QFile damaged(dir + u"/checkpoint.json"_qs);
+        QVERIFY(damaged.open(QIODevice::ReadOnly));
+        QJsonObject root = QJsonDocument::fromJson(damaged.readAll()).object();
+        damaged.close();
+        QCOMPARE(root.value(u"generation"_qs).toInt(), 1);
+        root.insert(u"generation"_qs, 5);
+        QVERIFY(damaged.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        damaged.write(QJsonDocument(root).toJson());
+        damaged.close();
+        auto broken = Evolution::resume(dir, s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!broken);
+        QCOMPARE(broken.error(), dir + u"/checkpoint.json: 'history' does not have 6 entries; the checkpoint is damaged"_qs);
+    }
+    void createChecksTheSettings()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.genes[1] = u"OTHR"_qs;
+        auto a = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!a);
+        QCOMPARE(a.error(), u"gene 'OTHR' is not a variable of the .var file (did you mean 'OTHER'?)"_qs);
+        s = quadraticSettings(tmp.path());
+        s.geneRanges.removeLast();
+        QCOMPARE(Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>()).error(),
+                 u"GENE_RANGES has 2 ranges for 3 genes: give one range per gene"_qs);
+        QCOMPARE(QDir(tmp.path()).entryList(QDir::Dirs | QDir::NoDotAndDotDot), QStringList{}); // nothing made
+    }
+};
+
+QTEST_GUILESS_MAIN(TestEvolution)
+#include "tst_evolution.moc"

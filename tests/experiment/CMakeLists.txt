@@ -1,0 +1,1 @@
+bebal_add_test(tst_fitnessexpression SOURCES tst_fitnessexpression.cpp)
