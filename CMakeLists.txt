@@ -45,4 +45,8 @@ add_subdirectory(app)
 if(BEBAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # Benchmarks print figures and ratios; they are programs, never tests.
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tools/bench/CMakeLists.txt)
+    add_subdirectory(tools/bench)
+  endif()
 endif()

@@ -4,6 +4,8 @@ add_executable(bebal
   console.h console.cpp
   validatecommand.cpp
   runcommand.cpp
+  evolvecommand.cpp
+  replaycommand.cpp
 )
 target_link_libraries(bebal PRIVATE bebal::core)
 set_target_properties(bebal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

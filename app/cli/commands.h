@@ -13,5 +13,9 @@ inline constexpr int kExitBadInput = 2;
 int validateCommand(const QStringList& args);
 /// `bebal run …` (SPEC §10).
 int runCommand(const QStringList& args);
+/// `bebal evolve …` (SPEC §10).
+int evolveCommand(const QStringList& args);
+/// `bebal replay RUN_DIR --generation G --individual I`.
+int replayCommand(const QStringList& args);
 
 } // namespace bebal::cli

@@ -15,6 +15,8 @@ commands:
   validate FILE…   check behaviours (.xml), variables (.var) and experiments (.exp)
   validate --list  list every sensor, behaviour and constant the controller language knows
   run              run a controller in the embedded simulator (headless, as fast as possible)
+  evolve           evolve an experiment's genes with the genetic algorithm
+  replay           re-run one logged individual of an evolution run
 
 Run 'bebal <command> --help' for the options of a command.
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
@@ -44,6 +46,10 @@ int main(int argc, char** argv)
         return validateCommand(args);
     if (command == QStringLiteral("run"))
         return runCommand(args);
+    if (command == QStringLiteral("evolve"))
+        return evolveCommand(args);
+    if (command == QStringLiteral("replay"))
+        return replayCommand(args);
     err(QStringLiteral("bebal: unknown command '%1'").arg(command));
     err(QString::fromUtf8(kUsage));
     return kExitBadInput;

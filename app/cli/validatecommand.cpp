@@ -40,7 +40,7 @@ std::optional<VarFile> loadVars(const QString& path, Diagnostics* sink)
     return *vars;
 }
 
-Result checkXml(const QString& path, const VarFile* vars, const Registry& registry)
+Result checkXml(const QString& path, const VarFile* vars, const std::shared_ptr<const Registry>& registry)
 {
     Result r;
     auto doc = BehaviourDocument::load(path);
@@ -48,13 +48,13 @@ Result checkXml(const QString& path, const VarFile* vars, const Registry& regist
         r.diagnostics = doc.error();
         return r;
     }
-    Validator validator(std::shared_ptr<const Registry>(&registry, [](const Registry*) {}));
+    Validator validator(registry);
     r.diagnostics = validator.check(*doc, vars);
     r.summary = QStringLiteral("%1: %2 robot(s), %3 behaviour(s)").arg(path).arg(doc->robots.size()).arg(doc->behaviours.size());
     return r;
 }
 
-Result checkExp(const QString& path, const Registry& registry)
+Result checkExp(const QString& path, const std::shared_ptr<const Registry>& registry)
 {
     Result r;
     auto exp = ExperimentFile::load(path);
@@ -142,11 +142,11 @@ int validateCommand(const QStringList& args)
                     vars = beside ? &*beside : nullptr;
                 }
             }
-            const Result x = checkXml(path, vars, *registry);
+            const Result x = checkXml(path, vars, registry);
             r.diagnostics << x.diagnostics;
             r.summary = x.summary;
         } else if (suffix == QStringLiteral("exp")) {
-            r = checkExp(path, *registry);
+            r = checkExp(path, registry);
         } else {
             r.diagnostics << makeError(path, 0, 0, QStringLiteral("unknown file type '.%1': expected .xml, .var or .exp").arg(suffix));
         }

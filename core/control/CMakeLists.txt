@@ -6,6 +6,7 @@ add_library(bebal_control STATIC
   custombehaviour.h
   validator.h validator.cpp
   builtins.h builtins.cpp
+  approachblock.h approachblock.cpp
   prioritycontroller.h prioritycontroller.cpp
 )
 add_library(bebal::control ALIAS bebal_control)

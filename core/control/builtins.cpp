@@ -1,5 +1,6 @@
 #include "core/control/builtins.h"
 
+#include "core/control/approachblock.h"
 #include "core/control/registry.h"
 #include "core/control/robotio.h"
 
@@ -228,6 +229,9 @@ void registerBuiltins(Registry& registry)
     registerMotorAndSimulation(registry);
     registerColours(registry);
     registerActions(registry);
+    registry.registerCustomBehaviour(QStringLiteral("approach_block"),
+                                     QStringLiteral("thesis §5.5: drive to the nearest green blob, speed (m/s) = range (mm) / VAR_APPROACH_BLOCK_SPEED_COEF, at most 1"),
+                                     {}, [] { return std::make_unique<ApproachBlockBehaviour>(); });
 }
 
 } // namespace bebal

@@ -5,6 +5,7 @@
 #include <QList>
 #include <QString>
 #include <QStringList>
+#include <memory>
 #include <vector>
 
 namespace bebal {
@@ -60,6 +61,8 @@ public:
     QStringList variableNames;                 ///< index = Operand::variable
     std::vector<double> variableValues;        ///< values from the .var file
     QStringList zoneNames;                     ///< index = zone number passed to RobotIO::inZone
+    /// Keeps alive the registry that the sensor and behaviour pointers above point into.
+    std::shared_ptr<const Registry> registry;
 
     /// Index of a variable, -1 if absent.
     [[nodiscard]] int variableIndex(const QString& name) const { return static_cast<int>(variableNames.indexOf(name)); }

@@ -489,7 +489,8 @@ std::expected<std::shared_ptr<const Program>, Diagnostics>
 Validator::compile(const BehaviourDocument& document, const VarFile* vars, Diagnostics* warnings) const
 {
     Compiler compiler(*m_registry, m_options, document, vars);
-    std::shared_ptr<const Program> program = compiler.run();
+    std::shared_ptr<Program> program = compiler.run();
+    program->registry = m_registry;
     if (hasErrors(compiler.diagnostics))
         return std::unexpected(compiler.diagnostics);
     if (warnings)

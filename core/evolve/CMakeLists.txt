@@ -7,6 +7,7 @@ add_library(bebal_evolve STATIC
   runlog.h runlog.cpp
   checkpoint.h checkpoint.cpp
   evolution.h evolution.cpp
+  trialevaluator.h trialevaluator.cpp
 )
 add_library(bebal::evolve ALIAS bebal_evolve)
 find_package(Threads REQUIRED)

@@ -147,8 +147,9 @@ std::expected<Evolution, QString> Evolution::create(ExperimentFile settings, Var
     s->settings = std::move(settings);
     s->vars = std::move(vars);
     s->evaluator = std::move(evaluator);
-    s->message(QStringLiteral("new run of '%1': population %2, %3 generations, %4 trials, seed %5")
-                   .arg(s->experimentPath)
+    const QString of = s->experimentPath.isEmpty() ? QString() : QStringLiteral(" of '%1'").arg(s->experimentPath);
+    s->message(QStringLiteral("new run%1: population %2, %3 generations, %4 trials, seed %5")
+                   .arg(of)
                    .arg(s->settings.populationSize)
                    .arg(s->settings.generations)
                    .arg(s->settings.trials)
@@ -284,7 +285,11 @@ std::expected<Evolution::Outcome, QString> Evolution::State::runGenerations()
         generation = lastGeneration + 1;
         current = breedGeneration(generation);
     }
-    message(QStringLiteral("evaluating generation %1 on %2 threads").arg(generation).arg(workers.threadCount()));
+    const int threads = workers.threadCount();
+    message(QStringLiteral("evaluating generation %1 on %2 %3")
+                .arg(generation)
+                .arg(threads)
+                .arg(threads == 1 ? u"thread"_qs : u"threads"_qs));
 
     for (;;) {
         auto evaluations = evaluate(workers, generation, current);

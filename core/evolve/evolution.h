@@ -18,7 +18,8 @@ namespace bebal {
 /// Generation g's population is evaluated (TRIALS trials per individual, each seeded
 /// trialSeed(SEED, g, individual, trial), fitness averaged; a failed, NaN, infinite or negative
 /// trial gives the individual fitness 0 and a line in run.log), logged, checkpointed, and bred
-/// into generation g + 1 (breed() with a Random seeded breedingSeed(SEED, g + 1)). The initial
+/// into generation g + 1 (breed() with a Random seeded breedingSeed(SEED, g + 1)); elite copies
+/// are evaluated again with generation g + 1's seeds, like every individual. The initial
 /// population comes from the `.var` values (initialPopulation(), Random seeded
 /// breedingSeed(SEED, 0)). The run stops after GENERATIONS generations or when a generation's
 /// best reaches TARGET_FITNESS. The results are the same for any THREADS and any order in

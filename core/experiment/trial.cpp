@@ -4,12 +4,15 @@
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
 
+#include <algorithm>
+
 namespace bebal {
 
-std::vector<double> TrialMetrics::values() const
+void TrialMetrics::writeValues(double* out) const
 {
-    return {maximalRuntime, actualRuntime, actualRuntime, double(robots), double(blocksDropped), double(blocksHeld),
-            distance, double(collisions), gripperHolding ? 1.0 : 0.0};
+    const double v[kCount] = {maximalRuntime, actualRuntime, actualRuntime, double(robots), double(blocksDropped),
+                              double(blocksHeld), distance, double(collisions), gripperHolding ? 1.0 : 0.0};
+    std::copy(v, v + kCount, out);
 }
 
 Trial::Trial(std::shared_ptr<const TrialSetup> setup, std::vector<double> variables, std::uint64_t seed)

@@ -34,8 +34,9 @@ struct TrialMetrics {
     int collisions = 0;        ///< COLLISIONS, summed over robots
     bool gripperHolding = false; ///< GRIPPER_HOLDING: any robot holds something
 
-    /// Values in FitnessExpression::metricNames() order.
-    [[nodiscard]] std::vector<double> values() const;
+    static constexpr int kCount = 9;
+    /// Writes the kCount values in FitnessExpression::metricNames() order (no allocation).
+    void writeValues(double* out) const;
 };
 
 /// One run of a world with one controller per robot, stepped on the caller's thread.

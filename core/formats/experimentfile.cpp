@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace bebal {
 
@@ -147,6 +146,40 @@ void forEachColonPart(QStringView value, int column, Visit visit)
             return;
         start = colon + 1;
     }
+}
+
+// Fields written as text, by key (paths are quoted when needed, expressions are the rest of the line).
+const QHash<QString, QString ExperimentFile::*>& textFields()
+{
+    static const QHash<QString, QString ExperimentFile::*> fields{
+        {kPlayerConfig, &ExperimentFile::playerConfig},   {kWorld, &ExperimentFile::world},
+        {kBehavioursFile, &ExperimentFile::behavioursFile}, {QStringLiteral("VAR-FILE"), &ExperimentFile::varFile},
+        {QStringLiteral("LOG_FOLDER"), &ExperimentFile::logFolder},
+        {kPlayerExecutable, &ExperimentFile::playerExecutable},
+        {QStringLiteral("FITNESS"), &ExperimentFile::fitness},  {QStringLiteral("ABORT"), &ExperimentFile::abort},
+    };
+    return fields;
+}
+
+const QHash<QString, double ExperimentFile::*>& realFields()
+{
+    static const QHash<QString, double ExperimentFile::*> fields{
+        {QStringLiteral("CROSSOVER_RATE"), &ExperimentFile::crossoverRate},
+        {QStringLiteral("MUTATION_RATE"), &ExperimentFile::mutationRate},
+        {QStringLiteral("TOURNAMENT_P"), &ExperimentFile::tournamentP},
+        {QStringLiteral("CREEP"), &ExperimentFile::creep},
+    };
+    return fields;
+}
+
+const QHash<QString, int ExperimentFile::*>& intFields()
+{
+    static const QHash<QString, int ExperimentFile::*> fields{
+        {kNumElite, &ExperimentFile::numElite},     {kPopulationSize, &ExperimentFile::populationSize},
+        {kTournamentSize, &ExperimentFile::tournamentSize}, {QStringLiteral("GENERATIONS"), &ExperimentFile::generations},
+        {QStringLiteral("TRIALS"), &ExperimentFile::trials}, {QStringLiteral("THREADS"), &ExperimentFile::threads},
+    };
+    return fields;
 }
 
 } // namespace
@@ -372,30 +405,34 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
         report(at.line, at.valueColumn, QStringLiteral("%1 must be %2, not '%3'").arg(key, requirement, shown(value)));
         return false;
     };
-    auto rate = [&](double& field) {
+    // A number that must pass `valid` (else "KEY must be <requirement>"), stored by `store`.
+    auto realField = [&](auto valid, const QString& requirement, auto store) {
         const auto v = real(key, value, at);
         if (!v)
             return false;
-        if (*v < 0 || *v > 1)
-            return fail(QStringLiteral("between 0 and 1"));
-        field = *v;
+        if (!valid(*v))
+            return fail(requirement);
+        store(*v);
         return true;
     };
-    auto count = [&](int& field, int minimum, const QString& requirement) {
+    auto intField = [&](int minimum, const QString& requirement, auto store) {
         const auto v = integer(key, value, at);
         if (!v)
             return false;
         if (*v < minimum)
             return fail(requirement);
-        field = *v;
+        store(*v);
         return true;
     };
+    auto rate = [&](double& field) {
+        return realField([](double v) { return v >= 0 && v <= 1; }, QStringLiteral("between 0 and 1"),
+                         [&](double v) { field = v; });
+    };
+    auto count = [&](int& field, int minimum, const QString& requirement) {
+        return intField(minimum, requirement, [&](int v) { field = v; });
+    };
     auto interval = [&](std::optional<int>& field) {
-        int v = 0;
-        if (!count(v, 1, QStringLiteral("greater than 0 (milliseconds)")))
-            return false;
-        field = v;
-        return true;
+        return intField(1, QStringLiteral("greater than 0 (milliseconds)"), [&](int v) { field = v; });
     };
     const QString atLeastOne = QStringLiteral("at least 1");
 
@@ -405,30 +442,14 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
         return rate(f.mutationRate);
     if (key == u"TOURNAMENT_P")
         return rate(f.tournamentP);
-    if (key == u"CREEP") {
-        const auto v = real(key, value, at);
-        if (!v)
-            return false;
-        if (*v <= 0 || *v > 1)
-            return fail(QStringLiteral("greater than 0 and at most 1"));
-        f.creep = *v;
-        return true;
-    }
-    if (key == u"MAX_SIM_TIME") {
-        const auto v = real(key, value, at);
-        if (!v)
-            return false;
-        if (*v <= 0)
-            return fail(QStringLiteral("greater than 0 (seconds)"));
-        f.maxSimTime = *v;
-        return true;
-    }
-    if (key == u"TARGET_FITNESS") {
-        const auto v = real(key, value, at);
-        if (v)
-            f.targetFitness = *v;
-        return v.has_value();
-    }
+    if (key == u"CREEP")
+        return realField([](double v) { return v > 0 && v <= 1; }, QStringLiteral("greater than 0 and at most 1"),
+                         [&](double v) { f.creep = v; });
+    if (key == u"MAX_SIM_TIME")
+        return realField([](double v) { return v > 0; }, QStringLiteral("greater than 0 (seconds)"),
+                         [&](double v) { f.maxSimTime = v; });
+    if (key == u"TARGET_FITNESS")
+        return realField([](double) { return true; }, QString(), [&](double v) { f.targetFitness = v; });
     if (key == kNumElite)
         return count(f.numElite, 0, QStringLiteral("at least 0"));
     if (key == kPopulationSize)
@@ -461,26 +482,12 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
         return genes(value, at);
     if (key == kGeneRanges)
         return geneRanges(value, at);
-    if (key == u"FITNESS")
-        f.fitness = value;
-    else if (key == u"ABORT")
-        f.abort = value;
-    else if (key == kPlayerConfig)
-        f.playerConfig = value;
-    else if (key == kWorld)
-        f.world = value;
-    else if (key == kBehavioursFile)
-        f.behavioursFile = value;
-    else if (key == u"VAR-FILE")
-        f.varFile = value;
-    else if (key == u"LOG_FOLDER")
-        f.logFolder = value;
-    else if (key == kPlayerExecutable) {
-        f.playerExecutable = value;
+    if (const auto field = textFields().value(key))
+        f.*field = value;
+    if (key == kPlayerExecutable)
         f.m_notices.append(Diagnostic{m_fileName, at.line, at.keyColumn,
                                       QStringLiteral("PLAYER-EXECUTABLE is ignored: Bebal Studio simulates internally"),
                                       Diagnostic::Severity::Note});
-    }
     return true;
 }
 
@@ -788,20 +795,12 @@ QStringList ExperimentFile::knownKeys()
 QString ExperimentFile::valueText(const QString& key) const
 {
     auto number = [](double v) { return VarFile::formatNumber(v); };
-    if (key == u"CROSSOVER_RATE")
-        return number(crossoverRate);
-    if (key == u"MUTATION_RATE")
-        return number(mutationRate);
-    if (key == kNumElite)
-        return QString::number(numElite);
-    if (key == kPopulationSize)
-        return QString::number(populationSize);
-    if (key == kPlayerConfig)
-        return quotedIfNeeded(playerConfig);
-    if (key == kBehavioursFile)
-        return quotedIfNeeded(behavioursFile);
-    if (key == u"VAR-FILE")
-        return quotedIfNeeded(varFile);
+    if (const auto field = textFields().value(key))
+        return isExpressionKey(key) ? singleLine(this->*field) : quotedIfNeeded(this->*field);
+    if (const auto field = realFields().value(key))
+        return number(this->*field);
+    if (const auto field = intFields().value(key))
+        return QString::number(this->*field);
     if (key == kGenes)
         return genes.join(u':');
     if (key == kGeneRanges) {
@@ -810,36 +809,14 @@ QString ExperimentFile::valueText(const QString& key) const
             parts.append(number(r.min) + u'-' + number(r.max));
         return parts.join(u':');
     }
-    if (key == kTournamentSize)
-        return QString::number(tournamentSize);
-    if (key == u"GENERATIONS")
-        return QString::number(generations);
-    if (key == u"LOG_FOLDER")
-        return quotedIfNeeded(logFolder);
+    if (key == u"SEED")
+        return QString::number(seed);
     if (key == u"SIM_INTERVAL_REAL")
         return simIntervalReal ? QString::number(*simIntervalReal) : QString();
     if (key == u"SIM_INTERVAL_SIM")
         return simIntervalSim ? QString::number(*simIntervalSim) : QString();
-    if (key == kPlayerExecutable)
-        return quotedIfNeeded(playerExecutable);
-    if (key == kWorld)
-        return quotedIfNeeded(world);
-    if (key == u"TOURNAMENT_P")
-        return number(tournamentP);
-    if (key == u"CREEP")
-        return number(creep);
-    if (key == u"TRIALS")
-        return QString::number(trials);
-    if (key == u"SEED")
-        return QString::number(seed);
-    if (key == u"THREADS")
-        return QString::number(threads);
     if (key == u"MAX_SIM_TIME")
         return maxSimTime ? number(*maxSimTime) : QString();
-    if (key == u"FITNESS")
-        return singleLine(fitness);
-    if (key == u"ABORT")
-        return singleLine(abort);
     if (key == u"TARGET_FITNESS")
         return targetFitness ? number(*targetFitness) : QString();
     Q_ASSERT_X(false, "ExperimentFile::valueText", "unknown key");

@@ -167,55 +167,50 @@ double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment) const
 
     const double dx = std::abs(d.x) < kTinyComponent ? 0.0 : d.x;
     const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;
-    const Vec2 gridMax = m_gridMin + Vec2{m_columns * m_cellSize, m_rows * m_cellSize};
+    const double inverseX = dx != 0 ? 1 / dx : 0.0;
+    const double inverseY = dy != 0 ? 1 / dy : 0.0;
+    const Vec2 lo = m_gridMin;
+    const Vec2 hi = m_gridMin + Vec2{m_columns * m_cellSize, m_rows * m_cellSize};
 
-    // Clip the ray to the grid box (slabs), so origins outside the grid start where it enters.
+    // An origin outside the grid starts where the ray enters it (slab clipping).
     double tEnter = 0;
-    double tLeave = maxRange;
-    const auto clip = [&](double o, double v, double lo, double hi) {
-        if (v == 0)
-            return o >= lo && o <= hi;
-        double t0 = (lo - o) / v;
-        double t1 = (hi - o) / v;
-        if (t0 > t1)
-            std::swap(t0, t1);
-        tEnter = std::max(tEnter, t0);
-        tLeave = std::min(tLeave, t1);
-        return tEnter <= tLeave;
-    };
-    if (!clip(p.x, dx, m_gridMin.x, gridMax.x) || !clip(p.y, dy, m_gridMin.y, gridMax.y))
-        return maxRange;
-
+    if (!(p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y)) {
+        double tLeave = maxRange;
+        const auto clip = [&](double o, double v, double inverse, double from, double to) {
+            if (v == 0)
+                return o >= from && o <= to;
+            const double t0 = (from - o) * inverse;
+            const double t1 = (to - o) * inverse;
+            tEnter = std::max(tEnter, std::min(t0, t1));
+            tLeave = std::min(tLeave, std::max(t0, t1));
+            return tEnter <= tLeave;
+        };
+        if (!clip(p.x, dx, inverseX, lo.x, hi.x) || !clip(p.y, dy, inverseY, lo.y, hi.y))
+            return maxRange;
+    }
     const auto cellOf = [this](double v, double origin, int count) {
         const double c = std::floor((v - origin) * m_inverseCell);
         return int(std::clamp(c, 0.0, double(count - 1)));
     };
-    int ix = cellOf(p.x + dx * tEnter, m_gridMin.x, m_columns);
-    int iy = cellOf(p.y + dy * tEnter, m_gridMin.y, m_rows);
+    int ix = cellOf(p.x + dx * tEnter, lo.x, m_columns);
+    int iy = cellOf(p.y + dy * tEnter, lo.y, m_rows);
 
     // Amanatides–Woo: tMax is the ray distance at which the next x (y) cell border is crossed,
     // measured from the true origin so that it agrees with the hit distances.
     const int stepX = dx > 0 ? 1 : -1;
     const int stepY = dy > 0 ? 1 : -1;
-    double tMaxX = kInfinity;
-    double tMaxY = kInfinity;
-    double tDeltaX = kInfinity;
-    double tDeltaY = kInfinity;
-    if (dx != 0) {
-        tMaxX = (m_gridMin.x + (ix + (dx > 0 ? 1 : 0)) * m_cellSize - p.x) / dx;
-        tDeltaX = m_cellSize / std::abs(dx);
-    }
-    if (dy != 0) {
-        tMaxY = (m_gridMin.y + (iy + (dy > 0 ? 1 : 0)) * m_cellSize - p.y) / dy;
-        tDeltaY = m_cellSize / std::abs(dy);
-    }
+    const double tDeltaX = dx != 0 ? m_cellSize * std::abs(inverseX) : kInfinity;
+    const double tDeltaY = dy != 0 ? m_cellSize * std::abs(inverseY) : kInfinity;
+    double tMaxX = dx != 0 ? (lo.x + (ix + (dx > 0 ? 1 : 0)) * m_cellSize - p.x) * inverseX : kInfinity;
+    double tMaxY = dy != 0 ? (lo.y + (iy + (dy > 0 ? 1 : 0)) * m_cellSize - p.y) * inverseY : kInfinity;
 
     double best = maxRange;
     int bestIndex = -1;
     const std::int32_t* start = m_cellStart.data();
     const Item* items = m_items.data();
+    const int rowStep = stepY * m_columns;
+    int cell = iy * m_columns + ix;
     for (;;) {
-        const int cell = iy * m_columns + ix;
         for (std::int32_t k = start[cell], end = start[cell + 1]; k < end; ++k) {
             const Item& it = items[k];
             const double t = hitSegment(p.x, p.y, dx, dy, it.ax, it.ay, it.ex, it.ey);
@@ -226,22 +221,18 @@ double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment) const
             }
         }
         // A hit on the border between this cell and the next is listed in both, so once the
-        // next cell starts at or beyond the best hit nothing nearer can follow.
-        if (tMaxX < tMaxY) {
-            if (tMaxX >= best)
-                break;
-            ix += stepX;
-            if (ix < 0 || ix >= m_columns)
-                break;
-            tMaxX += tDeltaX;
-        } else {
-            if (tMaxY >= best)
-                break;
-            iy += stepY;
-            if (iy < 0 || iy >= m_rows)
-                break;
-            tMaxY += tDeltaY;
-        }
+        // next cell starts at or beyond the best hit nothing nearer can follow. The step is
+        // written without branches: which axis comes next is a coin toss for the predictor.
+        const bool alongX = tMaxX < tMaxY;
+        if ((alongX ? tMaxX : tMaxY) >= best)
+            break;
+        ix += alongX ? stepX : 0;
+        iy += alongX ? 0 : stepY;
+        cell += alongX ? stepX : rowStep;
+        tMaxX += alongX ? tDeltaX : 0.0;
+        tMaxY += alongX ? 0.0 : tDeltaY;
+        if (unsigned(ix) >= unsigned(m_columns) || unsigned(iy) >= unsigned(m_rows))
+            break;
     }
     if (segment)
         *segment = bestIndex;

@@ -6,7 +6,17 @@
 #include <QFile>
 #include <QStringList>
 
+#include <expected>
+
 namespace bebal::test {
+
+/// The error of a failed std::expected as UTF-8, empty on success (QVERIFY2 evaluates its
+/// message even when the check passes, and error() of a success is undefined).
+template <typename T>
+QByteArray why(const std::expected<T, QString>& e)
+{
+    return e ? QByteArray() : e.error().toUtf8();
+}
 
 inline QStringList readLines(const QString& path)
 {
@@ -36,7 +46,7 @@ inline QStringList csvWithout(const QString& path, int drop, int keep = -1)
 }
 
 /// results.csv without its time column.
-inline QStringList fitnessColumns(const QString& runDir) { return csvWithout(runDir + u"/results.csv", -1, 4); }
+inline QStringList fitnessColumns(const QString& runDir) { return csvWithout(runDir + QStringLiteral("/results.csv"), -1, 4); }
 
 /// Every NNNN.gen file of a run (name + lines without time_ms), in name order.
 inline QStringList generations(const QString& runDir)

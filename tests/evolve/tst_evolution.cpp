@@ -87,7 +87,7 @@ private Q_SLOTS:
         std::vector<GenerationStats> seen;
         QStringList messages;
         auto evo = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
-        QVERIFY2(evo, qPrintable(evo.error()));
+        QVERIFY2(evo, why(evo).constData());
         QCOMPARE(evo->runDirectory(), tmp.path() + u"/logs/quadratic/run_0001"_qs);
         evo->setOnGeneration([&](const GenerationStats& g) { seen.push_back(g); });
         evo->setOnLog([&](const QString& m) { messages << m; });
@@ -154,7 +154,7 @@ private Q_SLOTS:
 
         // checkpoint.json: the last generation exactly.
         auto cp = Checkpoint::load(dir);
-        QVERIFY2(cp, qPrintable(cp.error()));
+        QVERIFY2(cp, why(cp).constData());
         QCOMPARE(cp->generation, 2);
         QCOMPARE(cp->population, evo->population());
         QCOMPARE(cp->history, evo->history());
@@ -254,7 +254,7 @@ private Q_SLOTS:
             QVERIFY(h[g].maxFitness < 97.5);
         // Resuming a run that reached its target has nothing left to do.
         auto again = Evolution::resume(evo->runDirectory(), s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
-        QVERIFY2(again, qPrintable(again.error()));
+        QVERIFY2(again, why(again).constData());
         QCOMPARE(outcome(again->run()), u"target"_qs);
         QCOMPARE(again->history(), h);
     }
@@ -331,7 +331,7 @@ private Q_SLOTS:
         s.generations = 8;
         s.threads = 3;
         auto evo = Evolution::resume(dir, s, quadraticVars(), std::make_shared<QuadraticEvaluator>(500));
-        QVERIFY2(evo, qPrintable(evo.error()));
+        QVERIFY2(evo, why(evo).constData());
         QCOMPARE(evo->lastGeneration(), 3);
         QCOMPARE(readLines(dir + u"/results.csv"_qs).size(), 5); // cut back to the checkpoint
         QVERIFY(!QFile::exists(dir + u"/0005.gen"_qs));

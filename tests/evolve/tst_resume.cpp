@@ -45,13 +45,14 @@ private Q_SLOTS:
         QVERIFY(child.waitForFinished(10000));
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
         auto atKill = Checkpoint::load(runDir);
-        QVERIFY2(atKill, qPrintable(atKill.error()));
+        QVERIFY2(atKill, why(atKill).constData());
         QVERIFY2(atKill->generation < kGenerations - 1, "the child finished before it was killed");
+        qInfo("killed the child after generation %d of %d", atKill->generation, kGenerations);
 
         ExperimentFile settings = quadraticSettings(killedFolder);
         settings.generations = kGenerations;
         auto resumed = Evolution::resume(runDir, settings, quadraticVars(), std::make_shared<QuadraticEvaluator>());
-        QVERIFY2(resumed, qPrintable(resumed.error()));
+        QVERIFY2(resumed, why(resumed).constData());
         QCOMPARE(resumed->lastGeneration(), atKill->generation);
         const auto outcome = resumed->run();
         QVERIFY(outcome && *outcome == Evolution::Outcome::Finished);

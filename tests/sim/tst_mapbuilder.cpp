@@ -273,6 +273,36 @@ private Q_SLOTS:
         QCOMPARE(map->obstacles.size(), std::size_t(2));
     }
 
+    void caveExampleLoads()
+    {
+        // examples/avoid/cave.png (tools/make-cave.py): solid rock with one cave carved out of
+        // it and four pillars standing in the cave.
+        const auto map = MapBuilder::build(QStringLiteral(BEBAL_SOURCE_DIR "/examples/avoid/cave.png"), {16, 16},
+                                           {0, 0}, false);
+        QVERIFY(map);
+        QCOMPARE(map->obstacles.size(), std::size_t(6));
+        int holes = 0;
+        double rock = 0;
+        for (const Polygon& p : map->obstacles) {
+            holes += signedArea(p) < 0;
+            rock += signedArea(p);
+        }
+        QCOMPARE(holes, 1);
+        QVERIFY2(std::abs(rock - (256 - 106.0)) < 1.0, qPrintable(QString::number(rock)));
+        QVERIFY(map->edges.size() < 2000); // simplified, not one edge per pixel step
+
+        // From the main chamber's centre every direction meets rock between 1.2 and 8 m away.
+        const RayCaster caster(map->edges);
+        double nearest = 100;
+        double farthest = 0;
+        for (int k = 0; k < 360; ++k) {
+            const double d = caster.cast({-1.6, 0.6}, unit(k * std::numbers::pi / 180), 20);
+            nearest = std::min(nearest, d);
+            farthest = std::max(farthest, d);
+        }
+        QVERIFY2(nearest > 1.2 && farthest < 8, qPrintable(u"%1 %2"_qs.arg(nearest).arg(farthest)));
+    }
+
     void errorsNameTheFile()
     {
         QTemporaryDir dir;

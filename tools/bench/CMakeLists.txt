@@ -1,2 +1,6 @@
-# Benchmarks: each prints its figures and ratios; none of them is a test.
-add_subdirectory(raycast)
+# Benchmarks: small programs that print timings and ratios (tests never assert time).
+foreach(bench evolve-threads sim-throughput)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
+    add_subdirectory(${bench})
+  endif()
+endforeach()

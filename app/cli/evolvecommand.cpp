@@ -1,0 +1,249 @@
+#include "app/cli/commands.h"
+#include "app/cli/console.h"
+#include "core/control/registry.h"
+#include "core/evolve/checkpoint.h"
+#include "core/evolve/evolution.h"
+#include "core/evolve/trialevaluator.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+
+namespace bebal::cli {
+
+namespace {
+
+const char* kHelp = R"(usage: bebal evolve -e experiment.exp [--threads N] [--seed N] [--generations N]
+       bebal evolve --resume RUN_DIR [--threads N]
+
+Evolves the experiment's genes with the genetic algorithm (SPEC §8), evaluating individuals in
+parallel. Logs go to LOG_FOLDER/run_NNNN/: results.csv, NNNN.gen, run.log, best.var, and a
+checkpoint after every generation. Ctrl-C stops after the last completed generation; resume
+with --resume RUN_DIR. Results are identical for any --threads.
+  -e FILE          the experiment (.exp)
+  --threads N      worker threads (default: THREADS, else all cores)
+  --seed N         overrides SEED
+  --generations N  overrides GENERATIONS
+  --resume DIR     continue a stopped or killed run
+  --quiet          only the final summary
+exit codes: 0 finished, 1 runtime failure or stopped, 2 bad input or usage)";
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onInterrupt(int)
+{
+    g_interrupted.store(true);
+}
+
+QString bar(double fraction, int width)
+{
+    const int filled = static_cast<int>(fraction * width + 0.5);
+    return QString(filled, u'#') + QString(width - filled, u'.');
+}
+
+QString duration(double seconds)
+{
+    if (seconds < 60)
+        return QStringLiteral("%1 s").arg(seconds, 0, 'f', 1);
+    return QStringLiteral("%1 min %2 s").arg(static_cast<int>(seconds) / 60).arg(static_cast<int>(seconds) % 60);
+}
+
+} // namespace
+
+int evolveCommand(const QStringList& args)
+{
+    QString expPath, resumeDir;
+    std::optional<int> threads, generations;
+    std::optional<quint64> seed;
+    bool quiet = false;
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        auto value = [&]() -> std::optional<QString> {
+            if (i + 1 >= args.size()) {
+                err(QStringLiteral("bebal evolve: option '%1' needs a value").arg(a));
+                return std::nullopt;
+            }
+            return args[++i];
+        };
+        auto integer = [&](qlonglong min) -> std::optional<qlonglong> {
+            auto v = value();
+            if (!v)
+                return std::nullopt;
+            bool ok = false;
+            const qlonglong n = v->toLongLong(&ok);
+            if (!ok || n < min) {
+                err(QStringLiteral("bebal evolve: %1 must be a whole number ≥ %2, not '%3'").arg(a).arg(min).arg(*v));
+                return std::nullopt;
+            }
+            return n;
+        };
+        if (a == QStringLiteral("--help") || a == QStringLiteral("-h")) {
+            out(QString::fromUtf8(kHelp));
+            return kExitOk;
+        } else if (a == QStringLiteral("-e")) {
+            auto v = value();
+            if (!v) return kExitBadInput;
+            expPath = *v;
+        } else if (a == QStringLiteral("--resume")) {
+            auto v = value();
+            if (!v) return kExitBadInput;
+            resumeDir = *v;
+        } else if (a == QStringLiteral("--threads")) {
+            auto n = integer(0);
+            if (!n) return kExitBadInput;
+            threads = static_cast<int>(std::min<qlonglong>(*n, 1024));
+        } else if (a == QStringLiteral("--generations")) {
+            auto n = integer(1);
+            if (!n) return kExitBadInput;
+            generations = static_cast<int>(std::min<qlonglong>(*n, 1000000));
+        } else if (a == QStringLiteral("--seed")) {
+            auto n = integer(0);
+            if (!n) return kExitBadInput;
+            seed = static_cast<quint64>(*n);
+        } else if (a == QStringLiteral("--quiet")) {
+            quiet = true;
+        } else {
+            err(QStringLiteral("bebal evolve: unknown option '%1' (see bebal evolve --help)").arg(a));
+            return kExitBadInput;
+        }
+    }
+    if (!resumeDir.isEmpty()) {
+        auto checkpoint = Checkpoint::load(resumeDir);
+        if (!checkpoint) {
+            err(QStringLiteral("bebal evolve: cannot resume '%1': %2").arg(resumeDir, checkpoint.error()));
+            return kExitBadInput;
+        }
+        if (expPath.isEmpty())
+            expPath = checkpoint->experiment;
+    }
+    if (expPath.isEmpty()) {
+        err(QStringLiteral("bebal evolve: need -e experiment.exp or --resume RUN_DIR"));
+        err(QString::fromUtf8(kHelp));
+        return kExitBadInput;
+    }
+
+    auto loaded = loadExperiment(expPath, Registry::createDefault());
+    if (!loaded) {
+        printDiagnostics(loaded.error());
+        return kExitBadInput;
+    }
+    printDiagnostics(loaded->notices);
+    if (threads)
+        loaded->settings.threads = *threads;
+    if (generations)
+        loaded->settings.generations = *generations;
+    if (seed)
+        loaded->settings.seed = *seed;
+    auto evaluator = TrialEvaluator::create(*loaded);
+    if (!evaluator) {
+        printDiagnostics(evaluator.error());
+        return kExitBadInput;
+    }
+    auto evolution = resumeDir.isEmpty()
+                         ? Evolution::create(loaded->settings, loaded->run.variables, *evaluator)
+                         : Evolution::resume(resumeDir, loaded->settings, loaded->run.variables, *evaluator);
+    if (!evolution) {
+        err(QStringLiteral("bebal evolve: %1").arg(evolution.error()));
+        return kExitBadInput;
+    }
+    Evolution& evo = *evolution;
+    const ExperimentFile& s = loaded->settings;
+    const bool terminal = stdoutIsTerminal() && !quiet;
+    const int population = s.populationSize;
+    std::atomic<int> done{0};
+    std::mutex printing;
+    QElapsedTimer clock;
+    clock.start();
+    const int firstGeneration = evo.lastGeneration() + 1;
+    int currentGeneration = firstGeneration;
+    double lastMin = 0, lastAvg = 0, lastMax = 0;
+
+    std::signal(SIGINT, onInterrupt);
+    std::signal(SIGTERM, onInterrupt);
+    if (!quiet)
+        out(QStringLiteral("evolving %1: %2 generation(s) × %3 individual(s) × %4 trial(s), %5 thread(s), logs in %6")
+                .arg(QFileInfo(expPath).fileName()).arg(s.generations).arg(population).arg(s.trials).arg(evo.threadCount())
+                .arg(QDir::current().relativeFilePath(evo.runDirectory())));
+    auto progress = [&]() {
+        const int generationsLeft = s.generations - firstGeneration;
+        const double fraction = generationsLeft > 0
+                                    ? ((currentGeneration - firstGeneration) + done.load() / double(population)) / generationsLeft
+                                    : 1.0;
+        const double elapsed = clock.nsecsElapsed() / 1e9;
+        const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+        const QString line = QStringLiteral("\r[%1] gen %2/%3 ind %4/%5  min %6 avg %7 max %8  ETA %9  ")
+                                 .arg(bar(fraction, 24)).arg(currentGeneration + 1).arg(s.generations).arg(done.load()).arg(population)
+                                 .arg(lastMin, 0, 'f', 1).arg(lastAvg, 0, 'f', 1).arg(lastMax, 0, 'f', 1).arg(duration(eta));
+        std::fputs(line.toUtf8().constData(), stdout);
+        std::fflush(stdout);
+    };
+    evo.setOnIndividual([&](int, int, const Evaluation&) {
+        ++done;
+        if (g_interrupted.load())
+            evo.requestStop();
+        if (terminal) {
+            std::lock_guard lock(printing);
+            progress();
+        }
+    });
+    evo.setOnGeneration([&](const GenerationStats& g) {
+        lastMin = g.minFitness;
+        lastAvg = g.avgFitness;
+        lastMax = g.maxFitness;
+        currentGeneration = g.generation + 1;
+        done.store(0);
+        if (g_interrupted.load())
+            evo.requestStop();
+        std::lock_guard lock(printing);
+        if (terminal)
+            progress();
+        else if (!quiet)
+            out(QStringLiteral("generation %1/%2: min %3 avg %4 max %5 (%6 s)")
+                    .arg(g.generation + 1).arg(s.generations).arg(g.minFitness, 0, 'f', 2).arg(g.avgFitness, 0, 'f', 2)
+                    .arg(g.maxFitness, 0, 'f', 2).arg(g.timeSeconds, 0, 'f', 2));
+    });
+    evo.setOnLog([&](const QString& message) {
+        if (message.contains(QStringLiteral("failed")) && !quiet) {
+            std::lock_guard lock(printing);
+            if (terminal)
+                std::fputs("\n", stdout);
+            err(message);
+        }
+    });
+    auto outcome = evo.run();
+    if (terminal)
+        std::fputs("\n", stdout);
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    const double wall = clock.nsecsElapsed() / 1e9;
+    if (!outcome) {
+        err(QStringLiteral("bebal evolve: %1").arg(outcome.error()));
+        return kExitRuntime;
+    }
+    const BestIndividual& best = evo.best();
+    const QString runDir = QDir::current().relativeFilePath(evo.runDirectory());
+    switch (*outcome) {
+    case Evolution::Outcome::Stopped:
+        out(QStringLiteral("stopped after generation %1; continue with: bebal evolve --resume %2").arg(evo.lastGeneration() + 1).arg(runDir));
+        return kExitRuntime;
+    case Evolution::Outcome::TargetReached:
+        out(QStringLiteral("target fitness reached in generation %1").arg(evo.lastGeneration() + 1));
+        break;
+    case Evolution::Outcome::Finished:
+        break;
+    }
+    QStringList genes;
+    for (qsizetype i = 0; i < s.genes.size() && static_cast<size_t>(i) < best.genes.size(); ++i)
+        genes << QStringLiteral("%1 = %2").arg(s.genes[i]).arg(best.genes[static_cast<size_t>(i)], 0, 'g', 6);
+    out(QStringLiteral("done in %1 wall: best fitness %2 (generation %3, individual %4)")
+            .arg(duration(wall)).arg(best.fitness, 0, 'f', 2).arg(best.generation + 1).arg(best.individual));
+    out(QStringLiteral("best genes: %1").arg(genes.join(QStringLiteral(", "))));
+    out(QStringLiteral("logs: %1 (results.csv, best.var)").arg(runDir));
+    return kExitOk;
+}
+
+} // namespace bebal::cli

@@ -1,0 +1,21 @@
+#pragma once
+
+#include "core/control/custombehaviour.h"
+
+namespace bebal {
+
+/// The thesis's ApproachBlockBehaviour (§5.5), a built-in custom behaviour: steer towards the
+/// nearest green blob and slow down as it gets closer. Speed = range in mm (as Player reported
+/// it) / VAR_APPROACH_BLOCK_SPEED_COEF (m/s, at most 1), turn = (image centre − blob column) deg/s, 0 if that exceeds ±90.
+/// It is C++ because it computes its command from the blob's column and range, which the XML
+/// language (conditions + constant arguments) cannot express.
+class ApproachBlockBehaviour : public CustomBehaviour {
+public:
+    void start() override;
+    Status run(CustomContext& context, std::span<const double> args) override;
+
+private:
+    int m_coefficient = -2; ///< variable index, -2 = not looked up yet
+};
+
+} // namespace bebal

@@ -1,0 +1,183 @@
+#include "core/evolve/trialevaluator.h"
+
+#include "core/control/program.h"
+#include "core/control/registry.h"
+#include "core/experiment/fitnessexpression.h"
+#include "core/experiment/trial.h"
+#include "core/formats/nearestname.h"
+
+#include <QFile>
+#include <cmath>
+
+namespace bebal {
+
+namespace {
+
+/// Column where the value of `key` starts on its line of the .exp (1-based), for expression errors.
+int valueColumn(const QString& expPath, int line, const QString& key)
+{
+    QFile f(expPath);
+    if (line <= 0 || !f.open(QIODevice::ReadOnly | QIODevice::Text))
+        return 1;
+    const QStringList lines = QString::fromUtf8(f.readAll()).split(u'\n');
+    if (line > lines.size())
+        return 1;
+    const QString& text = lines[line - 1];
+    qsizetype i = text.indexOf(key);
+    if (i < 0)
+        return 1;
+    i += key.size();
+    while (i < text.size() && text[i].isSpace())
+        ++i;
+    return static_cast<int>(i) + 1;
+}
+
+} // namespace
+
+std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry)
+{
+    auto exp = ExperimentFile::load(expPath);
+    if (!exp)
+        return std::unexpected(exp.error());
+    LoadedExperiment e;
+    e.settings = *exp;
+    e.notices = exp->notices();
+    Diagnostics errors;
+    auto missing = [&](const QString& what) {
+        errors << makeError(expPath, 0, 0, QStringLiteral("%1 is not set").arg(what));
+    };
+    RunFiles files;
+    if (!exp->world.isEmpty())
+        files.world = exp->resolve(exp->world);
+    else if (!exp->playerConfig.isEmpty())
+        files.playerConfig = exp->resolve(exp->playerConfig);
+    else
+        missing(QStringLiteral("neither WORLD nor PLAYER_CONFIG"));
+    if (exp->behavioursFile.isEmpty())
+        missing(QStringLiteral("BEHAVIOURS-FILE (or RULES-FILE)"));
+    if (exp->varFile.isEmpty())
+        missing(QStringLiteral("VAR-FILE"));
+    if (exp->genes.isEmpty())
+        missing(QStringLiteral("GENES"));
+    if (!errors.isEmpty())
+        return std::unexpected(errors);
+    files.behaviours = exp->resolve(exp->behavioursFile);
+    files.variables = exp->resolve(exp->varFile);
+    auto run = loadRun(files, registry);
+    if (!run)
+        return std::unexpected(run.error());
+    e.run = std::move(*run);
+    e.notices << e.run.warnings;
+    errors << exp->checkGenes(e.run.variables);
+    for (const QString& gene : exp->genes)
+        e.geneVariables.push_back(e.run.setup->program->variableIndex(gene));
+    TrialSetup& setup = *e.run.setup;
+    if (exp->simIntervalSim)
+        setup.interval = *exp->simIntervalSim / 1000.0;
+    if (exp->maxSimTime)
+        setup.maxSimTime = *exp->maxSimTime;
+    if (!(setup.maxSimTime > 0))
+        errors << makeError(expPath, 0, 0, QStringLiteral("no time limit: set MAX_SIM_TIME (seconds) or the world's quit_time"));
+    // Compile the expressions once here so their errors are reported at load time.
+    QStringList names = FitnessExpression::metricNames();
+    names << setup.program->variableNames;
+    for (const QString& key : {QStringLiteral("FITNESS"), QStringLiteral("ABORT")}) {
+        const QString text = key == QStringLiteral("FITNESS") ? exp->fitness : exp->abort;
+        if (text.isEmpty())
+            continue;
+        const int line = exp->lineOf(key);
+        auto compiled = FitnessExpression::compile(text, names, expPath, line, valueColumn(expPath, line, key));
+        if (!compiled)
+            errors << compiled.error();
+    }
+    if (!errors.isEmpty())
+        return std::unexpected(errors);
+    return e;
+}
+
+std::expected<std::shared_ptr<TrialEvaluator>, Diagnostics>
+TrialEvaluator::create(const LoadedExperiment& experiment, FitnessFunction fitness, AbortFunction abort)
+{
+    std::shared_ptr<TrialEvaluator> e(new TrialEvaluator());
+    e->m_setup = experiment.run.setup;
+    e->m_geneVariables = experiment.geneVariables;
+    e->m_baseValues = experiment.run.setup->program->variableValues;
+    e->m_fitness = std::move(fitness);
+    e->m_abort = std::move(abort);
+    QStringList names = FitnessExpression::metricNames();
+    names << experiment.run.setup->program->variableNames;
+    const ExperimentFile& exp = experiment.settings;
+    if (!e->m_fitness) {
+        if (exp.fitness.isEmpty())
+            return std::unexpected(Diagnostics{makeError(exp.fileName(), 0, 0, QStringLiteral("no fitness: set FITNESS (e.g. 'FITNESS NR_OF_BLOCKS_DROPPED * 100')"))});
+        auto f = FitnessExpression::compile(exp.fitness, names, exp.fileName(), exp.lineOf(QStringLiteral("FITNESS")));
+        if (!f)
+            return std::unexpected(Diagnostics{f.error()});
+        e->m_fitnessExpression = std::make_unique<FitnessExpression>(std::move(*f));
+    }
+    if (!e->m_abort && !exp.abort.isEmpty()) {
+        auto a = FitnessExpression::compile(exp.abort, names, exp.fileName(), exp.lineOf(QStringLiteral("ABORT")));
+        if (!a)
+            return std::unexpected(Diagnostics{a.error()});
+        e->m_abortExpression = std::make_unique<FitnessExpression>(std::move(*a));
+    }
+    return e;
+}
+
+TrialEvaluator::~TrialEvaluator() = default;
+
+std::vector<double> TrialEvaluator::variablesFor(std::span<const double> genes) const
+{
+    std::vector<double> values = m_baseValues;
+    for (size_t i = 0; i < genes.size() && i < m_geneVariables.size(); ++i)
+        if (m_geneVariables[i] >= 0)
+            values[static_cast<size_t>(m_geneVariables[i])] = genes[i];
+    return values;
+}
+
+Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t seed) const
+{
+    return evaluate(genes, seed, nullptr);
+}
+
+Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metricsOut) const
+{
+    Trial trial(m_setup, variablesFor(genes), seed);
+    constexpr size_t metricCount = TrialMetrics::kCount;
+    // Each trial has its own expression instances: muparser binds values by pointer.
+    std::optional<FitnessExpression> abortExpr;
+    if (m_abortExpression)
+        abortExpr.emplace(m_abortExpression->clone());
+    std::vector<double> values(metricCount + trial.variables().size());
+    auto fill = [&](const TrialMetrics& m) {
+        m.writeValues(values.data());
+        std::copy(trial.variables().begin(), trial.variables().end(), values.begin() + static_cast<std::ptrdiff_t>(metricCount));
+    };
+    std::function<bool(const TrialMetrics&)> stop;
+    if (m_abort)
+        stop = [&](const TrialMetrics& m) { return m_abort(m, trial.variables()); };
+    else if (abortExpr)
+        stop = [&](const TrialMetrics& m) {
+            fill(m);
+            return abortExpr->holds(values);
+        };
+    const TrialMetrics m = trial.run(stop);
+    if (metricsOut)
+        *metricsOut = m;
+    Evaluation e;
+    e.simTime = m.actualRuntime;
+    if (m_fitness) {
+        e.fitness = m_fitness(m, trial.variables());
+    } else {
+        FitnessExpression f = m_fitnessExpression->clone();
+        fill(m);
+        e.fitness = f.evaluate(values);
+    }
+    if (!std::isfinite(e.fitness) || e.fitness < 0) {
+        e.failed = true;
+        e.failure = QStringLiteral("fitness is %1").arg(e.fitness);
+    }
+    return e;
+}
+
+} // namespace bebal

@@ -1,0 +1,61 @@
+#pragma once
+
+#include "core/evolve/evaluator.h"
+#include "core/experiment/setup.h"
+#include "core/formats/experimentfile.h"
+
+#include <QStringList>
+#include <expected>
+#include <functional>
+#include <memory>
+
+namespace bebal {
+
+class FitnessExpression;
+class Registry;
+
+/// C++ alternatives to the FITNESS / ABORT expressions (SPEC §7): both receive the trial's
+/// metrics and the live variable values (Program::variableNames order). Thread-safe required.
+using FitnessFunction = std::function<double(const TrialMetrics& metrics, std::span<const double> variables)>;
+using AbortFunction = std::function<bool(const TrialMetrics& metrics, std::span<const double> variables)>;
+
+/// An experiment loaded from its `.exp`: world, controller and variables validated, genes
+/// mapped to variables, FITNESS and ABORT compiled. Everything here is read-only once built.
+struct LoadedExperiment {
+    ExperimentFile settings;
+    LoadedRun run;
+    std::vector<int> geneVariables; ///< per gene: index into Program::variableNames
+    Diagnostics notices;            ///< warnings and notes for the user
+};
+
+/// Loads every file an experiment names and checks them together. File errors come with
+/// file:line:column; nothing half-loaded is returned.
+[[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry);
+
+/// Evaluates a genome by running one trial of the experiment (Evaluator for the GA).
+class TrialEvaluator : public Evaluator {
+public:
+    /// Uses the experiment's FITNESS / ABORT expressions; `fitness` / `abort`, if given, take
+    /// precedence (the C++ API). Fails if there is no fitness at all.
+    [[nodiscard]] static std::expected<std::shared_ptr<TrialEvaluator>, Diagnostics>
+    create(const LoadedExperiment& experiment, FitnessFunction fitness = {}, AbortFunction abort = {});
+    ~TrialEvaluator() override;
+
+    [[nodiscard]] Evaluation evaluate(std::span<const double> genes, std::uint64_t seed) const override;
+    /// Runs a trial and returns its metrics too (for `bebal replay`).
+    [[nodiscard]] Evaluation evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metrics) const;
+    /// The variable values a genome gives (the .var values with the genes applied).
+    [[nodiscard]] std::vector<double> variablesFor(std::span<const double> genes) const;
+
+private:
+    TrialEvaluator() = default;
+    std::shared_ptr<const TrialSetup> m_setup;
+    std::vector<int> m_geneVariables;
+    std::vector<double> m_baseValues;
+    std::unique_ptr<FitnessExpression> m_fitnessExpression; ///< prototype, cloned per trial
+    std::unique_ptr<FitnessExpression> m_abortExpression;
+    FitnessFunction m_fitness;
+    AbortFunction m_abort;
+};
+
+} // namespace bebal
