@@ -9,6 +9,11 @@ namespace bebal {
 /// it) / VAR_APPROACH_BLOCK_SPEED_COEF (m/s, at most 1), turn = (image centre − blob column) deg/s, 0 if that exceeds ±90.
 /// It is C++ because it computes its command from the blob's column and range, which the XML
 /// language (conditions + constant arguments) cannot express.
+///
+/// With arguments (colours), only blobs that have no blob of those colours within
+/// kBlobNearMetres are approached — `approach_free_block(COLOR_RED, COLOR_YELLOW)` skips blocks
+/// held by a robot (red gripper) or already in the yellow building site; if no blob qualifies
+/// it turns on the spot to look elsewhere.
 class ApproachBlockBehaviour : public CustomBehaviour {
 public:
     void start() override;

@@ -23,6 +23,7 @@ ArgSpec numberArg(const QString& name, const QString& unit, const QString& descr
 }
 
 int asInt(double v) { return static_cast<int>(std::lround(v)); }
+std::uint32_t colourOf(double v) { return static_cast<std::uint32_t>(std::llabs(std::llround(v))) & 0xFFFFFFu; }
 
 /// Threshold test on a minimum-range reading with the lazy `limit` contract of RobotIO.
 template<typename Read>
@@ -101,17 +102,30 @@ void registerBlob(Registry& r)
                         QStringLiteral("holds if the nearest blob of the colour is closer than the threshold")});
     r.registerConstant({QStringLiteral("BLOB_MIN_RANGE_GREATER_THAN"), double(kGreaterThan), QStringLiteral("BLOB_COMPARE"),
                         QStringLiteral("holds if a blob of the colour is seen and the nearest is farther than the threshold")});
+    r.registerConstant({QStringLiteral("BLOB_NOT_NEAR_COLOR"), double(kNotNear), QStringLiteral("BLOB_NEAR"),
+                        QStringLiteral("holds if a blob of the first colour is seen with no blob of the second colour within 1 m of it")});
     SensorInfo s;
     s.name = QStringLiteral("blob");
     s.aliases = {QStringLiteral("blobfinder")};
     s.description = QStringLiteral("colour camera, 60° field of view, 80×60 px, 0–8 m, occluded by walls and objects");
     const ArgSpec colour{QStringLiteral("colour"), ArgKind::Colour, QString(), QString(), QStringLiteral("0xRRGGBB or COLOR_*")};
+    const ArgSpec other{QStringLiteral("other colour"), ArgKind::Colour, QString(), QString(), QStringLiteral("0xRRGGBB or COLOR_*")};
     s.forms = {{{colour}, QStringLiteral("sees a blob of the colour")},
                {{colour, constantArg(QStringLiteral("comparison"), QStringLiteral("BLOB_COMPARE"), QStringLiteral("smaller or greater")),
                  numberArg(QStringLiteral("range"), QStringLiteral("m"), QStringLiteral("threshold"))},
-                QStringLiteral("the nearest blob of the colour compared with a threshold")}};
+                QStringLiteral("the nearest blob of the colour compared with a threshold")},
+               {{colour, constantArg(QStringLiteral("relation"), QStringLiteral("BLOB_NEAR"), QStringLiteral("BLOB_NOT_NEAR_COLOR")), other},
+                QStringLiteral("sees a blob of the colour that is not next to a blob of the other colour (e.g. a block not held by a robot)")}};
     s.evaluate = [](RobotIO& io, std::span<const double> a) {
-        const auto wanted = static_cast<std::uint32_t>(std::llabs(std::llround(a[0]))) & 0xFFFFFFu;
+        const std::uint32_t wanted = colourOf(a[0]);
+        if (a.size() == 3 && asInt(a[1]) == kNotNear) {
+            const std::uint32_t excluded = colourOf(a[2]);
+            const std::span<const Blob> blobs = io.blobs();
+            for (const Blob& b : blobs)
+                if ((b.colour & 0xFFFFFFu) == wanted && !blobNearColour(b, blobs, excluded))
+                    return true;
+            return false;
+        }
         double nearest = std::numeric_limits<double>::infinity();
         for (const Blob& b : io.blobs())
             if ((b.colour & 0xFFFFFFu) == wanted && b.range < nearest)
@@ -220,6 +234,20 @@ void registerActions(Registry& r)
 
 } // namespace
 
+bool blobNearColour(const Blob& blob, std::span<const Blob> blobs, std::uint32_t colour)
+{
+    constexpr double kDeg = 3.14159265358979323846 / 180.0;
+    const double bx = blob.range * std::cos(blob.bearing * kDeg), by = blob.range * std::sin(blob.bearing * kDeg);
+    for (const Blob& o : blobs) {
+        if ((o.colour & 0xFFFFFFu) != colour || &o == &blob)
+            continue;
+        const double ox = o.range * std::cos(o.bearing * kDeg), oy = o.range * std::sin(o.bearing * kDeg);
+        if (std::hypot(ox - bx, oy - by) < constants::kBlobNearMetres)
+            return true;
+    }
+    return false;
+}
+
 void registerBuiltins(Registry& registry)
 {
     registerSonar(registry);
@@ -232,6 +260,11 @@ void registerBuiltins(Registry& registry)
     registry.registerCustomBehaviour(QStringLiteral("approach_block"),
                                      QStringLiteral("thesis §5.5: drive to the nearest green blob, speed (m/s) = range (mm) / VAR_APPROACH_BLOCK_SPEED_COEF, at most 1"),
                                      {}, [] { return std::make_unique<ApproachBlockBehaviour>(); });
+    const ArgSpec skip1{QStringLiteral("skip near"), ArgKind::Colour, QString(), QString(), QStringLiteral("blocks next to this colour are left alone")};
+    const ArgSpec skip2{QStringLiteral("and near"), ArgKind::Colour, QString(), QString(), QStringLiteral("blocks next to this colour are left alone too")};
+    registry.registerCustomBehaviour(QStringLiteral("approach_free_block"),
+                                     QStringLiteral("like approach_block, but skips green blobs next to either colour (held by a robot, already built in)"),
+                                     {skip1, skip2}, [] { return std::make_unique<ApproachBlockBehaviour>(); });
 }
 
 } // namespace bebal

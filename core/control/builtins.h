@@ -1,5 +1,9 @@
 #pragma once
 
+#include "core/control/robotio.h"
+
+#include <span>
+
 namespace bebal {
 
 class Registry;
@@ -20,6 +24,13 @@ inline constexpr int kGripperClose = 0;
 inline constexpr int kSimTimeGreaterThan = 0;
 inline constexpr int kSimRobotInZone = 1;
 inline constexpr int kMotorStalled = 0;
+inline constexpr int kNotNear = 2;
+/// Two blobs closer than this (metres, from range and bearing) are "next to" each other.
+inline constexpr double kBlobNearMetres = 1.0;
 } // namespace constants
+
+/// True if a blob of `colour` (0xRRGGBB) lies within kBlobNearMetres of `blob` (positions from
+/// range and bearing, camera frame).
+[[nodiscard]] bool blobNearColour(const Blob& blob, std::span<const Blob> blobs, std::uint32_t colour);
 
 } // namespace bebal

@@ -109,7 +109,7 @@ private Q_SLOTS:
         QTest::newRow("wrong constraint count") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"sonar\">\n          <Constraint value=\"SONAR_DIRECTION_NW\"/>\n        </Condition>\n      </Conditions>\n"_qs))
             << QStringList{u"t.xml:6:9: sensor 'sonar' takes 3 constraints [direction, comparison, range], got 1"_qs};
         QTest::newRow("blob takes 1 or 3") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"blob\">\n          <Constraint value=\"COLOR_RED\"/>\n          <Constraint value=\"BLOB_MIN_RANGE_SMALLER_THAN\"/>\n        </Condition>\n      </Conditions>\n"_qs))
-            << QStringList{u"t.xml:6:9: sensor 'blob' takes 1 or 3 constraints [colour] or [colour, comparison, range], got 2"_qs};
+            << QStringList{u"t.xml:6:9: sensor 'blob' takes 1 or 3 constraints [colour] or [colour, comparison, range] or [colour, relation, other colour], got 2"_qs};
         QTest::newRow("unknown behaviour") << wrap(sonar("SONAR_DIRECTION_NW", "SONAR_MIN_RANGE_SMALLER_THAN", "1", "mvoe"))
             << QStringList{u"t.xml:13:9: unknown behaviour 'mvoe' (did you mean 'move'?)"_qs};
         QTest::newRow("wrong argument count") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"motor\">\n          <Constraint value=\"MOTOR_STALLED\"/>\n        </Condition>\n      </Conditions>\n      <Calls>\n        <Call behaviour=\"move\">\n          <Argument value=\"1\"/>\n        </Call>\n      </Calls>\n"_qs))
