@@ -167,7 +167,9 @@ int runCommand(const QStringList& args)
     QElapsedTimer clock;
     clock.start();
     try {
-        while (trialRun.step()) {
+        // step() returns false after the last step; that step is still logged.
+        for (bool more = true; more;) {
+            more = trialRun.step();
             for (int i = 0; i < trialRun.controllerCount(); ++i) {
                 const PriorityController& c = trialRun.controller(i);
                 const SimRobot& robot = world.robot(setup.robotOfController[static_cast<size_t>(i)]);

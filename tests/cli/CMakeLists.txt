@@ -1,0 +1,4 @@
+# Scenario tests: the real `bebal` binary on the real examples, headless.
+bebal_add_test(tst_cli SOURCES tst_cli.cpp)
+target_compile_definitions(tst_cli PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
+add_dependencies(tst_cli bebal)
