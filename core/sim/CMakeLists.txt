@@ -11,6 +11,7 @@ add_library(bebal_sim STATIC
   bodygrid.h bodygrid.cpp
   simrobot.h simrobot.cpp
   world.h world.cpp
+  snapshot.h snapshot.cpp
 )
 add_library(bebal::sim ALIAS bebal_sim)
 target_link_libraries(bebal_sim

@@ -17,27 +17,31 @@ void BodyGrid::setBounds(Vec2 min, Vec2 max)
 
 void BodyGrid::begin(int count)
 {
+    // Bodies keep their outline from the last step unless set() again (resting bodies are not
+    // re-placed); new ones start disabled.
     m_bodies.resize(static_cast<size_t>(count));
     m_stamp.resize(static_cast<size_t>(count), 0);
-    for (Body& b : m_bodies)
-        b.enabled = false;
 }
 
 void BodyGrid::set(int index, const Vec2* vertices, int vertexCount, bool enabled)
 {
     Body& b = m_bodies[static_cast<size_t>(index)];
-    b.n = std::min(vertexCount, kMaxVertices);
-    double cx = 0, cy = 0;
+    b.n = std::clamp(vertexCount, 0, kMaxVertices);
+    double cx = 0, cy = 0, twiceArea = 0;
     for (int i = 0; i < b.n; ++i) {
         b.v[i] = vertices[i];
         cx += vertices[i].x;
         cy += vertices[i].y;
+        twiceArea += vertices[i].cross(vertices[(i + 1) % b.n]);
     }
+    // castOne's clipping needs outward normals, i.e. counter-clockwise vertices.
+    if (twiceArea < 0)
+        std::reverse(b.v, b.v + b.n);
     b.centre = b.n > 0 ? Vec2{cx / b.n, cy / b.n} : Vec2{0, 0};
     double r = 0;
     for (int i = 0; i < b.n; ++i)
-        r = std::max(r, std::hypot(b.v[i].x - b.centre.x, b.v[i].y - b.centre.y));
-    b.radius = r;
+        r = std::max(r, (b.v[i] - b.centre).lengthSquared());
+    b.radius = std::sqrt(r);
     b.enabled = enabled && b.n >= 3;
 }
 
@@ -120,12 +124,37 @@ double BodyGrid::castOne(int index, Vec2 o, Vec2 d, double maxRange) const
     return tEnter;
 }
 
-double BodyGrid::cast(Vec2 o, Vec2 d, double maxRange, int ignore, int* body, const std::vector<char>* filter) const
+double BodyGrid::distance(int index, Vec2 p) const
 {
+    const Body& b = m_bodies[static_cast<size_t>(index)];
+    if (b.n == 0)
+        return std::numeric_limits<double>::infinity();
+    bool inside = b.n >= 3;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < b.n; ++i) {
+        const Vec2 a = b.v[i];
+        const Vec2 e = b.v[(i + 1) % b.n] - a;
+        const double len2 = e.lengthSquared();
+        const double s = len2 > 0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - (a + e * s)).length());
+        if (e.cross(p - a) < 0)
+            inside = false; // right of a counter-clockwise edge: outside
+    }
+    return inside ? 0.0 : best;
+}
+
+double BodyGrid::cast(Vec2 o, Vec2 d, double maxRange, int ignore, int* body, const std::vector<char>* filter, int ignoreAlso) const
+{
+    // Non-finite rays see nothing (the grid walk would index with them).
+    if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(d.x) || !std::isfinite(d.y) || !(maxRange > 0)) {
+        if (body)
+            *body = -1;
+        return maxRange > 0 ? maxRange : 0;
+    }
     double best = maxRange;
     int bestBody = -1;
     auto test = [&](int i) {
-        if (i == ignore || !m_bodies[static_cast<size_t>(i)].enabled)
+        if (i == ignore || i == ignoreAlso || !m_bodies[static_cast<size_t>(i)].enabled)
             return;
         if (filter && !(*filter)[static_cast<size_t>(i)])
             return;
@@ -142,7 +171,11 @@ double BodyGrid::cast(Vec2 o, Vec2 d, double maxRange, int ignore, int* body, co
             *body = bestBody;
         return best;
     }
-    ++m_query;
+    if (++m_query == 0) {
+        // The stamps wrapped around: forget them all, or bodies stamped 0 would be skipped.
+        std::fill(m_stamp.begin(), m_stamp.end(), 0u);
+        m_query = 1;
+    }
     for (int i : m_outside)
         test(i);
     // Amanatides–Woo walk over the cells the ray crosses, nearest first.

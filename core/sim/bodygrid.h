@@ -18,17 +18,21 @@ public:
 
     /// Sets the area covered by the grid (bodies outside it are still found, exhaustively).
     void setBounds(Vec2 min, Vec2 max);
-    /// Starts a new step with `count` bodies (all disabled until set()).
+    /// Starts a new step with `count` bodies; bodies not set() again keep their last outline
+    /// (new ones are disabled until set()).
     void begin(int count);
-    /// Sets body `index`'s outline (world frame, convex, counter-clockwise) and whether rays see it.
+    /// Sets body `index`'s outline (world frame, convex, either winding; at most kMaxVertices are
+    /// used) and whether rays see it. Outlines with fewer than three vertices are never seen.
     void set(int index, const Vec2* vertices, int vertexCount, bool enabled);
     /// Finishes the step: rebuilds the grid.
     void end();
 
-    /// Nearest body hit by the ray within maxRange, ignoring body `ignore` (-1 = none).
-    /// Returns the distance (maxRange if none) and the body in *body (-1 if none).
+    /// Nearest body hit by the unit-direction ray within maxRange, ignoring bodies `ignore` and
+    /// `ignoreAlso` (-1 = none; e.g. a robot and the block it carries). Returns the distance
+    /// (maxRange if none; 0 if the origin is inside a body) and the body in *body (-1 if none).
     /// `filter`, if given, limits the test to bodies for which filter[index] is true.
-    [[nodiscard]] double cast(Vec2 origin, Vec2 dir, double maxRange, int ignore, int* body, const std::vector<char>* filter = nullptr) const;
+    [[nodiscard]] double cast(Vec2 origin, Vec2 dir, double maxRange, int ignore, int* body, const std::vector<char>* filter = nullptr,
+                              int ignoreAlso = -1) const;
 
     /// Centre and bounding radius of a body (for quick angular tests by sensors).
     [[nodiscard]] Vec2 centre(int index) const { return m_bodies[static_cast<size_t>(index)].centre; }
@@ -37,6 +41,8 @@ public:
     [[nodiscard]] int count() const { return static_cast<int>(m_bodies.size()); }
     /// Distance from `origin` along `dir` to body `index`, or maxRange if the ray misses it.
     [[nodiscard]] double castOne(int index, Vec2 origin, Vec2 dir, double maxRange) const;
+    /// Distance from `point` to the nearest point of body `index`'s outline, 0 if inside (m).
+    [[nodiscard]] double distance(int index, Vec2 point) const;
 
 private:
     struct Body {

@@ -25,7 +25,18 @@ constexpr Named kColours[] = {
     {"royalblue", 0x4169E1}, {"lightblue", 0xADD8E6},    {"darkorange", 0xFF8C00},  {"orangered", 0xFF4500},
     {"firebrick", 0xB22222}, {"chocolate", 0xD2691E},    {"sienna", 0xA0522D},      {"darkslategray", 0x2F4F4F},
     {"dimgray", 0x696969},   {"dimgrey", 0x696969},      {"slategray", 0x708090},   {"lightgreen", 0x90EE90},
+    {"seagreen", 0x2E8B57},  {"darkolivegreen", 0x556B2F}, {"olivedrab", 0x6B8E23}, {"yellowgreen", 0x9ACD32},
+    {"springgreen", 0x00FF7F}, {"lawngreen", 0x7CFC00},  {"chartreuse", 0x7FFF00},  {"darkviolet", 0x9400D3},
+    {"hotpink", 0xFF69B4},   {"deeppink", 0xFF1493},     {"tomato", 0xFF6347},      {"goldenrod", 0xDAA520},
+    {"darkgoldenrod", 0xB8860B}, {"peru", 0xCD853F},     {"wheat", 0xF5DEB3},       {"lightyellow", 0xFFFFE0},
+    {"lightcyan", 0xE0FFFF}, {"darkcyan", 0x008B8B},     {"darkmagenta", 0x8B008B}, {"midnightblue", 0x191970},
+    {"dodgerblue", 0x1E90FF}, {"deepskyblue", 0x00BFFF}, {"cornflowerblue", 0x6495ED}, {"cadetblue", 0x5F9EA0},
+    {"aquamarine", 0x7FFFD4}, {"slateblue", 0x6A5ACD},   {"ivory", 0xFFFFF0},       {"snow", 0xFFFAFA},
+    {"lavender", 0xE6E6FA},  {"plum", 0xDDA0DD},         {"thistle", 0xD8BFD8},     {"navyblue", 0x000080},
 };
+
+/// X11's numbered shades (red1 … red4): the colour at 100, 93.2, 80.4 and 54.5 percent.
+constexpr int kShade[4] = {255, 238, 205, 139};
 
 } // namespace
 
@@ -45,6 +56,18 @@ std::optional<std::uint32_t> colourFromName(const QString& name)
                 const auto v = static_cast<std::uint32_t>((percent * 255 + 50) / 100);
                 return (v << 16) | (v << 8) | v;
             }
+            return std::nullopt;
+        }
+    }
+    // nameN, N = 1 … 4 (e.g. "green4", "orange3").
+    if (key.size() > 1 && key.back() >= u'1' && key.back() <= u'4') {
+        const int shade = kShade[key.back().unicode() - u'1'];
+        const QString base = key.left(key.size() - 1);
+        for (const Named& c : kColours) {
+            if (base != QLatin1String(c.name))
+                continue;
+            auto scale = [&](std::uint32_t v) { return (v * static_cast<std::uint32_t>(shade) + 127) / 255; };
+            return (scale((c.rgb >> 16) & 0xFF) << 16) | (scale((c.rgb >> 8) & 0xFF) << 8) | scale(c.rgb & 0xFF);
         }
     }
     return std::nullopt;

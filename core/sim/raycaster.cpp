@@ -73,7 +73,10 @@ double RayCaster::intersect(Vec2 origin, Vec2 dir, const Segment& segment)
 
 void RayCaster::build()
 {
-    if (m_segments.empty()) {
+    const auto usable = [](const Segment& s) {
+        return std::isfinite(s.a.x) && std::isfinite(s.a.y) && std::isfinite(s.b.x) && std::isfinite(s.b.y);
+    };
+    if (std::none_of(m_segments.begin(), m_segments.end(), usable)) {
         m_cellStart.assign(1, 0);
         return;
     }
@@ -81,6 +84,8 @@ void RayCaster::build()
     Vec2 hi{-kInfinity, -kInfinity};
     double longest = 0;
     for (const Segment& s : m_segments) {
+        if (!usable(s))
+            continue;
         lo = {std::min({lo.x, s.a.x, s.b.x}), std::min({lo.y, s.a.y, s.b.y})};
         hi = {std::max({hi.x, s.a.x, s.b.x}), std::max({hi.y, s.a.y, s.b.y})};
         longest = std::max(longest, (s.b - s.a).length());
@@ -131,8 +136,10 @@ void RayCaster::build()
 
     const std::size_t cellCount = std::size_t(m_columns) * std::size_t(m_rows);
     std::vector<std::int32_t> counts(cellCount, 0);
-    for (const Segment& s : m_segments)
-        forEachCell(s, [&](int cell) { ++counts[std::size_t(cell)]; });
+    for (const Segment& s : m_segments) {
+        if (usable(s))
+            forEachCell(s, [&](int cell) { ++counts[std::size_t(cell)]; });
+    }
     m_cellStart.assign(cellCount + 1, 0);
     for (std::size_t i = 0; i < cellCount; ++i)
         m_cellStart[i + 1] = m_cellStart[i] + counts[i];
@@ -140,6 +147,8 @@ void RayCaster::build()
     std::vector<std::int32_t> fill(m_cellStart.begin(), m_cellStart.end() - 1);
     for (std::size_t i = 0; i < m_segments.size(); ++i) {
         const Segment& s = m_segments[i];
+        if (!usable(s))
+            continue;
         const Item item{s.a.x, s.a.y, s.b.x - s.a.x, s.b.y - s.a.y, std::int32_t(i)};
         forEachCell(s, [&](int cell) { m_items[std::size_t(fill[std::size_t(cell)]++)] = item; });
     }
@@ -164,6 +173,8 @@ double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment) const
     if (m_items.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(d.x) || !std::isfinite(d.y))
         return maxRange;
     assert(std::abs(d.lengthSquared() - 1) < 1e-6 && "RayCaster::cast needs a unit direction");
+    if (d.lengthSquared() < 0.5)
+        return maxRange; // no direction (release builds): nothing is hit
 
     const double dx = std::abs(d.x) < kTinyComponent ? 0.0 : d.x;
     const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;

@@ -15,19 +15,23 @@ namespace bebal {
 /// flat array. A ray walks the cells in order (Amanatides–Woo) and stops at the first cell that
 /// starts beyond the best hit. Results equal a brute-force test of every segment.
 ///
-/// Segments are two-sided and have no thickness. A ray whose origin lies on a segment hits it at
-/// distance 0; a ray running along a segment hits it where it first touches it. Immutable after
+/// Segments are two-sided and have no thickness; a ray passing within 1e-9 m of a segment touches
+/// it. A ray whose origin lies on a segment hits it at distance 0; a ray running along a segment
+/// hits it where it first touches it. Immutable after
 /// construction: every const member is safe to call from any number of threads at once.
 class RayCaster {
 public:
-    /// Builds the grid over all segments. `cellSize` is the grid pitch in metres (> 0; it grows
-    /// when the grid would exceed about a million cells). An empty list is allowed: every cast
-    /// then returns maxRange.
+    /// Builds the grid over all segments. `cellSize` is the grid pitch in metres (> 0, else the
+    /// default; it grows when the grid would exceed about a million cells). An empty list is
+    /// allowed: every cast then returns maxRange. Segments with a non-finite coordinate keep
+    /// their index but are never hit.
     explicit RayCaster(std::vector<Segment> segments, double cellSize = kDefaultCellSize);
 
     /// Distance in metres along the ray from `origin` in unit direction `dir` to the nearest
-    /// segment, or `maxRange` if none is within [0, maxRange]. Never negative, never NaN:
-    /// non-finite inputs count as no hit, maxRange ≤ 0 (or NaN) gives 0. Never allocates.
+    /// segment, or `maxRange` if none is within [0, maxRange] (maxRange may be infinite). Never
+    /// negative, never NaN: a non-finite origin or direction, or a zero direction, hits nothing;
+    /// maxRange ≤ 0 (or NaN) gives 0. Never allocates. A segment in several cells may be tested
+    /// more than once per cast; that is cheaper than remembering which were.
     [[nodiscard]] double cast(Vec2 origin, Vec2 dir, double maxRange) const;
     /// Same, also storing the index (into segments()) of the segment hit in `*segment`, or -1 if
     /// none; of several segments hit at the same distance, the lowest index. `segment` may be null.
@@ -35,14 +39,15 @@ public:
 
     /// The segments, in the order given to the constructor.
     [[nodiscard]] const std::vector<Segment>& segments() const { return m_segments; }
-    /// The segments' extent (all-zero when there are none).
+    /// The extent of the (finite) segments; all-zero when there are none.
     [[nodiscard]] Bounds bounds() const { return m_bounds; }
     /// Lower-left corner of grid cell (0, 0), just outside bounds().
     [[nodiscard]] Vec2 gridOrigin() const { return m_gridMin; }
     /// Grid pitch actually used, in metres.
     [[nodiscard]] double cellSize() const { return m_cellSize; }
-    /// Grid cells along x and y (0 when there are no segments).
+    /// Grid cells along x (0 when there are no segments).
     [[nodiscard]] int columns() const { return m_columns; }
+    /// Grid cells along y (0 when there are no segments).
     [[nodiscard]] int rows() const { return m_rows; }
 
     /// Default grid pitch (m).

@@ -44,8 +44,20 @@ const QSet<QString>& cosmeticProperties()
         QStringLiteral("show_footprints"), QStringLiteral("show_grid"), QStringLiteral("show_status"), QStringLiteral("show_trailarrows"),
         QStringLiteral("show_trailrise"), QStringLiteral("show_trailfast"), QStringLiteral("show_occupancy"), QStringLiteral("show_tree"),
         QStringLiteral("pcam_on"), QStringLiteral("screenshots"), QStringLiteral("rotate"), QStringLiteral("ranger"), QStringLiteral("color_range"),
+        QStringLiteral("polygons"), QStringLiteral("polygon"), QStringLiteral("spose"),
     };
     return names;
+}
+
+/// True for a `block ( points N point[i] … )` outline child. A world may redefine `block`
+/// (Stage's own simple.world says `define block model`); an outline written after that still
+/// counts when it has `points` and no size of its own.
+bool isOutline(const WorldEntity& e)
+{
+    if (e.baseType() == QStringLiteral("block"))
+        return true;
+    return e.type == QStringLiteral("block") && e.typeChain.size() <= 2 && e.has(QStringLiteral("points"))
+        && !e.has(QStringLiteral("pose"));
 }
 
 /// Warnings collected while building, deduplicated by position (inherited properties repeat).
@@ -108,10 +120,12 @@ private:
     {
         m_scene.size = Vec2{num(root, QStringLiteral("size"), 0, 24), num(root, QStringLiteral("size"), 1, 24)};
         const double intervalSim = num(root, QStringLiteral("interval_sim"), 0, 100);
-        if (!(intervalSim > 0) || intervalSim > 10000)
+        // The world steps 1 ms … 1 s at a time (World::setInterval).
+        if (!(intervalSim >= 1) || intervalSim > 1000)
             if (const WorldProperty* p = root.property(QStringLiteral("interval_sim")))
-                m_errors << makeError(p->file, p->line, p->column, QStringLiteral("interval_sim must be between 0 and 10000 ms"));
-        m_scene.intervalSim = std::clamp(intervalSim, 1.0, 10000.0) / 1000.0;
+                m_errors << makeError(p->file, p->line, p->column,
+                                      QStringLiteral("interval_sim must be between 1 and 1000 ms per step, got %1").arg(intervalSim));
+        m_scene.intervalSim = std::clamp(intervalSim, 1.0, 1000.0) / 1000.0;
         m_scene.intervalReal = std::max(0.0, num(root, QStringLiteral("interval_real"), 0, intervalSim)) / 1000.0;
         m_scene.quitTime = std::max(0.0, num(root, QStringLiteral("quit_time"), 0, 0));
         warnUnused(root, {QStringLiteral("size"), QStringLiteral("interval_sim"), QStringLiteral("interval_real"), QStringLiteral("quit_time"),
@@ -143,52 +157,84 @@ private:
         const WorldProperty* p = e.property(QStringLiteral("color"));
         if (!p || p->values.isEmpty())
             return fallback;
-        const QString name = p->values.front().text;
-        if (auto rgb = colourFromName(name))
+        const WorldToken& value = p->values.front();
+        if (auto rgb = colourFromName(value.text))
             return *rgb;
-        warn(p->file, p->line, p->column, QStringLiteral("unknown colour '%1'%2: using grey").arg(name, didYouMean(name, colourNames())));
+        warn(value.file, value.line, value.column, QStringLiteral("unknown colour '%1'%2: using grey").arg(value.text, didYouMean(value.text, colourNames())));
         return 0xBEBEBE;
     }
 
-    /// The model's outline: its `block` polygons scaled to `sz` (Stage semantics), or a box.
+    /// Reads `count` points named `prefix` + "point[i]" from `e` (a Stage 4 block or a Stage 2
+    /// model's polygon); an error at `e` if one is missing.
+    Polygon readPoints(const WorldEntity& e, const QString& prefix, int count, const QString& what)
+    {
+        Polygon poly;
+        for (int i = 0; i < count && i < 1000; ++i) {
+            const QString key = QStringLiteral("%1point[%2]").arg(prefix).arg(i);
+            if (!e.has(key)) {
+                // A block is its own entity; a Stage 2 polygon is a group of its model's properties.
+                const WorldProperty* at = prefix.isEmpty() ? nullptr : e.property(prefix + QStringLiteral("points"));
+                const QString message = QStringLiteral("%1 declares %2 points but %3 is missing").arg(what).arg(count).arg(key);
+                m_errors << (at ? makeError(at->file, at->line, at->column, message) : makeError(e.file, e.line, e.column, message));
+                break;
+            }
+            poly.points.push_back(Vec2{num(e, key, 0, 0), num(e, key, 1, 0)});
+        }
+        return poly;
+    }
+
+    /// The model's outline: its Stage 4 `block` polygons or Stage 2 `polygon[i]` lists scaled
+    /// to `sz` (the union of them fills the size, centred), or a box of `sz`; then moved by the
+    /// model's `origin` (Stage: where the body's centre lies relative to its pose). Counter-clockwise.
     std::vector<Polygon> outline(const WorldEntity& e, Vec2 sz)
     {
         std::vector<Polygon> polygons;
         for (const WorldEntity& child : e.children) {
-            if (child.baseType() != QStringLiteral("block"))
+            if (!isOutline(child))
                 continue;
-            const int n = static_cast<int>(num(child, QStringLiteral("points"), 0, 0));
-            Polygon poly;
-            for (int i = 0; i < n && i < 1000; ++i) {
-                const QString key = QStringLiteral("point[%1]").arg(i);
-                if (!child.has(key)) {
-                    error(child, QStringLiteral("block declares %1 points but point[%2] is missing").arg(n).arg(i));
-                    break;
-                }
-                poly.points.push_back(Vec2{num(child, key, 0, 0), num(child, key, 1, 0)});
-            }
+            Polygon poly = readPoints(child, QString(), static_cast<int>(num(child, QStringLiteral("points"), 0, 0)), QStringLiteral("block"));
             if (poly.points.size() >= 3)
                 polygons.push_back(std::move(poly));
+        }
+        if (polygons.empty() && e.has(QStringLiteral("polygons"))) {
+            const int count = static_cast<int>(num(e, QStringLiteral("polygons"), 0, 0));
+            for (int k = 0; k < count && k < 1000; ++k) {
+                const QString prefix = QStringLiteral("polygon[%1].").arg(k);
+                const int n = static_cast<int>(num(e, prefix + QStringLiteral("points"), 0, 0));
+                Polygon poly = readPoints(e, prefix, n, QStringLiteral("polygon[%1]").arg(k));
+                if (poly.points.size() >= 3)
+                    polygons.push_back(std::move(poly));
+            }
         }
         if (polygons.empty()) {
             const double hx = sz.x / 2, hy = sz.y / 2;
             polygons.push_back(Polygon{{Vec2{-hx, -hy}, Vec2{hx, -hy}, Vec2{hx, hy}, Vec2{-hx, hy}}});
-            return polygons;
+        } else {
+            // Stage scales the union of a model's blocks to fill its size, centred on its origin.
+            double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
+            for (const Polygon& poly : polygons)
+                for (const Vec2& p : poly.points) {
+                    minX = std::min(minX, p.x);
+                    maxX = std::max(maxX, p.x);
+                    minY = std::min(minY, p.y);
+                    maxY = std::max(maxY, p.y);
+                }
+            const double sx = maxX > minX ? sz.x / (maxX - minX) : 1;
+            const double sy = maxY > minY ? sz.y / (maxY - minY) : 1;
+            for (Polygon& poly : polygons)
+                for (Vec2& p : poly.points)
+                    p = Vec2{(p.x - minX) * sx - sz.x / 2, (p.y - minY) * sy - sz.y / 2};
         }
-        // Stage scales the union of a model's blocks to fill its size, centred on its origin.
-        double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
-        for (const Polygon& poly : polygons)
-            for (const Vec2& p : poly.points) {
-                minX = std::min(minX, p.x);
-                maxX = std::max(maxX, p.x);
-                minY = std::min(minY, p.y);
-                maxY = std::max(maxY, p.y);
-            }
-        const double sx = maxX > minX ? sz.x / (maxX - minX) : 1;
-        const double sy = maxY > minY ? sz.y / (maxY - minY) : 1;
+        if (e.has(QStringLiteral("origin"))) {
+            const WorldProperty* o = e.property(QStringLiteral("origin"));
+            const int angleIndex = o->values.size() >= 4 ? 3 : 2;
+            const Vec2 shift{num(e, QStringLiteral("origin"), 0, 0), num(e, QStringLiteral("origin"), 1, 0)};
+            const double turn = num(e, QStringLiteral("origin"), angleIndex, 0) * kDeg;
+            for (Polygon& poly : polygons)
+                for (Vec2& p : poly.points)
+                    p = toWorld(p, shift, turn);
+        }
         for (Polygon& poly : polygons) {
-            for (Vec2& p : poly.points)
-                p = Vec2{(p.x - minX) * sx - sz.x / 2, (p.y - minY) * sy - sz.y / 2};
             double area = 0;
             for (size_t i = 0; i < poly.points.size(); ++i) {
                 const Vec2& a = poly.points[i];
@@ -280,7 +326,7 @@ private:
             m_scene.zones << z;
             return;
         }
-        if (base == QStringLiteral("block"))
+        if (isOutline(e))
             return; // handled by its parent's outline
         if (base == QStringLiteral("model") || base == QStringLiteral("map") || base == QStringLiteral("floorplan")) {
             readModel(e, pos, heading);
@@ -300,23 +346,27 @@ private:
         const bool isMap = !bitmap->isEmpty();
         if (isMap) {
             // A floorplan is always a wall, whatever its obstacle_return says (Stage's map.inc sets 0).
-            const QString path = QDir(QFileInfo(e.file).absolutePath()).filePath(*bitmap);
+            const WorldProperty* p = e.property(QStringLiteral("bitmap"));
+            const QString path = bitmapPath(*bitmap, p ? p->file : e.file);
             const bool boundary = num(e, QStringLiteral("boundary"), 0, 0) != 0;
             auto map = MapBuilder::build(path, sz, pos, boundary);
             if (!map) {
-                const WorldProperty* p = e.property(QStringLiteral("bitmap"));
                 m_errors << makeError(p ? p->file : e.file, p ? p->line : e.line, p ? p->column : e.column, map.error());
                 return;
             }
+            // MapBuilder centres the image at the pose; a turned pose turns the map about it.
+            auto turn = [&](Vec2 v) { return heading == 0 ? v : toWorld(v - pos, pos, heading); };
             for (const Segment& s : map->edges)
-                m_scene.walls.push_back(s);
-            for (const Polygon& poly : map->obstacles)
-                m_scene.wallPolygons.push_back(poly);
+                m_scene.walls.push_back(Segment{turn(s.a), turn(s.b)});
+            for (Polygon poly : map->obstacles) {
+                for (Vec2& v : poly.points)
+                    v = turn(v);
+                m_scene.wallPolygons.push_back(std::move(poly));
+            }
         }
         const bool movable = num(e, QStringLiteral("gripper_return"), 0, 0) != 0;
         const bool obstacle = num(e, QStringLiteral("obstacle_return"), 0, 1) != 0;
-        const bool hasBlocks = std::any_of(e.children.begin(), e.children.end(),
-                                           [](const WorldEntity& c) { return c.baseType() == QStringLiteral("block"); });
+        const bool hasBlocks = std::any_of(e.children.begin(), e.children.end(), isOutline) || e.has(QStringLiteral("polygons"));
         if (movable) {
             ObjectSpec o;
             o.name = nameOf(e, QStringLiteral("object"), static_cast<int>(m_scene.objects.size()));
@@ -337,6 +387,19 @@ private:
         warnUnused(e, {});
         for (const WorldEntity& child : e.children)
             readEntity(child, pos, heading);
+    }
+
+    /// A bitmap named in `writtenIn`: relative to that file's folder (an include's bitmap sits
+    /// beside it), else, as Stage resolves it, relative to the main world file's folder.
+    QString bitmapPath(const QString& bitmap, const QString& writtenIn) const
+    {
+        if (QFileInfo(bitmap).isAbsolute())
+            return bitmap;
+        const QString beside = QDir(QFileInfo(writtenIn).absolutePath()).filePath(bitmap);
+        if (QFileInfo::exists(beside))
+            return beside;
+        const QString fromWorld = QDir(QFileInfo(m_world.fileName()).absolutePath()).filePath(bitmap);
+        return QFileInfo::exists(fromWorld) ? fromWorld : beside;
     }
 
     static int sonarGroupOf(double angleDeg)
@@ -434,7 +497,7 @@ private:
                 r.camera.present = true;
                 r.camera.origin = p;
                 r.camera.heading = h;
-                r.camera.range = std::max(0.01, num(d, QStringLiteral("range"), 0, 8));
+                r.camera.range = std::max(0.01, num(d, QStringLiteral("range"), 0, num(d, QStringLiteral("range_max"), 0, 8)));
                 r.camera.fov = std::clamp(num(d, QStringLiteral("fov"), 0, 60), 1.0, 360.0) * kDeg;
                 r.camera.width = std::clamp(static_cast<int>(num(d, QStringLiteral("image"), 0, 80)), 2, 4096);
                 r.camera.height = std::clamp(static_cast<int>(num(d, QStringLiteral("image"), 1, 60)), 2, 4096);
@@ -453,7 +516,7 @@ private:
                 r.gripper.reach = std::max(0.05, gsz.x);
                 r.gripper.width = std::max(0.05, gsz.y);
                 r.gripper.colour = colour(d, 0xFF0000);
-            } else if (base == QStringLiteral("block")) {
+            } else if (isOutline(d) || base == QStringLiteral("block")) {
                 continue;
             } else if (base == QStringLiteral("model") || base == QStringLiteral("position")) {
                 readDevices(d, p, h, r);

@@ -16,40 +16,75 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSectorEdge = 30.0 * std::numbers::pi / 180.0;
 
-double finiteOr(double v, double fallback) { return std::isfinite(v) ? v : fallback; }
+/// `v` clamped to [lo, hi]; NaN gives `fallback` (infinities clamp to the bounds).
+double clampOr(double v, double lo, double hi, double fallback) { return std::isnan(v) ? fallback : std::clamp(v, lo, hi); }
 
-int laserSectorOf(double angle)
-{
-    if (angle > kSectorEdge)
-        return static_cast<int>(LaserSector::Left);
-    if (angle < -kSectorEdge)
-        return static_cast<int>(LaserSector::Right);
-    return static_cast<int>(LaserSector::Front);
-}
+/// Box2D keeps the angle as a float that grows with every turn; beyond this it is wrapped.
+constexpr double kWrapAngle = 8 * std::numbers::pi;
 
 } // namespace
 
 SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* body, std::uint64_t noiseSeed)
     : m_world(world), m_index(index), m_spec(spec), m_body(body), m_noise(noiseSeed)
 {
+    // A scene built by hand may hold anything: keep the drive and the devices within sane limits.
+    m_spec.maxSpeed = clampOr(m_spec.maxSpeed, 0, 100, 1);
+    m_spec.maxTurn = clampOr(m_spec.maxTurn, 0, 100, 100 * std::numbers::pi / 180);
+    m_spec.acceleration = clampOr(m_spec.acceleration, 0, 1e4, 2);
+    m_spec.turnAcceleration = clampOr(m_spec.turnAcceleration, 0, 1e5, 8);
+    m_spec.sonar.maxRange = clampOr(m_spec.sonar.maxRange, 0, 1e4, 5);
+    m_spec.sonar.minRange = clampOr(m_spec.sonar.minRange, 0, m_spec.sonar.maxRange, 0);
+    m_spec.sonar.noise = clampOr(m_spec.sonar.noise, 0, 1e3, 0);
+    m_spec.laser.maxRange = clampOr(m_spec.laser.maxRange, 0, 1e4, 8);
+    m_spec.laser.minRange = clampOr(m_spec.laser.minRange, 0, m_spec.laser.maxRange, 0);
+    m_spec.laser.noise = clampOr(m_spec.laser.noise, 0, 1e3, 0);
+    m_spec.laser.fov = clampOr(m_spec.laser.fov, 0, 2 * std::numbers::pi, std::numbers::pi);
+    m_spec.laser.samples = std::clamp(m_spec.laser.samples, 1, 100000);
+    m_spec.camera.fov = clampOr(m_spec.camera.fov, 1e-3, 2 * std::numbers::pi, std::numbers::pi / 3);
+    m_spec.camera.width = std::clamp(m_spec.camera.width, 1, 100000);
+    m_spec.camera.height = std::clamp(m_spec.camera.height, 1, 100000);
     m_position = spec.position;
     m_lastPosition = spec.position;
     m_heading = spec.heading;
+    m_cos = std::cos(m_heading);
+    m_sin = std::sin(m_heading);
     const size_t sonarCount = spec.sonar.beams.size();
     m_sonarValue.assign(sonarCount, 0);
     m_sonarLimit.assign(sonarCount, -1);
     m_sonarGroups.resize(9);
     for (size_t i = 0; i < sonarCount; ++i) {
-        m_sonarGroups[static_cast<size_t>(spec.sonar.groups[i])].push_back(static_cast<int>(i));
+        // A beam without a valid group still belongs to ALL.
+        const int group = i < spec.sonar.groups.size() ? spec.sonar.groups[i] : -1;
+        if (group >= 0 && group < static_cast<int>(SonarGroup::All))
+            m_sonarGroups[static_cast<size_t>(group)].push_back(static_cast<int>(i));
         m_sonarGroups[static_cast<size_t>(SonarGroup::All)].push_back(static_cast<int>(i));
     }
-    if (spec.laser.present) {
-        const LaserSpec& l = spec.laser;
+    if (m_spec.laser.present) {
+        const LaserSpec& l = m_spec.laser;
         for (int i = 0; i < l.samples; ++i) {
-            const double a = l.heading - l.fov / 2 + l.fov * i / (l.samples - 1);
+            const double a = l.samples > 1 ? l.heading - l.fov / 2 + l.fov * i / (l.samples - 1) : l.heading;
             m_laserBeams.push_back(Beam{l.origin, a});
         }
     }
+    for (const Beam& b : spec.sonar.beams)
+        m_sonarDir.push_back(Vec2{std::cos(b.angle), std::sin(b.angle)});
+    for (const Beam& b : m_laserBeams)
+        m_laserDir.push_back(Vec2{std::cos(b.angle), std::sin(b.angle)});
+    // Sector index ranges [first, last) over the angle-sorted beams. Sectors split the scan
+    // (robotio.h: Front = its middle 60°), so a laser mounted turned keeps them relative to itself.
+    const int n = static_cast<int>(m_laserBeams.size());
+    auto firstAbove = [&](double angle) {
+        int k = 0;
+        while (k < n && m_laserBeams[static_cast<size_t>(k)].angle <= angle)
+            ++k;
+        return k;
+    };
+    const double centre = m_spec.laser.heading;
+    const int rightEnd = firstAbove(centre - kSectorEdge - 1e-12), frontEnd = firstAbove(centre + kSectorEdge);
+    m_laserSectors[static_cast<size_t>(LaserSector::Front)] = {rightEnd, frontEnd};
+    m_laserSectors[static_cast<size_t>(LaserSector::Left)] = {frontEnd, n};
+    m_laserSectors[static_cast<size_t>(LaserSector::Right)] = {0, rightEnd};
+    m_laserSectors[static_cast<size_t>(LaserSector::All)] = {0, n};
     m_laserValue.assign(m_laserBeams.size(), 0);
     m_laserLimit.assign(m_laserBeams.size(), -1);
     m_laserRobot.assign(m_laserBeams.size(), 0);
@@ -58,7 +93,7 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
 
 Vec2 SimRobot::toWorld(Vec2 p) const
 {
-    const double c = std::cos(m_heading), s = std::sin(m_heading);
+    const double c = m_cos, s = m_sin;
     return Vec2{m_position.x + c * p.x - s * p.y, m_position.y + s * p.x + c * p.y};
 }
 
@@ -81,11 +116,11 @@ void SimRobot::invalidate()
     m_blobsValid = false;
 }
 
-double SimRobot::castBeam(const Beam& beam, double maxRange, double limit, bool* robotHit)
+double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double maxRange, double limit, bool* robotHit)
 {
+    // The heading's sine and cosine are computed once per step; beam directions are rotated, not re-derived.
     const Vec2 origin = toWorld(beam.origin);
-    const double a = m_heading + beam.angle;
-    const Vec2 dir{std::cos(a), std::sin(a)};
+    const Vec2 dir{m_cos * localDir.x - m_sin * localDir.y, m_sin * localDir.x + m_cos * localDir.y};
     const RayHit hit = m_world.cast(origin, dir, std::min(limit, maxRange), m_index);
     if (robotHit)
         *robotHit = hit.robot >= 0;
@@ -97,7 +132,9 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
     const SonarSpec& s = m_spec.sonar;
     if (!s.present)
         return kInf;
-    const auto& beams = m_sonarGroups[static_cast<size_t>(group)];
+    if (std::isnan(limit))
+        limit = kInf; // no threshold: the exact minimum
+    const auto& beams = m_sonarGroups[std::clamp<size_t>(static_cast<size_t>(group), 0, m_sonarGroups.size() - 1)];
     // Noise can move a reading across the threshold: cast a little further than asked.
     const double margin = 4 * s.noise;
     double best = kInf;
@@ -105,67 +142,90 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
         const size_t k = static_cast<size_t>(i);
         const bool exact = m_sonarLimit[k] >= 0 && (m_sonarValue[k] < m_sonarLimit[k] || m_sonarLimit[k] == kInf);
         if (!exact && m_sonarLimit[k] < limit) {
-            const double castTo = limit + margin >= s.maxRange ? s.maxRange : limit + margin;
-            double d = castBeam(s.beams[k], s.maxRange, castTo, nullptr);
+            // One ulp further than asked: a GREATER_THAN test asks just past the threshold that a
+            // SMALLER_THAN test on the same beams asked for, and then finds the beam cached.
+            const double reach = std::nextafter(limit + margin, kInf);
+            const double castTo = reach >= s.maxRange ? s.maxRange : reach;
+            double d = castBeam(s.beams[k], m_sonarDir[k], s.maxRange, castTo, nullptr);
             if (s.noise > 0)
                 d = std::clamp(d + s.noise * m_noise.gaussian(), s.minRange, s.maxRange);
             m_sonarValue[k] = std::max(d, s.minRange);
             m_sonarLimit[k] = castTo >= s.maxRange ? kInf : castTo;
         }
         const double v = m_sonarValue[k];
-        if (v < limit)
+        // A finite limit asks "anything closer?": the first beam below it answers. +infinity
+        // asks for the exact minimum, so every beam counts.
+        if (v < limit && limit < kInf)
             return v;
         best = std::min(best, v);
     }
     return limit == kInf ? best : std::max(limit, best);
 }
 
+double SimRobot::laserBeam(size_t k, double limit)
+{
+    const LaserSpec& l = m_spec.laser;
+    const bool exact = m_laserLimit[k] >= 0 && (m_laserValue[k] < m_laserLimit[k] || m_laserLimit[k] == kInf);
+    if (!exact && m_laserLimit[k] < limit) {
+        const double reach = std::nextafter(limit + 4 * l.noise, kInf); // see sonarMin
+        const double castTo = reach >= l.maxRange ? l.maxRange : reach;
+        bool robot = false;
+        double d = castBeam(m_laserBeams[k], m_laserDir[k], l.maxRange, castTo, &robot);
+        if (l.noise > 0)
+            d = std::clamp(d + l.noise * m_noise.gaussian(), l.minRange, l.maxRange);
+        m_laserValue[k] = std::max(d, l.minRange);
+        m_laserLimit[k] = castTo >= l.maxRange ? kInf : castTo;
+        m_laserRobot[k] = robot ? 1 : 0;
+    }
+    return m_laserValue[k];
+}
+
 double SimRobot::laserMin(LaserSector sector, double limit, bool robotsOnly)
 {
     const LaserSpec& l = m_spec.laser;
-    if (!l.present)
+    if (!l.present || m_laserBeams.empty())
         return kInf;
-    const int wanted = static_cast<int>(sector);
-    const double margin = 4 * l.noise;
+    if (std::isnan(limit))
+        limit = kInf; // no threshold: the exact minimum
+    // Beams are sorted by angle: each sector is a contiguous index range.
+    const auto [first, last] = m_laserSectors[std::clamp<size_t>(static_cast<size_t>(sector), 0, m_laserSectors.size() - 1)];
     double best = kInf;
-    for (size_t k = 0; k < m_laserBeams.size(); ++k) {
-        const double angle = m_laserBeams[k].angle;
-        if (sector != LaserSector::All && laserSectorOf(angle) != wanted)
-            continue;
-        if (robotsOnly) {
-            // Only beams pointing at another robot within reach need casting.
-            const Vec2 origin = toWorld(m_laserBeams[k].origin);
-            const double a = m_heading + angle;
-            const Vec2 dir{std::cos(a), std::sin(a)};
-            bool aimed = false;
-            for (int r = 0; r < m_world.robotCount() && !aimed; ++r) {
-                if (r == m_index)
-                    continue;
-                const BodyGrid& bodies = m_world.bodies();
-                const Vec2 c = bodies.centre(r);
-                const double dx = c.x - origin.x, dy = c.y - origin.y;
-                const double along = dx * dir.x + dy * dir.y;
-                const double perp = std::abs(dx * dir.y - dy * dir.x);
-                aimed = perp <= bodies.radius(r) && along > -bodies.radius(r) && along - bodies.radius(r) < std::min(limit, l.maxRange);
-            }
-            if (!aimed)
+    if (robotsOnly) {
+        // Only beams that point at another robot within reach are cast (bright returns).
+        const Vec2 origin = toWorld(l.origin);
+        const double heading = m_heading;
+        const double step = l.samples > 1 ? l.fov / (l.samples - 1) : 2 * std::numbers::pi;
+        const double start = l.heading - l.fov / 2;
+        const BodyGrid& bodies = m_world.bodies();
+        const double reach = std::min(limit, l.maxRange);
+        for (int r = 0; r < m_world.robotCount(); ++r) {
+            if (r == m_index)
                 continue;
+            const Vec2 c = bodies.centre(r);
+            const double radius = bodies.radius(r);
+            const double dx = c.x - origin.x, dy = c.y - origin.y;
+            const double dist = std::hypot(dx, dy);
+            if (dist - radius >= reach)
+                continue;
+            // Relative to the robot, wrapped around the scan's centre (a laser may face backwards).
+            const double bearing = l.heading + std::remainder(std::atan2(dy, dx) - heading - l.heading, 2 * std::numbers::pi);
+            const double half = dist > radius ? std::asin(radius / dist) : std::numbers::pi;
+            const int k0 = std::max(first, static_cast<int>(std::floor((bearing - half - start) / step)));
+            const int k1 = std::min(last - 1, static_cast<int>(std::ceil((bearing + half - start) / step)));
+            for (int k = k0; k <= k1; ++k) {
+                const double v = laserBeam(static_cast<size_t>(k), limit);
+                if (!m_laserRobot[static_cast<size_t>(k)])
+                    continue;
+                if (v < limit && limit < kInf)
+                    return v;
+                best = std::min(best, v);
+            }
         }
-        const bool exact = m_laserLimit[k] >= 0 && (m_laserValue[k] < m_laserLimit[k] || m_laserLimit[k] == kInf);
-        if (!exact && m_laserLimit[k] < limit) {
-            const double castTo = limit + margin >= l.maxRange ? l.maxRange : limit + margin;
-            bool robot = false;
-            double d = castBeam(m_laserBeams[k], l.maxRange, castTo, &robot);
-            if (l.noise > 0)
-                d = std::clamp(d + l.noise * m_noise.gaussian(), l.minRange, l.maxRange);
-            m_laserValue[k] = std::max(d, l.minRange);
-            m_laserLimit[k] = castTo >= l.maxRange ? kInf : castTo;
-            m_laserRobot[k] = robot ? 1 : 0;
-        }
-        if (robotsOnly && !m_laserRobot[k])
-            continue;
-        const double v = m_laserValue[k];
-        if (v < limit)
+        return limit == kInf ? best : std::max(limit, best);
+    }
+    for (int k = first; k < last; ++k) {
+        const double v = laserBeam(static_cast<size_t>(k), limit);
+        if (v < limit && limit < kInf)
             return v;
         best = std::min(best, v);
     }
@@ -207,31 +267,47 @@ void SimRobot::computeBlobs()
     const Vec2 origin = toWorld(cam.origin);
     const double heading = m_heading + cam.heading;
     const double half = cam.fov / 2;
+    const double camCos = std::cos(heading), camSin = std::sin(heading);
+    const double halfCos = std::cos(half), halfSin = std::sin(half);
     auto wanted = [&](std::uint32_t colour) {
         return cam.colours.empty() || std::find(cam.colours.begin(), cam.colours.end(), colour) != cam.colours.end();
     };
-    // Considers a target (centre, radius, colour); `body` is its BodyGrid index or -1.
-    auto consider = [&](Vec2 target, double radius, std::uint32_t colour, int body) {
+    const BodyGrid& bodies = m_world.bodies();
+    // Considers a target (centre, radius, colour). `body` is the BodyGrid index whose outline
+    // gives the range (its nearest point), or -1 for the circle of `radius`; `also` is another
+    // body that does not hide it (-1 = none).
+    auto consider = [&](Vec2 target, double radius, std::uint32_t colour, int body, int clear, int also) {
         if (!wanted(colour))
             return;
         const double dx = target.x - origin.x, dy = target.y - origin.y;
-        const double dist = std::hypot(dx, dy);
-        const double range = std::max(0.0, dist - radius);
+        const double dist = std::sqrt(dx * dx + dy * dy);
+        // Cheap rejections first (no trigonometry): out of range, or the target's circle lies
+        // wholly outside the field-of-view wedge (beyond either edge line through the camera).
+        if (dist - radius > cam.range)
+            return;
+        if (cam.fov < std::numbers::pi) {
+            const double lx = dx * camCos + dy * camSin, ly = -dx * camSin + dy * camCos;
+            if (lx < -radius || lx * halfSin - ly * halfCos < -radius || lx * halfSin + ly * halfCos < -radius)
+                return;
+        }
+        const double range = body >= 0 ? bodies.distance(body, origin) : std::max(0.0, dist - radius);
         if (range > cam.range)
             return;
-        const double bearing = std::remainder(std::atan2(dy, dx) - heading, 2 * std::numbers::pi);
+        // A target around the camera (e.g. the zone it stands in) is seen straight ahead.
+        const double bearing = dist > 1e-9 ? std::remainder(std::atan2(dy, dx) - heading, 2 * std::numbers::pi) : 0.0;
         const double angular = dist > radius ? std::asin(std::min(1.0, radius / dist)) : half;
         if (std::abs(bearing) - angular > half)
             return;
-        // Occlusion: the line of sight to the target's centre must reach it before walls or other bodies.
+        // Occlusion: the line of sight to the target's centre must reach it before walls or other
+        // bodies do. It meets the target's outline after `reach`.
         if (dist > 1e-9) {
             const Vec2 dir{dx / dist, dy / dist};
-            const double reach = std::max(0.0, dist - radius);
+            const double reach = body >= 0 ? bodies.castOne(body, origin, dir, dist) : std::max(0.0, dist - radius);
             if (m_world.castWalls(origin, dir, reach) < reach - 1e-6)
                 return;
             int hitBody = -1;
-            const double d = m_world.bodies().cast(origin, dir, reach, m_index, &hitBody);
-            if (hitBody >= 0 && hitBody != body && d < reach - 1e-6)
+            const double d = m_world.castBodies(origin, dir, reach, m_index, &hitBody);
+            if (hitBody >= 0 && hitBody != clear && hitBody != also && d < reach - 1e-6)
                 return;
         }
         const double clamped = std::clamp(bearing, -half, half);
@@ -251,19 +327,27 @@ void SimRobot::computeBlobs()
         const ObjectSpec& spec = m_world.scene().objects[i];
         if (!spec.blob || o.heldBy == m_index)
             continue;
-        consider(o.position, spec.radius, spec.colour, o.heldBy >= 0 ? -1 : robots + i);
+        consider(o.position, spec.radius, spec.colour, robots + i, robots + i, -1);
     }
     for (int r = 0; r < robots; ++r) {
         if (r == m_index)
             continue;
         const SimRobot& other = m_world.robot(r);
-        consider(other.position(), other.spec().radius, other.spec().colour, r);
+        // What a robot carries sits in its gripper: it hides neither the robot nor the paddles.
+        const int carried = other.held() >= 0 ? robots + other.held() : -1;
+        consider(other.position(), other.spec().radius, other.spec().colour, r, r, carried);
         if (other.spec().gripper.present)
-            consider(other.gripperPoint(), 0.08, other.spec().gripper.colour, r);
+            consider(other.gripperPoint(), 0.08, other.spec().gripper.colour, -1, r, carried);
     }
     for (int z = 0; z < m_world.scene().zones.size(); ++z) {
         const ZoneSpec& zone = m_world.scene().zones[z];
-        consider(zone.position, std::min(zone.size.x, zone.size.y) / 2, zone.colour, -1);
+        // A zone is seen where it is nearest to the camera (it is a floor marking, not a body).
+        const double c = std::cos(zone.heading), sn = std::sin(zone.heading);
+        const double dx = origin.x - zone.position.x, dy = origin.y - zone.position.y;
+        const double lx = std::clamp(c * dx + sn * dy, -zone.size.x / 2, zone.size.x / 2);
+        const double ly = std::clamp(-sn * dx + c * dy, -zone.size.y / 2, zone.size.y / 2);
+        const Vec2 nearest{zone.position.x + c * lx - sn * ly, zone.position.y + sn * lx + c * ly};
+        consider(nearest, 0.0, zone.colour, -1, -1, -1);
     }
     std::sort(m_blobs.begin(), m_blobs.end(), [](const Blob& a, const Blob& b) { return a.range < b.range; });
 }
@@ -311,8 +395,9 @@ bool SimRobot::inZone(int zone)
 
 void SimRobot::setMotion(double speed, double turnDegPerSec)
 {
-    m_cmdSpeed = std::clamp(finiteOr(speed, 0), -m_spec.maxSpeed, m_spec.maxSpeed);
-    m_cmdTurn = std::clamp(finiteOr(turnDegPerSec, 0) * std::numbers::pi / 180.0, -m_spec.maxTurn, m_spec.maxTurn);
+    // NaN is no command; ±infinity and huge values from the GA are clamped to the limits.
+    m_cmdSpeed = clampOr(speed, -m_spec.maxSpeed, m_spec.maxSpeed, 0);
+    m_cmdTurn = clampOr(turnDegPerSec * (std::numbers::pi / 180.0), -m_spec.maxTurn, m_spec.maxTurn, 0);
 }
 
 void SimRobot::setGripper(bool open)
@@ -332,21 +417,60 @@ void SimRobot::applyDrive(double dt)
     const double dw = m_spec.turnAcceleration * dt;
     m_speed += std::clamp(m_cmdSpeed - m_speed, -dv, dv);
     m_turn += std::clamp(m_cmdTurn - m_turn, -dw, dw);
-    // Wheels: the body moves along its heading only, so it never slides sideways.
+    // Wheels: the robot's origin (the axle's centre) moves along the heading and the body turns
+    // about it, so it never slides sideways. Box2D moves the centre of mass, which may lie
+    // elsewhere (Stage's `origin` offset, a carried block): its velocity is the one that brings
+    // it to where the turned body puts it after dt.
     const double a = m_body->GetAngle();
-    m_body->SetLinearVelocity(b2Vec2(static_cast<float>(std::cos(a) * m_speed), static_cast<float>(std::sin(a) * m_speed)));
+    const b2Vec2 lc = m_body->GetLocalCenter();
+    const double ca = m_cos, sa = m_sin; // the body's angle, as of the last pose update
+    double vx = ca * m_speed, vy = sa * m_speed;
+    if (dt > 0 && (std::abs(lc.x) > 1e-7f || std::abs(lc.y) > 1e-7f)) {
+        const double cb = std::cos(a + m_turn * dt), sb = std::sin(a + m_turn * dt);
+        vx += ((cb * lc.x - sb * lc.y) - (ca * lc.x - sa * lc.y)) / dt;
+        vy += ((sb * lc.x + cb * lc.y) - (sa * lc.x + ca * lc.y)) / dt;
+    }
+    m_body->SetLinearVelocity(b2Vec2(static_cast<float>(vx), static_cast<float>(vy)));
     m_body->SetAngularVelocity(static_cast<float>(m_turn));
 }
 
 void SimRobot::afterStep(double dt)
 {
+    if (std::abs(m_body->GetAngle()) > kWrapAngle) {
+        // Keep the float angle small, or its resolution decays as the robot keeps turning.
+        m_body->SetTransform(m_body->GetPosition(), static_cast<float>(std::remainder(m_body->GetAngle(), 2 * std::numbers::pi)));
+    }
     const b2Vec2 p = m_body->GetPosition();
     m_position = Vec2{p.x, p.y};
     m_heading = std::remainder(static_cast<double>(m_body->GetAngle()), 2 * std::numbers::pi);
-    const double moved = std::hypot(m_position.x - m_lastPosition.x, m_position.y - m_lastPosition.y);
+    m_cos = std::cos(m_heading);
+    m_sin = std::sin(m_heading);
+    const double mx = m_position.x - m_lastPosition.x, my = m_position.y - m_lastPosition.y;
+    const double moved = std::sqrt(mx * mx + my * my);
     m_distance += moved;
     const bool commanded = std::abs(m_cmdSpeed) > 0.01;
     m_stalled = commanded && moved < 0.25 * std::abs(m_speed) * dt;
+    m_lastPosition = m_position;
+    invalidate();
+}
+
+} // namespace bebal
+
+namespace bebal {
+
+void SimRobot::teleport(Vec2 position, double heading)
+{
+    m_body->SetTransform(b2Vec2(static_cast<float>(position.x), static_cast<float>(position.y)), static_cast<float>(heading));
+    m_body->SetLinearVelocity(b2Vec2(0, 0));
+    m_body->SetAngularVelocity(0);
+    m_body->SetAwake(true);
+    m_speed = 0;
+    m_turn = 0;
+    const b2Vec2 p = m_body->GetPosition();
+    m_position = Vec2{p.x, p.y};
+    m_heading = std::remainder(static_cast<double>(m_body->GetAngle()), 2 * std::numbers::pi);
+    m_cos = std::cos(m_heading);
+    m_sin = std::sin(m_heading);
     m_lastPosition = m_position;
     invalidate();
 }

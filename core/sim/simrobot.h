@@ -4,6 +4,7 @@
 #include "core/control/robotio.h"
 #include "core/sim/scene.h"
 
+#include <array>
 #include <vector>
 
 class b2Body;
@@ -43,6 +44,9 @@ public:
     [[nodiscard]] int index() const { return m_index; }
     [[nodiscard]] Vec2 position() const { return m_position; }
     [[nodiscard]] double heading() const { return m_heading; }
+    /// cos and sin of heading(), computed once per pose update.
+    [[nodiscard]] double cosHeading() const { return m_cos; }
+    [[nodiscard]] double sinHeading() const { return m_sin; }
     [[nodiscard]] double speed() const { return m_speed; }
     [[nodiscard]] double commandedSpeed() const { return m_cmdSpeed; }
     [[nodiscard]] double commandedTurn() const { return m_cmdTurn; }
@@ -64,7 +68,8 @@ public:
     void invalidate();
 
 private:
-    double castBeam(const Beam& beam, double maxRange, double limit, bool* robotHit);
+    double castBeam(const Beam& beam, Vec2 localDir, double maxRange, double limit, bool* robotHit);
+    double laserBeam(size_t k, double limit);
     void computeBlobs();
 
     World& m_world;
@@ -76,6 +81,8 @@ private:
 
     Vec2 m_position;
     double m_heading = 0;
+    double m_cos = 1;       ///< cos(m_heading), refreshed with the pose
+    double m_sin = 0;
     double m_speed = 0;     ///< current forward speed, m/s
     double m_turn = 0;      ///< current turn rate, rad/s
     double m_cmdSpeed = 0;
@@ -92,10 +99,17 @@ private:
     std::vector<double> m_laserValue, m_laserLimit;
     std::vector<char> m_laserRobot;
     std::vector<Beam> m_laserBeams;
+    std::vector<Vec2> m_sonarDir, m_laserDir; ///< unit beam directions, robot frame
+    std::array<std::pair<int, int>, 4> m_laserSectors{}; ///< per LaserSector: [first, last) beams
     std::vector<double> m_sonarFull, m_laserFull;
     std::vector<Blob> m_blobs;
     std::vector<std::vector<int>> m_sonarGroups; ///< beams per SonarGroup
     bool m_blobsValid = false;
+
+public:
+    /// Puts the body at `position` (metres) facing `heading` (radians), at rest (speeds and
+    /// turn rate zero; the command persists). Used by World::moveRobot only.
+    void teleport(Vec2 position, double heading);
 };
 
 } // namespace bebal

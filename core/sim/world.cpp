@@ -7,63 +7,161 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace bebal {
 
 namespace {
 
-/// Tags stored in b2BodyUserData::pointer: robot index + 1 for robots, 0 otherwise.
+/// Tags in b2BodyUserData::pointer: robot i is i + 1, object j is kObjectTag + j, walls 0.
+constexpr std::uintptr_t kObjectTag = std::uintptr_t(1) << 24;
 std::uintptr_t robotTag(int index) { return static_cast<std::uintptr_t>(index) + 1; }
-int robotOf(b2Body* body) { return static_cast<int>(body->GetUserData().pointer) - 1; }
-
-b2PolygonShape polygonShape(const Polygon& poly)
+std::uintptr_t objectTag(int index) { return kObjectTag + static_cast<std::uintptr_t>(index); }
+int robotOf(b2Body* body)
 {
-    b2PolygonShape shape;
-    std::vector<b2Vec2> pts;
+    const std::uintptr_t tag = body->GetUserData().pointer;
+    return tag > 0 && tag < kObjectTag ? static_cast<int>(tag) - 1 : -1;
+}
+int objectOf(b2Body* body)
+{
+    const std::uintptr_t tag = body->GetUserData().pointer;
+    return tag >= kObjectTag ? static_cast<int>(tag - kObjectTag) : -1;
+}
+
+/// Vertices closer than this are one (Box2D welds below half its linear slop, 2.5 mm).
+constexpr double kWeld = 0.005;
+/// The smallest half extent of a body (m): anything thinner becomes a box this thick.
+constexpr double kMinHalf = 0.01;
+
+/// Convex hull (Andrew's monotone chain), counter-clockwise, collinear points dropped.
+std::vector<Vec2> convexHull(std::vector<Vec2> pts)
+{
+    std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    if (pts.size() < 3)
+        return pts;
+    std::vector<Vec2> hull(2 * pts.size());
+    size_t k = 0;
+    auto turn = [](Vec2 o, Vec2 a, Vec2 b) { return (a - o).cross(b - o); };
+    for (const Vec2& p : pts) {
+        while (k >= 2 && turn(hull[k - 2], hull[k - 1], p) <= 0)
+            --k;
+        hull[k++] = p;
+    }
+    for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+        while (k >= t && turn(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0)
+            --k;
+        hull[k++] = pts[i - 1];
+    }
+    hull.resize(k - 1);
+    return hull;
+}
+
+/// A body outline Box2D accepts and the sensors share: the convex hull of `poly`, with vertices
+/// closer than kWeld merged and at most b2_maxPolygonVertices (the vertex whose removal loses
+/// the least area goes first). Degenerate outlines (fewer than three distinct points, slivers,
+/// non-finite values) become a box of at least kMinHalf around their points. Box2D's own
+/// fallback for a polygon it rejects would be a silent 2 × 2 m box.
+Polygon physicalPolygon(const Polygon& poly)
+{
+    std::vector<Vec2> pts;
     for (const Vec2& p : poly.points)
-        pts.emplace_back(static_cast<float>(p.x), static_cast<float>(p.y));
-    if (pts.size() >= 3 && pts.size() <= static_cast<size_t>(b2_maxPolygonVertices)) {
-        shape.Set(pts.data(), static_cast<int32>(pts.size()));
-        if (shape.m_count >= 3)
-            return shape;
+        if (std::isfinite(p.x) && std::isfinite(p.y))
+            pts.push_back(p);
+    std::vector<Vec2> hull = convexHull(pts);
+    for (size_t i = 0; hull.size() >= 3 && i < hull.size();) {
+        if ((hull[i] - hull[(i + 1) % hull.size()]).length() < kWeld)
+            hull.erase(hull.begin() + static_cast<std::ptrdiff_t>((i + 1) % hull.size()));
+        else
+            ++i;
     }
-    // Too many vertices or degenerate: use the bounding box.
-    double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
-    for (const Vec2& p : poly.points) {
-        minX = std::min(minX, p.x);
-        maxX = std::max(maxX, p.x);
-        minY = std::min(minY, p.y);
-        maxY = std::max(maxY, p.y);
+    while (hull.size() > static_cast<size_t>(b2_maxPolygonVertices)) {
+        size_t cheapest = 0;
+        double loss = 1e300;
+        for (size_t i = 0, n = hull.size(); i < n; ++i) {
+            const double area = (hull[i] - hull[(i + n - 1) % n]).cross(hull[(i + 1) % n] - hull[i]);
+            if (area < loss) {
+                loss = area;
+                cheapest = i;
+            }
+        }
+        hull.erase(hull.begin() + static_cast<std::ptrdiff_t>(cheapest));
     }
-    const float hx = static_cast<float>(std::max(0.01, (maxX - minX) / 2));
-    const float hy = static_cast<float>(std::max(0.01, (maxY - minY) / 2));
-    shape.SetAsBox(hx, hy, b2Vec2(static_cast<float>((maxX + minX) / 2), static_cast<float>((maxY + minY) / 2)), 0);
+    double twiceArea = 0;
+    double minEdge = 1e300;
+    for (size_t i = 0, n = hull.size(); i < n; ++i) {
+        twiceArea += hull[i].cross(hull[(i + 1) % n]);
+        minEdge = std::min(minEdge, (hull[(i + 1) % n] - hull[i]).length());
+    }
+    double maxSpan = 0;
+    for (size_t i = 0; i < hull.size(); ++i)
+        for (size_t j = i + 1; j < hull.size(); ++j)
+            maxSpan = std::max(maxSpan, (hull[i] - hull[j]).length());
+    // Thinner than 2 kMinHalf anywhere (area / longest chord bounds the width): a box instead.
+    if (hull.size() >= 3 && minEdge >= kWeld && twiceArea / 2 >= maxSpan * 2 * kMinHalf * 0.5)
+        return Polygon{hull};
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    for (const Vec2& p : pts) {
+        lo = Vec2{std::min(lo.x, p.x), std::min(lo.y, p.y)};
+        hi = Vec2{std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    if (pts.empty())
+        lo = hi = Vec2{0, 0};
+    const Vec2 c = (lo + hi) / 2;
+    const double hx = std::max(kMinHalf, (hi.x - lo.x) / 2), hy = std::max(kMinHalf, (hi.y - lo.y) / 2);
+    return Polygon{{c + Vec2{-hx, -hy}, c + Vec2{hx, -hy}, c + Vec2{hx, hy}, c + Vec2{-hx, hy}}};
+}
+
+/// The Box2D shape of a physical polygon; `outline` receives the vertices Box2D keeps.
+b2PolygonShape polygonShape(const Polygon& poly, Polygon* outline)
+{
+    b2Vec2 pts[b2_maxPolygonVertices];
+    const int n = std::min(static_cast<int>(poly.points.size()), static_cast<int>(b2_maxPolygonVertices));
+    for (int i = 0; i < n; ++i)
+        pts[i].Set(static_cast<float>(poly.points[static_cast<size_t>(i)].x), static_cast<float>(poly.points[static_cast<size_t>(i)].y));
+    b2PolygonShape shape;
+    shape.Set(pts, n);
+    if (outline) {
+        outline->points.clear();
+        for (int i = 0; i < shape.m_count; ++i)
+            outline->points.push_back(Vec2{shape.m_vertices[i].x, shape.m_vertices[i].y});
+    }
     return shape;
 }
 
+constexpr float kRobotDensity = 20.0f; // robots (~3 kg) push blocks, not the other way round
+constexpr float kObjectDensity = 2.0f;
+constexpr float kObjectFriction = 0.4f;
+
 } // namespace
 
-/// Counts collisions: every contact that begins between a robot and anything else.
+/// Counts collisions: every contact that begins between a robot (or what it carries) and
+/// anything else, except the robot touching the block it has just put down.
 class ContactCounter : public b2ContactListener {
 public:
     explicit ContactCounter(World& world) : m_world(world) {}
     void BeginContact(b2Contact* contact) override
     {
-        const int a = robotOf(contact->GetFixtureA()->GetBody());
-        const int b = robotOf(contact->GetFixtureB()->GetBody());
-        if (a >= 0)
-            m_world.robot(a).addCollision();
-        if (b >= 0)
-            m_world.robot(b).addCollision();
+        b2Body* a = contact->GetFixtureA()->GetBody();
+        b2Body* b = contact->GetFixtureB()->GetBody();
+        count(robotOf(a), objectOf(b));
+        count(robotOf(b), objectOf(a));
     }
 
 private:
+    void count(int robot, int otherObject)
+    {
+        if (robot < 0 || (otherObject >= 0 && m_world.justReleased(robot, otherObject)))
+            return;
+        m_world.robot(robot).addCollision();
+    }
     World& m_world;
 };
 
 World::World(const Scene& scene, std::uint64_t seed)
-    : m_scene(scene), m_physics(std::make_unique<b2World>(b2Vec2(0, 0))), m_interval(scene.intervalSim)
+    : m_scene(scene), m_physics(std::make_unique<b2World>(b2Vec2(0, 0)))
 {
+    setInterval(scene.intervalSim);
     m_contacts = std::make_unique<ContactCounter>(*this);
     m_physics->SetContactListener(m_contacts.get());
     buildWalls();
@@ -71,25 +169,39 @@ World::World(const Scene& scene, std::uint64_t seed)
         const RobotSpecScene& spec = m_scene.robots[i];
         b2BodyDef def;
         def.type = b2_dynamicBody;
-        def.position.Set(static_cast<float>(spec.position.x), static_cast<float>(spec.position.y));
-        def.angle = static_cast<float>(spec.heading);
+        const bool finitePose = std::isfinite(spec.position.x) && std::isfinite(spec.position.y) && std::isfinite(spec.heading);
+        def.position.Set(finitePose ? static_cast<float>(spec.position.x) : 0.0f, finitePose ? static_cast<float>(spec.position.y) : 0.0f);
+        def.angle = finitePose ? static_cast<float>(spec.heading) : 0.0f;
         def.userData.pointer = robotTag(i);
+        // Not a bullet: continuous collision against the static walls is Box2D's default, and
+        // bullet sub-stepping against other dynamic bodies lets a robot squeezed between
+        // another and a wall pop through the wall at high speed (tst_world noTunnelling).
         b2Body* body = m_physics->CreateBody(&def);
-        b2PolygonShape shape = polygonShape(spec.shape);
+        Polygon outline;
+        b2PolygonShape shape = polygonShape(physicalPolygon(spec.shape), &outline);
+        m_robotShapes.push_back(std::move(outline));
         b2FixtureDef fixture;
         fixture.shape = &shape;
-        fixture.density = 20.0f; // robots (~3 kg) push blocks, not the other way round
+        fixture.density = kRobotDensity;
         fixture.friction = 0.3f;
         body->CreateFixture(&fixture);
         m_robots.push_back(std::make_unique<SimRobot>(*this, i, spec, body, Random::mix(seed, 0x5E45, static_cast<std::uint64_t>(i))));
     }
+    m_heldFixture.assign(m_robots.size(), nullptr);
     buildObjects();
+    const size_t bodies = m_robots.size() + m_objects.size();
+    m_robotMask.assign(bodies, 0);
+    m_objectMask.assign(bodies, 0);
+    for (size_t i = 0; i < bodies; ++i)
+        (i < m_robots.size() ? m_robotMask : m_objectMask)[i] = 1;
     // The body grid covers the arena and the walls.
     Vec2 lo{-m_scene.size.x / 2, -m_scene.size.y / 2}, hi{m_scene.size.x / 2, m_scene.size.y / 2};
     for (const Segment& s : m_scene.walls) {
         lo = Vec2{std::min({lo.x, s.a.x, s.b.x}), std::min({lo.y, s.a.y, s.b.y})};
         hi = Vec2{std::max({hi.x, s.a.x, s.b.x}), std::max({hi.y, s.a.y, s.b.y})};
     }
+    if (!std::isfinite(lo.x) || !std::isfinite(lo.y) || !std::isfinite(hi.x) || !std::isfinite(hi.y))
+        lo = Vec2{-12, -12}, hi = Vec2{12, 12};
     m_bodies.setBounds(Vec2{lo.x - 1, lo.y - 1}, Vec2{hi.x + 1, hi.y + 1});
     refreshBodies();
 }
@@ -112,6 +224,8 @@ void World::buildWalls()
     b2BodyDef def;
     b2Body* ground = m_physics->CreateBody(&def);
     for (const Segment& s : m_scene.walls) {
+        if (!std::isfinite(s.a.x) || !std::isfinite(s.a.y) || !std::isfinite(s.b.x) || !std::isfinite(s.b.y))
+            continue;
         const b2Vec2 a(static_cast<float>(s.a.x), static_cast<float>(s.a.y));
         const b2Vec2 b(static_cast<float>(s.b.x), static_cast<float>(s.b.y));
         if (b2DistanceSquared(a, b) < 1e-8f)
@@ -127,58 +241,81 @@ void World::buildWalls()
 
 void World::buildObjects()
 {
-    for (const ObjectSpec& o : m_scene.objects) {
+    for (int i = 0; i < m_scene.objects.size(); ++i) {
+        const ObjectSpec& o = m_scene.objects[i];
         b2BodyDef def;
         def.type = b2_dynamicBody;
         def.position.Set(static_cast<float>(o.position.x), static_cast<float>(o.position.y));
         def.angle = static_cast<float>(o.heading);
+        def.userData.pointer = objectTag(i);
         // Top-down: no gravity, so floor friction is modelled as damping.
         def.linearDamping = 6.0f;
         def.angularDamping = 6.0f;
         b2Body* body = m_physics->CreateBody(&def);
-        b2PolygonShape shape = polygonShape(o.shape);
+        Polygon outline;
+        b2PolygonShape shape = polygonShape(physicalPolygon(o.shape), &outline);
+        m_objectShapes.push_back(std::move(outline));
         b2FixtureDef fixture;
         fixture.shape = &shape;
-        fixture.density = 2.0f;
-        fixture.friction = 0.4f;
+        fixture.density = kObjectDensity;
+        fixture.friction = kObjectFriction;
         body->CreateFixture(&fixture);
         m_objectBodies.push_back(body);
         m_objects.push_back(ObjectState{o.position, o.heading, -1, false});
     }
     m_heldOffset.assign(m_objects.size(), Vec2{0, 0});
     m_heldAngle.assign(m_objects.size(), 0);
+    m_releasedBy.assign(m_objects.size(), -1);
+    m_releasedAt.assign(m_objects.size(), 0);
 }
 
 void World::refreshBodies()
 {
     const int robots = robotCount();
-    m_bodies.begin(robots + objectCount());
+    const size_t count = static_cast<size_t>(robots + objectCount());
+    m_bodies.begin(static_cast<int>(count));
+    if (m_placed.size() != count)
+        m_placed.assign(count, Placed{Vec2{std::nan(""), 0}, 0});
     Vec2 v[BodyGrid::kMaxVertices];
-    auto place = [&](int index, const Polygon& shape, Vec2 pos, double heading, bool enabled) {
-        const double c = std::cos(heading), s = std::sin(heading);
+    auto place = [&](int index, const Polygon& shape, Vec2 pos, double heading, const double* cosSin) {
+        // Bodies at rest (most blocks, most of the time) keep their outline from the last step.
+        Placed& last = m_placed[static_cast<size_t>(index)];
+        if (last.position == pos && last.heading == heading)
+            return;
+        last = Placed{pos, heading};
+        const double c = cosSin ? cosSin[0] : std::cos(heading), s = cosSin ? cosSin[1] : std::sin(heading);
         const int n = std::min<int>(static_cast<int>(shape.points.size()), BodyGrid::kMaxVertices);
         for (int k = 0; k < n; ++k) {
             const Vec2 p = shape.points[static_cast<size_t>(k)];
             v[k] = Vec2{pos.x + c * p.x - s * p.y, pos.y + s * p.x + c * p.y};
         }
-        m_bodies.set(index, v, n, enabled);
+        m_bodies.set(index, v, n, true);
     };
     for (int i = 0; i < robots; ++i) {
         const SimRobot& r = *m_robots[static_cast<size_t>(i)];
-        place(i, r.spec().shape, r.position(), r.heading(), true);
+        const double cosSin[2] = {r.cosHeading(), r.sinHeading()};
+        place(i, m_robotShapes[static_cast<size_t>(i)], r.position(), r.heading(), cosSin);
     }
+    // Carried objects stay visible to everyone but their holder (castBodies skips those).
     for (int i = 0; i < objectCount(); ++i) {
         const ObjectState& o = m_objects[static_cast<size_t>(i)];
-        place(robots + i, m_scene.objects[i].shape, o.position, o.heading, o.heldBy < 0);
+        place(robots + i, m_objectShapes[static_cast<size_t>(i)], o.position, o.heading, nullptr);
     }
     m_bodies.end();
+}
+
+void World::invalidateSensors()
+{
+    for (auto& r : m_robots)
+        r->invalidate();
 }
 
 void World::step()
 {
     for (auto& r : m_robots)
         r->applyDrive(m_interval);
-    m_physics->Step(static_cast<float>(m_interval), 8, 3);
+    // Robot velocities are set every step, so few solver iterations suffice.
+    m_physics->Step(static_cast<float>(m_interval), 4, 2);
     m_time += m_interval;
     ++m_steps;
     for (auto& r : m_robots)
@@ -202,14 +339,14 @@ void World::updateHeld()
             continue;
         const SimRobot& r = *m_robots[static_cast<size_t>(o.heldBy)];
         o.position = r.toWorld(m_heldOffset[i]);
-        o.heading = r.heading() + m_heldAngle[i];
+        o.heading = std::remainder(r.heading() + m_heldAngle[i], 2 * std::numbers::pi);
     }
 }
 
 bool World::tryGrasp(int robot)
 {
     SimRobot& r = *m_robots[static_cast<size_t>(robot)];
-    if (r.held() >= 0)
+    if (r.held() >= 0 || !r.spec().gripper.present)
         return false;
     const GripperSpec& g = r.spec().gripper;
     const double c = std::cos(r.heading()), s = std::sin(r.heading());
@@ -234,14 +371,33 @@ bool World::tryGrasp(int robot)
     }
     if (best < 0)
         return false;
-    ObjectState& o = m_objects[static_cast<size_t>(best)];
+    const auto k = static_cast<size_t>(best);
+    ObjectState& o = m_objects[k];
     o.heldBy = robot;
     o.droppedInZone = false;
-    m_heldOffset[static_cast<size_t>(best)] = bestLocal;
-    m_heldAngle[static_cast<size_t>(best)] = o.heading - r.heading();
-    m_objectBodies[static_cast<size_t>(best)]->SetEnabled(false);
+    m_heldOffset[k] = bestLocal;
+    m_heldAngle[k] = o.heading - r.heading();
+    m_objectBodies[k]->SetEnabled(false);
+    // The carried object becomes part of the robot's body, so it meets walls and robots as the
+    // robot does instead of passing through them (and being put down on the far side).
+    const double ca = std::cos(m_heldAngle[k]), sa = std::sin(m_heldAngle[k]);
+    b2Vec2 carried[b2_maxPolygonVertices];
+    const int n = std::min(static_cast<int>(m_objectShapes[k].points.size()), static_cast<int>(b2_maxPolygonVertices));
+    for (int i = 0; i < n; ++i) {
+        const Vec2 p = m_objectShapes[k].points[static_cast<size_t>(i)];
+        carried[i].Set(static_cast<float>(bestLocal.x + ca * p.x - sa * p.y), static_cast<float>(bestLocal.y + sa * p.x + ca * p.y));
+    }
+    b2PolygonShape shape;
+    shape.Set(carried, n);
+    b2FixtureDef fixture;
+    fixture.shape = &shape;
+    fixture.density = kObjectDensity;
+    fixture.friction = kObjectFriction;
+    m_heldFixture[static_cast<size_t>(robot)] = r.body()->CreateFixture(&fixture);
     r.setHeld(best);
+    updateHeld();
     refreshBodies();
+    invalidateSensors();
     return true;
 }
 
@@ -251,16 +407,38 @@ void World::release(int robot)
     const int held = r.held();
     if (held < 0)
         return;
-    ObjectState& o = m_objects[static_cast<size_t>(held)];
-    b2Body* body = m_objectBodies[static_cast<size_t>(held)];
+    const auto k = static_cast<size_t>(held);
+    if (b2Fixture*& f = m_heldFixture[static_cast<size_t>(robot)]) {
+        r.body()->DestroyFixture(f);
+        f = nullptr;
+    }
+    ObjectState& o = m_objects[k];
+    b2Body* body = m_objectBodies[k];
     body->SetTransform(b2Vec2(static_cast<float>(o.position.x), static_cast<float>(o.position.y)), static_cast<float>(o.heading));
     body->SetLinearVelocity(b2Vec2(0, 0));
     body->SetAngularVelocity(0);
     body->SetEnabled(true);
+    o.position = Vec2{body->GetPosition().x, body->GetPosition().y};
+    o.heading = body->GetAngle();
     o.heldBy = -1;
     o.droppedInZone = inAnyZone(o.position);
+    m_releasedBy[k] = robot;
+    m_releasedAt[k] = m_steps;
     r.setHeld(-1);
     refreshBodies();
+    invalidateSensors();
+}
+
+bool World::justReleased(int robot, int object) const
+{
+    const auto k = static_cast<size_t>(object);
+    return k < m_releasedBy.size() && m_releasedBy[k] == robot && m_steps - m_releasedAt[k] <= 1;
+}
+
+double World::castBodies(Vec2 origin, Vec2 dir, double maxRange, int selfRobot, int* body) const
+{
+    const int held = selfRobot >= 0 && selfRobot < robotCount() ? m_robots[static_cast<size_t>(selfRobot)]->held() : -1;
+    return m_bodies.cast(origin, dir, maxRange, selfRobot, body, nullptr, held >= 0 ? robotCount() + held : -1);
 }
 
 RayHit World::cast(Vec2 origin, Vec2 dir, double maxRange, int selfRobot, bool seeRobots, bool seeObjects) const
@@ -269,17 +447,16 @@ RayHit World::cast(Vec2 origin, Vec2 dir, double maxRange, int selfRobot, bool s
     hit.distance = m_walls->cast(origin, dir, maxRange);
     if (!seeRobots && !seeObjects)
         return hit;
+    const std::vector<char>* filter = seeRobots && seeObjects ? nullptr : seeRobots ? &m_robotMask : &m_objectMask;
+    const int held = selfRobot >= 0 && selfRobot < robotCount() ? m_robots[static_cast<size_t>(selfRobot)]->held() : -1;
     int body = -1;
-    const double d = m_bodies.cast(origin, dir, hit.distance, selfRobot, &body);
+    const double d = m_bodies.cast(origin, dir, hit.distance, selfRobot, &body, filter, held >= 0 ? robotCount() + held : -1);
     if (body >= 0 && d < hit.distance) {
-        const bool isRobot = body < robotCount();
-        if ((isRobot && seeRobots) || (!isRobot && seeObjects)) {
-            hit.distance = d;
-            if (isRobot)
-                hit.robot = body;
-            else
-                hit.object = body - robotCount();
-        }
+        hit.distance = d;
+        if (body < robotCount())
+            hit.robot = body;
+        else
+            hit.object = body - robotCount();
     }
     return hit;
 }
@@ -316,6 +493,44 @@ int World::blocksDropped() const
 int World::blocksHeld() const
 {
     return static_cast<int>(std::count_if(m_objects.begin(), m_objects.end(), [](const ObjectState& o) { return o.heldBy >= 0; }));
+}
+
+} // namespace bebal
+
+namespace bebal {
+
+void World::moveRobot(int index, Vec2 position, double heading)
+{
+    if (index < 0 || index >= robotCount() || !std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(heading))
+        return;
+    m_robots[static_cast<size_t>(index)]->teleport(position, heading);
+    updateHeld();
+    refreshBodies();
+    // The other robots' sensors see the moved body.
+    for (auto& r : m_robots)
+        r->invalidate();
+}
+
+bool World::moveObject(int index, Vec2 position, double heading)
+{
+    if (index < 0 || index >= objectCount() || !std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(heading))
+        return false;
+    ObjectState& o = m_objects[static_cast<size_t>(index)];
+    if (o.heldBy >= 0)
+        return false;
+    b2Body* body = m_objectBodies[static_cast<size_t>(index)];
+    body->SetTransform(b2Vec2(static_cast<float>(position.x), static_cast<float>(position.y)), static_cast<float>(heading));
+    body->SetLinearVelocity(b2Vec2(0, 0));
+    body->SetAngularVelocity(0);
+    body->SetAwake(true);
+    // Box2D stores floats: report what the body holds so snapshots and the next step agree.
+    o.position = Vec2{body->GetPosition().x, body->GetPosition().y};
+    o.heading = body->GetAngle();
+    o.droppedInZone = false;
+    refreshBodies();
+    for (auto& r : m_robots)
+        r->invalidate();
+    return true;
 }
 
 } // namespace bebal

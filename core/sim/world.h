@@ -8,6 +8,7 @@
 
 class b2World;
 class b2Body;
+class b2Fixture;
 
 namespace bebal {
 
@@ -56,9 +57,13 @@ public:
     [[nodiscard]] int objectCount() const { return static_cast<int>(m_objects.size()); }
     [[nodiscard]] const ObjectState& object(int index) const { return m_objects[static_cast<size_t>(index)]; }
 
-    /// Nearest thing along a ray: walls, then robots (not `selfRobot`) and free objects.
-    /// `seeRobots` / `seeObjects` select the moving bodies that count.
+    /// Nearest thing along a ray (unit `dir`): walls, robots other than `selfRobot` and objects
+    /// (free or carried, except what `selfRobot` carries). `seeRobots` / `seeObjects` select the
+    /// moving bodies that count; the others are transparent.
     [[nodiscard]] RayHit cast(Vec2 origin, Vec2 dir, double maxRange, int selfRobot, bool seeRobots = true, bool seeObjects = true) const;
+    /// Nearest moving body (BodyGrid index: robots first, then objects) along the ray, seen from
+    /// robot `selfRobot` (which, with what it carries, is ignored; -1 = none). Distance, or maxRange.
+    [[nodiscard]] double castBodies(Vec2 origin, Vec2 dir, double maxRange, int selfRobot, int* body) const;
     /// Distance to the walls only.
     [[nodiscard]] double castWalls(Vec2 origin, Vec2 dir, double maxRange) const;
     /// True if `p` is inside zone `zone` (scene index).
@@ -71,32 +76,66 @@ public:
     /// Blocks currently held by a robot.
     [[nodiscard]] int blocksHeld() const;
 
+    /// Outline of robot `index` as the physics and the sensors use it (robot frame, convex,
+    /// counter-clockwise, 3–8 vertices): the scene's shape made valid for Box2D.
+    [[nodiscard]] const Polygon& robotOutline(int index) const { return m_robotShapes[static_cast<size_t>(index)]; }
+    /// Outline of object `index` in its own frame, likewise.
+    [[nodiscard]] const Polygon& objectOutline(int index) const { return m_objectShapes[static_cast<size_t>(index)]; }
+
     // Used by SimRobot.
     [[nodiscard]] const BodyGrid& bodies() const { return m_bodies; }
+    /// Grasps the free object nearest the robot between its paddles, if any; true if it did.
     bool tryGrasp(int robot);
+    /// Puts down what the robot holds, where it is (in front of the robot).
     void release(int robot);
     b2World& physics() { return *m_physics; }
     [[nodiscard]] std::uint64_t stamp() const { return static_cast<std::uint64_t>(m_steps); }
 
 private:
+    friend class ContactCounter;
     void buildWalls();
     void buildObjects();
     void refreshBodies();
     void updateHeld();
+    void invalidateSensors();
+    /// True if a contact beginning between `robot` and `object` is the robot touching the block
+    /// it has just put down, which is not a collision.
+    [[nodiscard]] bool justReleased(int robot, int object) const;
 
     Scene m_scene;
     std::unique_ptr<b2World> m_physics;
     std::unique_ptr<RayCaster> m_walls;
     std::unique_ptr<class ContactCounter> m_contacts;
     std::vector<std::unique_ptr<SimRobot>> m_robots;
+    std::vector<Polygon> m_robotShapes;  ///< per robot: physical outline, robot frame
+    std::vector<Polygon> m_objectShapes; ///< per object: physical outline, object frame
     std::vector<b2Body*> m_objectBodies;
     std::vector<ObjectState> m_objects;
     std::vector<Vec2> m_heldOffset; ///< per object: position in the holder's frame
     std::vector<double> m_heldAngle;
+    std::vector<b2Fixture*> m_heldFixture; ///< per robot: the carried object's shape on its body, or null
+    std::vector<int> m_releasedBy;         ///< per object: the robot that last put it down, -1 = none
+    std::vector<qint64> m_releasedAt;      ///< per object: step count when it was put down
+    std::vector<char> m_robotMask;         ///< BodyGrid filter: robots only
+    std::vector<char> m_objectMask;        ///< BodyGrid filter: objects only
+    struct Placed {
+        Vec2 position;
+        double heading = 0;
+    };
+    std::vector<Placed> m_placed; ///< per BodyGrid body: the pose its outline was placed at
     BodyGrid m_bodies;             ///< robots first, then objects
     double m_time = 0;
     double m_interval = 0.1;
     qint64 m_steps = 0;
+
+public:
+    // Moving bodies by hand (the studio's drag and drop, LiveSession::moveBody).
+    /// Places robot `index` at `position` (metres) facing `heading` (radians), at rest; what it
+    /// holds moves with it. Non-finite values are ignored. Sensor caches are invalidated.
+    void moveRobot(int index, Vec2 position, double heading);
+    /// Places free object `index` at `position` facing `heading`, at rest. Returns false (and
+    /// does nothing) if a robot holds it, the index is out of range or a value is not finite.
+    bool moveObject(int index, Vec2 position, double heading);
 };
 
 } // namespace bebal

@@ -266,6 +266,16 @@ private Q_SLOTS:
         QCOMPARE(caster.cast({0, 0}, {1, 0}, 0), 0.0);
         QCOMPARE(caster.cast({0, 0}, {1, 0}, -3), 0.0);
         QCOMPARE(caster.cast({0, 0}, {1, 0}, nan), 0.0);
+        // Segments with non-finite coordinates keep their index but are never hit.
+        const double inf = std::numeric_limits<double>::infinity();
+        const RayCaster partly(std::vector<Segment>{{{nan, 0}, {1, 1}}, {{5, -1}, {5, 1}}, {{inf, 2}, {0, 2}}});
+        QCOMPARE(partly.segments().size(), std::size_t(3));
+        QCOMPARE(partly.bounds(), (Bounds{{5, -1}, {5, 1}}));
+        QCOMPARE(partly.cast({0, 0}, {1, 0}, 10, &index), 5.0);
+        QCOMPARE(index, 1);
+        QCOMPARE(partly.cast({0, 0}, {0, 1}, 10, &index), 10.0);
+        QCOMPARE(index, -1);
+        QCOMPARE(RayCaster(std::vector<Segment>{{{nan, nan}, {nan, nan}}}).cast({0, 0}, {1, 0}, 3), 3.0);
         // A non-positive cell size falls back to the default.
         QCOMPARE(RayCaster(arena(2), -1).cellSize(), RayCaster::kDefaultCellSize);
     }

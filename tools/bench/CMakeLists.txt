@@ -1,5 +1,5 @@
 # Benchmarks: small programs that print timings and ratios (tests never assert time).
-foreach(bench evolve-threads sim-throughput)
+foreach(bench evolve-threads raycast sim-throughput construction worldview-paint)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
     add_subdirectory(${bench})
   endif()

@@ -328,8 +328,8 @@ int main(int argc, char** argv)
         return 1;
 
     std::printf("simulator throughput: 24 x 24 m walled arena, 100 ms steps, robots on a jittered grid\n");
-    std::printf("%6s %8s %16s %16s %12s %14s %14s %10s\n", "N", "steps", "bebal r-steps/s", "enki r-steps/s", "bebal/enki",
-                "bebal m/robot", "enki m/robot", "beams/r-s");
+    std::printf("%6s %8s %16s %16s %11s %8s %8s %14s %13s %10s\n", "N", "steps", "bebal r-steps/s", "enki r-steps/s", "bebal/enki",
+                "bebal s", "enki s", "bebal m/robot", "enki m/robot", "beams/r-s");
     struct Row {
         int n;
         double ratio;
@@ -353,8 +353,8 @@ int main(int argc, char** argv)
             std::snprintf(beamText, sizeof beamText, "%.2f", static_cast<double>(b.beams) / static_cast<double>(b.robotSteps));
         else if (options->bebal)
             std::snprintf(beamText, sizeof beamText, "n/c");
-        std::printf("%6d %8d %16.0f %16.0f %12.2f %14.2f %14.2f %10s\n", n, steps, rb, re, ratio, b.distancePerRobot,
-                    e.distancePerRobot, beamText);
+        std::printf("%6d %8d %16.0f %16.0f %11.2f %8.2f %8.2f %14.2f %13.2f %10s\n", n, steps, rb, re, ratio, b.seconds, e.seconds,
+                    b.distancePerRobot, e.distancePerRobot, beamText);
         std::fflush(stdout);
         beams += b.beams;
         bebalRobotSteps += b.robotSteps;
@@ -376,7 +376,8 @@ int main(int argc, char** argv)
                 "         avoid_front FRONT<0.5, wander FRONT>0.5), then Box2D step of N 0.44x0.38 m boxes + 4 wall edges,\n"
                 "         then the body grid rebuild. Sensors are lazy: only the transducer groups that an evaluated\n"
                 "         condition reads are cast, each only as far as its threshold (+ noise margin), of 8 transducers\n"
-                "         (Pioneer front ring +-90..+-10 deg, 0-2 m, no noise).\n");
+                "         (Pioneer front ring +-90..+-10 deg, 0-2 m, no noise). r-steps/s = robots x steps / wall second;\n"
+                "         m/robot = distance travelled per robot; beams/r-s = sonar beams cast per robot-step.\n");
     if (options->bebal) {
         if (beams > 0 && bebalRobotSteps > 0)
             std::printf("         measured: %.2f beams cast per robot-step (of 8 transducers; counted by wrapping RayCaster::cast)\n",
@@ -385,8 +386,10 @@ int main(int argc, char** argv)
             std::printf("         beams cast were not counted (the linker did not wrap RayCaster::cast)\n");
     }
     std::printf("  enki:  Braitenberg controller reads all 8 IR sensors and sets the wheel speeds, then World::step(0.1):\n"
-                "         every IR sensor (3 rays, 12 cm) is computed every step against the walls and the nearby robots,\n"
-                "         collisions solved; e-pucks (7.4 cm) in the same 24 m arena (Enki::World(2400, 2400): Enki uses cm).\n");
+                "         every IR sensor (3 rays, 12 cm) is computed every step against the walls and the robots in range,\n"
+                "         found (like collisions) by testing every pair of objects, so its cost grows with N squared;\n"
+                "         Gaussian noise on IR and wheels; e-pucks (7.4 cm) in the same 24 m arena\n"
+                "         (Enki::World(2400, 2400): Enki measures in cm), so they meet each other far less than the Pioneers.\n");
 
     if (options->bebal && options->enki) {
         QStringList met, missed;

@@ -1,0 +1,149 @@
+#pragma once
+
+#include "core/experiment/trial.h"
+#include "core/sim/snapshot.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <memory>
+#include <vector>
+
+class QTimer;
+
+namespace bebal {
+
+/// What a live session runs: a validated setup, the variable values to start from, a seed.
+struct LiveRun {
+    std::shared_ptr<const TrialSetup> setup; ///< shared read-only (LoadedRun::setup)
+    std::vector<double> variables;           ///< Program::variableNames order; missing values come from the program
+    quint64 seed = 1;
+    double intervalReal = 0;                 ///< wall seconds per step at speed 1 (SIM_INTERVAL_REAL), 0 = the world's
+};
+
+/// A trial stepped on its own thread for the studio (ARCHITECTURE.md "Studio"). Create it
+/// without a parent, move it to a QThread, and talk to it only through queued connections or
+/// QMetaObject::invokeMethod; every slot runs on the session's thread and returns quickly, so
+/// the caller never waits. It paces the trial (interval_real × a speed multiple, or as fast as
+/// possible) in short slices from a timer, so queued calls are served between slices, and
+/// emits a Snapshot at most ~60 times per second whatever the speed, plus one after every
+/// user action (step, reset, move, select …). Runtime faults (a custom behaviour that throws)
+/// are caught here, reported through message() and pause the session.
+class LiveSession : public QObject {
+    Q_OBJECT
+public:
+    /// Frames per second the session sends at most while playing.
+    static constexpr double kMaxFramesPerSecond = 60.0;
+    /// Longest slice of stepping between two visits of the event loop, milliseconds.
+    static constexpr int kSliceMs = 8;
+    /// Trail points closer than this to the previous one are dropped, metres.
+    static constexpr double kTrailSpacing = 0.03;
+    /// Scheduling niceness the session gives its own thread on first load() (Linux), so the
+    /// GUI thread wins when the two share a core.
+    static constexpr int kNiceness = 5;
+
+    explicit LiveSession(QObject* parent = nullptr);
+    ~LiveSession() override;
+
+    /// True while playing (session thread; for tests that own the thread).
+    [[nodiscard]] bool isRunning() const { return m_running; }
+    /// The trial being run, or nullptr before load() (session thread only).
+    [[nodiscard]] const Trial* trial() const { return m_trial.get(); }
+
+public Q_SLOTS:
+    /// Replaces whatever ran before with a fresh trial of `run`, paused at time 0.
+    void load(const bebal::LiveRun& run);
+    /// Drops the trial (the view then shows nothing new).
+    void unload();
+    /// Starts stepping at the current speed. A trial that is over starts again from the beginning.
+    void play();
+    /// Plays until the simulated time reaches `seconds`, then pauses (used by --screenshot).
+    void playUntil(double seconds);
+    void pause();
+    /// Toggles between play() and pause().
+    void togglePlay();
+    /// Pauses and advances exactly one control cycle (one step of TrialSetup::interval).
+    void stepOnce();
+    /// Starts the trial again at time 0 from the start poses (including bodies moved by hand),
+    /// keeping the live variable values; keeps playing if it was.
+    void reset();
+    /// Pacing: `multiple` × real time (interval_real per step), or 0 for as fast as possible.
+    /// Negative and non-finite values mean 1.
+    void setSpeed(double multiple);
+    /// Changes a variable of the running trial; the next control cycle uses it, and reset()
+    /// keeps it. Unknown names and non-finite values are reported through message().
+    void setVariable(const QString& name, double value);
+    /// Moves a robot or a free block while paused (ignored, with a message, while playing):
+    /// `x`, `y` in metres, `heading` in radians. The pose also becomes the body's start pose
+    /// for reset(), and bodyMoved() tells the studio (to save it into the .world).
+    void moveBody(bebal::BodyKind kind, int index, double x, double y, double heading);
+    /// Snapshots carry the full readings of this robot (scene index), -1 = none.
+    void selectRobot(int index);
+    /// Snapshots carry every robot's sonar and laser ray end points.
+    void setRaysEnabled(bool on);
+
+Q_SIGNALS:
+    /// A frame for the view; at most kMaxFramesPerSecond while playing.
+    void snapshotReady(const bebal::Snapshot& snapshot);
+    /// Playing started (true) or stopped (false).
+    void runningChanged(bool running);
+    /// The trial reached its time limit at `time` seconds.
+    void trialOver(double time);
+    /// A body was placed by hand at (x, y) metres, heading radians; `name` is its model name.
+    void bodyMoved(bebal::BodyKind kind, int index, const QString& name, double x, double y, double heading);
+    /// Something for the log console (QtInfoMsg, QtWarningMsg, QtCriticalMsg).
+    void message(QtMsgType level, const QString& text);
+
+private:
+    void tick();
+    void schedule();
+    /// Steps once, records trails; false if the trial is over or failed (the session then pauses).
+    bool advance();
+    void setRunning(bool running);
+    void restartPacing();
+    void emitSnapshot();
+    void recordTrails(bool force);
+    void rebuildTrial();
+    [[nodiscard]] double secondsPerStep() const;
+
+    std::shared_ptr<const TrialSetup> m_setup;
+    std::unique_ptr<Trial> m_trial;
+    std::vector<double> m_variables;
+    std::vector<Vec2> m_robotStarts;     ///< start poses for reset (moved bodies included)
+    std::vector<double> m_robotStartHeadings;
+    std::vector<Vec2> m_objectStarts;
+    std::vector<double> m_objectStartHeadings;
+    bool m_startsEdited = false;
+    std::vector<int> m_controllerOfRobot; ///< scene robot → controller index, -1 = uncontrolled
+    bool m_niced = false;
+    quint64 m_seed = 1;
+    double m_intervalReal = 0.1;
+    double m_speed = 1;
+    bool m_running = false;
+    double m_stopAt = -1;                 ///< playUntil target, < 0 = none
+    int m_selected = -1;
+    bool m_rays = false;
+    quint64 m_loadId = 0;
+    quint64 m_epoch = 0;
+    quint64 m_sequence = 0;
+
+    QTimer* m_timer = nullptr;
+    QElapsedTimer m_clock;
+    qint64 m_paceStartNs = 0;             ///< wall time the pacing counts from
+    qint64 m_paceSteps = 0;               ///< steps done since m_paceStartNs
+    qint64 m_lastEmitNs = -1;
+    qint64 m_rateStartNs = 0;             ///< measuring window for the real-time factor
+    double m_rateStartTime = 0;
+    qint64 m_rateStartSteps = 0;
+    double m_realTimeFactor = 0;
+    double m_stepsPerSecond = 0;
+
+    std::vector<std::vector<Vec2>> m_trails; ///< per robot: points since the last snapshot
+    std::vector<Vec2> m_trailLast;           ///< per robot: last recorded point
+    std::vector<char> m_trailBreak;
+};
+
+} // namespace bebal
+
+Q_DECLARE_METATYPE(bebal::LiveRun)
