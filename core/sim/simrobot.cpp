@@ -443,8 +443,11 @@ void SimRobot::afterStep(double dt)
     const b2Vec2 p = m_body->GetPosition();
     m_position = Vec2{p.x, p.y};
     m_heading = std::remainder(static_cast<double>(m_body->GetAngle()), 2 * std::numbers::pi);
-    m_cos = std::cos(m_heading);
-    m_sin = std::sin(m_heading);
+    // Box2D already holds the rotation's cosine and sine (float precision: 1e-7, i.e. under a
+    // micrometre at the 8 m laser range), so no trigonometry is needed per robot and step.
+    const b2Rot& q = m_body->GetTransform().q;
+    m_cos = q.c;
+    m_sin = q.s;
     const double mx = m_position.x - m_lastPosition.x, my = m_position.y - m_lastPosition.y;
     const double moved = std::sqrt(mx * mx + my * my);
     m_distance += moved;
