@@ -46,7 +46,7 @@ void registerSonar(Registry& r)
                           "left side (90°)", "front-left (30°, 50°)", "all 16 transducers"};
     for (int i = 0; i < 9; ++i)
         r.registerConstant({QStringLiteral("SONAR_DIRECTION_%1").arg(QLatin1String(dirs[i])), double(i),
-                            QStringLiteral("SONAR_DIRECTION"), QStringLiteral("minimum over %1").arg(QLatin1String(what[i]))});
+                            QStringLiteral("SONAR_DIRECTION"), QStringLiteral("minimum over %1").arg(QString::fromUtf8(what[i]))});
     r.registerConstant({QStringLiteral("SONAR_MIN_RANGE_SMALLER_THAN"), double(kSmallerThan), QStringLiteral("SONAR_COMPARE"),
                         QStringLiteral("holds if the group's minimum range is below the threshold")});
     r.registerConstant({QStringLiteral("SONAR_MIN_RANGE_GREATER_THAN"), double(kGreaterThan), QStringLiteral("SONAR_COMPARE"),
@@ -71,7 +71,7 @@ void registerLaser(Registry& r)
     const char* what[] = {"the middle 60° of the scan", "the left 60°", "the right 60°", "the whole 180° scan"};
     for (int i = 0; i < 4; ++i)
         r.registerConstant({QStringLiteral("LASER_DIRECTION_%1").arg(QLatin1String(dirs[i])), double(i),
-                            QStringLiteral("LASER_DIRECTION"), QStringLiteral("minimum over %1").arg(QLatin1String(what[i]))});
+                            QStringLiteral("LASER_DIRECTION"), QStringLiteral("minimum over %1").arg(QString::fromUtf8(what[i]))});
     r.registerConstant({QStringLiteral("LASER_MIN_RANGE_SMALLER_THAN"), double(kSmallerThan), QStringLiteral("LASER_COMPARE"),
                         QStringLiteral("holds if the sector's minimum range is below the threshold")});
     r.registerConstant({QStringLiteral("LASER_MIN_RANGE_GREATER_THAN"), double(kGreaterThan), QStringLiteral("LASER_COMPARE"),
@@ -146,7 +146,7 @@ void registerGripper(Registry& r)
     const char* what[] = {"an object is grasped", "no object is grasped", "the paddles are open", "the paddles are closed",
                           "something is between the paddles"};
     for (int i = 0; i < 5; ++i)
-        r.registerConstant({QLatin1String(names[i]), double(i), QStringLiteral("GRIPPER_STATE"), QStringLiteral("holds if %1").arg(QLatin1String(what[i]))});
+        r.registerConstant({QLatin1String(names[i]), double(i), QStringLiteral("GRIPPER_STATE"), QStringLiteral("holds if %1").arg(QString::fromUtf8(what[i]))});
     r.registerConstant({QStringLiteral("GRIPPER_OPEN"), double(kGripperOpen), QStringLiteral("GRIPPER_COMMAND"),
                         QStringLiteral("open the paddles (releases a held object in front)")});
     r.registerConstant({QStringLiteral("GRIPPER_CLOSE"), double(kGripperClose), QStringLiteral("GRIPPER_COMMAND"),

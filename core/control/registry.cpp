@@ -3,6 +3,8 @@
 #include "core/control/custombehaviour.h"
 #include "core/control/builtins.h"
 
+#include <algorithm>
+
 namespace bebal {
 
 std::shared_ptr<Registry> Registry::createDefault()
@@ -117,23 +119,29 @@ QStringList Registry::constantsOfGroup(const QString& group) const
 
 namespace {
 
-QString describeArg(const ArgSpec& a)
+/// `name: WHAT [unit]`: WHAT lists the group's constants (A | B), or GROUP_* for a large group whose
+/// constants all start with the group's name.
+QString describeArg(const ArgSpec& a, const Registry& registry)
 {
     QString text = a.name;
-    if (a.kind == ArgKind::Constant)
-        text += QStringLiteral(": %1_*").arg(a.group);
-    else if (a.kind == ArgKind::Colour)
+    if (a.kind == ArgKind::Constant) {
+        const QStringList members = registry.constantsOfGroup(a.group);
+        const QString prefix = a.group + u'_';
+        const bool shared = std::all_of(members.begin(), members.end(), [&](const QString& m) { return m.startsWith(prefix); });
+        text += QStringLiteral(": %1").arg(shared && members.size() > 3 ? prefix + u'*' : members.join(QStringLiteral(" | ")));
+    } else if (a.kind == ArgKind::Colour) {
         text += QStringLiteral(": colour");
+    }
     if (!a.unit.isEmpty())
         text += QStringLiteral(" [%1]").arg(a.unit);
     return text;
 }
 
-QString describeArgs(const QList<ArgSpec>& args)
+QString describeArgs(const QList<ArgSpec>& args, const Registry& registry)
 {
     QStringList parts;
     for (const ArgSpec& a : args)
-        parts << describeArg(a);
+        parts << describeArg(a, registry);
     return parts.join(QStringLiteral(", "));
 }
 
@@ -149,12 +157,12 @@ QString Registry::describe() const
             out += QStringLiteral(" (alias %1)").arg(s.aliases.join(QStringLiteral(", ")));
         out += QStringLiteral(" — %1\n").arg(s.description);
         for (const ConditionForm& f : s.forms)
-            out += QStringLiteral("      [%1] — %2\n").arg(describeArgs(f.args), f.description);
+            out += QStringLiteral("      [%1] — %2\n").arg(describeArgs(f.args, *this), f.description);
     }
     out += QStringLiteral("\nBehaviours (Call behaviour):\n");
     for (const BehaviourInfo& b : m_behaviours)
         out += QStringLiteral("  %1(%2)%3 — %4\n")
-                   .arg(b.name, describeArgs(b.args), b.custom ? QStringLiteral(" [custom]") : QString(), b.description);
+                   .arg(b.name, describeArgs(b.args, *this), b.custom ? QStringLiteral(" [custom]") : QString(), b.description);
     out += QStringLiteral("\nConstants:\n");
     QString group;
     for (const ConstantInfo& c : m_constants) {

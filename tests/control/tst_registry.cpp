@@ -55,7 +55,8 @@ private Q_SLOTS:
         auto r = Registry::createDefault();
         const QString text = r->describe();
         QVERIFY(text.contains(u"sonar — ring of 16 sonars"_qs));
-        QVERIFY(text.contains(u"[direction: SONAR_DIRECTION_*, comparison: SONAR_COMPARE_*, range [m]]"_qs));
+        QVERIFY(text.contains(u"[direction: SONAR_DIRECTION_*, comparison: SONAR_MIN_RANGE_SMALLER_THAN | SONAR_MIN_RANGE_GREATER_THAN, range [m]]"_qs));
+        QVERIFY(text.contains(u"SONAR_DIRECTION_FRONT = 0 — minimum over the two front transducers (±10°)"_qs));
         QVERIFY(text.contains(u"move(speed [m/s], turn [deg/s])"_qs));
         QVERIFY(text.contains(u"COLOR_GREEN = 0x00FF00"_qs));
         for (const ConstantInfo& c : r->constants())
