@@ -534,3 +534,11 @@ bool World::moveObject(int index, Vec2 position, double heading)
 }
 
 } // namespace bebal
+
+// Box2D 2.4.1 times every phase of b2World::Step with gettimeofday() to fill b2Profile, which
+// this simulator never reads; with one robot that was a third of a simulation step. These
+// definitions take precedence over the library's (ELF symbol interposition: the executable's
+// definition wins), which makes the timers free. b2World::GetProfile() then reports zeros.
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
