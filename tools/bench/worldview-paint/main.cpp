@@ -15,6 +15,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEvent>
+#include <QEventLoop>
 #include <QImage>
 #include <QPainter>
 #include <QThread>
@@ -73,6 +74,27 @@ void stepAndRecord(Trial& trial, std::vector<std::vector<Vec2>>& pending)
 struct Stats {
     double mean = 0, p95 = 0, max = 0;
 };
+
+/// The longest gap between ticks of a 5 ms timer while the event loop runs for `ms` milliseconds.
+qint64 worstGap(int ms)
+{
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = -1, worst = 0;
+    QTimer probe;
+    probe.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+        const qint64 now = clock.nsecsElapsed();
+        if (last >= 0)
+            worst = std::max(worst, now - last);
+        last = now;
+    });
+    probe.start(5);
+    QEventLoop loop;
+    QTimer::singleShot(ms, &loop, &QEventLoop::quit);
+    loop.exec();
+    return worst;
+}
 
 Stats statsOf(std::vector<double> ms)
 {
@@ -179,6 +201,9 @@ int main(int argc, char* argv[])
     view.fitToWorld();
     view.setSelectedRobot(0);
     QImage image(1280, 800, QImage::Format_ARGB32_Premultiplied);
+    struct Run {
+        Stats wall, cpu, receive;
+    };
     auto measure = [&](bool follow) {
         view.setFollowing(follow);
         std::vector<double> paint, receive, cpu;
@@ -198,29 +223,32 @@ int main(int argc, char* argv[])
             paint.push_back(double(t.nsecsElapsed()) / 1e6);
             cpu.push_back(double(threadCpuNs() - cpu0) / 1e6);
         }
-        const Stats c = statsOf(cpu);
-        std::printf("    [cpu clock: mean %.2f ms  p95 %.2f ms  max %.2f ms]\n", c.mean, c.p95, c.max);
-        return std::pair{statsOf(paint), statsOf(receive)};
+        return Run{statsOf(paint), statsOf(cpu), statsOf(receive)};
+    };
+    // Wall time counts whatever else the machine did meanwhile (other processes, a virtual
+    // machine's host); the thread's CPU clock counts only the painting.
+    auto line = [](const char* what, const Run& r) {
+        std::printf("  %-26s wall mean %5.2f  p95 %5.2f  max %6.2f ms | CPU mean %5.2f  p95 %5.2f  max %6.2f ms\n", what, r.wall.mean,
+                    r.wall.p95, r.wall.max, r.cpu.mean, r.cpu.p95, r.cpu.max);
     };
     int trailPoints = 0;
     for (int r = 0; r < robots; ++r)
         trailPoints += view.trailLength(r);
+    std::printf("paint 1280x800, %d robots, %d trail points, %d frames each\n", robots, trailPoints, frames);
     for (auto [rays, trails] : {std::pair{false, false}, std::pair{true, false}, std::pair{false, true}}) {
         view.setRaysVisible(rays);
         view.setTrailsVisible(trails);
-        const Stats part = measure(false).first;
-        std::printf("  (rays %s, trails %s: mean %.2f ms  max %.2f ms)\n", rays ? "on" : "off", trails ? "on" : "off", part.mean, part.max);
+        line(rays ? "rays only" : trails ? "trails only" : "no rays, no trails", measure(false));
     }
     view.setRaysVisible(true);
     view.setTrailsVisible(true);
-    const auto [still, stillReceive] = measure(false);
-    const auto [follow, followReceive] = measure(true);
-    std::printf("paint 1280x800, %d robots, rays + %d trail points, %d frames\n", robots, trailPoints, frames);
-    std::printf("  fixed view : mean %.2f ms  p95 %.2f ms  max %.2f ms  (goal mean <= 4 ms: %s)\n", still.mean, still.p95, still.max,
-                still.mean <= 4 ? "met" : "MISSED");
-    std::printf("  following  : mean %.2f ms  p95 %.2f ms  max %.2f ms  (static layer redrawn every frame)\n", follow.mean, follow.p95,
-                follow.max);
-    std::printf("  receiving a snapshot (trail append): mean %.3f ms  max %.3f ms\n", stillReceive.mean, stillReceive.max);
+    const Run still = measure(false);
+    const Run follow = measure(true);
+    line("rays + trails", still);
+    line("rays + trails, following", follow);
+    std::printf("  goal: mean <= 4 ms per frame: %s (CPU %.2f ms, wall %.2f ms)\n", still.cpu.mean <= 4 ? "met" : "MISSED", still.cpu.mean,
+                still.wall.mean);
+    std::printf("  receiving a snapshot (trail append): mean %.3f ms  max %.3f ms\n", still.receive.mean, still.receive.max);
     view.setFollowing(false);
     if (!imagePath.isEmpty())
         image.save(imagePath);
@@ -252,6 +280,10 @@ int main(int argc, char* argv[])
     // start it again each time, so the session keeps stepping for the whole measurement.
     QObject::connect(session, &LiveSession::trialOver, session, &LiveSession::play);
     LiveRun run{setup, setup->program->variableValues, 1, 0};
+    inspector.setRobot(0);
+    live.setSelectedRobot(0);
+    // What this machine contributes by itself: the same probe, the views shown, nothing running.
+    const qint64 idleStall = worstGap(1500);
     QMetaObject::invokeMethod(session, [session, run] {
         session->load(run);
         session->setRaysEnabled(true);
@@ -259,8 +291,6 @@ int main(int argc, char* argv[])
         session->setSpeed(0);
         session->play();
     }, Qt::QueuedConnection);
-    inspector.setRobot(0);
-    live.setSelectedRobot(0);
 
     QElapsedTimer clock;
     clock.start();
@@ -291,5 +321,6 @@ int main(int argc, char* argv[])
     std::printf("  GUI thread worst stall: %.1f ms (5 ms probe, goal < 50 ms: %s); %lld gaps over 20 ms\n", double(worst) / 1e6,
                 worst < 50'000'000 ? "met" : "MISSED", static_cast<long long>(gaps20));
     std::printf("  slowest GUI event: %s\n", qPrintable(app.worst()));
+    std::printf("  for comparison, the same probe with nothing running: %.1f ms\n", double(idleStall) / 1e6);
     return 0;
 }

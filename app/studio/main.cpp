@@ -1,0 +1,109 @@
+// bebal-studio: the Bebal Studio GUI (SPEC §11).
+//   bebal-studio [--screenshot FILE] [--sim-seconds S] [PATH]
+#include "app/studio/documentcontroller.h"
+#include "app/studio/mainwindow.h"
+#include "app/studio/screenshotrunner.h"
+#include "core/control/registry.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QIcon>
+#include <QTimer>
+#include <cstdio>
+
+namespace {
+
+constexpr int kExitUsage = 2;
+
+void configure(QCommandLineParser& parser)
+{
+    parser.setApplicationDescription(QStringLiteral(
+        "Bebal Studio: design behaviour-based robot controllers, watch them in the embedded simulator\n"
+        "and evolve their parameters.\n\n"
+        "PATH is an experiment folder, an .exp file or any of its .xml, .var, .world or .cfg files."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOption({QStringLiteral("screenshot"),
+                      QStringLiteral("Open PATH, run the simulation as fast as possible for --sim-seconds of simulated time, "
+                                     "save the main window as a PNG image to FILE and exit (0 = written, 1 = failed, "
+                                     "2 = PATH cannot be opened)."),
+                      QStringLiteral("FILE")});
+    parser.addOption({QStringLiteral("sim-seconds"),
+                      QStringLiteral("Simulated seconds to run before --screenshot (default 5)."), QStringLiteral("S"),
+                      QStringLiteral("5")});
+    parser.addPositionalArgument(QStringLiteral("PATH"), QStringLiteral("Experiment folder or file to open."), QStringLiteral("[PATH]"));
+}
+
+int fail(const QString& message)
+{
+    std::fprintf(stderr, "bebal-studio: %s\n", qPrintable(message));
+    return kExitUsage;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    QCoreApplication::setOrganizationName(QStringLiteral("Bebal"));
+    QCoreApplication::setApplicationName(QStringLiteral("Bebal Studio"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(BEBAL_VERSION));
+
+    // Read the command line before the GUI starts, so --help, --version and usage errors work
+    // without a display.
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i)
+        arguments << QString::fromLocal8Bit(argv[i]);
+    QCommandLineParser parser;
+    configure(parser);
+    if (!parser.parse(arguments))
+        return fail(parser.errorText() + QStringLiteral(" (see --help)"));
+    if (parser.isSet(QStringLiteral("help"))) {
+        // No application object yet: name the program ourselves.
+        std::fputs(qPrintable(parser.helpText().replace(QStringLiteral("<executable_name>"), QStringLiteral("bebal-studio"))), stdout);
+        return 0;
+    }
+    if (parser.isSet(QStringLiteral("version"))) {
+        std::printf("bebal-studio %s\n", BEBAL_VERSION);
+        return 0;
+    }
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() > 1)
+        return fail(QStringLiteral("give at most one PATH (see --help)"));
+    const QString path = positional.value(0);
+    const bool screenshot = parser.isSet(QStringLiteral("screenshot"));
+    bool secondsOk = false;
+    const double simSeconds = parser.value(QStringLiteral("sim-seconds")).toDouble(&secondsOk);
+    if (!secondsOk || !(simSeconds >= 0) || simSeconds > 1e6)
+        return fail(QStringLiteral("--sim-seconds needs a number of seconds >= 0, not '%1'").arg(parser.value(QStringLiteral("sim-seconds"))));
+    if (screenshot && path.isEmpty())
+        return fail(QStringLiteral("--screenshot needs a PATH to open (see --help)"));
+    if (screenshot && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY")
+        && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        qputenv("QT_QPA_PLATFORM", "offscreen"); // a screenshot needs no screen
+
+    QApplication app(argc, argv);
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/bebal.svg")));
+    std::shared_ptr<const bebal::Registry> registry = bebal::Registry::createDefault();
+    bebal::MainWindow window(registry, !screenshot, !screenshot);
+
+    if (screenshot) {
+        QObject::connect(window.documents(), &bebal::DocumentController::openFailed, &app,
+                         [](const QString& failed, const bebal::Diagnostics& diagnostics) {
+                             std::fprintf(stderr, "bebal-studio: cannot open %s\n", qPrintable(failed));
+                             for (const bebal::Diagnostic& d : diagnostics)
+                                 std::fprintf(stderr, "%s\n", qPrintable(d.toString()));
+                         });
+        if (!window.documents()->open(path))
+            return kExitUsage;
+        window.show();
+        bebal::ScreenshotRunner runner(&window, parser.value(QStringLiteral("screenshot")), simSeconds);
+        QObject::connect(&runner, &bebal::ScreenshotRunner::finished, &app, [](int code) { QCoreApplication::exit(code); });
+        runner.start();
+        return app.exec();
+    }
+
+    window.show();
+    if (!path.isEmpty())
+        QTimer::singleShot(0, &window, [&window, path] { window.documents()->open(path); });
+    return app.exec();
+}

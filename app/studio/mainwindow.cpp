@@ -1,0 +1,400 @@
+#include "app/studio/mainwindow.h"
+
+#include "app/studio/documentcontroller.h"
+#include "app/studio/editorpanels.h"
+#include "app/studio/simulationhost.h"
+#include "core/control/program.h"
+#include "widgets/behavioureditor.h"
+#include "widgets/logconsole.h"
+#include "widgets/robotinspector.h"
+#include "widgets/simcontrols.h"
+#include "widgets/variabletable.h"
+#include "widgets/worldview.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+
+namespace bebal {
+
+namespace {
+
+QAction* makeAction(QObject* parent, const QString& text, const QString& icon, const QKeySequence& key, const QString& tip)
+{
+    auto* a = new QAction(icon.isEmpty() ? QIcon() : QIcon(icon), text, parent);
+    a->setShortcut(key);
+    a->setToolTip(key.isEmpty() ? tip : QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+    a->setStatusTip(tip);
+    return a;
+}
+
+} // namespace
+
+MainWindow::MainWindow(std::shared_ptr<const Registry> registry, bool persistent, bool interactive, QWidget* parent)
+    : QMainWindow(parent), m_persistent(persistent), m_interactive(interactive)
+{
+    setObjectName(QStringLiteral("mainWindow"));
+    m_documents = new DocumentController(registry, this, persistent, this);
+    m_simulation = new SimulationHost(this);
+    m_editors = new EditorPanels(std::move(registry), m_documents, this);
+    m_view = new WorldView(this);
+    setCentralWidget(m_view);
+    m_simControls = new SimControls(this);
+    createActions();
+    createDocks();
+    createMenus();
+    wire();
+    if (m_persistent)
+        restoreSettings();
+    else
+        resize(1280, 800);
+    updateTitle();
+    m_view->setFocus();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions()
+{
+    m_openAction = makeAction(this, tr("&Open…"), QStringLiteral(":/icons/open.svg"), QKeySequence::Open,
+                              tr("Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)"));
+    m_openFolderAction = makeAction(this, tr("Open &Folder…"), QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+                                    tr("Open an experiment folder"));
+    m_reloadAction = makeAction(this, tr("&Reload from Disk"), QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R),
+                                tr("Open the project's files again"));
+    m_saveAction = makeAction(this, tr("&Save"), QStringLiteral(":/icons/save.svg"), QKeySequence::Save,
+                              tr("Save the changed behaviours, variables, experiment and world poses"));
+    m_saveAsAction = makeAction(this, tr("Save &As…"), QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S),
+                                tr("Save the behaviours, variables and experiment under a new name"));
+    m_closeAction = makeAction(this, tr("&Close Project"), QString(), QKeySequence(Qt::CTRL | Qt::Key_W), tr("Close the project"));
+    m_quitAction = makeAction(this, tr("&Quit"), QString(), QKeySequence(Qt::CTRL | Qt::Key_Q), tr("Quit Bebal Studio"));
+    m_undoAction = m_documents->undoStack()->createUndoAction(this, tr("&Undo"));
+    m_undoAction->setIcon(QIcon(QStringLiteral(":/icons/undo.svg")));
+    m_undoAction->setShortcut(QKeySequence::Undo);
+    m_redoAction = m_documents->undoStack()->createRedoAction(this, tr("&Redo"));
+    m_redoAction->setIcon(QIcon(QStringLiteral(":/icons/redo.svg")));
+    m_redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    m_shortcutsAction = makeAction(this, tr("&Keyboard Shortcuts"), QString(), QKeySequence(Qt::Key_F1), tr("List the keyboard shortcuts"));
+    m_aboutAction = makeAction(this, tr("&About Bebal Studio"), QString(), QKeySequence(), tr("Version and licence"));
+    m_aboutQtAction = makeAction(this, tr("About &Qt"), QString(), QKeySequence(), tr("The Qt version in use"));
+    for (QAction* a : {m_openAction, m_openFolderAction, m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction, m_quitAction,
+                       m_undoAction, m_redoAction, m_shortcutsAction})
+        addAction(a);
+    // Space plays and pauses while the world view has focus (editors keep their spaces).
+    auto* space = new QAction(tr("Play/Pause"), m_view);
+    space->setShortcut(QKeySequence(Qt::Key_Space));
+    space->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+    m_view->addAction(space);
+    connect(space, &QAction::triggered, m_simControls->playAction(), &QAction::trigger);
+}
+
+void MainWindow::createDocks()
+{
+    auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(content);
+        addDockWidget(area, d);
+        return d;
+    };
+    m_inspector = new RobotInspector(this);
+    m_log = new LogConsole(this);
+    QDockWidget* behaviours = dock(tr("Behaviours"), QStringLiteral("behavioursDock"), m_editors->behaviourEditor(), Qt::LeftDockWidgetArea);
+    QDockWidget* variables = dock(tr("Variables"), QStringLiteral("variablesDock"), m_editors->variableTable(), Qt::LeftDockWidgetArea);
+    tabifyDockWidget(behaviours, variables);
+    behaviours->raise();
+    QDockWidget* robot = dock(tr("Robot"), QStringLiteral("robotDock"), m_inspector, Qt::RightDockWidgetArea);
+    QDockWidget* log = dock(tr("Log"), QStringLiteral("logDock"), m_log, Qt::BottomDockWidgetArea);
+    resizeDocks({behaviours, robot}, {390, 290}, Qt::Horizontal);
+    resizeDocks({log}, {130}, Qt::Vertical);
+
+    auto* files = addToolBar(tr("File"));
+    files->setObjectName(QStringLiteral("fileToolBar"));
+    files->addActions({m_openAction, m_saveAction});
+    files->addSeparator();
+    files->addActions({m_undoAction, m_redoAction});
+    addToolBar(m_simControls);
+    auto* view = addToolBar(tr("View"));
+    view->setObjectName(QStringLiteral("viewToolBar"));
+    view->addActions({m_view->zoomInAction(), m_view->zoomOutAction(), m_view->fitAction()});
+    view->addSeparator();
+    view->addActions({m_view->trailsAction(), m_view->raysAction(), m_view->followAction()});
+    for (QToolBar* bar : {files, static_cast<QToolBar*>(m_simControls), view})
+        bar->setIconSize(QSize(20, 20));
+
+    m_cursorLabel = new QLabel(this);
+    m_cursorLabel->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("x -000.00 m  y -000.00 m")));
+    statusBar()->addPermanentWidget(m_cursorLabel);
+}
+
+void MainWindow::createMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addActions({m_openAction, m_openFolderAction});
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    file->addAction(m_reloadAction);
+    file->addSeparator();
+    file->addActions({m_saveAction, m_saveAsAction});
+    file->addSeparator();
+    file->addActions({m_closeAction, m_quitAction});
+    rebuildRecentMenu();
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addActions({m_undoAction, m_redoAction});
+    edit->addSeparator();
+    edit->addActions(m_editors->behaviourEditor()->editActions());
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    m_viewMenu->addActions({m_view->zoomInAction(), m_view->zoomOutAction(), m_view->fitAction()});
+    m_viewMenu->addSeparator();
+    m_viewMenu->addActions({m_view->trailsAction(), m_view->raysAction(), m_view->followAction()});
+    m_viewMenu->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        m_viewMenu->addAction(d->toggleViewAction());
+
+    QMenu* sim = menuBar()->addMenu(tr("&Simulation"));
+    sim->addActions({m_simControls->playAction(), m_simControls->stepAction(), m_simControls->resetAction()});
+    sim->addSeparator();
+    sim->addActions({m_simControls->fasterAction(), m_simControls->slowerAction()});
+    addActions({m_simControls->fasterAction(), m_simControls->slowerAction()});
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addActions({m_shortcutsAction, m_aboutAction, m_aboutQtAction});
+}
+
+void MainWindow::wire()
+{
+    LiveSession* session = m_simulation->session();
+    // Frames from the simulation thread (queued: the session lives there).
+    connect(session, &LiveSession::snapshotReady, m_view, &WorldView::setSnapshot);
+    connect(session, &LiveSession::snapshotReady, m_inspector, &RobotInspector::setSnapshot);
+    connect(session, &LiveSession::snapshotReady, m_simControls, &SimControls::setSnapshot);
+    connect(session, &LiveSession::message, m_log, &LogConsole::append);
+    connect(session, &LiveSession::bodyMoved, m_documents, &DocumentController::recordMovedBody);
+    connect(m_editors, &EditorPanels::variableEdited, session, &LiveSession::setVariable); // live, SPEC §11
+    connect(m_editors, &EditorPanels::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 5000); });
+    connect(session, &LiveSession::trialOver, this,
+            [this](double t) { statusBar()->showMessage(tr("The trial is over at %1 s (reset to run it again)").arg(t), 8000); });
+
+    // Requests to the simulation thread.
+    connect(m_simControls, &SimControls::playRequested, session, &LiveSession::play);
+    connect(m_simControls, &SimControls::pauseRequested, session, &LiveSession::pause);
+    connect(m_simControls, &SimControls::stepRequested, session, &LiveSession::stepOnce);
+    connect(m_simControls, &SimControls::resetRequested, session, &LiveSession::reset);
+    connect(m_simControls, &SimControls::speedChanged, session, &LiveSession::setSpeed);
+    connect(m_view, &WorldView::moveRequested, session, &LiveSession::moveBody);
+    connect(m_view, &WorldView::raysVisibleChanged, session, &LiveSession::setRaysEnabled);
+    connect(m_view, &WorldView::robotSelected, session, &LiveSession::selectRobot);
+    connect(m_view, &WorldView::robotSelected, m_inspector, &RobotInspector::setRobot);
+    connect(m_inspector, &RobotInspector::robotChosen, session, &LiveSession::selectRobot);
+    connect(m_inspector, &RobotInspector::robotChosen, m_view, &WorldView::setSelectedRobot);
+    connect(m_view, &WorldView::cursorMoved, this,
+            [this](QPointF p) { m_cursorLabel->setText(tr("x %1 m  y %2 m").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2)); });
+
+    // Documents.
+    connect(m_documents, &DocumentController::projectOpened, m_editors, &EditorPanels::load);
+    connect(m_documents, &DocumentController::projectOpened, this, &MainWindow::onProjectOpened);
+    connect(m_documents, &DocumentController::projectClosed, this, [this] {
+        m_simulation->unload();
+        m_simControls->setSessionLoaded(false);
+        updateTitle();
+    });
+    connect(m_documents, &DocumentController::openFailed, this, &MainWindow::onOpenFailed);
+    connect(m_documents, &DocumentController::saveFailed, this, [this](const QString& message) {
+        m_log->append(QtCriticalMsg, message);
+        if (m_interactive)
+            QMessageBox::critical(this, tr("Could not save"), message);
+    });
+    connect(m_documents, &DocumentController::saved, this, [this](const QStringList& files) {
+        for (const QString& f : files)
+            m_log->append(QtInfoMsg, tr("saved %1").arg(f));
+        statusBar()->showMessage(files.isEmpty() ? tr("Nothing to save") : tr("Saved %n file(s)", nullptr, int(files.size())), 4000);
+    });
+    connect(m_documents, &DocumentController::dirtyChanged, this, &QWidget::setWindowModified);
+    connect(m_documents, &DocumentController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
+    connect(m_documents, &DocumentController::notice, m_log, &LogConsole::append);
+
+    // Actions.
+    connect(m_openAction, &QAction::triggered, this, &MainWindow::openDialog);
+    connect(m_openFolderAction, &QAction::triggered, this, &MainWindow::openFolderDialog);
+    connect(m_reloadAction, &QAction::triggered, m_documents, &DocumentController::reload);
+    connect(m_saveAction, &QAction::triggered, this, [this] {
+        m_editors->commitPendingEdits();
+        m_documents->save();
+    });
+    connect(m_saveAsAction, &QAction::triggered, this, &MainWindow::saveAsDialog);
+    connect(m_closeAction, &QAction::triggered, m_documents, &DocumentController::close);
+    connect(m_quitAction, &QAction::triggered, this, &QWidget::close);
+    connect(m_shortcutsAction, &QAction::triggered, this, &MainWindow::showShortcuts);
+    connect(m_aboutAction, &QAction::triggered, this, &MainWindow::showAbout);
+    connect(m_aboutQtAction, &QAction::triggered, qApp, &QApplication::aboutQt);
+    for (QAction* a : {m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction})
+        a->setEnabled(false);
+}
+
+void MainWindow::onProjectOpened(const Project& project)
+{
+    m_log->append(QtInfoMsg, tr("opened %1").arg(m_documents->openedPath()));
+    m_log->appendDiagnostics(project.notices);
+    m_simulation->load(project);
+    m_simControls->setSessionLoaded(true);
+    // Inspect the first controlled robot (or none) from the start.
+    const auto& controlled = project.run.setup->robotOfController;
+    const int first = controlled.empty() ? -1 : controlled.front();
+    m_view->setSelectedRobot(first);
+    m_inspector->setRobot(first);
+    QMetaObject::invokeMethod(m_simulation->session(), [s = m_simulation->session(), first, rays = m_view->raysVisible(), speed = m_simControls->speed()] {
+        s->setRaysEnabled(rays);
+        s->setSpeed(speed);
+        s->selectRobot(first);
+    }, Qt::QueuedConnection);
+    for (QAction* a : {m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction})
+        a->setEnabled(true);
+    updateTitle();
+    statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(m_documents->openedPath()).fileName()), 4000);
+}
+
+void MainWindow::onOpenFailed(const QString& path, const Diagnostics& diagnostics)
+{
+    m_log->append(QtCriticalMsg, tr("could not open %1:").arg(path));
+    m_log->appendDiagnostics(diagnostics);
+    if (!m_interactive)
+        return;
+    QStringList lines;
+    for (const Diagnostic& d : diagnostics)
+        lines << d.toString();
+    QMessageBox box(QMessageBox::Critical, tr("Could not open"), tr("%1 could not be opened; nothing was changed.").arg(QFileInfo(path).fileName()),
+                    QMessageBox::Ok, this);
+    const QStringList head = lines.mid(0, 8);
+    box.setInformativeText(head.join(u'\n') + (lines.size() > head.size() ? tr("\n… and %1 more").arg(lines.size() - head.size()) : QString()));
+    box.setDetailedText(lines.join(u'\n'));
+    box.exec();
+}
+
+void MainWindow::openDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QFileInfo(m_documents->openedPath()).absolutePath(), ProjectLoader::fileFilter());
+    if (!path.isEmpty())
+        m_documents->open(path);
+}
+
+void MainWindow::openFolderDialog()
+{
+    const QString path = QFileDialog::getExistingDirectory(this, tr("Open Experiment Folder"), QFileInfo(m_documents->openedPath()).absolutePath());
+    if (!path.isEmpty())
+        m_documents->open(path);
+}
+
+void MainWindow::saveAsDialog()
+{
+    if (!m_documents->hasProject())
+        return;
+    const QString start = m_documents->project().files.experiment.isEmpty() ? m_documents->project().files.folder
+                                                                            : m_documents->project().files.experiment;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), start, tr("Experiments (*.exp)"));
+    if (!path.isEmpty()) {
+        m_editors->commitPendingEdits();
+        m_documents->saveAs(path);
+    }
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList recent = m_documents->recentFiles();
+    for (int i = 0; i < recent.size(); ++i) {
+        const QString path = recent[i];
+        QAction* a = m_recentMenu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        a->setToolTip(path);
+        a->setStatusTip(path);
+        connect(a, &QAction::triggered, this, [this, path] { m_documents->open(path); });
+    }
+    if (!recent.isEmpty())
+        m_recentMenu->addSeparator();
+    QAction* clear = m_recentMenu->addAction(tr("Clear List"));
+    clear->setEnabled(!recent.isEmpty());
+    connect(clear, &QAction::triggered, m_documents, &DocumentController::clearRecentFiles);
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = m_documents->title();
+    setWindowTitle(name.isEmpty() ? tr("Bebal Studio") : tr("%1 — Bebal Studio").arg(name));
+    setWindowModified(m_documents->isDirty());
+}
+
+void MainWindow::showShortcuts()
+{
+    QString rows;
+    QList<QAction*> all = actions();
+    all << m_view->actions() << m_simControls->actions();
+    QStringList seen;
+    for (QAction* a : all) {
+        if (a->shortcuts().isEmpty() || a->text().isEmpty() || seen.contains(a->text()))
+            continue;
+        seen << a->text();
+        QStringList keys;
+        for (const QKeySequence& k : a->shortcuts())
+            keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
+        rows += QStringLiteral("<tr><td>%1</td><td style=\"padding-left:16px\"><b>%2</b></td></tr>")
+                    .arg(QString(a->text()).remove(u'&').toHtmlEscaped(), keys.join(QStringLiteral(", ")));
+    }
+    QMessageBox::information(this, tr("Keyboard Shortcuts"),
+                             tr("<table>%1</table><p>In the world view: wheel zooms around the cursor, dragging empty space pans, "
+                                "clicking a robot inspects it, dragging a robot or block moves it while paused "
+                                "(Shift+drag turns it).</p>").arg(rows));
+}
+
+void MainWindow::showAbout()
+{
+    QMessageBox::about(this, tr("About Bebal Studio"),
+                       tr("<h3>Bebal Studio %1</h3><p>Design behaviour-based robot controllers, watch them in an embedded "
+                          "2D simulator and evolve their parameters with a genetic algorithm.</p>"
+                          "<p>A re-creation of the 2009 Bebal library.</p>").arg(QStringLiteral(BEBAL_VERSION)));
+}
+
+void MainWindow::restoreSettings()
+{
+    QSettings s;
+    if (!restoreGeometry(s.value(QStringLiteral("mainWindow/geometry")).toByteArray()))
+        resize(1280, 800);
+    restoreState(s.value(QStringLiteral("mainWindow/state")).toByteArray());
+    m_view->setTrailsVisible(s.value(QStringLiteral("view/trails"), m_view->trailsVisible()).toBool());
+    m_view->setRaysVisible(s.value(QStringLiteral("view/rays"), m_view->raysVisible()).toBool());
+    m_simControls->setSpeed(s.value(QStringLiteral("simulation/speed"), 1.0).toDouble());
+}
+
+void MainWindow::saveSettings() const
+{
+    if (!m_persistent)
+        return;
+    QSettings s;
+    s.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("mainWindow/state"), saveState());
+    s.setValue(QStringLiteral("view/trails"), m_view->trailsVisible());
+    s.setValue(QStringLiteral("view/rays"), m_view->raysVisible());
+    s.setValue(QStringLiteral("simulation/speed"), m_simControls->speed());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    m_editors->commitPendingEdits();
+    if (!m_documents->maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveSettings();
+    event->accept();
+}
+
+} // namespace bebal

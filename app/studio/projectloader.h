@@ -1,0 +1,35 @@
+#pragma once
+
+#include "app/studio/project.h"
+
+#include <expected>
+#include <memory>
+
+namespace bebal {
+
+class Registry;
+
+/// Finds and loads a project from whatever the user opened (SPEC §11): an experiment folder,
+/// an .exp, or any of the .xml/.var/.world/.cfg files. An .exp names the other files; without
+/// one, the others are found in the same folder by name (same base name first, then the only
+/// file of its kind, then one named after the folder). Either everything loads and
+/// cross-checks, or the diagnostics say what is wrong (file:line:column); never half a project.
+class ProjectLoader {
+public:
+    explicit ProjectLoader(std::shared_ptr<const Registry> registry);
+
+    /// Which files make up the project `path` belongs to.
+    [[nodiscard]] std::expected<ProjectFiles, Diagnostics> locate(const QString& path) const;
+    /// Loads and validates the files.
+    [[nodiscard]] std::expected<Project, Diagnostics> load(const ProjectFiles& files) const;
+    /// locate() then load().
+    [[nodiscard]] std::expected<Project, Diagnostics> open(const QString& path) const;
+
+    /// File name filter for open dialogs.
+    [[nodiscard]] static QString fileFilter();
+
+private:
+    std::shared_ptr<const Registry> m_registry;
+};
+
+} // namespace bebal

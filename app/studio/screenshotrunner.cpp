@@ -1,0 +1,82 @@
+#include "app/studio/screenshotrunner.h"
+
+#include "app/studio/mainwindow.h"
+#include "app/studio/simulationhost.h"
+#include "widgets/simcontrols.h"
+#include "widgets/worldview.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QPixmap>
+#include <cstdio>
+
+namespace bebal {
+
+ScreenshotRunner::ScreenshotRunner(MainWindow* window, QString file, double simSeconds, QObject* parent)
+    : QObject(parent), m_window(window), m_file(std::move(file)), m_simSeconds(simSeconds)
+{
+    m_timeout.setSingleShot(true);
+    connect(&m_timeout, &QTimer::timeout, this,
+            [this] { fail(tr("the simulation did not reach %1 s within %2 s of wall time").arg(m_simSeconds).arg(kTimeoutSeconds)); });
+}
+
+void ScreenshotRunner::start()
+{
+    LiveSession* session = m_window->simulation()->session();
+    connect(session, &LiveSession::snapshotReady, this, &ScreenshotRunner::onSnapshot);
+    connect(m_window->worldView(), &WorldView::framePainted, this, &ScreenshotRunner::onFramePainted);
+    m_window->simControls()->setSpeed(0); // shows "max" and tells the session
+    const double seconds = m_simSeconds;
+    QMetaObject::invokeMethod(session, [session, seconds] { session->playUntil(seconds); }, Qt::QueuedConnection);
+    m_timeout.start(kTimeoutSeconds * 1000);
+}
+
+void ScreenshotRunner::onSnapshot(const Snapshot& snapshot)
+{
+    if (m_done || m_targetSequence != 0 || snapshot.running || !snapshot.scene)
+        return;
+    // The final frame: paused at the target time (or earlier if the trial ended first).
+    if (snapshot.over || snapshot.time + 0.5 * snapshot.interval >= m_simSeconds) {
+        m_targetSequence = snapshot.sequence;
+        m_window->worldView()->update();
+    }
+}
+
+void ScreenshotRunner::onFramePainted(quint64 sequence, double)
+{
+    if (!m_done && m_targetSequence != 0 && sequence >= m_targetSequence)
+        QTimer::singleShot(0, this, &ScreenshotRunner::grab); // after the inspector and toolbar caught up too
+}
+
+void ScreenshotRunner::grab()
+{
+    if (m_done)
+        return;
+    m_done = true;
+    m_timeout.stop();
+    const QPixmap image = m_window->grab();
+    QDir().mkpath(QFileInfo(m_file).absolutePath());
+    if (image.isNull() || !image.save(m_file, "PNG")) {
+        m_done = false;
+        fail(tr("cannot write the screenshot '%1'").arg(m_file));
+        return;
+    }
+    std::fprintf(stdout, "%s\n", qPrintable(tr("screenshot of %1 s written to %2 (%3 x %4)")
+                                                .arg(m_window->worldView()->snapshot().time)
+                                                .arg(m_file)
+                                                .arg(image.width())
+                                                .arg(image.height())));
+    std::fflush(stdout);
+    Q_EMIT finished(0);
+}
+
+void ScreenshotRunner::fail(const QString& message)
+{
+    if (m_done)
+        return;
+    m_done = true;
+    std::fprintf(stderr, "bebal-studio: %s\n", qPrintable(message));
+    Q_EMIT finished(1);
+}
+
+} // namespace bebal

@@ -1,0 +1,45 @@
+#pragma once
+
+#include "core/sim/snapshot.h"
+
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+namespace bebal {
+
+class MainWindow;
+
+/// Drives `bebal-studio --screenshot FILE`: runs the loaded project as fast as possible to
+/// `simSeconds` of simulated time, waits until the world view has painted the snapshot of that
+/// moment, grabs the whole main window into FILE (PNG) and reports the exit code.
+class ScreenshotRunner : public QObject {
+    Q_OBJECT
+public:
+    /// Wall-clock seconds before giving up.
+    static constexpr int kTimeoutSeconds = 120;
+
+    ScreenshotRunner(MainWindow* window, QString file, double simSeconds, QObject* parent = nullptr);
+
+    /// Starts the run (call once the project is open).
+    void start();
+
+Q_SIGNALS:
+    /// 0 = written, 1 = failed (the message went to stderr).
+    void finished(int exitCode);
+
+private:
+    void onSnapshot(const bebal::Snapshot& snapshot);
+    void onFramePainted(quint64 sequence, double time);
+    void grab();
+    void fail(const QString& message);
+
+    MainWindow* m_window;
+    QString m_file;
+    double m_simSeconds;
+    quint64 m_targetSequence = 0; ///< the snapshot to be painted before grabbing, 0 = not reached yet
+    bool m_done = false;
+    QTimer m_timeout;
+};
+
+} // namespace bebal

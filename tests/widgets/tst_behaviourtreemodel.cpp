@@ -1,0 +1,366 @@
+#include "core/control/registry.h"
+#include "core/formats/behaviourdocument.h"
+#include "core/formats/varfile.h"
+#include "tests/widgets/avoidtexts.h"
+#include "widgets/behaviouredits.h"
+#include "widgets/behaviourtreemodel.h"
+
+#include <QAbstractItemModelTester>
+#include <QBrush>
+#include <QIcon>
+#include <QFile>
+#include <QMimeData>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <functional>
+
+using namespace bebal;
+using namespace avoidtexts;
+
+namespace {
+
+// A procedure called by a candidate, and an unknown sensor on line 5 of the hand-written text.
+const QString kProcedures = QStringLiteral(R"(<bbl><Robots><Robot name="r" host="localhost" port="6665"/></Robots>
+<Behaviours>
+  <Behaviour name="go"><Conditions>
+    <Condition type="sonar"><Constraint value="SONAR_DIRECTION_ALL"/><Constraint value="SONAR_MIN_RANGE_GREATER_THAN"/><Constraint value="0.5"/></Condition>
+    <Condition type="sonr"><Constraint value="1"/></Condition>
+  </Conditions><Calls><Call behaviour="forward"/></Calls></Behaviour>
+  <Behaviour name="forward"><Calls><Call behaviour="move"><Argument value="0.3"/><Argument value="0"/></Call></Calls></Behaviour>
+</Behaviours></bbl>
+)");
+
+QString avoidPath(const char* file)
+{
+    return QStringLiteral(BEBAL_SOURCE_DIR "/examples/avoid/") + QLatin1String(file);
+}
+
+} // namespace
+
+class TestBehaviourTreeModel : public QObject {
+    Q_OBJECT
+
+private:
+    std::shared_ptr<Registry> m_registry = Registry::createDefault();
+    QString m_fileText;
+
+    void loadAvoid(BehaviourTreeModel& model)
+    {
+        auto doc = BehaviourDocument::load(avoidPath("avoid.xml"));
+        QVERIFY(doc.has_value());
+        auto vars = VarFile::load(avoidPath("avoid.var"));
+        QVERIFY(vars.has_value());
+        QFile f(avoidPath("avoid.xml"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        m_fileText = QString::fromUtf8(f.readAll());
+        model.setVariables(*vars);
+        model.setDocument(*doc, m_fileText);
+    }
+
+    static QString saved(const BehaviourTreeModel& model)
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("out.xml"));
+        if (const auto error = model.document().save(path))
+            return *error;
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            return QStringLiteral("cannot read back");
+        const QByteArray bytes = f.readAll();
+        // Saving must never write something the parser rejects.
+        const auto reread = BehaviourDocument::parse(QString::fromUtf8(bytes), path);
+        if (!reread || !(*reread == model.document()))
+            return QStringLiteral("saved file does not read back to the same document");
+        return QString::fromUtf8(bytes);
+    }
+
+private Q_SLOTS:
+    void structureAndRoles()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        loadAvoid(model);
+        QCOMPARE(model.rowCount(), 3);
+        const QModelIndex left = model.index(0, 0);
+        QCOMPARE(left.data().toString(), u"avoid_left"_qs);
+        QCOMPARE(model.index(0, 1).data().toString(), u"priority 1"_qs);
+        QCOMPARE(model.index(2, 1).data().toString(), u"priority 3"_qs);
+        QCOMPARE(model.rowCount(left), 2); // one condition, one call
+        const QModelIndex sonar = model.index(0, 0, left);
+        QCOMPARE(sonar.data().toString(), u"sonar"_qs);
+        QCOMPARE(model.kindOf(sonar), ItemKind::Condition);
+        QCOMPARE(model.rowCount(sonar), 3);
+        QCOMPARE(model.index(0, 1, sonar).data().toString(), u"direction"_qs);
+        QCOMPARE(model.index(2, 1, sonar).data().toString(), u"range [m]"_qs);
+        const QModelIndex move = model.index(1, 0, left);
+        QCOMPARE(model.kindOf(move), ItemKind::Call);
+        QCOMPARE(model.index(1, 1, move).data().toString(), u"turn [deg/s]"_qs);
+        QCOMPARE(model.pathOf(model.index(1, 0, move)), (ItemPath{ItemKind::CallArgument, 0, 0, 1}));
+        QCOMPARE(model.indexOf(ItemPath{ItemKind::Constraint, 0, 0, 2}), model.index(2, 0, sonar));
+        QCOMPARE(model.completions(model.index(0, 0, sonar)), m_registry->constantsOfGroup(u"SONAR_DIRECTION"_qs));
+        QVERIFY(model.completions(model.index(2, 0, sonar)).contains(u"VAR_AVOID_SONAR_MIN"_qs));
+        QVERIFY(model.completions(move).contains(u"random_wait"_qs));
+        QVERIFY(model.diagnostics().isEmpty());
+        QCOMPARE(model.index(0, 0, sonar).data(BehaviourTreeModel::SeverityRole).toInt(), -1);
+        QVERIFY(!model.isModified());
+        QCOMPARE(model.sourceText(), m_fileText);
+    }
+
+    void passesModelTesterThroughEdits()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        loadAvoid(model);
+        const QModelIndex left = model.index(0, 0);
+        QVERIFY(model.edits().addBehaviour(left).isValid());
+        QVERIFY(model.edits().addCondition(model.index(1, 0), u"laser"_qs).isValid());
+        QVERIFY(model.edits().addCall(model.index(1, 0), u"random_wait"_qs).isValid());
+        QVERIFY(model.edits().addValue(model.index(0, 0, model.index(1, 0))).isValid());
+        QVERIFY(model.edits().duplicateItem(model.index(0, 0)).isValid());
+        QVERIFY(model.edits().duplicateItem(model.index(0, 0, model.index(0, 0, model.index(0, 0)))).isValid());
+        QVERIFY(model.edits().removeItem(model.index(1, 0, model.index(0, 0))));
+        QVERIFY(model.edits().moveBehaviour(0, 3));
+        QVERIFY(model.edits().moveBehaviour(4, 0));
+        QVERIFY(model.setData(model.index(0, 0), u"renamed"_qs));
+        QVERIFY(model.setData(model.index(0, 0, model.index(0, 0)), true, BehaviourTreeModel::NegateRole));
+        model.validateNow();
+        const int edits = stack.count();
+        QCOMPARE(edits, 11);
+        while (stack.canUndo())
+            stack.undo();
+        QCOMPARE(model.document().toXml(), kAvoidBehavioursHead + kAvoidLeft + kAvoidRight + kWander + kTail);
+        QVERIFY(!model.isModified());
+        while (stack.canRedo())
+            stack.redo();
+        QVERIFY(model.isModified());
+        QVERIFY(model.edits().applyXml(kProcedures).has_value());
+        QCOMPARE(model.rowCount(), 2);
+        stack.undo();
+        QCOMPARE(model.rowCount(), 5);
+        model.setDocument(BehaviourDocument{});
+        QCOMPARE(model.rowCount(), 0);
+    }
+
+    void addReorderUndoRedoScenario()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        loadAvoid(model);
+        const QString original = kAvoidBehavioursHead + kAvoidLeft + kAvoidRight + kWander + kTail;
+        QCOMPARE(model.document().toXml(), original);
+
+        // Add a condition to avoid_left (after its sonar condition).
+        const QModelIndex sonar = model.index(0, 0, model.index(0, 0));
+        const QModelIndex motor = model.edits().addCondition(sonar, u"motor"_qs);
+        QCOMPARE(motor, model.index(1, 0, model.index(0, 0)));
+        QCOMPARE(motor.data().toString(), u"motor"_qs);
+        const QString added = kAvoidBehavioursHead + kAvoidLeftWithMotor + kAvoidRight + kWander + kTail;
+        QCOMPARE(model.document().toXml(), added);
+        QCOMPARE(saved(model), added);
+        QVERIFY(model.isModified());
+
+        // Move avoid_right above avoid_left.
+        QVERIFY(model.edits().moveBehaviour(1, 0));
+        const QString moved = kAvoidBehavioursHead + kAvoidRight + kAvoidLeftWithMotor + kWander + kTail;
+        QCOMPARE(model.document().toXml(), moved);
+        QCOMPARE(saved(model), moved);
+        QCOMPARE(model.index(0, 1).data().toString(), u"priority 1"_qs);
+        QCOMPARE(model.index(1, 1).data().toString(), u"priority 2"_qs);
+        QCOMPARE(stack.undoText(), u"Raise priority of 'avoid_right'"_qs);
+
+        stack.undo();
+        QCOMPARE(model.document().toXml(), added);
+        QCOMPARE(saved(model), added);
+        stack.undo();
+        QCOMPARE(model.document().toXml(), original);
+        QVERIFY(!model.isModified());
+        stack.redo();
+        QCOMPARE(model.document().toXml(), added);
+        stack.redo();
+        QCOMPARE(model.document().toXml(), moved);
+        QCOMPARE(saved(model), moved);
+        model.markSaved();
+        QVERIFY(!model.isModified());
+    }
+
+    void invalidValueShowsOnExactlyThatItem()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        loadAvoid(model);
+        QSignalSpy validated(&model, &BehaviourTreeModel::diagnosticsChanged);
+        const QModelIndex sonar = model.index(0, 0, model.index(0, 0));
+        const QModelIndex direction = model.index(0, 0, sonar);
+        QVERIFY(model.setData(direction, u"SONAR_DIRECTION_NWW"_qs));
+        QCOMPARE(direction.data().toString(), u"SONAR_DIRECTION_NWW"_qs);
+        // Validation runs after the pause, on its own.
+        QVERIFY(validated.wait(2000));
+
+        const QString message = u"unknown symbol 'SONAR_DIRECTION_NWW' (did you mean 'SONAR_DIRECTION_NW'?)"_qs;
+        QCOMPARE(model.diagnostics().size(), 1);
+        const Diagnostic& d = model.diagnostics().front();
+        QCOMPARE(d.message, message);
+        // Line 10 of the canonical text: the <Constraint> element.
+        QCOMPARE(d.line, 10);
+        QCOMPARE(d.column, 11);
+        QCOMPARE(model.sourceText().split(u'\n').at(9).trimmed(), u"<Constraint value=\"SONAR_DIRECTION_NWW\"/>"_qs);
+        QCOMPARE(model.indexForDiagnostic(0), direction);
+        QCOMPARE(direction.data(Qt::ToolTipRole).toString(), message);
+        QCOMPARE(direction.data(BehaviourTreeModel::DiagnosticsRole).toStringList(), QStringList{message});
+        QCOMPARE(direction.data(BehaviourTreeModel::SeverityRole).toInt(), int(Diagnostic::Severity::Error));
+        QVERIFY(!direction.data(Qt::DecorationRole).value<QIcon>().isNull());
+        QCOMPARE(direction.data(Qt::ForegroundRole).value<QBrush>().color(), QColor(0xC0, 0x1C, 0x28));
+        // Nothing else is marked.
+        QModelIndexList marked;
+        const std::function<void(const QModelIndex&)> collect = [&](const QModelIndex& parent) {
+            for (int r = 0; r < model.rowCount(parent); ++r) {
+                const QModelIndex i = model.index(r, 0, parent);
+                if (i.data(BehaviourTreeModel::SeverityRole).toInt() >= 0 || i.data(Qt::DecorationRole).isValid()
+                    || i.data(Qt::ForegroundRole).isValid())
+                    marked << i;
+                collect(i);
+            }
+        };
+        collect(QModelIndex());
+        QCOMPARE(marked, QModelIndexList{direction});
+        // The document stays well-formed and round-trips.
+        const QString text = saved(model);
+        QVERIFY2(text.contains(u"<Constraint value=\"SONAR_DIRECTION_NWW\"/>"_qs), qPrintable(text));
+
+        // Undo clears it again.
+        stack.undo();
+        model.validateNow();
+        QVERIFY(model.diagnostics().isEmpty());
+        QCOMPARE(direction.data(BehaviourTreeModel::SeverityRole).toInt(), -1);
+        QVERIFY(!direction.data(Qt::DecorationRole).isValid());
+    }
+
+    void diagnosticsPointIntoTheLoadedText()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        auto doc = BehaviourDocument::parse(kProcedures, u"procs.xml"_qs);
+        QVERIFY(doc.has_value());
+        model.setDocument(*doc, kProcedures);
+        QCOMPARE(model.diagnostics().size(), 1);
+        const Diagnostic& d = model.diagnostics().front();
+        QCOMPARE(d.toString(), u"procs.xml:5:5: unknown sensor 'sonr' (did you mean 'sonar'?)"_qs);
+        const QModelIndex sonr = model.index(1, 0, model.index(0, 0));
+        QCOMPARE(model.indexForDiagnostic(0), sonr);
+        QCOMPARE(sonr.data(Qt::ToolTipRole).toString(), u"unknown sensor 'sonr' (did you mean 'sonar'?)"_qs);
+
+        // Fixing it in the tree: the error goes, positions now refer to the canonical text.
+        QVERIFY(model.setData(sonr, u"gripper"_qs));
+        model.validateNow();
+        QCOMPARE(model.diagnostics().size(), 1);
+        QCOMPARE(model.diagnostics().front().message, u"the state argument must be a GRIPPER_STATE_* constant, not '1'"_qs);
+        QCOMPARE(model.indexForDiagnostic(0), model.index(0, 0, sonr));
+        QCOMPARE(model.sourceText(), model.document().toXml());
+    }
+
+    void renameFollowsCallsInOneStep()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        model.setDocument(*BehaviourDocument::parse(kProcedures, u"procs.xml"_qs));
+        QVERIFY(model.setData(model.index(1, 0), u"  ahead "_qs));
+        QCOMPARE(model.document().behaviours[1].name, u"ahead"_qs);
+        QCOMPARE(model.document().behaviours[0].calls[0].behaviour, u"ahead"_qs);
+        QCOMPARE(stack.count(), 1);
+        QCOMPARE(stack.undoText(), u"Rename behaviour 'forward' to 'ahead'"_qs);
+        stack.undo();
+        QCOMPARE(model.document().behaviours[1].name, u"forward"_qs);
+        QCOMPARE(model.document().behaviours[0].calls[0].behaviour, u"forward"_qs);
+    }
+
+    void rejectsTextXmlCannotStore()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        loadAvoid(model);
+        QSignalSpy rejected(&model, &BehaviourTreeModel::editRejected);
+        const QModelIndex range = model.index(2, 0, model.index(0, 0, model.index(0, 0)));
+        QVERIFY(!model.setData(range, u"   "_qs));
+        QCOMPARE(rejected.size(), 1);
+        QCOMPARE(rejected.at(0).at(0).toString(), u"a value (a number, a variable or a constant) cannot be empty"_qs);
+        QVERIFY(!model.setData(range, QString(u"1\u0001"_qs)));
+        QCOMPARE(rejected.at(1).at(0).toString(), u"'1\\x01' contains a character that XML cannot store (U+0001); remove it"_qs);
+        QVERIFY(!model.setData(model.index(0, 0), u""_qs));
+        QCOMPARE(rejected.at(2).at(0).toString(), u"a behaviour name cannot be empty"_qs);
+        QCOMPARE(stack.count(), 0);
+        QVERIFY(!model.isModified());
+        QVERIFY(!model.edits().addCondition(QModelIndex(), u"sonar"_qs).isValid());
+        QCOMPARE(rejected.at(3).at(0).toString(), u"select a behaviour to add the condition to"_qs);
+        QVERIFY(!model.edits().addCall(model.index(0, 0), u"mvoe"_qs).isValid());
+        QCOMPARE(rejected.at(4).at(0).toString(), u"unknown behaviour 'mvoe' (did you mean 'move'?)"_qs);
+    }
+
+    void dragToReorder()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        loadAvoid(model);
+        const QPersistentModelIndex range = model.index(2, 0, model.index(0, 0, model.index(0, 0)));
+        std::unique_ptr<QMimeData> mime(model.mimeData({model.index(1, 0)}));
+        QVERIFY(mime);
+        QVERIFY(mime->hasFormat(BehaviourTreeModel::behaviourMimeType()));
+        QVERIFY(model.canDropMimeData(mime.get(), Qt::MoveAction, 0, 0, QModelIndex()));
+        QVERIFY(!model.canDropMimeData(mime.get(), Qt::MoveAction, 0, 0, model.index(0, 0, model.index(0, 0))));
+        QVERIFY(model.dropMimeData(mime.get(), Qt::MoveAction, 0, 0, QModelIndex()));
+        QCOMPARE(model.document().toXml(), kAvoidBehavioursHead + kAvoidRight + kAvoidLeft + kWander + kTail);
+        // A persistent index follows its item.
+        QCOMPARE(range.parent().parent().row(), 1);
+        QCOMPARE(range.data().toString(), u"VAR_AVOID_SONAR_MIN"_qs);
+        // Dropping on the end of the list moves to the bottom.
+        std::unique_ptr<QMimeData> first(model.mimeData({model.index(0, 0)}));
+        QVERIFY(model.dropMimeData(first.get(), Qt::MoveAction, -1, -1, QModelIndex()));
+        QCOMPARE(model.document().toXml(), kAvoidBehavioursHead + kAvoidLeft + kWander + kAvoidRight + kTail);
+        stack.undo();
+        stack.undo();
+        QCOMPARE(model.document().toXml(), kAvoidBehavioursHead + kAvoidLeft + kAvoidRight + kWander + kTail);
+    }
+
+    void paletteEntriesInsert()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        loadAvoid(model);
+        const QModelIndex wander = model.index(2, 0);
+        QModelIndex condition = model.edits().insertPaletteEntry({PaletteEntry::Kind::Sensor, u"blob"_qs, 1}, wander);
+        QCOMPARE(model.document().behaviours[2].conditions.size(), 2);
+        const ConditionDecl& blob = model.document().behaviours[2].conditions[1];
+        QCOMPARE(blob.type, u"blob"_qs);
+        QCOMPARE(blob.constraints.size(), 3);
+        QCOMPARE(blob.constraints[0].text, u"COLOR_RED"_qs);
+        QCOMPARE(blob.constraints[1].text, u"BLOB_MIN_RANGE_SMALLER_THAN"_qs);
+        QCOMPARE(blob.constraints[2].text, u"0"_qs);
+        // A variable dropped on a value replaces it.
+        QModelIndex range = model.index(2, 0, condition);
+        QCOMPARE(model.edits().insertPaletteEntry({PaletteEntry::Kind::Variable, u"VAR_AVOID_SONAR_MIN"_qs, 0}, range), range);
+        QCOMPARE(model.document().behaviours[2].conditions[1].constraints[2].text, u"VAR_AVOID_SONAR_MIN"_qs);
+        // A behaviour dropped through the MIME route adds a call.
+        QMimeData mime;
+        mime.setData(PaletteEntry::mimeType(), PaletteEntry{PaletteEntry::Kind::Behaviour, u"stop"_qs, 0}.encode());
+        QVERIFY(model.dropMimeData(&mime, Qt::CopyAction, -1, -1, wander));
+        QCOMPARE(model.document().behaviours[2].calls.size(), 2);
+        QCOMPARE(model.document().behaviours[2].calls[1].behaviour, u"stop"_qs);
+        // A constant dropped between two constraints is inserted there.
+        QMimeData constant;
+        constant.setData(PaletteEntry::mimeType(), PaletteEntry{PaletteEntry::Kind::Constant, u"COLOR_BLUE"_qs, 0}.encode());
+        QVERIFY(model.dropMimeData(&constant, Qt::CopyAction, 1, 0, condition));
+        QCOMPARE(model.document().behaviours[2].conditions[1].constraints[1].text, u"COLOR_BLUE"_qs);
+        QCOMPARE(stack.count(), 4);
+        model.validateNow();
+        QCOMPARE(model.diagnostics().size(), 1);
+        QCOMPARE(model.diagnostics().front().message,
+                 u"sensor 'blob' takes 1 or 3 constraints [colour] or [colour, comparison, range] or [colour, relation, other colour], got 4"_qs);
+        QCOMPARE(model.indexForDiagnostic(0), condition);
+    }
+};
+
+QTEST_MAIN(TestBehaviourTreeModel)
+#include "tst_behaviourtreemodel.moc"

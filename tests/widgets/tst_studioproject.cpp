@@ -1,0 +1,348 @@
+// The studio's project handling (app/studio): finding a project's files, loading them,
+// writing moved poses back into the .world text, saving and "save as".
+#include "app/studio/documentcontroller.h"
+#include "app/studio/projectloader.h"
+#include "app/studio/worldposepatcher.h"
+#include "core/control/registry.h"
+
+#include <QDir>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+#include <numbers>
+
+using namespace bebal;
+
+namespace {
+
+QString examples() { return QStringLiteral(BEBAL_SOURCE_DIR "/examples"); }
+
+QString readAll(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+}
+
+void writeAll(const QString& path, const QString& text)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text.toUtf8());
+}
+
+/// Copies an example folder and the shared include files into `root`, keeping their relative
+/// layout (examples/X, resources/worlds), so the worlds' includes still resolve.
+QString copyExample(const QTemporaryDir& root, const QString& name)
+{
+    QDir(root.path()).mkpath(QStringLiteral("examples/") + name);
+    QDir(root.path()).mkpath(QStringLiteral("resources/worlds"));
+    const QDir from(examples() + u'/' + name);
+    for (const QString& f : from.entryList(QDir::Files))
+        QFile::copy(from.filePath(f), root.filePath(QStringLiteral("examples/%1/%2").arg(name, f)));
+    const QDir inc(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds"));
+    for (const QString& f : inc.entryList(QDir::Files))
+        QFile::copy(inc.filePath(f), root.filePath(QStringLiteral("resources/worlds/") + f));
+    return root.filePath(QStringLiteral("examples/") + name);
+}
+
+QStringList texts(const Diagnostics& d)
+{
+    QStringList out;
+    for (const Diagnostic& x : d)
+        out << x.toString();
+    return out;
+}
+
+} // namespace
+
+class TestStudioProject : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void patcherRewritesOnlyThePoseValues();
+    void patcherKeepsStage2Poses();
+    void patcherAddsAMissingPose();
+    void patcherLeavesDefinesAndNestedBlocksAlone();
+    void patcherReportsUnknownModelsAndBadText();
+    void patcherHandlesCrLfAndByteOrderMark();
+    void locatesAFolderByName();
+    void locatesTheExperimentThatNamesAFile();
+    void locateErrors();
+    void loadErrorsLeaveNothingLoaded();
+    void incompleteExperimentOpensWithWarnings();
+    void savesMovedPosesIntoTheWorld();
+    void savesOnlyChangedDocuments();
+    void saveAsWritesACopyThatOpens();
+};
+
+void TestStudioProject::patcherRewritesOnlyThePoseValues()
+{
+    const QString text = QStringLiteral(R"(# a comment with pose [ 9 9 9 9 ]
+include "x.inc"
+bebal_pioneer
+(
+  name "robot1"
+  pose [ 1.6 2.0 0.5 30 ]   # where it starts
+  color "red"
+)
+bebal_block ( name "block1" pose [ 2.5 2.2 0 0 ] )
+)");
+    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
+                                       {ModelPose{QStringLiteral("robot1"), 0.5, -1.25, 90}, ModelPose{QStringLiteral("block1"), -3, 0.125, -45.5}});
+    QVERIFY(out.has_value());
+    QVERIFY(out->warnings.isEmpty());
+    QString expected = text;
+    expected.replace(QStringLiteral("pose [ 1.6 2.0 0.5 30 ]"), QStringLiteral("pose [ 0.5 -1.25 0.5 90 ]"));
+    expected.replace(QStringLiteral("pose [ 2.5 2.2 0 0 ]"), QStringLiteral("pose [ -3 0.125 0 -45.5 ]"));
+    QCOMPARE(out->text, expected);
+    // The last of two poses of one model wins.
+    auto twice = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
+                                         {ModelPose{QStringLiteral("robot1"), 1, 1, 0}, ModelPose{QStringLiteral("robot1"), 2, 2, 10}});
+    QVERIFY(twice->text.contains(QStringLiteral("pose [ 2 2 0.5 10 ]")));
+}
+
+void TestStudioProject::patcherKeepsStage2Poses()
+{
+    const QString text = QStringLiteral("position ( name \"r\" pose [1 2 45] )\nposition ( name \"s\" )\n");
+    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
+                                       {ModelPose{QStringLiteral("r"), 3, 4, 5}, ModelPose{QStringLiteral("s"), 6, 7, 8}});
+    QVERIFY(out.has_value());
+    QCOMPARE(out->text, QStringLiteral("position ( name \"r\" pose [ 3 4 5 ] )\nposition ( name \"s\" pose [ 6 7 8 ] )\n"));
+}
+
+void TestStudioProject::patcherAddsAMissingPose()
+{
+    const QString text = QStringLiteral("builder ( name \"robot2\" color \"blue\" )\nwall ( name \"w\" pose [ 0 0 0 0 ] )\n");
+    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot2"), 1.5, -2, 180}});
+    QVERIFY(out.has_value());
+    QCOMPARE(out->text, QStringLiteral("builder ( name \"robot2\" pose [ 1.5 -2 0 180 ] color \"blue\" )\nwall ( name \"w\" pose [ 0 0 0 0 ] )\n"));
+}
+
+void TestStudioProject::patcherLeavesDefinesAndNestedBlocksAlone()
+{
+    const QString text = QStringLiteral(R"(define builder bebal_pioneer ( name "robot1" pose [ 9 9 0 9 ] )
+builder
+(
+  name "robot1"
+  bebal_camera ( pose [ 0.2 0 0 0 ] )
+  pose [ 1 1 0 0 ]
+)
+)");
+    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot1"), -1, -1, 0}});
+    QVERIFY(out.has_value());
+    QString expected = text;
+    expected.replace(QStringLiteral("pose [ 1 1 0 0 ]"), QStringLiteral("pose [ -1 -1 0 0 ]"));
+    QCOMPARE(out->text, expected);
+}
+
+void TestStudioProject::patcherReportsUnknownModelsAndBadText()
+{
+    const QString text = QStringLiteral("model ( name \"a\" pose [ 0 0 0 0 ] )\n");
+    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot9"), 1, 1, 0}});
+    QVERIFY(out.has_value());
+    QCOMPARE(out->text, text);
+    QCOMPARE(texts(out->warnings),
+             QStringList{QStringLiteral("t.world: warning: model 'robot9' is not a top-level block of this file (it may come from an include): "
+                                        "its new pose was not saved")});
+    auto open = WorldPosePatcher::patch(QStringLiteral("model ( name \"a\"\n"), QStringLiteral("t.world"), {});
+    QVERIFY(!open.has_value());
+    QCOMPARE(texts(open.error()), QStringList{QStringLiteral("t.world:1:14: '(' without a matching ')' before the end of the file")});
+    auto closed = WorldPosePatcher::patch(QStringLiteral("model ( )\n)\n"), QStringLiteral("t.world"), {});
+    QVERIFY(!closed.has_value());
+    QCOMPARE(texts(closed.error()), QStringList{QStringLiteral("t.world:2:1: ')' without a matching '('")});
+    QCOMPARE(WorldPosePatcher::formatNumber(2.0, 3), QStringLiteral("2"));
+    QCOMPARE(WorldPosePatcher::formatNumber(-0.0001, 3), QStringLiteral("0"));
+    QCOMPARE(WorldPosePatcher::formatNumber(1.23456, 3), QStringLiteral("1.235"));
+}
+
+void TestStudioProject::patcherHandlesCrLfAndByteOrderMark()
+{
+    const QString text = QString(QChar(0xFEFF)) + QStringLiteral("size [ 8 8 ]\r\nmodel ( name \"b\"\r\n  pose [ 1 2 0 3 ] )\r\n");
+    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("b"), 4, 5, 6}});
+    QVERIFY(out.has_value());
+    QCOMPARE(out->text, QString(QChar(0xFEFF)) + QStringLiteral("size [ 8 8 ]\r\nmodel ( name \"b\"\r\n  pose [ 4 5 0 6 ] )\r\n"));
+}
+
+void TestStudioProject::locatesAFolderByName()
+{
+    ProjectLoader loader(Registry::createDefault());
+    auto files = loader.locate(examples() + QStringLiteral("/avoid"));
+    QVERIFY2(files.has_value(), files ? "" : qPrintable(texts(files.error()).join(u'\n')));
+    QCOMPARE(files->experiment, QString());
+    QCOMPARE(files->behaviours, examples() + QStringLiteral("/avoid/avoid.xml"));
+    QCOMPARE(files->variables, examples() + QStringLiteral("/avoid/avoid.var"));
+    QCOMPARE(files->playerConfig, examples() + QStringLiteral("/avoid/avoid.cfg"));
+    QCOMPARE(files->world, examples() + QStringLiteral("/avoid/avoid.world"));
+    // Opening the .world finds the same project.
+    auto byWorld = loader.locate(examples() + QStringLiteral("/avoid/avoid.world"));
+    QVERIFY(byWorld.has_value());
+    QCOMPARE(*byWorld, *files);
+    auto project = loader.load(*files);
+    QVERIFY(project.has_value());
+    QCOMPARE(project->run.setup->scene->robots.size(), qsizetype(1));
+    QVERIFY(!project->experiment.has_value());
+}
+
+void TestStudioProject::locatesTheExperimentThatNamesAFile()
+{
+    ProjectLoader loader(Registry::createDefault());
+    auto files = loader.locate(examples() + QStringLiteral("/gripper/gripper.xml"));
+    QVERIFY(files.has_value());
+    QCOMPARE(files->experiment, examples() + QStringLiteral("/gripper/gripper.exp"));
+    QCOMPARE(files->world, examples() + QStringLiteral("/gripper/gripper.world"));
+    auto project = loader.load(*files);
+    QVERIFY(project.has_value());
+    QVERIFY(project->evolvable);
+    QCOMPARE(project->intervalReal, 0.02); // SIM_INTERVAL_REAL 20
+    QCOMPARE(project->run.setup->maxSimTime, 120.0);
+    // A .var shared by several experiments opens the first of them.
+    auto shared = loader.locate(examples() + QStringLiteral("/construction/construction.var"));
+    QVERIFY(shared.has_value());
+    QCOMPARE(shared->experiment, examples() + QStringLiteral("/construction/construction-1.exp"));
+}
+
+void TestStudioProject::locateErrors()
+{
+    ProjectLoader loader(Registry::createDefault());
+    auto several = loader.locate(examples() + QStringLiteral("/construction"));
+    QVERIFY(!several.has_value());
+    QCOMPARE(texts(several.error()),
+             QStringList{examples() + QStringLiteral("/construction: several .exp files in '") + examples()
+                         + QStringLiteral("/construction' (construction-1.exp, construction-2.exp, construction-4.exp): open the one you mean")});
+    auto missing = loader.locate(QStringLiteral("/no/such/place"));
+    QCOMPARE(texts(missing.error()), QStringList{QStringLiteral("/no/such/place: no such file or folder")});
+    QTemporaryDir dir;
+    writeAll(dir.filePath(QStringLiteral("notes.txt")), QStringLiteral("x"));
+    auto wrongKind = loader.locate(dir.filePath(QStringLiteral("notes.txt")));
+    QCOMPARE(texts(wrongKind.error()),
+             QStringList{dir.filePath(QStringLiteral("notes.txt"))
+                         + QStringLiteral(": cannot open a '.txt' file: open an experiment folder or an .exp, .xml, .var, .world or .cfg file")});
+    writeAll(dir.filePath(QStringLiteral("lonely.xml")), QStringLiteral("<bbl/>"));
+    auto noWorld = loader.locate(dir.filePath(QStringLiteral("lonely.xml")));
+    QCOMPARE(texts(noWorld.error()),
+             QStringList{dir.filePath(QStringLiteral("lonely.xml")) + QStringLiteral(": no world (.world or Player .cfg) in '") + dir.path()
+                         + QStringLiteral("': add one, or open an .exp that names it")});
+}
+
+void TestStudioProject::loadErrorsLeaveNothingLoaded()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("avoid"));
+    QString xml = readAll(folder + QStringLiteral("/avoid.xml"));
+    xml.replace(QStringLiteral("VAR_AVOID_LEFT_MOVE_SPEED\""), QStringLiteral("VAR_AVOID_LEFT_MOVE_SPEDE\""));
+    writeAll(folder + QStringLiteral("/avoid.xml"), xml);
+    DocumentController docs(Registry::createDefault(), nullptr, false);
+    QSignalSpy failed(&docs, &DocumentController::openFailed);
+    QSignalSpy opened(&docs, &DocumentController::projectOpened);
+    QVERIFY(!docs.open(folder));
+    QCOMPARE(opened.size(), 0);
+    QCOMPARE(failed.size(), 1);
+    QVERIFY(!docs.hasProject());
+    const auto diagnostics = failed[0][1].value<Diagnostics>();
+    QCOMPARE(diagnostics.size(), qsizetype(1));
+    QCOMPARE(diagnostics[0].file, folder + QStringLiteral("/avoid.xml"));
+    QVERIFY(diagnostics[0].line > 0 && diagnostics[0].column > 0);
+    QVERIFY2(diagnostics[0].message.startsWith(QStringLiteral("unknown symbol 'VAR_AVOID_LEFT_MOVE_SPEDE'")), qPrintable(diagnostics[0].message));
+    QVERIFY(diagnostics[0].message.contains(QStringLiteral("did you mean 'VAR_AVOID_LEFT_MOVE_SPEED'?")));
+}
+
+void TestStudioProject::incompleteExperimentOpensWithWarnings()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("gripper"));
+    QString exp = readAll(folder + QStringLiteral("/gripper.exp"));
+    exp.replace(QStringLiteral("FITNESS             1000000 / (ACTUAL_RUNTIME * 1000)"), QStringLiteral("FITNESS             NO_SUCH_METRIC * 2"));
+    writeAll(folder + QStringLiteral("/gripper.exp"), exp);
+    ProjectLoader loader(Registry::createDefault());
+    auto project = loader.open(folder);
+    QVERIFY(project.has_value());
+    QVERIFY(!project->evolvable);
+    const QStringList notes = texts(project->notices);
+    QVERIFY2(notes.contains(folder + QStringLiteral("/gripper.exp: warning: the experiment can be watched but not evolved until this is fixed:")),
+             qPrintable(notes.join(u'\n')));
+    QVERIFY(std::any_of(notes.begin(), notes.end(), [](const QString& n) { return n.contains(QStringLiteral("NO_SUCH_METRIC")) && n.contains(QStringLiteral("warning: ")); }));
+}
+
+void TestStudioProject::savesMovedPosesIntoTheWorld()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("avoid"));
+    const QString worldBefore = readAll(folder + QStringLiteral("/avoid.world"));
+    const QString xmlBefore = readAll(folder + QStringLiteral("/avoid.xml"));
+    DocumentController docs(Registry::createDefault(), nullptr, false);
+    QVERIFY(docs.open(folder));
+    QVERIFY(!docs.isDirty());
+    QSignalSpy dirty(&docs, &DocumentController::dirtyChanged);
+    docs.recordMovedBody(BodyKind::Robot, 0, QStringLiteral("robot1"), -2.5, 1.25, std::numbers::pi / 2);
+    QVERIFY(docs.isDirty());
+    QCOMPARE(dirty.size(), 1);
+    QCOMPARE(docs.unsavedParts(), QStringList{QStringLiteral("poses of robot1 in avoid.world")});
+    QSignalSpy saved(&docs, &DocumentController::saved);
+    QVERIFY(docs.save());
+    QVERIFY(!docs.isDirty());
+    QCOMPARE(saved[0][0].toStringList(), QStringList{folder + QStringLiteral("/avoid.world")});
+    QString expected = worldBefore;
+    expected.replace(QStringLiteral("pose [ 1.6 2.0 0 30 ]"), QStringLiteral("pose [ -2.5 1.25 0 90 ]"));
+    QCOMPARE(readAll(folder + QStringLiteral("/avoid.world")), expected);
+    QCOMPARE(readAll(folder + QStringLiteral("/avoid.xml")), xmlBefore); // untouched, byte for byte
+    // Reopened, the robot starts where it was put.
+    QVERIFY(docs.reload());
+    QCOMPARE(docs.project().run.setup->scene->robots[0].position.x, -2.5);
+    QCOMPARE(docs.project().run.setup->scene->robots[0].position.y, 1.25);
+}
+
+void TestStudioProject::savesOnlyChangedDocuments()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("gripper"));
+    const QString xmlBefore = readAll(folder + QStringLiteral("/gripper.xml"));
+    const QString expBefore = readAll(folder + QStringLiteral("/gripper.exp"));
+    DocumentController docs(Registry::createDefault(), nullptr, false);
+    QVERIFY(docs.open(folder + QStringLiteral("/gripper.exp")));
+    QVERIFY(docs.experiment());
+    docs.variables()->setValue(QStringLiteral("VAR_AVOID_SONAR_MIN"), 0.75);
+    QVERIFY(docs.isDirty());
+    QCOMPARE(docs.unsavedParts(), QStringList{QStringLiteral("variables (gripper.var)")});
+    QVERIFY(docs.save());
+    QCOMPARE(readAll(folder + QStringLiteral("/gripper.xml")), xmlBefore);
+    QCOMPARE(readAll(folder + QStringLiteral("/gripper.exp")), expBefore);
+    QVERIFY(readAll(folder + QStringLiteral("/gripper.var")).contains(QStringLiteral("VAR_AVOID_SONAR_MIN 0.75")));
+    // An experiment edit rewrites only its line.
+    docs.experiment()->populationSize = 20;
+    QCOMPARE(docs.unsavedParts(), QStringList{QStringLiteral("experiment (gripper.exp)")});
+    QVERIFY(docs.save());
+    QString expected = expBefore;
+    expected.replace(QStringLiteral("POPULATION_SIZE     12"), QStringLiteral("POPULATION_SIZE     20"));
+    QCOMPARE(readAll(folder + QStringLiteral("/gripper.exp")), expected);
+    // Undo history marks edits too, and saving marks it clean.
+    docs.undoStack()->push(new QUndoCommand(QStringLiteral("an edit")));
+    QVERIFY(docs.isDirty());
+    QVERIFY(docs.save());
+    QVERIFY(docs.undoStack()->isClean());
+}
+
+void TestStudioProject::saveAsWritesACopyThatOpens()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("avoid"));
+    DocumentController docs(Registry::createDefault(), nullptr, false);
+    QVERIFY(docs.open(folder));
+    QDir(root.path()).mkpath(QStringLiteral("mine"));
+    const QString target = root.filePath(QStringLiteral("mine/cave.exp"));
+    QVERIFY(docs.saveAs(target));
+    QVERIFY(QFile::exists(root.filePath(QStringLiteral("mine/cave.xml"))));
+    QVERIFY(QFile::exists(root.filePath(QStringLiteral("mine/cave.var"))));
+    auto exp = ExperimentFile::load(target);
+    QVERIFY(exp.has_value());
+    QCOMPARE(exp->playerConfig, QStringLiteral("../examples/avoid/avoid.cfg"));
+    QCOMPARE(exp->behavioursFile, QStringLiteral("cave.xml"));
+    QCOMPARE(exp->varFile, QStringLiteral("cave.var"));
+    QVERIFY(exp->world.isEmpty());
+    QCOMPARE(docs.project().files.experiment, target);
+    QCOMPARE(docs.project().files.world, folder + QStringLiteral("/avoid.world"));
+    QCOMPARE(docs.project().run.document, BehaviourDocument(*BehaviourDocument::load(folder + QStringLiteral("/avoid.xml"))));
+}
+
+QTEST_MAIN(TestStudioProject)
+#include "tst_studioproject.moc"

@@ -1,0 +1,10 @@
+# Reusable Qt widgets of the studio. Two source lists, one per area, so they can grow apart:
+#   editor-sources.cmake  behaviour tree model/editor, undo commands, XML source view, variable table
+#   view-sources.cmake    world view, robot inspector, log console, fitness chart, experiment panel
+set(BEBAL_WIDGETS_EDITOR_SOURCES)
+set(BEBAL_WIDGETS_VIEW_SOURCES)
+include(${CMAKE_CURRENT_SOURCE_DIR}/editor-sources.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/view-sources.cmake OPTIONAL)
+add_library(bebal_widgets STATIC ${BEBAL_WIDGETS_EDITOR_SOURCES} ${BEBAL_WIDGETS_VIEW_SOURCES})
+add_library(bebal::widgets ALIAS bebal_widgets)
+target_link_libraries(bebal_widgets PUBLIC bebal::core Qt6::Widgets Qt6::Charts Qt6::Svg)

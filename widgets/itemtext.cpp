@@ -1,0 +1,115 @@
+#include "widgets/itemtext.h"
+
+#include "widgets/symbolcatalog.h"
+
+namespace bebal {
+
+namespace {
+
+const QString kCustom = QStringLiteral("custom");
+
+} // namespace
+
+ItemText::ItemText(const SymbolCatalog& catalog, const BehaviourDocument& document, const VarFile* vars)
+    : m_catalog(catalog), m_document(document), m_vars(vars)
+{
+}
+
+std::optional<ArgSpec> ItemText::argSpec(const ItemPath& path) const
+{
+    const BehaviourDecl& b = m_document.behaviours[path.behaviour];
+    switch (path.kind) {
+    case ItemKind::BehaviourArgument:
+        return m_catalog.behaviourArgumentSpec(b, path.child);
+    case ItemKind::Constraint:
+        return m_catalog.constraintSpec(b.conditions[path.child], path.value, m_vars);
+    case ItemKind::CallArgument:
+        return m_catalog.callArgumentSpec(m_document, b.calls[path.child], path.value);
+    default:
+        break;
+    }
+    return std::nullopt;
+}
+
+QString ItemText::display(const ItemPath& path) const
+{
+    const BehaviourDecl& b = m_document.behaviours[path.behaviour];
+    switch (path.kind) {
+    case ItemKind::Behaviour:
+        return b.name;
+    case ItemKind::Condition: {
+        const ConditionDecl& c = b.conditions[path.child];
+        return c.negate ? tr("not %1").arg(c.type) : c.type;
+    }
+    case ItemKind::Call:
+        return b.calls[path.child].behaviour;
+    case ItemKind::BehaviourArgument:
+        return b.arguments[path.child].text;
+    case ItemKind::Constraint:
+        return b.conditions[path.child].constraints[path.value].text;
+    case ItemKind::CallArgument:
+        return b.calls[path.child].arguments[path.value].text;
+    }
+    return {};
+}
+
+QString ItemText::detail(const ItemPath& path) const
+{
+    const BehaviourDecl& b = m_document.behaviours[path.behaviour];
+    switch (path.kind) {
+    case ItemKind::Behaviour: {
+        if (!b.isCandidate())
+            return b.type == kCustom ? tr("custom procedure") : tr("procedure");
+        int priority = 0;
+        for (int i = 0; i <= path.behaviour; ++i) {
+            if (m_document.behaviours[i].isCandidate())
+                ++priority;
+        }
+        return b.type == kCustom ? tr("custom, priority %1").arg(priority) : tr("priority %1").arg(priority);
+    }
+    case ItemKind::Condition:
+        return b.conditions[path.child].negate ? tr("negated condition") : tr("condition");
+    case ItemKind::Call:
+        return tr("call");
+    default:
+        break;
+    }
+    if (const std::optional<ArgSpec> spec = argSpec(path))
+        return SymbolCatalog::label(*spec);
+    return path.kind == ItemKind::Constraint ? tr("constraint %1").arg(path.value + 1)
+                                             : tr("argument %1").arg(valuePosition(path) + 1);
+}
+
+QString ItemText::description(const ItemPath& path) const
+{
+    const BehaviourDecl& b = m_document.behaviours[path.behaviour];
+    const Registry& registry = m_catalog.registry();
+    switch (path.kind) {
+    case ItemKind::Behaviour:
+        if (b.type == kCustom) {
+            if (const BehaviourInfo* info = registry.behaviour(b.name))
+                return info->description;
+        }
+        return b.isCandidate() ? tr("fires when all its conditions hold and no behaviour above it fires")
+                               : tr("a procedure: runs its calls when another behaviour calls it");
+    case ItemKind::Condition:
+        if (const SensorInfo* sensor = registry.sensor(b.conditions[path.child].type))
+            return sensor->description;
+        return {};
+    case ItemKind::Call: {
+        const QString& name = b.calls[path.child].behaviour;
+        if (m_document.indexOf(name) >= 0)
+            return tr("runs the behaviour '%1' of this document").arg(name);
+        if (const BehaviourInfo* info = registry.behaviour(name))
+            return info->description;
+        return {};
+    }
+    default:
+        break;
+    }
+    if (const std::optional<ArgSpec> spec = argSpec(path))
+        return spec->unit.isEmpty() ? spec->description : tr("%1 (%2)").arg(spec->description, spec->unit);
+    return {};
+}
+
+} // namespace bebal

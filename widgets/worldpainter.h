@@ -1,0 +1,77 @@
+#pragma once
+
+#include "core/sim/snapshot.h"
+#include "widgets/trailbuffer.h"
+
+#include <QCoreApplication>
+#include <QFont>
+#include <QPainterPath>
+#include <QPixmap>
+#include <QPointF>
+#include <QSize>
+#include <optional>
+#include <vector>
+
+class QPainter;
+
+namespace bebal {
+
+/// Paints one Snapshot of the world (what WorldView shows): floor and grid, translucent zones,
+/// walls, trails fading with age, sonar and laser rays, blocks, robots with heading line,
+/// gripper paddles and carried block, a label with each robot's active behaviour, a scale bar.
+/// The static part (floor, grid, zones, walls) is cached as a pixmap while the scene and the
+/// view stay the same. GUI thread only.
+class WorldPainter {
+    Q_DECLARE_TR_FUNCTIONS(bebal::WorldPainter)
+public:
+    /// How the world is looked at.
+    struct View {
+        QSize size;          ///< pixels painted
+        double scale = 40;   ///< pixels per metre
+        QPointF centre;      ///< world point (metres) at the centre
+        int selected = -1;   ///< highlighted robot
+        bool trails = true;
+        bool rays = true;
+        QFont font;
+    };
+    /// A body the user is dragging: painted here instead of where the snapshot has it.
+    struct Moved {
+        BodyKind kind = BodyKind::Robot;
+        int index = -1;
+        Vec2 position;
+        double heading = 0;
+    };
+
+    /// Paints `snapshot` (and `trails`, one per robot) over `view.size` pixels.
+    void paint(QPainter& painter, const Snapshot& snapshot, const std::vector<TrailBuffer>& trails, const View& view,
+               const std::optional<Moved>& moved);
+
+private:
+    [[nodiscard]] Vec2 positionOf(BodyKind kind, int index) const;
+    [[nodiscard]] double headingOf(BodyKind kind, int index) const;
+    [[nodiscard]] QPointF screen(Vec2 world) const;
+    void paintEmpty(QPainter& p);
+    void paintStatic(QPainter& p);
+    void paintTrails(QPainter& p, const std::vector<TrailBuffer>& trails);
+    void paintRays(QPainter& p);
+    void paintObjects(QPainter& p, bool held);
+    void paintRobots(QPainter& p);
+    void paintLabels(QPainter& p);
+    void paintScaleBar(QPainter& p);
+    void rebuildWallPath();
+
+    // The frame being painted.
+    const Snapshot* m_snapshot = nullptr;
+    View m_view;
+    std::optional<Moved> m_moved;
+
+    // Cached static layer (floor, grid, zones, walls) and the wall outline.
+    QPixmap m_static;
+    const Scene* m_staticScene = nullptr;
+    double m_staticScale = 0;
+    QPointF m_staticCentre;
+    QPainterPath m_wallPath;
+    const Scene* m_wallScene = nullptr;
+};
+
+} // namespace bebal
