@@ -29,6 +29,10 @@ using Diagnostics = QList<Diagnostic>;
 /// Makes a warning diagnostic.
 [[nodiscard]] Diagnostic makeWarning(const QString& file, int line, int column, const QString& message);
 
+/// User text as a message quotes it: at most `maxChars` characters (then "..."), unprintable
+/// characters shown as '?', so that binary garbage cannot flood or garble a terminal.
+[[nodiscard]] QString shownText(QStringView text, qsizetype maxChars = 40);
+
 /// True if any entry is an error (warnings do not count).
 [[nodiscard]] bool hasErrors(const Diagnostics& diagnostics);
 

@@ -18,7 +18,6 @@ namespace bebal {
 namespace {
 
 constexpr int kMaxErrors = 50;
-constexpr qsizetype kShownChars = 40;
 constexpr qsizetype kMaxHintLength = 64; // longer names are not typos; edit distance would be slow
 constexpr qsizetype kKeyWidth = 20;      // appended keys are padded like the thesis's listing
 constexpr QChar kByteOrderMark(0xFEFF);
@@ -34,31 +33,6 @@ const QString kPlayerConfig = QStringLiteral("PLAYER_CONFIG");
 const QString kWorld = QStringLiteral("WORLD");
 const QString kPlayerExecutable = QStringLiteral("PLAYER-EXECUTABLE");
 
-// User text for a message: at most kShownChars characters, control characters replaced,
-// so that binary garbage cannot flood or garble a terminal.
-QString shown(QStringView s)
-{
-    QString out;
-    const qsizetype n = std::min(s.size(), kShownChars);
-    for (qsizetype i = 0; i < n; ++i) {
-        const QChar c = s[i];
-        if (c.isHighSurrogate() && i + 1 < n && s[i + 1].isLowSurrogate()) {
-            const char32_t code = QChar::surrogateToUcs4(c, s[i + 1]);
-            if (QChar::isPrint(code)) {
-                out += c;
-                out += s[i + 1];
-            } else {
-                out += u'?';
-            }
-            ++i;
-        } else {
-            out += (c.isPrint() && !c.isSurrogate()) ? c : QChar(u'?');
-        }
-    }
-    if (s.size() > n)
-        out += QStringLiteral("...");
-    return out;
-}
 
 bool isExpressionKey(const QString& key)
 {
@@ -298,7 +272,7 @@ void ExperimentFile::Parser::parseLine(Line& line, int lineNumber)
 
     const QString key = canonicalKey(written);
     if (key.isEmpty()) {
-        report(lineNumber, at.keyColumn, QStringLiteral("unknown key '%1'%2").arg(shown(written), keyHint(written)));
+        report(lineNumber, at.keyColumn, QStringLiteral("unknown key '%1'%2").arg(shownText(written), keyHint(written)));
         return;
     }
     if (const auto first = m_seen.constFind(key); first != m_seen.constEnd()) {
@@ -355,7 +329,7 @@ void ExperimentFile::Parser::parseLine(Line& line, int lineNumber)
                 const QStringView extra = t.sliced(i, tokenEnd(i) - i);
                 report(lineNumber, static_cast<int>(i) + 1,
                        QStringLiteral("unexpected '%1' after the value of %2 (quote values that contain spaces)")
-                           .arg(shown(extra), key));
+                           .arg(shownText(extra), key));
             }
         }
     }
@@ -373,11 +347,11 @@ std::optional<double> ExperimentFile::Parser::real(const QString& key, const QSt
 {
     const std::optional<double> v = VarFile::parseNumber(value);
     if (!v) {
-        report(at.line, at.valueColumn, QStringLiteral("%1 must be a number, not '%2'").arg(key, shown(value)));
+        report(at.line, at.valueColumn, QStringLiteral("%1 must be a number, not '%2'").arg(key, shownText(value)));
         return std::nullopt;
     }
     if (!std::isfinite(*v)) {
-        report(at.line, at.valueColumn, QStringLiteral("%1 must be a finite number, not '%2'").arg(key, shown(value)));
+        report(at.line, at.valueColumn, QStringLiteral("%1 must be a finite number, not '%2'").arg(key, shownText(value)));
         return std::nullopt;
     }
     return v;
@@ -386,13 +360,13 @@ std::optional<double> ExperimentFile::Parser::real(const QString& key, const QSt
 std::optional<int> ExperimentFile::Parser::integer(const QString& key, const QString& value, const Seen& at)
 {
     if (!isIntegerText(value, true)) {
-        report(at.line, at.valueColumn, QStringLiteral("%1 must be an integer, not '%2'").arg(key, shown(value)));
+        report(at.line, at.valueColumn, QStringLiteral("%1 must be an integer, not '%2'").arg(key, shownText(value)));
         return std::nullopt;
     }
     bool ok = false;
     const int v = value.toInt(&ok);
     if (!ok) {
-        report(at.line, at.valueColumn, QStringLiteral("value '%1' is too large for %2").arg(shown(value), key));
+        report(at.line, at.valueColumn, QStringLiteral("value '%1' is too large for %2").arg(shownText(value), key));
         return std::nullopt;
     }
     return v;
@@ -402,7 +376,7 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
 {
     ExperimentFile& f = m_file;
     auto fail = [&](const QString& requirement) {
-        report(at.line, at.valueColumn, QStringLiteral("%1 must be %2, not '%3'").arg(key, requirement, shown(value)));
+        report(at.line, at.valueColumn, QStringLiteral("%1 must be %2, not '%3'").arg(key, requirement, shownText(value)));
         return false;
     };
     // A number that must pass `valid` (else "KEY must be <requirement>"), stored by `store`.
@@ -472,7 +446,7 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
         bool ok = false;
         const quint64 v = value.toULongLong(&ok);
         if (!ok) {
-            report(at.line, at.valueColumn, QStringLiteral("value '%1' is too large for %2").arg(shown(value), key));
+            report(at.line, at.valueColumn, QStringLiteral("value '%1' is too large for %2").arg(shownText(value), key));
             return false;
         }
         f.seed = v;
@@ -502,10 +476,10 @@ bool ExperimentFile::Parser::genes(const QString& value, const Seen& at)
             report(at.line, part.column, QStringLiteral("empty gene name in GENES (remove the extra ':')"));
             ok = false;
         } else if (!VarFile::isIdentifier(name)) {
-            report(at.line, part.column, QStringLiteral("gene '%1' is not a valid variable name").arg(shown(name)));
+            report(at.line, part.column, QStringLiteral("gene '%1' is not a valid variable name").arg(shownText(name)));
             ok = false;
         } else if (seen.contains(name)) {
-            report(at.line, part.column, QStringLiteral("duplicate gene '%1' in GENES").arg(shown(name)));
+            report(at.line, part.column, QStringLiteral("duplicate gene '%1' in GENES").arg(shownText(name)));
             ok = false;
         } else {
             seen.insert(name);
@@ -546,7 +520,7 @@ bool ExperimentFile::Parser::geneRanges(const QString& value, const Seen& at)
             }
             break;
         }
-        const QString shownRange = shown(s);
+        const QString shownRange = shownText(s);
         if (!split) {
             report(at.line, part.column,
                    QStringLiteral("malformed gene range '%1' (expected MIN-MAX, e.g. 10.0-10000.0 or -20.0--5.0)")
@@ -676,7 +650,7 @@ Diagnostics ExperimentFile::checkGenes(const VarFile& vars) const
             continue;
         const QString hint = gene.size() <= kMaxHintLength ? didYouMean(gene, candidates) : QString();
         out.append(makeError(m_fileName, genesLine ? genesLine->line : 0, columns.value(gene, valueColumn),
-                             QStringLiteral("gene '%1' is not a variable of %2%3").arg(shown(gene), varName, hint)));
+                             QStringLiteral("gene '%1' is not a variable of %2%3").arg(shownText(gene), varName, hint)));
     }
     return out;
 }

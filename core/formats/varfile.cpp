@@ -14,7 +14,6 @@ namespace bebal {
 namespace {
 
 constexpr int kMaxErrors = 50;
-constexpr qsizetype kShownChars = 40;
 constexpr QChar kByteOrderMark(0xFEFF);
 
 struct Token {
@@ -42,31 +41,6 @@ QList<Token> tokenize(QStringView line, int maxTokens)
     return tokens;
 }
 
-// User text for a message: at most kShownChars characters, control characters replaced,
-// so that binary garbage cannot flood or garble a terminal.
-QString shown(QStringView s)
-{
-    QString out;
-    const qsizetype n = std::min(s.size(), kShownChars);
-    for (qsizetype i = 0; i < n; ++i) {
-        const QChar c = s[i];
-        if (c.isHighSurrogate() && i + 1 < n && s[i + 1].isLowSurrogate()) {
-            const char32_t code = QChar::surrogateToUcs4(c, s[i + 1]);
-            if (QChar::isPrint(code)) {
-                out += c;
-                out += s[i + 1];
-            } else {
-                out += u'?';
-            }
-            ++i;
-        } else {
-            out += (c.isPrint() && !c.isSurrogate()) ? c : QChar(u'?');
-        }
-    }
-    if (s.size() > n)
-        out += QStringLiteral("...");
-    return out;
-}
 
 bool isAsciiDigit(QChar c)
 {
@@ -219,10 +193,10 @@ std::expected<VarFile, Diagnostics> VarFile::parse(const QString& text, const QS
         if (!validName) {
             report(lineNumber, nameColumn,
                    QStringLiteral("'%1' is not a valid variable name (use letters, digits and '_', "
-                                  "not starting with a digit)").arg(shown(name)));
+                                  "not starting with a digit)").arg(shownText(name)));
         } else if (const auto first = firstLine.constFind(name.toString()); first != firstLine.constEnd()) {
             report(lineNumber, nameColumn,
-                   QStringLiteral("duplicate variable '%1' (first defined on line %2)").arg(shown(name)).arg(*first));
+                   QStringLiteral("duplicate variable '%1' (first defined on line %2)").arg(shownText(name)).arg(*first));
         } else {
             firstLine.insert(name.toString(), lineNumber);
         }
@@ -230,27 +204,27 @@ std::expected<VarFile, Diagnostics> VarFile::parse(const QString& text, const QS
         if (tokens.size() < 2) {
             // A lone bad token is probably not meant as a variable: one message is enough.
             if (validName)
-                report(lineNumber, nameColumn, QStringLiteral("missing value for variable '%1'").arg(shown(name)));
+                report(lineNumber, nameColumn, QStringLiteral("missing value for variable '%1'").arg(shownText(name)));
             continue;
         }
 
         const QStringView valueText = t.sliced(tokens[1].start, tokens[1].end - tokens[1].start);
         const int valueColumn = static_cast<int>(tokens[1].start) + 1;
-        const QString shownName = shown(name);
+        const QString shownName = shownText(name);
         const std::optional<double> value = parseNumber(valueText);
         if (!value) {
             report(lineNumber, valueColumn,
-                   QStringLiteral("value of '%1' must be a number, not '%2'").arg(shownName, shown(valueText)));
+                   QStringLiteral("value of '%1' must be a number, not '%2'").arg(shownName, shownText(valueText)));
         } else if (!std::isfinite(*value)) {
             report(lineNumber, valueColumn,
-                   QStringLiteral("value of '%1' must be a finite number, not '%2'").arg(shownName, shown(valueText)));
+                   QStringLiteral("value of '%1' must be a finite number, not '%2'").arg(shownName, shownText(valueText)));
         }
 
         if (tokens.size() > 2) {
             const QStringView extra = t.sliced(tokens[2].start, tokens[2].end - tokens[2].start);
             report(lineNumber, static_cast<int>(tokens[2].start) + 1,
                    QStringLiteral("unexpected '%1' after the value of '%2' (start comments with '#')")
-                       .arg(shown(extra), shownName));
+                       .arg(shownText(extra), shownName));
         }
 
         if (errors.isEmpty()) {
