@@ -47,6 +47,8 @@ QString bar(double fraction, int width)
 
 QString duration(double seconds)
 {
+    if (seconds < 1)
+        return QStringLiteral("%1 ms").arg(seconds * 1000, 0, 'f', 0);
     if (seconds < 60)
         return QStringLiteral("%1 s").arg(seconds, 0, 'f', 1);
     return QStringLiteral("%1 min %2 s").arg(static_cast<int>(seconds) / 60).arg(static_cast<int>(seconds) % 60);
@@ -175,9 +177,11 @@ int evolveCommand(const QStringList& args)
                                     : 1.0;
         const double elapsed = clock.nsecsElapsed() / 1e9;
         const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+        // min/avg/max are those of the last completed generation ("-" before the first).
+        auto figure = [&](double v) { return currentGeneration > firstGeneration ? QString::number(v, 'f', 1) : QStringLiteral("-"); };
         const QString line = QStringLiteral("\r[%1] gen %2/%3 ind %4/%5  min %6 avg %7 max %8  ETA %9  ")
                                  .arg(bar(fraction, 24)).arg(currentGeneration + 1).arg(s.generations).arg(done.load()).arg(population)
-                                 .arg(lastMin, 0, 'f', 1).arg(lastAvg, 0, 'f', 1).arg(lastMax, 0, 'f', 1).arg(duration(eta));
+                                 .arg(figure(lastMin), figure(lastAvg), figure(lastMax), duration(eta));
         std::fputs(line.toUtf8().constData(), stdout);
         std::fflush(stdout);
     };
