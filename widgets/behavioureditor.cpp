@@ -42,7 +42,7 @@ BehaviourEditor::BehaviourEditor(BehaviourTreeModel* model, QWidget* parent)
     m_tree->setAlternatingRowColors(true);
     m_tree->setUniformRowHeights(true);
     m_tree->header()->setSectionResizeMode(BehaviourTreeModel::ElementColumn, QHeaderView::Interactive);
-    m_tree->header()->resizeSection(BehaviourTreeModel::ElementColumn, 320);
+    m_tree->header()->resizeSection(BehaviourTreeModel::ElementColumn, kElementColumnWidth);
     m_tree->expandAll();
 
     m_paletteFilter->setPlaceholderText(tr("Filter palette…"));
@@ -63,16 +63,25 @@ BehaviourEditor::BehaviourEditor(BehaviourTreeModel* model, QWidget* parent)
     treePage->addWidget(m_diagnostics);
     treePage->setStretchFactor(0, 4);
     treePage->setStretchFactor(1, 1);
+    treePage->setChildrenCollapsible(false);
     m_tabs->addTab(treePage, tr("Tree"));
     m_tabs->addTab(m_source, tr("XML"));
 
-    auto* splitter = new QSplitter(Qt::Horizontal);
-    splitter->addWidget(paletteBox);
+    // The palette sits under the tree at the dock's full width, so that long sensor, constant
+    // and variable names stay readable in a narrow dock; drag its entries up onto the tree.
+    auto* splitter = new QSplitter(Qt::Vertical);
+    splitter->setObjectName(QStringLiteral("behaviourEditorSplitter"));
     splitter->addWidget(m_tabs);
-    splitter->setStretchFactor(0, 1);
-    splitter->setStretchFactor(1, 3);
+    splitter->addWidget(paletteBox);
+    splitter->setStretchFactor(0, kTreeShare);
+    splitter->setStretchFactor(1, kPaletteShare);
+    splitter->setChildrenCollapsible(false);
+    // Larger than any dock: the first layout shrinks both in proportion.
+    splitter->setSizes({kTreeShare * 100, kPaletteShare * 100});
+    m_splitter = splitter;
 
     m_status->setWordWrap(true);
+    m_status->setVisible(false);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(m_toolBar);
@@ -83,11 +92,13 @@ BehaviourEditor::BehaviourEditor(BehaviourTreeModel* model, QWidget* parent)
 
     connect(m_model, &BehaviourTreeModel::editRejected, this, [this](const QString& message) {
         m_status->setText(message);
+        m_status->setVisible(true);
         Q_EMIT statusMessage(message);
     });
     connect(m_model, &BehaviourTreeModel::diagnosticsChanged, this, &BehaviourEditor::updateDiagnostics);
     connect(m_model, &BehaviourTreeModel::changed, this, [this] {
         m_status->clear();
+        m_status->setVisible(false); // no empty band under the palette
         updateActions();
     });
     connect(m_model, &QAbstractItemModel::modelReset, m_tree, &QTreeView::expandAll);
@@ -248,6 +259,8 @@ void BehaviourEditor::updateActions()
 void BehaviourEditor::updateDiagnostics()
 {
     m_diagnostics->clear();
+    // The list takes room from the tree only while there is something to show.
+    m_diagnostics->setVisible(!m_model->diagnostics().isEmpty());
     QStyle* style = QApplication::style();
     for (const Diagnostic& d : m_model->diagnostics()) {
         auto* item = new QTreeWidgetItem(m_diagnostics);

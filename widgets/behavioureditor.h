@@ -7,6 +7,7 @@ class QAction;
 class QLabel;
 class QLineEdit;
 class QMenu;
+class QSplitter;
 class QTabWidget;
 class QToolBar;
 class QTreeView;
@@ -40,6 +41,8 @@ public:
     [[nodiscard]] QToolBar* toolBar() const { return m_toolBar; }
     /// The tabs "Tree" (0) and "XML" (1).
     [[nodiscard]] QTabWidget* tabs() const { return m_tabs; }
+    /// Tabs above, palette (with its filter) below.
+    [[nodiscard]] QSplitter* splitter() const { return m_splitter; }
     /// Editing actions, for the main window's Edit menu: add behaviour, add value, duplicate,
     /// remove, move up, move down, negate, custom (in that order).
     [[nodiscard]] QList<QAction*> editActions() const;
@@ -77,7 +80,15 @@ private:
     void fillCallMenu();
     void afterEdit(const QModelIndex& index);
 
+    /// Initial split between the tabs and the palette (proportions, not pixels).
+    static constexpr int kTreeShare = 55;
+    static constexpr int kPaletteShare = 45;
+    /// Room for a nested constant such as SONAR_MIN_RANGE_SMALLER_THAN, pixels; the detail
+    /// column (priority, argument name and unit) gets the rest of a 400 px dock.
+    static constexpr int kElementColumnWidth = 290;
+
     BehaviourTreeModel* m_model;
+    QSplitter* m_splitter = nullptr;
     QToolBar* m_toolBar;
     QTreeView* m_tree;
     BehaviourPalette* m_palette;

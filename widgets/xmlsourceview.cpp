@@ -35,6 +35,7 @@ XmlSourceView::XmlSourceView(BehaviourTreeModel* model, QWidget* parent)
     layout->addWidget(splitter);
     layout->addWidget(m_status);
     m_status->setWordWrap(true);
+    m_status->setVisible(false);
 
     m_applyTimer.setSingleShot(true);
     m_applyTimer.setInterval(kApplyDelayMs);
@@ -82,6 +83,7 @@ void XmlSourceView::onTextEdited()
         return;
     m_applyTimer.start();
     m_status->setText(tr("Editing: the text is applied when you pause typing."));
+    m_status->setVisible(true);
 }
 
 bool XmlSourceView::applyNow()
@@ -131,12 +133,15 @@ void XmlSourceView::showMessages()
         item->setData(kLineRole, d.line);
         item->setData(kColumnRole, d.column);
     }
+    // The list takes room from the text only while there is something to show.
+    m_messages->setVisible(!shown.isEmpty());
     if (!m_parseErrors.isEmpty())
         m_status->setText(tr("The XML does not parse; the behaviours keep their last valid state until it does."));
     else if (!inSync)
         m_status->setText(tr("Editing: the text is applied when you pause typing."));
     else
         m_status->clear();
+    m_status->setVisible(!m_status->text().isEmpty());
 }
 
 } // namespace bebal

@@ -3,13 +3,29 @@ add_library(bebal_studio STATIC
   project.h
   projectloader.h projectloader.cpp
   worldposepatcher.h worldposepatcher.cpp
+  recoverystore.h recoverystore.cpp
   documentcontroller.h documentcontroller.cpp
   simulationhost.h simulationhost.cpp
+  liveprogramupdater.h liveprogramupdater.cpp
   editorpanels.h editorpanels.cpp
   mainwindow.h mainwindow.cpp
   screenshotrunner.h screenshotrunner.cpp
 )
 target_link_libraries(bebal_studio PUBLIC bebal::widgets)
+
+# Translations (SPEC §1, §11). lrelease compiles translations/bebal_<lang>.ts into the resource
+# :/i18n/bebal_<lang>.qm of bebal_studio; UiLanguage installs it. `cmake --build build --target
+# update_translations` runs lupdate over widgets/ and app/studio/ — never core/, whose diagnostics
+# stay English, word for word the CLI's. translations/README.md says how to translate.
+target_sources(bebal_studio PRIVATE uilanguage.h uilanguage.cpp)
+file(GLOB BEBAL_STUDIO_TR_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/widgets/*.h ${PROJECT_SOURCE_DIR}/widgets/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+qt_add_translations(bebal_studio
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/bebal_sk.ts ${PROJECT_SOURCE_DIR}/translations/bebal_cs.ts
+  SOURCES ${BEBAL_STUDIO_TR_SOURCES}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+  LUPDATE_OPTIONS -no-obsolete -locations absolute)
 
 # Qt 6.4's qt_standard_project_setup() does not turn on AUTORCC: compile the icons explicitly.
 qt_add_resources(BEBAL_STUDIO_RESOURCES ${PROJECT_SOURCE_DIR}/resources/bebal.qrc)

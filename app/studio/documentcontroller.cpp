@@ -1,13 +1,18 @@
 #include "app/studio/documentcontroller.h"
 
+#include "core/control/program.h"
 #include "core/control/registry.h"
 
+#include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
+#include <QTimer>
 #include <QUndoStack>
 #include <numbers>
 
@@ -26,11 +31,20 @@ QString fileName(const QString& path)
 
 DocumentController::DocumentController(std::shared_ptr<const Registry> registry, QWidget* dialogParent, bool persistent, QObject* parent)
     : QObject(parent), m_registry(registry), m_loader(std::move(registry)), m_dialogParent(dialogParent), m_persistent(persistent),
-      m_undo(new QUndoStack(this))
+      m_undo(new QUndoStack(this)), m_autosaveTimer(new QTimer(this))
 {
     connect(m_undo, &QUndoStack::cleanChanged, this, [this] { updateDirty(); });
+    connect(m_autosaveTimer, &QTimer::timeout, this, &DocumentController::autosaveNow);
+    if (m_persistent) {
+        m_recoveryPrompt = [this](const RecoverySet& set) { return askAboutRecovery(set); };
+        setRecoveryRoot(RecoveryStore::defaultRoot());
+    } else {
+        m_recoveryPrompt = [](const RecoverySet&) { return Recovery::Keep; };
+    }
 }
 
+// Not a clean end: a set written by autosave stays for the next start (this is what a crash
+// leaves behind too).
 DocumentController::~DocumentController() = default;
 
 BehaviourDocument* DocumentController::behaviours()
@@ -148,6 +162,11 @@ bool DocumentController::maybeSave()
 
 bool DocumentController::open(const QString& path)
 {
+    return openPath(path, std::nullopt);
+}
+
+bool DocumentController::openPath(const QString& path, std::optional<Recovery> preset)
+{
     auto loaded = m_loader.open(path);
     if (!loaded) {
         Q_EMIT openFailed(path, loaded.error());
@@ -156,11 +175,12 @@ bool DocumentController::open(const QString& path)
     // Loaded completely before anything is replaced: a failed open leaves the old project.
     if (!maybeSave())
         return false;
-    setProject(std::move(*loaded), QDir::cleanPath(QFileInfo(path).absoluteFilePath()));
+    discardRecovery();
+    setProject(std::move(*loaded), QDir::cleanPath(QFileInfo(path).absoluteFilePath()), preset);
     return true;
 }
 
-void DocumentController::setProject(Project project, const QString& openedPath)
+void DocumentController::setProject(Project project, const QString& openedPath, std::optional<Recovery> preset)
 {
     m_project = std::move(project);
     m_openedPath = openedPath;
@@ -171,6 +191,11 @@ void DocumentController::setProject(Project project, const QString& openedPath)
     m_modified = false;
     m_undo->clear();
     m_undo->setClean();
+    m_recoveryKept = false;
+    m_recoveryOwned = false;
+    m_autosavedContent.clear();
+    // Before anyone sees the project: a restored set replaces documents, poses and the program.
+    checkRecovery(preset);
     addRecent(openedPath);
     Q_EMIT projectOpened(*m_project);
     updateDirty();
@@ -188,6 +213,7 @@ bool DocumentController::reload()
         return false;
     }
     // Discarded or saved above: reload without asking again.
+    discardRecovery();
     setProject(std::move(*loaded), m_openedPath);
     return true;
 }
@@ -198,6 +224,7 @@ bool DocumentController::close()
         return true;
     if (!maybeSave())
         return false;
+    discardRecovery();
     m_project.reset();
     m_openedPath.clear();
     m_poses.clear();
@@ -278,6 +305,12 @@ bool DocumentController::save()
     }
     m_modified = false;
     m_undo->setClean();
+    // Everything is on disk: the autosaved copy is no longer needed (one the user chose to keep
+    // from an earlier session stays until restored or discarded).
+    if (m_recovery && !m_recoveryKept)
+        m_recovery->remove(projectKey(f));
+    m_recoveryOwned = false;
+    m_autosavedContent.clear();
     updateDirty();
     Q_EMIT saved(written);
     return true;
@@ -338,6 +371,9 @@ bool DocumentController::saveAs(const QString& path)
     m_savedExperiment = m_project->experiment;
     m_undo->setClean();
     Q_EMIT saved(written);
+    if (m_recovery && !m_recoveryKept)
+        m_recovery->remove(projectKey(f));
+    m_recoveryOwned = false;
     return open(exp);
 }
 
@@ -366,6 +402,259 @@ void DocumentController::clearRecentFiles()
     if (m_persistent)
         QSettings().remove(kRecentKey);
     Q_EMIT recentFilesChanged();
+}
+
+// ----- autosave and recovery ------------------------------------------------------------------
+
+QString DocumentController::projectKey(const ProjectFiles& files)
+{
+    return QDir::cleanPath(files.experiment.isEmpty() ? files.behaviours : files.experiment);
+}
+
+void DocumentController::setRecoveryRoot(const QString& root)
+{
+    if (root.isEmpty())
+        m_recovery.reset();
+    else
+        m_recovery.emplace(root);
+    setAutosaveInterval(m_autosaveSeconds);
+}
+
+QString DocumentController::recoveryFolder() const
+{
+    return m_recovery && m_project ? m_recovery->folderFor(projectKey(m_project->files)) : QString();
+}
+
+void DocumentController::setAutosaveInterval(int seconds)
+{
+    m_autosaveSeconds = std::max(0, seconds);
+    if (m_recovery && m_autosaveSeconds > 0)
+        m_autosaveTimer->start(m_autosaveSeconds * 1000);
+    else
+        m_autosaveTimer->stop();
+}
+
+bool DocumentController::autosaveNow()
+{
+    if (!m_recovery || !m_project || m_recoveryKept)
+        return false;
+    const QString key = projectKey(m_project->files);
+    RecoverySet set;
+    set.project = key;
+    set.openedPath = m_openedPath;
+    if (documentChanged())
+        set.behaviours = m_project->run.document.toXml();
+    if (variablesChanged())
+        set.variables = m_project->run.variables.toText();
+    if (experimentChanged())
+        set.experiment = m_project->experiment->toText();
+    set.poses = m_poses;
+    if (!set.behaviours && !set.variables && !set.experiment && set.poses.isEmpty()) {
+        // Back to what is on disk (e.g. every edit undone): nothing to recover any more.
+        if (m_recoveryOwned)
+            m_recovery->remove(key);
+        m_recoveryOwned = false;
+        m_autosavedContent.clear();
+        return false;
+    }
+    QString content = set.behaviours.value_or(QString()) + u'\x1e' + set.variables.value_or(QString()) + u'\x1e'
+                      + set.experiment.value_or(QString());
+    for (const ModelPose& p : set.poses)
+        content += QStringLiteral("\x1e%1 %2 %3 %4").arg(p.name).arg(p.x, 0, 'g', 17).arg(p.y, 0, 'g', 17).arg(p.heading, 0, 'g', 17);
+    if (m_recoveryOwned && content == m_autosavedContent)
+        return false;
+    set.written = QDateTime::currentDateTimeUtc();
+    if (auto error = m_recovery->write(set)) {
+        Q_EMIT notice(QtWarningMsg, tr("autosave failed: %1").arg(*error));
+        return false;
+    }
+    m_recoveryOwned = true;
+    m_autosavedContent = content;
+    return true;
+}
+
+void DocumentController::discardRecovery()
+{
+    if (m_recovery && m_project && !m_recoveryKept)
+        m_recovery->remove(projectKey(m_project->files));
+    m_recoveryOwned = false;
+    m_autosavedContent.clear();
+}
+
+bool DocumentController::isStale(const RecoverySet& set, const ProjectFiles& files) const
+{
+    for (const QString& path : {files.behaviours, files.variables, files.experiment, files.world, files.playerConfig}) {
+        if (path.isEmpty())
+            continue;
+        const QFileInfo info(path);
+        if (info.exists() && info.lastModified().toUTC() > set.written)
+            return true;
+    }
+    return false;
+}
+
+DocumentController::Recovery DocumentController::askAboutRecovery(const RecoverySet& set) const
+{
+    QMessageBox box(QMessageBox::Question, tr("Recover Unsaved Changes"),
+                    tr("Bebal Studio did not close cleanly. Restore the unsaved changes to %1?").arg(fileName(set.project)),
+                    QMessageBox::NoButton, m_dialogParent);
+    QStringList parts;
+    if (set.behaviours)
+        parts << tr("behaviours");
+    if (set.variables)
+        parts << tr("variables");
+    if (set.experiment)
+        parts << tr("experiment settings");
+    if (!set.poses.isEmpty())
+        parts << tr("poses of %n body(s)", nullptr, int(set.poses.size()));
+    box.setInformativeText(tr("Autosaved %1: %2.").arg(QLocale().toString(set.written.toLocalTime(), QLocale::ShortFormat),
+                                                      parts.join(QStringLiteral(", "))));
+    QPushButton* restore = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+    QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    QPushButton* later = box.addButton(tr("Not Now"), QMessageBox::RejectRole);
+    box.setDefaultButton(restore);
+    box.setEscapeButton(later);
+    box.exec();
+    if (box.clickedButton() == restore)
+        return Recovery::Restore;
+    if (box.clickedButton() == discard)
+        return Recovery::Discard;
+    return Recovery::Keep;
+}
+
+void DocumentController::checkRecovery(std::optional<Recovery> preset)
+{
+    if (!m_recovery)
+        return;
+    const QString key = projectKey(m_project->files);
+    const std::optional<RecoverySet> set = m_recovery->read(key);
+    if (!set)
+        return;
+    if (isStale(*set, m_project->files)) {
+        m_recovery->remove(key);
+        Q_EMIT notice(QtInfoMsg, tr("discarded the autosaved changes of %1: its files were saved after them").arg(fileName(key)));
+        return;
+    }
+    const Recovery choice = preset ? *preset : (m_recoveryPrompt ? m_recoveryPrompt(*set) : Recovery::Keep);
+    switch (choice) {
+    case Recovery::Restore:
+        restoreRecovery(*set);
+        break;
+    case Recovery::Discard:
+        m_recovery->remove(key);
+        Q_EMIT notice(QtInfoMsg, tr("discarded the autosaved changes of %1").arg(fileName(key)));
+        break;
+    case Recovery::Keep:
+        m_recoveryKept = true;
+        Q_EMIT notice(QtInfoMsg, tr("kept the autosaved changes of %1 in %2; autosave is off for it until they are restored "
+                                    "(open the project again) or discarded").arg(fileName(key), set->folder));
+        break;
+    }
+}
+
+void DocumentController::restoreRecovery(const RecoverySet& set)
+{
+    Project& p = *m_project;
+    const ProjectFiles& f = p.files;
+    QStringList restored;
+    const auto report = [this](const QString& what, const Diagnostics& errors) {
+        QStringList lines;
+        for (const Diagnostic& d : errors)
+            lines << d.toString();
+        Q_EMIT notice(QtWarningMsg, tr("the autosaved %1 could not be read, the saved file is used: %2").arg(what, lines.join(QStringLiteral("; "))));
+    };
+    if (set.behaviours) {
+        if (auto doc = BehaviourDocument::parse(*set.behaviours, f.behaviours)) {
+            p.run.document = *doc;
+            restored << tr("behaviours");
+        } else {
+            report(tr("behaviours"), doc.error());
+        }
+    }
+    if (set.variables) {
+        if (auto vars = VarFile::parse(*set.variables, f.variables)) {
+            p.run.variables = *vars;
+            restored << tr("variables");
+        } else {
+            report(tr("variables"), vars.error());
+        }
+    }
+    if (set.experiment && p.experiment) {
+        if (auto exp = ExperimentFile::parse(*set.experiment, f.experiment)) {
+            p.experiment = *exp;
+            restored << tr("experiment settings");
+        } else {
+            report(tr("experiment settings"), exp.error());
+        }
+    }
+
+    // The simulation starts from what was restored: the moved bodies' poses and the program.
+    auto scene = std::make_shared<Scene>(*p.run.setup->scene);
+    for (const ModelPose& pose : set.poses) {
+        const double heading = pose.heading * std::numbers::pi / 180.0;
+        bool found = false;
+        for (RobotSpecScene& r : scene->robots)
+            if (r.name == pose.name) {
+                r.position = Vec2{pose.x, pose.y};
+                r.heading = heading;
+                found = true;
+            }
+        for (ObjectSpec& o : scene->objects)
+            if (o.name == pose.name) {
+                o.position = Vec2{pose.x, pose.y};
+                o.heading = heading;
+                found = true;
+            }
+        if (found)
+            m_poses << pose;
+    }
+    if (!m_poses.isEmpty())
+        restored << tr("poses of %n body(s)", nullptr, int(m_poses.size()));
+    RunBinding binding = p.run.binding;
+    binding.scene = scene;
+    auto setup = compileSetup(p.run.document, &p.run.variables, binding, m_registry);
+    if (setup) {
+        (*setup)->interval = p.run.setup->interval;
+        (*setup)->maxSimTime = p.run.setup->maxSimTime;
+        p.run.setup = std::move(*setup);
+    } else {
+        auto kept = std::make_shared<TrialSetup>(*p.run.setup);
+        kept->scene = scene;
+        p.run.setup = std::move(kept);
+        Q_EMIT notice(QtWarningMsg, tr("the restored behaviours have errors: the simulation runs the saved ones until they are fixed"));
+    }
+    p.run.binding = binding;
+    m_recoveryOwned = true;
+    Q_EMIT notice(QtInfoMsg, tr("restored the autosaved %1 of %2 (unsaved: save to keep them)")
+                                 .arg(restored.isEmpty() ? tr("changes") : restored.join(QStringLiteral(", ")), fileName(set.project)));
+}
+
+bool DocumentController::offerStartupRecovery()
+{
+    if (!m_recovery || m_project)
+        return false;
+    for (const RecoverySet& set : m_recovery->all()) {
+        if (!QFileInfo::exists(set.openedPath))
+            continue;
+        auto files = m_loader.locate(set.openedPath);
+        if (!files || projectKey(*files) != QDir::cleanPath(set.project))
+            continue;
+        if (isStale(set, *files)) {
+            m_recovery->remove(set.project);
+            continue;
+        }
+        switch (m_recoveryPrompt ? m_recoveryPrompt(set) : Recovery::Keep) {
+        case Recovery::Restore:
+            return openPath(set.openedPath, Recovery::Restore);
+        case Recovery::Discard:
+            m_recovery->remove(set.project);
+            break;
+        case Recovery::Keep:
+            break;
+        }
+        return false;
+    }
+    return false;
 }
 
 } // namespace bebal

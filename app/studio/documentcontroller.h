@@ -2,14 +2,17 @@
 
 #include "app/studio/project.h"
 #include "app/studio/projectloader.h"
+#include "app/studio/recoverystore.h"
 #include "app/studio/worldposepatcher.h"
 #include "core/sim/snapshot.h"
 
 #include <QObject>
 #include <QStringList>
+#include <functional>
 #include <memory>
 #include <optional>
 
+class QTimer;
 class QUndoStack;
 class QWidget;
 
@@ -21,14 +24,32 @@ class Registry;
 /// through ProjectLoader, keeps the behaviour document, variables and experiment that the
 /// editors change (through one QUndoStack), collects robot/block poses moved in the world view,
 /// saves what changed (XML, .var, .exp, and the poses patched into the .world), "save as" under
-/// a new name, recent files, and asks before unsaved changes are lost. Lives on the GUI thread.
+/// a new name, recent files, and asks before unsaved changes are lost. Autosave and crash
+/// recovery (SPEC §11): every autosaveInterval() seconds the modified documents and poses go
+/// to a RecoveryStore; a save, a close or discardRecovery() removes them; opening a project
+/// whose recovery set is newer than its files asks (through an injectable prompt) whether to
+/// restore it. Lives on the GUI thread.
 class DocumentController : public QObject {
     Q_OBJECT
 public:
     /// Recent files remembered.
     static constexpr int kMaxRecentFiles = 10;
+    /// Seconds between two autosaves unless setAutosaveInterval() says otherwise.
+    static constexpr int kDefaultAutosaveSeconds = 60;
 
-    /// `dialogParent` hosts the prompts; `persistent` = read and write QSettings (recent files).
+    /// What to do with a recovery set found when its project opens.
+    enum class Recovery {
+        Restore, ///< open the project with the autosaved changes (unsaved, so the project is modified)
+        Discard, ///< delete the set and open the saved files
+        Keep,    ///< open the saved files, keep the set, and do not autosave over it this time
+    };
+    /// Asks the user about a recovery set; must not block in tests and --screenshot runs.
+    using RecoveryPrompt = std::function<Recovery(const RecoverySet& set)>;
+
+    /// `dialogParent` hosts the prompts; `persistent` = read and write QSettings (recent files)
+    /// and autosave into RecoveryStore::defaultRoot(), asking about recovery sets in a message
+    /// box. Not persistent: no autosave or recovery until setRecoveryRoot() turns it on, and the
+    /// prompt answers Keep until setRecoveryPrompt() replaces it.
     DocumentController(std::shared_ptr<const Registry> registry, QWidget* dialogParent, bool persistent, QObject* parent = nullptr);
     ~DocumentController() override;
 
@@ -54,6 +75,19 @@ public:
     [[nodiscard]] const QList<ModelPose>& movedPoses() const { return m_poses; }
     [[nodiscard]] QStringList recentFiles() const;
 
+    /// Where recovery sets are written (empty = autosave and recovery off).
+    [[nodiscard]] QString recoveryRoot() const { return m_recovery ? m_recovery->root() : QString(); }
+    /// Turns autosave and recovery on with sets under `root` (empty = off).
+    void setRecoveryRoot(const QString& root);
+    /// The open project's recovery folder (it may not exist), or empty.
+    [[nodiscard]] QString recoveryFolder() const;
+    void setRecoveryPrompt(RecoveryPrompt prompt) { m_recoveryPrompt = std::move(prompt); }
+    /// Seconds between autosaves; 0 = off (autosaveNow() still works).
+    void setAutosaveInterval(int seconds);
+    [[nodiscard]] int autosaveInterval() const { return m_autosaveSeconds; }
+    /// The project's identity for recovery: its .exp, else its .xml.
+    [[nodiscard]] static QString projectKey(const ProjectFiles& files);
+
 public Q_SLOTS:
     /// Opens `path` (after maybeSave() when interactive). On failure nothing changes and
     /// openFailed() tells why. Returns true on success.
@@ -75,6 +109,16 @@ public Q_SLOTS:
     /// in place (e.g. copied from the editors' models): what differs from the files is unsaved.
     void documentsChanged() { updateDirty(); }
     void clearRecentFiles();
+    /// Writes the modified documents and poses into the recovery folder if anything changed
+    /// since the last autosave (the timer calls it); removes this session's set once nothing is
+    /// modified any more. True if a set was written.
+    bool autosaveNow();
+    /// At start-up without a project: offers the newest recovery set whose files still exist
+    /// and opens its project (restored) if the prompt says Restore. True if a project opened.
+    bool offerStartupRecovery();
+    /// A clean end of the session (the window closed after maybeSave()): removes the open
+    /// project's recovery set, unless the user chose to keep one that was found.
+    void discardRecovery();
 
 public:
     /// Asks whether to save unsaved changes: true = go on (saved or discarded), false = cancel.
@@ -95,7 +139,12 @@ Q_SIGNALS:
     void notice(QtMsgType level, const QString& text);
 
 private:
-    void setProject(Project project, const QString& openedPath);
+    bool openPath(const QString& path, std::optional<Recovery> preset);
+    void setProject(Project project, const QString& openedPath, std::optional<Recovery> preset = std::nullopt);
+    void checkRecovery(std::optional<Recovery> preset);
+    void restoreRecovery(const RecoverySet& set);
+    [[nodiscard]] bool isStale(const RecoverySet& set, const ProjectFiles& files) const;
+    [[nodiscard]] Recovery askAboutRecovery(const RecoverySet& set) const;
     void addRecent(const QString& path);
     void updateDirty();
     [[nodiscard]] std::optional<QString> writeWorldPoses(QStringList* written);
@@ -118,6 +167,13 @@ private:
     bool m_modified = false;
     bool m_lastDirty = false;
     QUndoStack* m_undo = nullptr;
+    std::optional<RecoveryStore> m_recovery;
+    RecoveryPrompt m_recoveryPrompt;
+    QTimer* m_autosaveTimer = nullptr;
+    int m_autosaveSeconds = kDefaultAutosaveSeconds;
+    bool m_recoveryKept = false;   ///< the user kept a found set: do not autosave over it
+    bool m_recoveryOwned = false;  ///< the open project's set was written (or restored) by this session
+    QString m_autosavedContent;    ///< what the last autosave wrote, to skip identical ones
 };
 
 } // namespace bebal

@@ -1,13 +1,15 @@
 // bebal-studio: the Bebal Studio GUI (SPEC §11).
-//   bebal-studio [--screenshot FILE] [--sim-seconds S] [PATH]
+//   bebal-studio [--language sk|cs|en] [--tab tree|xml|variables] [--screenshot FILE] [--sim-seconds S] [PATH]
 #include "app/studio/documentcontroller.h"
 #include "app/studio/mainwindow.h"
 #include "app/studio/screenshotrunner.h"
+#include "app/studio/uilanguage.h"
 #include "core/control/registry.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
+#include <QLocale>
 #include <QTimer>
 #include <cstdio>
 
@@ -31,6 +33,14 @@ void configure(QCommandLineParser& parser)
     parser.addOption({QStringLiteral("sim-seconds"),
                       QStringLiteral("Simulated seconds to run before --screenshot (default 5)."), QStringLiteral("S"),
                       QStringLiteral("5")});
+    parser.addOption({QStringLiteral("tab"),
+                      QStringLiteral("Show this part of the editor: tree (the behaviour tree, default), xml (the behaviours' "
+                                     "XML source, in a wider dock) or variables (the variable table)."),
+                      QStringLiteral("TAB")});
+    parser.addOption({QStringLiteral("language"),
+                      QStringLiteral("Language of the user interface: sk (Slovak), cs (Czech) or en (English). "
+                                     "Default: the system's, from LANGUAGE, LC_ALL, LC_MESSAGES or LANG."),
+                      QStringLiteral("LANG")});
     parser.addPositionalArgument(QStringLiteral("PATH"), QStringLiteral("Experiment folder or file to open."), QStringLiteral("[PATH]"));
 }
 
@@ -75,6 +85,13 @@ int main(int argc, char* argv[])
     const double simSeconds = parser.value(QStringLiteral("sim-seconds")).toDouble(&secondsOk);
     if (!secondsOk || !(simSeconds >= 0) || simSeconds > 1e6)
         return fail(QStringLiteral("--sim-seconds needs a number of seconds >= 0, not '%1'").arg(parser.value(QStringLiteral("sim-seconds"))));
+    const QString language = parser.value(QStringLiteral("language"));
+    if (parser.isSet(QStringLiteral("language")) && !bebal::UiLanguage::known().contains(language.toLower()))
+        return fail(QStringLiteral("unknown --language '%1' (choose %2)").arg(language, bebal::UiLanguage::known().join(QStringLiteral(", "))));
+    const QString tab = parser.value(QStringLiteral("tab")).toLower();
+    static const QStringList kTabs = {QStringLiteral("tree"), QStringLiteral("xml"), QStringLiteral("variables")};
+    if (parser.isSet(QStringLiteral("tab")) && !kTabs.contains(tab))
+        return fail(QStringLiteral("unknown --tab '%1' (choose %2)").arg(parser.value(QStringLiteral("tab")), kTabs.join(QStringLiteral(", "))));
     if (screenshot && path.isEmpty())
         return fail(QStringLiteral("--screenshot needs a PATH to open (see --help)"));
     if (screenshot && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY")
@@ -82,6 +99,8 @@ int main(int argc, char* argv[])
         qputenv("QT_QPA_PLATFORM", "offscreen"); // a screenshot needs no screen
 
     QApplication app(argc, argv);
+    // Before any widget exists: every tr() string is looked up when its widget is built.
+    bebal::UiLanguage::install(app, bebal::UiLanguage::choose(language, QLocale::system().uiLanguages()));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/bebal.svg")));
     std::shared_ptr<const bebal::Registry> registry = bebal::Registry::createDefault();
     bebal::MainWindow window(registry, !screenshot, !screenshot);
@@ -96,6 +115,8 @@ int main(int argc, char* argv[])
         if (!window.documents()->open(path))
             return kExitUsage;
         window.show();
+        if (!tab.isEmpty())
+            window.showEditorTab(tab);
         bebal::ScreenshotRunner runner(&window, parser.value(QStringLiteral("screenshot")), simSeconds);
         QObject::connect(&runner, &bebal::ScreenshotRunner::finished, &app, [](int code) { QCoreApplication::exit(code); });
         runner.start();
@@ -103,7 +124,8 @@ int main(int argc, char* argv[])
     }
 
     window.show();
-    if (!path.isEmpty())
-        QTimer::singleShot(0, &window, [&window, path] { window.documents()->open(path); });
+    if (!tab.isEmpty())
+        window.showEditorTab(tab);
+    QTimer::singleShot(0, &window, [&window, path] { window.startUp(path); });
     return app.exec();
 }

@@ -2,9 +2,11 @@
 
 #include "app/studio/documentcontroller.h"
 #include "app/studio/editorpanels.h"
+#include "app/studio/liveprogramupdater.h"
 #include "app/studio/simulationhost.h"
 #include "core/control/program.h"
 #include "widgets/behavioureditor.h"
+#include "widgets/behaviourtreemodel.h"
 #include "widgets/logconsole.h"
 #include "widgets/robotinspector.h"
 #include "widgets/simcontrols.h"
@@ -21,6 +23,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSplitter>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUndoStack>
@@ -46,7 +49,8 @@ MainWindow::MainWindow(std::shared_ptr<const Registry> registry, bool persistent
     setObjectName(QStringLiteral("mainWindow"));
     m_documents = new DocumentController(registry, this, persistent, this);
     m_simulation = new SimulationHost(this);
-    m_editors = new EditorPanels(std::move(registry), m_documents, this);
+    m_editors = new EditorPanels(registry, m_documents, this);
+    m_programUpdater = new LiveProgramUpdater(std::move(registry), m_editors->behaviourModel(), m_simulation->session(), this);
     m_view = new WorldView(this);
     setCentralWidget(m_view);
     m_simControls = new SimControls(this);
@@ -113,10 +117,14 @@ void MainWindow::createDocks()
     QDockWidget* variables = dock(tr("Variables"), QStringLiteral("variablesDock"), m_editors->variableTable(), Qt::LeftDockWidgetArea);
     tabifyDockWidget(behaviours, variables);
     behaviours->raise();
+    m_behavioursDock = behaviours;
+    m_variablesDock = variables;
     QDockWidget* robot = dock(tr("Robot"), QStringLiteral("robotDock"), m_inspector, Qt::RightDockWidgetArea);
     QDockWidget* log = dock(tr("Log"), QStringLiteral("logDock"), m_log, Qt::BottomDockWidgetArea);
-    resizeDocks({behaviours, robot}, {390, 290}, Qt::Horizontal);
-    resizeDocks({log}, {130}, Qt::Vertical);
+    // At 1280 × 800: the editor's tree and palette wide enough for the longest symbol names, the
+    // inspector's pose on one line, about 570 × 600 px for the world and four log lines.
+    resizeDocks({behaviours, robot}, {kBehavioursDockWidth, kRobotDockWidth}, Qt::Horizontal);
+    resizeDocks({log}, {kLogDockHeight}, Qt::Vertical);
 
     auto* files = addToolBar(tr("File"));
     files->setObjectName(QStringLiteral("fileToolBar"));
@@ -201,10 +209,16 @@ void MainWindow::wire()
     connect(m_view, &WorldView::cursorMoved, this,
             [this](QPointF p) { m_cursorLabel->setText(tr("x %1 m  y %2 m").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2)); });
 
-    // Documents.
+    // Behaviour edits reach the running simulation once they validate (SPEC §11).
+    connect(m_programUpdater, &LiveProgramUpdater::message, m_log, &LogConsole::append);
+    connect(m_programUpdater, &LiveProgramUpdater::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+
+    // Documents. The updater learns the project before the editors load (and validate) it.
+    connect(m_documents, &DocumentController::projectOpened, m_programUpdater, &LiveProgramUpdater::setProject);
     connect(m_documents, &DocumentController::projectOpened, m_editors, &EditorPanels::load);
     connect(m_documents, &DocumentController::projectOpened, this, &MainWindow::onProjectOpened);
     connect(m_documents, &DocumentController::projectClosed, this, [this] {
+        m_programUpdater->clear();
         m_simulation->unload();
         m_simControls->setSessionLoaded(false);
         updateTitle();
@@ -326,6 +340,35 @@ void MainWindow::rebuildRecentMenu()
     connect(clear, &QAction::triggered, m_documents, &DocumentController::clearRecentFiles);
 }
 
+void MainWindow::startUp(const QString& path)
+{
+    if (!path.isEmpty())
+        m_documents->open(path);
+    else
+        m_documents->offerStartupRecovery();
+}
+
+bool MainWindow::showEditorTab(const QString& name)
+{
+    const QString tab = name.toLower();
+    if (tab == QStringLiteral("variables")) {
+        m_variablesDock->raise();
+        return true;
+    }
+    if (tab != QStringLiteral("tree") && tab != QStringLiteral("xml"))
+        return false;
+    m_behavioursDock->raise();
+    m_editors->behaviourEditor()->tabs()->setCurrentIndex(tab == QStringLiteral("xml") ? 1 : 0);
+    if (tab == QStringLiteral("xml")) {
+        resizeDocks({m_behavioursDock}, {kWideEditorWidth}, Qt::Horizontal);
+        // The source wants height more than the palette does.
+        QSplitter* split = m_editors->behaviourEditor()->splitter();
+        const int total = split->height() > 0 ? split->height() : 1000;
+        split->setSizes({total * 7 / 10, total - total * 7 / 10});
+    }
+    return true;
+}
+
 void MainWindow::updateTitle()
 {
     const QString name = m_documents->title();
@@ -393,6 +436,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
         event->ignore();
         return;
     }
+    m_documents->discardRecovery(); // a clean end: nothing to recover next time
     saveSettings();
     event->accept();
 }

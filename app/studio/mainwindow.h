@@ -6,6 +6,7 @@
 #include <memory>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QMenu;
 
@@ -13,6 +14,7 @@ namespace bebal {
 
 class DocumentController;
 class EditorPanels;
+class LiveProgramUpdater;
 class LogConsole;
 class Registry;
 class RobotInspector;
@@ -26,6 +28,13 @@ struct Project;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    /// Default dock sizes, pixels (made for 1280 × 800).
+    static constexpr int kBehavioursDockWidth = 400;
+    static constexpr int kRobotDockWidth = 310;
+    static constexpr int kLogDockHeight = 120;
+    /// Width of the Behaviours dock when showEditorTab("xml") makes room for the source.
+    static constexpr int kWideEditorWidth = 560;
+
     /// `persistent`: restore and save window state, view options and recent files (QSettings);
     /// off for --screenshot runs. `interactive`: report errors in message boxes.
     MainWindow(std::shared_ptr<const Registry> registry, bool persistent, bool interactive, QWidget* parent = nullptr);
@@ -38,6 +47,15 @@ public:
     [[nodiscard]] RobotInspector* inspector() const { return m_inspector; }
     [[nodiscard]] SimControls* simControls() const { return m_simControls; }
     [[nodiscard]] EditorPanels* editors() const { return m_editors; }
+    [[nodiscard]] LiveProgramUpdater* programUpdater() const { return m_programUpdater; }
+
+    /// What the studio does once the window is shown: opens `path` (which asks about its
+    /// recovery set, if any), or without a path offers to recover a project that was not
+    /// closed cleanly.
+    void startUp(const QString& path);
+    /// Shows the behaviour editor's "tree" or "xml" tab, or raises the "variables" dock; "xml"
+    /// also widens the Behaviours dock so the source lines fit. False for an unknown name.
+    bool showEditorTab(const QString& name);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -64,6 +82,9 @@ private:
     DocumentController* m_documents = nullptr;
     SimulationHost* m_simulation = nullptr;
     EditorPanels* m_editors = nullptr;
+    LiveProgramUpdater* m_programUpdater = nullptr;
+    QDockWidget* m_behavioursDock = nullptr;
+    QDockWidget* m_variablesDock = nullptr;
     WorldView* m_view = nullptr;
     RobotInspector* m_inspector = nullptr;
     LogConsole* m_log = nullptr;

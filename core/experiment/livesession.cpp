@@ -326,6 +326,54 @@ void LiveSession::setRaysEnabled(bool on)
         emitSnapshot();
 }
 
+void LiveSession::setProgram(std::shared_ptr<const TrialSetup> compiled)
+{
+    if (!m_setup || !compiled || !compiled->program)
+        return;
+    const auto robots = static_cast<int>(m_setup->scene->robots.size());
+    for (int r : compiled->robotOfController) {
+        if (r < 0 || r >= robots) {
+            Q_EMIT message(QtWarningMsg, tr("the edited behaviours control a robot this world does not have: the simulation keeps its program"));
+            return;
+        }
+    }
+    const double time = m_trial ? m_trial->world().time() : 0;
+    if (m_trial) {
+        try {
+            m_trial->setProgram(*compiled);
+        } catch (const std::exception& e) {
+            Q_EMIT message(QtCriticalMsg, tr("the edited behaviours could not start: %1").arg(QString::fromUtf8(e.what())));
+            return;
+        } catch (...) {
+            Q_EMIT message(QtCriticalMsg, tr("the edited behaviours could not start: unknown error in a behaviour"));
+            return;
+        }
+    }
+    // The values reset() starts from follow the names too.
+    const Program& before = *m_setup->program;
+    const Program& after = *compiled->program;
+    std::vector<double> values = after.variableValues;
+    values.resize(static_cast<size_t>(after.variableNames.size()), 0);
+    for (qsizetype i = 0; i < after.variableNames.size(); ++i) {
+        const int old = before.variableIndex(after.variableNames[i]);
+        if (old >= 0 && static_cast<size_t>(old) < m_variables.size())
+            values[static_cast<size_t>(i)] = m_variables[static_cast<size_t>(old)];
+    }
+    m_variables = std::move(values);
+    // Keep this session's scene (start poses moved by hand), interval and time limit.
+    auto setup = std::make_shared<TrialSetup>(*m_setup);
+    setup->program = compiled->program;
+    setup->robotOfController = compiled->robotOfController;
+    setup->zoneMap = compiled->zoneMap;
+    m_setup = std::move(setup);
+    m_controllerOfRobot.assign(static_cast<size_t>(robots), -1);
+    for (size_t c = 0; c < m_setup->robotOfController.size(); ++c)
+        m_controllerOfRobot[static_cast<size_t>(m_setup->robotOfController[c])] = static_cast<int>(c);
+    Q_EMIT programChanged(time);
+    Q_EMIT message(QtInfoMsg, tr("the robots run the edited behaviours from %1 s").arg(time));
+    emitSnapshot();
+}
+
 bool LiveSession::advance()
 {
     if (m_trial->over()) {

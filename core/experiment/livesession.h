@@ -82,6 +82,14 @@ public Q_SLOTS:
     void selectRobot(int index);
     /// Snapshots carry every robot's sonar and laser ray end points.
     void setRaysEnabled(bool on);
+    /// Live behaviour edits: the running trial switches to `compiled`'s program (its program,
+    /// controller mapping and zone map; see Trial::setProgram) at the current step, keeping the
+    /// world, the time, the pacing and whether it plays; live variable values carry over by
+    /// name, and reset() runs the new program from then on. `compiled` must come from the
+    /// loaded world (compileSetup() against LoadedRun::binding); a mapping to robots the world
+    /// does not have is refused with a message. Pass it with a queued call
+    /// (QMetaObject::invokeMethod): shared_ptr is not a registered metatype.
+    void setProgram(std::shared_ptr<const bebal::TrialSetup> compiled);
 
 Q_SIGNALS:
     /// A frame for the view; at most kMaxFramesPerSecond while playing.
@@ -94,6 +102,8 @@ Q_SIGNALS:
     void bodyMoved(bebal::BodyKind kind, int index, const QString& name, double x, double y, double heading);
     /// Something for the log console (QtInfoMsg, QtWarningMsg, QtCriticalMsg).
     void message(QtMsgType level, const QString& text);
+    /// setProgram() took effect at `time` seconds of simulated time.
+    void programChanged(double time);
 
 private:
     void tick();

@@ -3,10 +3,12 @@
 #include "core/experiment/trial.h"
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/diagnostic.h"
+#include "core/formats/playerconfig.h"
 #include "core/formats/varfile.h"
 
 #include <expected>
 #include <memory>
+#include <optional>
 
 namespace bebal {
 
@@ -20,12 +22,21 @@ struct RunFiles {
     QString variables;    ///< .var (may be empty: then the XML may use numbers and constants only)
 };
 
+/// A loaded world that behaviour documents are compiled against: its scene, and the Player
+/// config whose ports name its models (if the run came through a .cfg).
+struct RunBinding {
+    std::shared_ptr<const Scene> scene;       ///< shared read-only
+    std::optional<PlayerConfig> playerConfig; ///< maps `<Robot port="…">` to world models
+    QString worldPath;                        ///< the .world file, for messages
+};
+
 /// A validated, ready-to-run setup with the documents it came from.
 struct LoadedRun {
     std::shared_ptr<TrialSetup> setup;
     BehaviourDocument document;
     VarFile variables;
     Diagnostics warnings; ///< world, XML and mapping warnings
+    RunBinding binding;   ///< the world the document was compiled against (for compileSetup)
 };
 
 /// Loads and cross-checks everything (SPEC §2, §5): the world, the controller compiled with the
@@ -33,5 +44,14 @@ struct LoadedRun {
 /// .cfg), world robots the XML does not list left uncontrolled (warning). Either everything
 /// loads, or the diagnostics say what is wrong; nothing half-loaded is returned.
 [[nodiscard]] std::expected<LoadedRun, Diagnostics> loadRun(const RunFiles& files, std::shared_ptr<const Registry> registry);
+
+/// Compiles in-memory documents (e.g. the studio's edited behaviours) against an already loaded
+/// world, with the same checks and messages as loadRun(). `variables` may be null (numbers and
+/// constants only). The setup shares `binding.scene`; its interval and time limit are the
+/// world's (callers that take them from an .exp set them again). Warnings are appended to
+/// `warnings` if given. Nothing is returned unless everything compiles.
+[[nodiscard]] std::expected<std::shared_ptr<TrialSetup>, Diagnostics>
+compileSetup(const BehaviourDocument& document, const VarFile* variables, const RunBinding& binding,
+             std::shared_ptr<const Registry> registry, Diagnostics* warnings = nullptr);
 
 } // namespace bebal

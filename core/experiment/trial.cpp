@@ -16,7 +16,7 @@ void TrialMetrics::writeValues(double* out) const
 }
 
 Trial::Trial(std::shared_ptr<const TrialSetup> setup, std::vector<double> variables, std::uint64_t seed)
-    : m_setup(std::move(setup)), m_variables(std::move(variables))
+    : m_setup(std::move(setup)), m_variables(std::move(variables)), m_seed(seed)
 {
     m_world = std::make_unique<World>(*m_setup->scene, seed);
     m_world->setInterval(m_setup->interval);
@@ -31,6 +31,48 @@ Trial::Trial(std::shared_ptr<const TrialSetup> setup, std::vector<double> variab
 }
 
 Trial::~Trial() = default;
+
+void Trial::setProgram(const TrialSetup& compiled)
+{
+    Q_ASSERT(compiled.program);
+    const int robots = m_world->robotCount();
+    for (int r : compiled.robotOfController)
+        Q_ASSERT(r >= 0 && r < robots);
+    const int changes = m_programChanges + 1;
+    // Build everything first: a custom behaviour's constructor may throw, and then nothing changed.
+    std::vector<PriorityController> controllers;
+    controllers.reserve(compiled.robotOfController.size());
+    for (size_t i = 0; i < compiled.robotOfController.size(); ++i)
+        controllers.emplace_back(compiled.program, static_cast<int>(i), Random::mix(m_seed, 0xC0, i, static_cast<std::uint64_t>(changes)));
+
+    const Program& before = *m_setup->program;
+    const Program& after = *compiled.program;
+    std::vector<double> values = after.variableValues;
+    values.resize(static_cast<size_t>(after.variableNames.size()), 0);
+    for (qsizetype i = 0; i < after.variableNames.size(); ++i) {
+        const int old = before.variableIndex(after.variableNames[i]);
+        if (old >= 0 && static_cast<size_t>(old) < m_variables.size())
+            values[static_cast<size_t>(i)] = m_variables[static_cast<size_t>(old)];
+    }
+
+    std::vector<bool> stillControlled(static_cast<size_t>(robots), false);
+    for (int r : compiled.robotOfController)
+        stillControlled[static_cast<size_t>(r)] = true;
+    for (int r : m_setup->robotOfController)
+        if (!stillControlled[static_cast<size_t>(r)])
+            m_world->robot(r).setMotion(0, 0);
+
+    auto setup = std::make_shared<TrialSetup>(*m_setup);
+    setup->program = compiled.program;
+    setup->robotOfController = compiled.robotOfController;
+    setup->zoneMap = compiled.zoneMap;
+    m_setup = std::move(setup);
+    m_variables = std::move(values);
+    m_controllers = std::move(controllers);
+    for (int r : m_setup->robotOfController)
+        m_world->robot(r).setZoneMap(m_setup->zoneMap);
+    m_programChanges = changes;
+}
 
 bool Trial::step()
 {

@@ -65,12 +65,28 @@ public:
     /// Live variables (the studio edits them while the trial runs; same thread only).
     [[nodiscard]] std::vector<double>& variables() { return m_variables; }
 
+    /// Hot swap (the studio's live edits): takes `compiled`'s program, controller → robot
+    /// mapping and zone map, and replaces every controller by a fresh one on the new program,
+    /// while the world keeps running (poses, blocks, gripper state, time and metrics kept).
+    /// Variable values are carried over by name; variables new to the program start at its
+    /// .var values. Robots that lose their controller are stopped. The scene, interval and
+    /// time limit stay this trial's own. `compiled` must belong to the same world (e.g.
+    /// compileSetup() with this trial's scene): its robot indices must exist in it. The new
+    /// controllers are seeded from the trial's seed and the number of swaps so far, so the
+    /// same swaps at the same steps give the same run. Exceptions from custom behaviours'
+    /// constructors propagate (the trial is then unchanged).
+    void setProgram(const TrialSetup& compiled);
+    /// How many times setProgram() replaced the program.
+    [[nodiscard]] int programChanges() const { return m_programChanges; }
+
 private:
     std::shared_ptr<const TrialSetup> m_setup;
     std::vector<double> m_variables;
     std::unique_ptr<World> m_world;
     std::vector<PriorityController> m_controllers;
     bool m_over = false;
+    std::uint64_t m_seed = 1;
+    int m_programChanges = 0;
 };
 
 } // namespace bebal

@@ -1,0 +1,135 @@
+#include "app/studio/documentexperiment.h"
+
+#include "core/control/program.h"
+#include "core/control/registry.h"
+#include "core/control/validator.h"
+#include "core/experiment/fitnessexpression.h"
+#include "core/formats/behaviourdocument.h"
+#include "core/formats/nearestname.h"
+#include "core/formats/playerconfig.h"
+#include "core/formats/varfile.h"
+
+namespace bebal {
+
+namespace {
+
+/// 1-based column where `key`'s value starts on line `line` of `text`, 1 if not found.
+int valueColumn(const QString& text, int line, const QString& key)
+{
+    const QStringList lines = text.split(u'\n');
+    if (line <= 0 || line > lines.size())
+        return 1;
+    const QString& l = lines[line - 1];
+    qsizetype i = l.indexOf(key);
+    if (i < 0)
+        return 1;
+    i += key.size();
+    while (i < l.size() && l[i].isSpace())
+        ++i;
+    return static_cast<int>(i) + 1;
+}
+
+} // namespace
+
+std::expected<LoadedExperiment, Diagnostics> experimentFromDocuments(const Project& project, const BehaviourDocument& behaviours,
+                                                                    const VarFile& variables, const ExperimentFile& experiment,
+                                                                    std::shared_ptr<const Registry> registry)
+{
+    const QString expPath = experiment.fileName();
+    if (!project.run.setup || !project.run.setup->scene)
+        return std::unexpected(Diagnostics{makeError(expPath, 0, 0, QStringLiteral("the project has no world: open an experiment first"))});
+    const std::shared_ptr<const Scene> scene = project.run.setup->scene;
+    Diagnostics errors;
+    if (experiment.genes.isEmpty())
+        errors << makeError(expPath, experiment.lineOf(QStringLiteral("GENES")), 0,
+                            QStringLiteral("GENES is not set: tick the variables to evolve in the Variables table"));
+
+    LoadedExperiment e;
+    e.settings = experiment;
+    e.notices = experiment.notices();
+    e.run.document = behaviours;
+    e.run.variables = variables;
+    Validator::Options options;
+    options.zonesKnown = true;
+    for (const ZoneSpec& z : scene->zones)
+        options.zones << z.name.toUpper();
+    auto program = Validator(registry, options).compile(e.run.document, &e.run.variables, &e.run.warnings);
+    if (!program)
+        return std::unexpected(program.error());
+
+    auto setup = std::make_shared<TrialSetup>();
+    setup->scene = scene;
+    setup->program = *program;
+    setup->interval = experiment.simIntervalSim ? *experiment.simIntervalSim / 1000.0 : scene->intervalSim;
+    setup->maxSimTime = experiment.maxSimTime ? *experiment.maxSimTime : scene->quitTime;
+
+    // Robots as loadRun() matches them: by name, or by port through the .cfg.
+    std::optional<PlayerConfig> cfg;
+    if (!project.files.playerConfig.isEmpty()) {
+        auto loaded = PlayerConfig::load(project.files.playerConfig);
+        if (!loaded)
+            return std::unexpected(loaded.error());
+        cfg = std::move(*loaded);
+    }
+    QStringList sceneRobots;
+    for (const RobotSpecScene& r : scene->robots)
+        sceneRobots << r.name;
+    std::vector<bool> controlled(static_cast<size_t>(scene->robots.size()), false);
+    for (const RobotDecl& r : e.run.document.robots) {
+        QString model = r.name;
+        if (cfg) {
+            bool ok = false;
+            const int port = r.port.toInt(&ok);
+            if (const QString byPort = ok ? cfg->modelForPort(port) : QString(); !byPort.isEmpty())
+                model = byPort;
+        }
+        const int index = scene->robotIndex(model);
+        if (index < 0) {
+            errors << makeError(e.run.document.fileName(), r.pos.line, r.pos.column,
+                                QStringLiteral("robot '%1' is not in the world '%2'%3")
+                                    .arg(model, project.files.world,
+                                         sceneRobots.isEmpty() ? QStringLiteral(" (it has no robots)") : didYouMean(model, sceneRobots)));
+            continue;
+        }
+        if (controlled[static_cast<size_t>(index)]) {
+            errors << makeError(e.run.document.fileName(), r.pos.line, r.pos.column, QStringLiteral("robot '%1' is controlled twice").arg(model));
+            continue;
+        }
+        controlled[static_cast<size_t>(index)] = true;
+        setup->robotOfController.push_back(index);
+    }
+    for (int i = 0; i < scene->robots.size(); ++i)
+        if (!controlled[static_cast<size_t>(i)])
+            e.run.warnings << makeWarning(scene->robots[i].file, scene->robots[i].line, 0,
+                                          QStringLiteral("robot '%1' is not listed in '%2': it stays uncontrolled")
+                                              .arg(scene->robots[i].name, e.run.document.fileName()));
+    for (const QString& zone : setup->program->zoneNames)
+        setup->zoneMap.push_back(scene->zoneIndex(zone));
+
+    errors << experiment.checkGenes(e.run.variables);
+    for (const QString& gene : experiment.genes)
+        e.geneVariables.push_back(setup->program->variableIndex(gene));
+    if (!(setup->maxSimTime > 0))
+        errors << makeError(expPath, 0, 0, QStringLiteral("no time limit: set MAX_SIM_TIME (seconds) or the world's quit_time"));
+    if (experiment.fitness.isEmpty())
+        errors << makeError(expPath, 0, 0, QStringLiteral("no fitness: set FITNESS (e.g. 'FITNESS NR_OF_BLOCKS_DROPPED * 100')"));
+    QStringList names = FitnessExpression::metricNames();
+    names << setup->program->variableNames;
+    const QString text = experiment.toText();
+    for (const QString& key : {QStringLiteral("FITNESS"), QStringLiteral("ABORT")}) {
+        const QString expression = key == QStringLiteral("FITNESS") ? experiment.fitness : experiment.abort;
+        if (expression.isEmpty())
+            continue;
+        const int line = experiment.lineOf(key);
+        auto compiled = FitnessExpression::compile(expression, names, expPath, line, valueColumn(text, line, key));
+        if (!compiled)
+            errors << compiled.error();
+    }
+    if (!errors.isEmpty())
+        return std::unexpected(errors);
+    e.notices << e.run.warnings;
+    e.run.setup = std::move(setup);
+    return e;
+}
+
+} // namespace bebal

@@ -1,0 +1,2402 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="cs_CZ">
+<context>
+    <name>BehaviourEdits</name>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="54"/>
+        <source>%1 cannot be empty</source>
+        <translation>chybí %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="63"/>
+        <source>&apos;%1&apos; contains a character that XML cannot store (U+%2); remove it</source>
+        <translation>&apos;%1&apos; obsahuje znak, který XML nedokáže uložit (U+%2); odstraňte jej</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="97"/>
+        <source>select a behaviour to add the condition to</source>
+        <translation>vyberte chování, ke kterému se má podmínka přidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="100"/>
+        <source>unknown sensor &apos;%1&apos;%2</source>
+        <translation>neznámý senzor &apos;%1&apos;%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="113"/>
+        <source>select a behaviour to add the call to</source>
+        <translation>vyberte chování, ke kterému se má volání přidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="119"/>
+        <source>unknown behaviour &apos;%1&apos;%2</source>
+        <translation>neznámé chování &apos;%1&apos;%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="133"/>
+        <source>select a condition or a call to add a value to</source>
+        <translation>vyberte podmínku nebo volání, ke kterému se má hodnota přidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="176"/>
+        <source>a value</source>
+        <translation>hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="223"/>
+        <source>Duplicate behaviour &apos;%1&apos;</source>
+        <translation>Duplikovat chování &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="228"/>
+        <source>Duplicate condition &apos;%1&apos;</source>
+        <translation>Duplikovat podmínku &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="234"/>
+        <source>Duplicate call &apos;%1&apos;</source>
+        <translation>Duplikovat volání &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="241"/>
+        <source>Duplicate constraint &apos;%1&apos;</source>
+        <translation>Duplikovat omezení &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="251"/>
+        <source>Duplicate argument &apos;%1&apos;</source>
+        <translation>Duplikovat argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="285"/>
+        <source>select a constraint, an argument, a condition or a call to put &apos;%1&apos; in</source>
+        <translation>vyberte omezení, argument, podmínku nebo volání, kam se má &apos;%1&apos; vložit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="323"/>
+        <source>Rename behaviour &apos;%1&apos; to &apos;%2&apos;</source>
+        <translation>Přejmenovat chování &apos;%1&apos; na &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="340"/>
+        <source>a behaviour name</source>
+        <translation>název chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="343"/>
+        <source>a sensor name</source>
+        <translation>název senzoru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="346"/>
+        <source>the called behaviour</source>
+        <translation>volané chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="349"/>
+        <source>a value (a number, a variable or a constant)</source>
+        <translation>hodnota (číslo, proměnná nebo konstanta)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="395"/>
+        <source>a type</source>
+        <translation>typ</translation>
+    </message>
+</context>
+<context>
+    <name>EditCommandText</name>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="22"/>
+        <source>Add behaviour &apos;%1&apos;</source>
+        <translation>Přidat chování &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="40"/>
+        <source>Remove behaviour &apos;%1&apos;</source>
+        <translation>Odstranit chování &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="58"/>
+        <source>Raise priority of &apos;%1&apos;</source>
+        <translation>Zvýšit prioritu &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="58"/>
+        <source>Lower priority of &apos;%1&apos;</source>
+        <translation>Snížit prioritu &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="77"/>
+        <source>Add condition &apos;%1&apos;</source>
+        <translation>Přidat podmínku &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="96"/>
+        <source>Remove condition &apos;%1&apos;</source>
+        <translation>Odstranit podmínku &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="113"/>
+        <source>Add constraint &apos;%1&apos;</source>
+        <translation>Přidat omezení &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="129"/>
+        <source>Remove constraint &apos;%1&apos;</source>
+        <translation>Odstranit omezení &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="148"/>
+        <source>Add call &apos;%1&apos;</source>
+        <translation>Přidat volání &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="167"/>
+        <source>Remove call &apos;%1&apos;</source>
+        <translation>Odstranit volání &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="184"/>
+        <source>Add argument &apos;%1&apos;</source>
+        <translation>Přidat argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="200"/>
+        <source>Remove argument &apos;%1&apos;</source>
+        <translation>Odstranit argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="219"/>
+        <source>Set value &apos;%1&apos;</source>
+        <translation>Nastavit hodnotu &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="240"/>
+        <source>Rename behaviour to &apos;%1&apos;</source>
+        <translation>Přejmenovat chování na &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="243"/>
+        <source>Make behaviour &apos;%1&apos; a procedure</source>
+        <translation>Změnit chování &apos;%1&apos; na proceduru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="244"/>
+        <source>Set type of &apos;%1&apos; to &apos;%2&apos;</source>
+        <translation>Nastavit typ &apos;%1&apos; na &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="248"/>
+        <source>Set sensor to &apos;%1&apos;</source>
+        <translation>Nastavit senzor na &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="251"/>
+        <source>Call &apos;%1&apos;</source>
+        <translation>Volat &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="254"/>
+        <source>Negate condition</source>
+        <translation>Negovat podmínku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="254"/>
+        <source>Remove negation</source>
+        <translation>Odstranit negaci</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="274"/>
+        <source>Edit XML</source>
+        <translation>Upravit XML</translation>
+    </message>
+</context>
+<context>
+    <name>ItemText</name>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="42"/>
+        <source>not %1</source>
+        <translation>ne %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <source>custom procedure</source>
+        <translation>vlastní procedura</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <source>procedure</source>
+        <translation>procedura</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <source>custom, priority %1</source>
+        <translation>vlastní, priorita %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <source>priority %1</source>
+        <translation>priorita %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <source>negated condition</source>
+        <translation>negovaná podmínka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <source>condition</source>
+        <translation>podmínka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="73"/>
+        <source>call</source>
+        <translation>volání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="79"/>
+        <source>constraint %1</source>
+        <translation>omezení %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="80"/>
+        <source>argument %1</source>
+        <translation>argument %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="93"/>
+        <source>fires when all its conditions hold and no behaviour above it fires</source>
+        <translation>spustí se, když platí všechny jeho podmínky a nespustí se žádné chování nad ním</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="94"/>
+        <source>a procedure: runs its calls when another behaviour calls it</source>
+        <translation>procedura: provede svá volání, když ji zavolá jiné chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="102"/>
+        <source>runs the behaviour &apos;%1&apos; of this document</source>
+        <translation>spustí chování &apos;%1&apos; tohoto dokumentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="111"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/studio/projectloader.cpp" line="141"/>
+        <source>Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)</source>
+        <translation>Projekty Bebal (*.exp *.xml *.var *.world *.cfg);;Experimenty (*.exp);;Chování (*.xml);;Proměnné (*.var);;Světy Stage (*.world);;Konfigurace Player (*.cfg);;Všechny soubory (*)</translation>
+    </message>
+</context>
+<context>
+    <name>VariableCommandText</name>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="22"/>
+        <source>Set %1 to %2</source>
+        <translation>Nastavit %1 na %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="39"/>
+        <source>Make %1 a gene</source>
+        <translation>Udělat z %1 gen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="39"/>
+        <source>Make %1 no gene</source>
+        <translation>Zrušit gen %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="56"/>
+        <source>Set range of %1 to [%2, %3]</source>
+        <translation>Nastavit rozsah %1 na [%2, %3]</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::BehaviourEditor</name>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="29"/>
+        <source>Behaviour editing</source>
+        <translation>Úpravy chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="48"/>
+        <source>Filter palette…</source>
+        <translation>Filtrovat paletu…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="57"/>
+        <source>Location</source>
+        <translation>Místo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="57"/>
+        <source>Message</source>
+        <translation>Zpráva</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="67"/>
+        <source>Tree</source>
+        <translation>Strom</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="68"/>
+        <source>XML</source>
+        <translation>XML</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="136"/>
+        <source>Add Behaviour</source>
+        <translation>Přidat chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="136"/>
+        <source>Add a behaviour after the selected one</source>
+        <translation>Přidat chování za vybrané</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <source>Add Value</source>
+        <translation>Přidat hodnotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <source>Add a constraint or an argument to the selected condition or call</source>
+        <translation>Přidat omezení nebo argument k vybrané podmínce nebo volání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <source>Duplicate</source>
+        <translation>Duplikovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <source>Copy the selected item</source>
+        <translation>Zkopírovat vybranou položku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <source>Remove</source>
+        <translation>Odstranit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <source>Remove the selected item and everything under it</source>
+        <translation>Odstranit vybranou položku i vše pod ní</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <source>Raise Priority</source>
+        <translation>Zvýšit prioritu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <source>Move the selected behaviour up: it is tried earlier</source>
+        <translation>Posunout vybrané chování výš: zkouší se dříve</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <source>Lower Priority</source>
+        <translation>Snížit prioritu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <source>Move the selected behaviour down: it is tried later</source>
+        <translation>Posunout vybrané chování níž: zkouší se později</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <source>Negate</source>
+        <translation>Negovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <source>The condition holds when the sensor test fails</source>
+        <translation>Podmínka platí, když test senzoru selže</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <source>Custom</source>
+        <translation>Vlastní</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <source>The behaviour&apos;s action is the registered C++ behaviour of that name</source>
+        <translation>Akcí chování je registrované chování v C++ s tímto názvem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="146"/>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="148"/>
+        <source>Ctrl+Up</source>
+        <translation>Ctrl+Up</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="149"/>
+        <source>Ctrl+Down</source>
+        <translation>Ctrl+Down</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="165"/>
+        <source>Add Condition</source>
+        <translation>Přidat podmínku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="166"/>
+        <source>Add a condition on a sensor to the selected behaviour</source>
+        <translation>Přidat k vybranému chování podmínku na senzor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="170"/>
+        <source>Add Call</source>
+        <translation>Přidat volání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="171"/>
+        <source>Add a call of a behaviour to the selected behaviour</source>
+        <translation>Přidat k vybranému chování volání chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="227"/>
+        <source>a candidate behaviour of this document</source>
+        <translation>kandidátní chování tohoto dokumentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="227"/>
+        <source>a procedure of this document</source>
+        <translation>procedura tohoto dokumentu</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::BehaviourPalette</name>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="98"/>
+        <source>Sensors</source>
+        <translation>Senzory</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="110"/>
+        <source>Constants</source>
+        <translation>Konstanty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="119"/>
+        <source>Variables</source>
+        <translation>Proměnné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="122"/>
+        <source>value %1</source>
+        <translation>hodnota %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="124"/>
+        <source>Behaviours</source>
+        <translation>Chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="125"/>
+        <source>Built-in</source>
+        <translation>Vestavěné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="126"/>
+        <source>Custom</source>
+        <translation>Vlastní</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="127"/>
+        <source>This document</source>
+        <translation>Tento dokument</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="140"/>
+        <source>a candidate behaviour of this document</source>
+        <translation>kandidátní chování tohoto dokumentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="140"/>
+        <source>a procedure of this document</source>
+        <translation>procedura tohoto dokumentu</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::BehaviourTreeModel</name>
+    <message>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="620"/>
+        <source>warning: %1</source>
+        <translation>varování: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="677"/>
+        <source>Element</source>
+        <translation>Prvek</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="679"/>
+        <source>Detail</source>
+        <translation>Detail</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::DocumentController</name>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="92"/>
+        <source>behaviours (%1)</source>
+        <translation>chování (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <source>variables (%1)</source>
+        <translation>proměnné (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <source>new .var file</source>
+        <translation>nový soubor .var</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="96"/>
+        <source>experiment (%1)</source>
+        <translation>experiment (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
+        <source>poses of %1 in %2</source>
+        <translation>polohy %1 v %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <source>edits</source>
+        <translation>úpravy</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <source>Unsaved changes</source>
+        <translation>Neuložené změny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <source>Save the changes to this project?</source>
+        <translation>Uložit změny v tomto projektu?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="151"/>
+        <source>Not saved yet: %1.</source>
+        <translation>Dosud neuloženo: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="245"/>
+        <source>cannot read &apos;%1&apos;: %2</source>
+        <translation>nelze přečíst &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="253"/>
+        <source>the poses were not saved: %1</source>
+        <translation>polohy nebyly uloženy: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="260"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="468"/>
+        <source>autosave failed: %1</source>
+        <translation>automatické ukládání selhalo: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="498"/>
+        <source>Recover Unsaved Changes</source>
+        <translation>Obnovit neuložené změny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="499"/>
+        <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
+        <translation>Bebal Studio nebylo řádně ukončeno. Obnovit neuložené změny v %1?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="503"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="569"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="571"/>
+        <source>behaviours</source>
+        <translation>chování</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="505"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="577"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="579"/>
+        <source>variables</source>
+        <translation>proměnné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="507"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="585"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="587"/>
+        <source>experiment settings</source>
+        <translation>nastavení experimentu</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/documentcontroller.cpp" line="509"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="612"/>
+        <source>poses of %n body(s)</source>
+        <translation>
+            <numerusform>polohy %n tělesa</numerusform>
+            <numerusform>polohy %n těles</numerusform>
+            <numerusform>polohy %n těles</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="510"/>
+        <source>Autosaved %1: %2.</source>
+        <translation>Automaticky uloženo %1: %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="512"/>
+        <source>Restore</source>
+        <translation>Obnovit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="513"/>
+        <source>Discard</source>
+        <translation>Zahodit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="514"/>
+        <source>Not Now</source>
+        <translation>Teď ne</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="535"/>
+        <source>discarded the autosaved changes of %1: its files were saved after them</source>
+        <translation>automaticky uložené změny %1 byly zahozeny: jeho soubory byly uloženy později</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="545"/>
+        <source>discarded the autosaved changes of %1</source>
+        <translation>automaticky uložené změny %1 byly zahozeny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="549"/>
+        <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
+        <translation>automaticky uložené změny %1 zůstaly v %2; automatické ukládání je pro něj vypnuto, dokud je neobnovíte (otevřete projekt znovu) nebo nezahodíte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="564"/>
+        <source>the autosaved %1 could not be read, the saved file is used: %2</source>
+        <translation>automatické uložení (%1) nelze přečíst, použije se uložený soubor: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="624"/>
+        <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
+        <translation>obnovená chování obsahují chyby: simulace spouští uložená, dokud je neopravíte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="628"/>
+        <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
+        <translation>obnoveno automatické uložení (%1) projektu %2 (neuloženo: chcete-li změny zachovat, uložte je)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="629"/>
+        <source>changes</source>
+        <translation>změny</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::EvolutionHost</name>
+    <message>
+        <location filename="../app/studio/evolutionhost.cpp" line="65"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="80"/>
+        <source>an evolution is already running: stop it first</source>
+        <translation>evoluce už běží: nejprve ji zastavte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/evolutionhost.cpp" line="83"/>
+        <source>cannot resume &apos;%1&apos;: %2</source>
+        <translation>v &apos;%1&apos; nelze pokračovat: %2</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ExperimentController</name>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="69"/>
+        <source>evolution: %1</source>
+        <translation>evoluce: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="111"/>
+        <source>open an experiment (.exp) to evolve</source>
+        <translation>k evoluci otevřete experiment (.exp)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="128"/>
+        <source>an evolution is already running: stop it first</source>
+        <translation>evoluce už běží: nejprve ji zastavte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="132"/>
+        <source>fix the experiment settings first: %1</source>
+        <translation>nejprve opravte nastavení experimentu: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="137"/>
+        <source>Evolve Unsaved Changes?</source>
+        <translation>Vyvíjet s neuloženými změnami?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
+        <source>The project has unsaved changes (%1).</source>
+        <translation>Projekt má neuložené změny (%1).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
+        <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
+        <translation>Běh použije dokumenty tak, jak jsou v editorech. Jeho záznam a kontrolní bod odkazují na soubor experimentu na disku, proto jej nejprve uložte, abyste mohli v běhu později pokračovat.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="142"/>
+        <source>Save and Evolve</source>
+        <translation>Uložit a vyvíjet</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
+        <source>Evolve Without Saving</source>
+        <translation>Vyvíjet bez uložení</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="158"/>
+        <source>cannot evolve:
+%1</source>
+        <translation>evoluci nelze spustit:
+%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="163"/>
+        <source>cannot evolve: %1</source>
+        <translation>evoluci nelze spustit: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="166"/>
+        <source>evolving into %1</source>
+        <translation>evoluce do %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
+        <source>cannot resume:
+%1</source>
+        <translation>v běhu nelze pokračovat:
+%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="184"/>
+        <source>resuming %1</source>
+        <translation>pokračování běhu %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <source>Evolution paused (running trials finish first)</source>
+        <translation>Evoluce pozastavena (běžící pokusy se nejprve dokončí)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <source>Evolution continues</source>
+        <translation>Evoluce pokračuje</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <source>Stopping the evolution after the running trials…</source>
+        <translation>Evoluce se zastaví po běžících pokusech…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <source>nothing to replay: run an evolution first</source>
+        <translation>není co přehrát: nejprve spusťte evoluci</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="212"/>
+        <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
+        <translation>přehrává se generace %1, jedinec %2 (semínko pokusu %3) v zobrazení světa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="226"/>
+        <source>best fitness %1 (generation %2, individual %3)</source>
+        <translation>nejlepší fitness %1 (generace %2, jedinec %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <source>the evolution failed: %1; the last checkpoint is intact</source>
+        <translation>evoluce selhala: %1; poslední kontrolní bod je neporušený</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/experimentcontroller.cpp" line="236"/>
+        <source>finished after %n generation(s): %1</source>
+        <translation>
+            <numerusform>dokončeno po %n generaci: %1</numerusform>
+            <numerusform>dokončeno po %n generacích: %1</numerusform>
+            <numerusform>dokončeno po %n generacích: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
+        <source>target fitness reached in generation %1: %2</source>
+        <translation>cílová fitness dosažena v generaci %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="242"/>
+        <source>stopped before the first generation was completed (no checkpoint yet)</source>
+        <translation>zastaveno před dokončením první generace (zatím bez kontrolního bodu)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="243"/>
+        <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
+        <translation>zastaveno; kontrolní bod obsahuje generaci %1 (tlačítko Pokračovat… v ní pokračuje): %2</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ExperimentPanel</name>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="29"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="32"/>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="33"/>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="49"/>
+        <source>Start</source>
+        <translation>Spustit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="49"/>
+        <location filename="../widgets/experimentpanel.cpp" line="234"/>
+        <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
+        <translation>Vyvíjet geny experimentu: nový běh v LOG_FOLDER/run_NNNN</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <source>Pause</source>
+        <translation>Pozastavit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <source>Pause the evolution after the running trials (again to continue)</source>
+        <translation>Pozastavit evoluci po běžících pokusech (opětovným stisknutím pokračovat)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <source>Stop</source>
+        <translation>Zastavit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <source>Stop after the running trials; the checkpoint keeps the last completed generation</source>
+        <translation>Zastavit po běžících pokusech; kontrolní bod uchová poslední dokončenou generaci</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <source>Resume…</source>
+        <translation>Pokračovat…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <source>Continue a stopped or killed run from its folder&apos;s checkpoint</source>
+        <translation>Pokračovat v zastaveném nebo přerušeném běhu od kontrolního bodu v jeho složce</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <source>Export Best .var…</source>
+        <translation>Exportovat nejlepší .var…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <source>Save the variables with the best individual&apos;s genes</source>
+        <translation>Uložit proměnné s geny nejlepšího jedince</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <source>Export Results CSV…</source>
+        <translation>Exportovat výsledky CSV…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <source>Save a copy of the run&apos;s results.csv</source>
+        <translation>Uložit kopii souboru results.csv běhu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <source>Export Chart…</source>
+        <translation>Exportovat graf…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <source>Save the fitness chart as a PNG image or an SVG drawing</source>
+        <translation>Uložit graf fitness jako obrázek PNG nebo kresbu SVG</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="141"/>
+        <source>Evolving into %1</source>
+        <translation>Evoluce do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="142"/>
+        <source>Resumed %1 after generation %2</source>
+        <translation>Pokračování běhu %1 po generaci %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="207"/>
+        <source>no run yet</source>
+        <translation>zatím žádný běh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="213"/>
+        <source>generation %1/%2 · individual %3/%4</source>
+        <translation>generace %1/%2 · jedinec %3/%4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="220"/>
+        <source> · ETA %1</source>
+        <translation> · zbývá %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="222"/>
+        <source> · paused</source>
+        <translation> · pozastaveno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="224"/>
+        <source> · stopping</source>
+        <translation> · zastavuje se</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="235"/>
+        <source>Open an experiment (.exp) to evolve</source>
+        <translation>K evoluci otevřete experiment (.exp)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="236"/>
+        <source>Fix the settings first: %1</source>
+        <translation>Nejprve opravte nastavení: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <source>Continue</source>
+        <translation>Pokračovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="251"/>
+        <source>no generation has been evaluated yet: start a run first</source>
+        <translation>zatím nebyla vyhodnocena žádná generace: nejprve spusťte běh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="261"/>
+        <source>there is no run yet: start one first</source>
+        <translation>zatím neexistuje žádný běh: nejprve nějaký spusťte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="265"/>
+        <source>cannot read &apos;%1&apos;: %2</source>
+        <translation>nelze přečíst &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="269"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="291"/>
+        <source>Resume Run</source>
+        <translation>Pokračovat v běhu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <source>Export Best Individual</source>
+        <translation>Exportovat nejlepšího jedince</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <source>Variables (*.var)</source>
+        <translation>Proměnné (*.var)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="301"/>
+        <source>exported the best individual (fitness %1) to %2</source>
+        <translation>nejlepší jedinec (fitness %1) exportován do %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <source>Export Results</source>
+        <translation>Exportovat výsledky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <source>CSV files (*.csv)</source>
+        <translation>Soubory CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="309"/>
+        <source>exported the results to %1</source>
+        <translation>výsledky exportovány do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="314"/>
+        <source>PNG images (*.png)</source>
+        <translation>Obrázky PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="316"/>
+        <source>Export Chart</source>
+        <translation>Exportovat graf</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="317"/>
+        <source>PNG images (*.png);;SVG drawings (*.svg)</source>
+        <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="322"/>
+        <source>exported the chart to %1</source>
+        <translation>graf exportován do %1</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ExperimentSettingsForm</name>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="46"/>
+        <source>Probability that two selected parents are crossed over (0–1)</source>
+        <translation>Pravděpodobnost křížení dvou vybraných rodičů (0–1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="47"/>
+        <source>Probability that a gene is creep-mutated (0–1, per gene)</source>
+        <translation>Pravděpodobnost, že se gen zmutuje posunem (0–1, pro každý gen)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="48"/>
+        <source>Individuals per generation</source>
+        <translation>Jedinců v generaci</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="49"/>
+        <source>The fittest individuals copied unchanged into the next generation (less than the population)</source>
+        <translation>Nejlepší jedinci zkopírovaní beze změny do další generace (méně než populace)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="50"/>
+        <source>Individuals drawn for each tournament selection (at most the population)</source>
+        <translation>Jedinci vybraní do každého turnajového výběru (nejvýše populace)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="51"/>
+        <source>Probability that the fitter individual wins a duel of the tournament (0–1)</source>
+        <translation>Pravděpodobnost, že zdatnější jedinec vyhraje souboj v turnaji (0–1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="52"/>
+        <source>Creep mutation step as a fraction of the gene&apos;s range (above 0, at most 1)</source>
+        <translation>Krok mutace posunem jako podíl rozsahu genu (nad 0, nejvýše 1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="54"/>
+        <source>Generations to evaluate</source>
+        <translation>Počet generací k vyhodnocení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="55"/>
+        <source>Trials per individual; the fitness is their average</source>
+        <translation>Pokusy na jedince; fitness je jejich průměr</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="56"/>
+        <source>Evaluation threads; results are identical for any number</source>
+        <translation>Vlákna vyhodnocování; výsledky jsou stejné pro jakýkoli počet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="57"/>
+        <source>all cores</source>
+        <translation>všechna jádra</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="62"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="63"/>
+        <source>the world&apos;s quit_time</source>
+        <translation>quit_time světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="64"/>
+        <source>MAX_SIM_TIME: simulated seconds per trial</source>
+        <translation>MAX_SIM_TIME: simulované sekundy na pokus</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="68"/>
+        <source>SEED: seeds the GA and every trial (a whole number)</source>
+        <translation>SEED: semínko pro GA a každý pokus (celé číslo)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="71"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="78"/>
+        <source>none</source>
+        <translation>nenastaveno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="72"/>
+        <source>TARGET_FITNESS: stop as soon as a generation&apos;s best reaches it (empty = run all generations)</source>
+        <translation>TARGET_FITNESS: zastavit, jakmile ji dosáhne nejlepší jedinec generace (prázdné = spustit všechny generace)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="75"/>
+        <source>FITNESS: an expression over the trial metrics and the variables, e.g. NR_OF_BLOCKS_DROPPED * 100</source>
+        <translation>FITNESS: výraz z metrik pokusu a proměnných, např. NR_OF_BLOCKS_DROPPED * 100</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="79"/>
+        <source>ABORT: ends a trial early when it holds, e.g. GRIPPER_HOLDING</source>
+        <translation>ABORT: předčasně ukončí pokus, když platí, např. GRIPPER_HOLDING</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="94"/>
+        <source>Population</source>
+        <translation>Populace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="95"/>
+        <source>Generations</source>
+        <translation>Generace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="96"/>
+        <source>Elite</source>
+        <translation>Elita</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="97"/>
+        <source>Crossover rate</source>
+        <translation>Míra křížení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="98"/>
+        <source>Mutation rate</source>
+        <translation>Míra mutace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="99"/>
+        <source>Creep</source>
+        <translation>Krok mutace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="100"/>
+        <source>Tournament size</source>
+        <translation>Velikost turnaje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="101"/>
+        <source>Tournament p</source>
+        <translation>p turnaje</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="102"/>
+        <source>Trials</source>
+        <translation>Pokusy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="103"/>
+        <source>Max sim time</source>
+        <translation>Max. čas simulace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="104"/>
+        <source>Seed</source>
+        <translation>Semínko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="105"/>
+        <source>Threads</source>
+        <translation>Vlákna</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="106"/>
+        <source>Fitness</source>
+        <translation>Fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="107"/>
+        <source>Abort</source>
+        <translation>Ukončení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="108"/>
+        <source>Target fitness</source>
+        <translation>Cílová fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="209"/>
+        <source>Open an experiment (.exp) to evolve its genes.</source>
+        <translation>Otevřete experiment (.exp), abyste mohli vyvíjet jeho geny.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="211"/>
+        <source>&lt;b&gt;No genes yet&lt;/b&gt;: tick the variables to evolve in the Variables table.</source>
+        <translation>&lt;b&gt;Zatím žádné geny&lt;/b&gt;: v tabulce Proměnné zaškrtněte proměnné, které se mají vyvíjet.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="213"/>
+        <source>&lt;b&gt;Genes&lt;/b&gt; (set in the Variables table): %1</source>
+        <translation>&lt;b&gt;Geny&lt;/b&gt; (nastavené v tabulce Proměnné): %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="273"/>
+        <source>FITNESS is empty: write the fitness as an expression, e.g. NR_OF_BLOCKS_DROPPED * 100</source>
+        <translation>FITNESS je prázdné: zapište fitness jako výraz, např. NR_OF_BLOCKS_DROPPED * 100</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="281"/>
+        <source>column %1: %2</source>
+        <translation>sloupec %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="300"/>
+        <source>SEED is empty: give a whole number, e.g. 1</source>
+        <translation>SEED je prázdné: zadejte celé číslo, např. 1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="301"/>
+        <source>SEED must be a whole number from 0 to %1</source>
+        <translation>SEED musí být celé číslo od 0 do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="318"/>
+        <source>TARGET_FITNESS must be a number such as 95.5, or empty for none</source>
+        <translation>TARGET_FITNESS musí být číslo, například 95.5, nebo prázdné, pokud nemá být žádné</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::FitnessChart</name>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="36"/>
+        <location filename="../widgets/fitnesschart.cpp" line="38"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="60"/>
+        <source>Fitness per generation</source>
+        <translation>Fitness podle generací</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="65"/>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="66"/>
+        <source>avg</source>
+        <translation>průměr</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="67"/>
+        <source>min</source>
+        <translation>min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="69"/>
+        <source>generation</source>
+        <translation>generace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="72"/>
+        <source>fitness</source>
+        <translation>fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="192"/>
+        <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
+        <translation>graf nelze zakódovat jako PNG pro &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="207"/>
+        <source>Minimum, average and maximum fitness per generation (Bebal Studio)</source>
+        <translation>Minimální, průměrná a maximální fitness podle generací (Bebal Studio)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="211"/>
+        <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
+        <translation>graf nelze vykreslit jako SVG pro &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::LiveProgramUpdater</name>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="56"/>
+        <source>the behaviours have errors: the simulation keeps running the last valid behaviours</source>
+        <translation>chování obsahují chyby: simulace dál spouští poslední platná chování</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="57"/>
+        <source>the behaviours have errors (%1): the simulation keeps running the last valid behaviours</source>
+        <translation>chování obsahují chyby (%1): simulace dál spouští poslední platná chování</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="58"/>
+        <source>The behaviours have errors: the simulation keeps running the last valid ones</source>
+        <translation>Chování obsahují chyby: simulace dál spouští poslední platná</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="85"/>
+        <source>The behaviours are valid again</source>
+        <translation>Chování jsou opět platná</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="92"/>
+        <source>The behaviours are valid again: the simulation runs them</source>
+        <translation>Chování jsou opět platná: simulace je spouští</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="93"/>
+        <source>The simulation runs the edited behaviours</source>
+        <translation>Simulace spouští upravená chování</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::LogConsole</name>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="49"/>
+        <source>Everything</source>
+        <translation>Vše</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="50"/>
+        <source>Info and above</source>
+        <translation>Informace a vyšší</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="51"/>
+        <source>Warnings and errors</source>
+        <translation>Varování a chyby</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="52"/>
+        <source>Errors only</source>
+        <translation>Pouze chyby</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="54"/>
+        <source>Lowest level shown</source>
+        <translation>Nejnižší zobrazená úroveň</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="56"/>
+        <source>Clear</source>
+        <translation>Vymazat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="57"/>
+        <source>Forget every entry</source>
+        <translation>Zapomenout všechny záznamy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="58"/>
+        <source>Show:</source>
+        <translation>Zobrazit:</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::MainWindow</name>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="73"/>
+        <source>&amp;Open…</source>
+        <translation>&amp;Otevřít…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="74"/>
+        <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
+        <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="75"/>
+        <source>Open &amp;Folder…</source>
+        <translation>Otevřít &amp;složku…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="76"/>
+        <source>Open an experiment folder</source>
+        <translation>Otevřít složku experimentu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="77"/>
+        <source>&amp;Reload from Disk</source>
+        <translation>Znovu načíst z &amp;disku</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="78"/>
+        <source>Open the project&apos;s files again</source>
+        <translation>Znovu otevřít soubory projektu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="79"/>
+        <source>&amp;Save</source>
+        <translation>&amp;Uložit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="80"/>
+        <source>Save the changed behaviours, variables, experiment and world poses</source>
+        <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="81"/>
+        <source>Save &amp;As…</source>
+        <translation>Uložit j&amp;ako…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="82"/>
+        <source>Save the behaviours, variables and experiment under a new name</source>
+        <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <source>&amp;Close Project</source>
+        <translation>&amp;Zavřít projekt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <source>Close the project</source>
+        <translation>Zavřít projekt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <source>&amp;Quit</source>
+        <translation>U&amp;končit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <source>Quit Bebal Studio</source>
+        <translation>Ukončit Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Zpět</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <source>&amp;Redo</source>
+        <translation>Z&amp;novu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Klávesové zkratky</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <source>List the keyboard shortcuts</source>
+        <translation>Zobrazit seznam klávesových zkratek</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <source>&amp;About Bebal Studio</source>
+        <translation>&amp;O aplikaci Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <source>Version and licence</source>
+        <translation>Verze a licence</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <source>About &amp;Qt</source>
+        <translation>O &amp;Qt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <source>The Qt version in use</source>
+        <translation>Používaná verze Qt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <source>Play/Pause</source>
+        <translation>Spustit/Pozastavit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <source>Behaviours</source>
+        <translation>Chování</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <source>Variables</source>
+        <translation>Proměnné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="122"/>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <source>Log</source>
+        <translation>Protokol</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <source>File</source>
+        <translation>Soubor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="135"/>
+        <source>View</source>
+        <translation>Zobrazení</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="150"/>
+        <source>&amp;File</source>
+        <translation>&amp;Soubor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <source>Open &amp;Recent</source>
+        <translation>Otevřít &amp;nedávné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <source>&amp;Edit</source>
+        <translation>Úp&amp;ravy</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="165"/>
+        <source>&amp;View</source>
+        <translation>&amp;Zobrazit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="173"/>
+        <source>&amp;Simulation</source>
+        <translation>Si&amp;mulace</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="179"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Nápověda</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="195"/>
+        <source>The trial is over at %1 s (reset to run it again)</source>
+        <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="210"/>
+        <source>x %1 m  y %2 m</source>
+        <translation>x %1 m  y %2 m</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="230"/>
+        <source>Could not save</source>
+        <translation>Nepodařilo se uložit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <source>saved %1</source>
+        <translation>uloženo: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <source>Nothing to save</source>
+        <translation>Není co uložit</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <source>Saved %n file(s)</source>
+        <translation>
+            <numerusform>Uložen %n soubor</numerusform>
+            <numerusform>Uloženy %n soubory</numerusform>
+            <numerusform>Uloženo %n souborů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="261"/>
+        <source>opened %1</source>
+        <translation>otevřeno: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="278"/>
+        <source>Opened %1</source>
+        <translation>Otevřeno: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="283"/>
+        <source>could not open %1:</source>
+        <translation>nepodařilo se otevřít %1:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <source>Could not open</source>
+        <translation>Nepodařilo se otevřít</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <source>%1 could not be opened; nothing was changed.</source>
+        <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="293"/>
+        <source>
+… and %1 more</source>
+        <translation>
+… a dalších %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="300"/>
+        <source>Open</source>
+        <translation>Otevřít</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="307"/>
+        <source>Open Experiment Folder</source>
+        <translation>Otevřít složku experimentu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <source>Save Project As</source>
+        <translation>Uložit projekt jako</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <source>Experiments (*.exp)</source>
+        <translation>Experimenty (*.exp)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="338"/>
+        <source>Clear List</source>
+        <translation>Vymazat seznam</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <source>Bebal Studio</source>
+        <translation>Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <source>%1 — Bebal Studio</source>
+        <translation>%1 — Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="395"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>Klávesové zkratky</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
+        <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="403"/>
+        <source>About Bebal Studio</source>
+        <translation>O aplikaci Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::PopulationModel</name>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="121"/>
+        <source>failed</source>
+        <translation>selhal</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="134"/>
+        <source>failed: %1 (fitness 0)</source>
+        <translation>selhal: %1 (fitness 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="140"/>
+        <source>double-click to replay individual %1 of generation %2 in the world view</source>
+        <translation>dvojitým kliknutím přehrajete jedince %1 z generace %2 v zobrazení světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="156"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="158"/>
+        <source>fitness</source>
+        <translation>fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="160"/>
+        <source>time (ms)</source>
+        <translation>čas (ms)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="162"/>
+        <source>sim (s)</source>
+        <translation>sim. (s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="170"/>
+        <source>The individual&apos;s index in its generation</source>
+        <translation>Pořadí jedince v jeho generaci</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="172"/>
+        <source>Fitness, averaged over the trials (0 if a trial failed)</source>
+        <translation>Fitness, průměr přes pokusy (0, pokud některý pokus selhal)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="174"/>
+        <source>Wall time of the individual&apos;s trials, milliseconds</source>
+        <translation>Reálný čas pokusů jedince v milisekundách</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="176"/>
+        <source>Simulated time of the individual&apos;s trials, seconds</source>
+        <translation>Simulovaný čas pokusů jedince v sekundách</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="178"/>
+        <source>Gene %1</source>
+        <translation>Gen %1</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::PopulationTable</name>
+    <message>
+        <location filename="../widgets/populationtable.cpp" line="33"/>
+        <source>Double-click an individual to replay its trial in the world view</source>
+        <translation>Dvojitým kliknutím na jedince přehrajete jeho pokus v zobrazení světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationtable.cpp" line="43"/>
+        <source>Replay</source>
+        <translation>Přehrát</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationtable.cpp" line="78"/>
+        <source>Population: no generation evaluated yet</source>
+        <translation>Populace: zatím nebyla vyhodnocena žádná generace</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/populationtable.cpp" line="80"/>
+        <source>Population of generation %1: %n individual(s) evaluated</source>
+        <translation>
+            <numerusform>Populace generace %1: vyhodnocen %n jedinec</numerusform>
+            <numerusform>Populace generace %1: vyhodnoceni %n jedinci</numerusform>
+            <numerusform>Populace generace %1: vyhodnoceno %n jedinců</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>bebal::RecoveryStore</name>
+    <message>
+        <location filename="../app/studio/recoverystore.cpp" line="26"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/recoverystore.cpp" line="57"/>
+        <source>cannot create the recovery folder &apos;%1&apos;</source>
+        <translation>nelze vytvořit složku pro obnovení &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::RobotInspector</name>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="103"/>
+        <source>The robot whose sensors are shown; click a robot in the world view to pick it</source>
+        <translation>Robot, jehož senzory se zobrazují; jiného robota vyberete kliknutím v zobrazení světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="104"/>
+        <source>Robot:</source>
+        <translation>Robot:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="119"/>
+        <source>Behaviour:</source>
+        <translation>Chování:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="120"/>
+        <source>Pose:</source>
+        <translation>Poloha:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="121"/>
+        <source>Motion:</source>
+        <translation>Pohyb:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="122"/>
+        <source>Gripper:</source>
+        <translation>Chapadlo:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="123"/>
+        <source>Travelled:</source>
+        <translation>Ujeto:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <source>Beam</source>
+        <translation>Paprsek</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <source>Direction</source>
+        <translation>Směr</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Range</source>
+        <translation>Vzdálenost</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <source>Sector</source>
+        <translation>Sektor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <source>Minimum</source>
+        <translation>Minimum</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <source>At</source>
+        <translation>Úhel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>front</source>
+        <translation>vpředu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>left</source>
+        <translation>vlevo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>right</source>
+        <translation>vpravo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>all</source>
+        <translation>všechny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Colour</source>
+        <translation>Barva</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Bearing</source>
+        <translation>Azimut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Area</source>
+        <translation>Plocha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="142"/>
+        <source>Sonar</source>
+        <translation>Sonar</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="143"/>
+        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <source>Laser</source>
+        <translation>Laser</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="144"/>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="160"/>
+        <source>(none)</source>
+        <translation>(žádný)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="220"/>
+        <source>click a robot in the world view</source>
+        <translation>klikněte na robota v zobrazení světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <source>(none fired yet)</source>
+        <translation>(zatím se žádné nespustilo)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <source>(uncontrolled)</source>
+        <translation>(neřízený)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="243"/>
+        <source>x %1 m, y %2 m, heading %3°</source>
+        <translation>x %1 m, y %2 m, směr %3°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="244"/>
+        <source>%1 m/s (commanded %2 m/s, %3°/s)%4</source>
+        <translation>%1 m/s (požadováno %2 m/s, %3°/s)%4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="246"/>
+        <source> — stalled</source>
+        <translation> — zaseknutý</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="248"/>
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <source>open</source>
+        <translation>otevřené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <source>closed</source>
+        <translation>zavřené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="252"/>
+        <source>, holding &apos;%1&apos;</source>
+        <translation>, drží &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="254"/>
+        <source>, beam broken</source>
+        <translation>, paprsek přerušen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="257"/>
+        <source>%1 m, collisions: %2</source>
+        <translation>%1 m, kolize: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="268"/>
+        <source>%1 (max)</source>
+        <translation>%1 (max)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <source>Sonar (%1)</source>
+        <translation>Sonar (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <source>Sonar (none)</source>
+        <translation>Sonar (žádný)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="274"/>
+        <source>no laser</source>
+        <translation>bez laseru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <source>Laser (none)</source>
+        <translation>Laser (žádný)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="288"/>
+        <source>This robot has no camera.</source>
+        <translation>Tento robot nemá kameru.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="289"/>
+        <source>The camera has noise: its blobs are not listed, because computing them here would change the run.</source>
+        <translation>Kamera má šum: její bloby se nezobrazují, protože jejich výpočet zde by změnil průběh běhu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <source>Camera (none)</source>
+        <translation>Kamera (žádná)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <source>Camera (%1)</source>
+        <translation>Kamera (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ScreenshotRunner</name>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="20"/>
+        <source>the simulation did not reach %1 s within %2 s of wall time</source>
+        <translation>simulace nedosáhla %1 s během %2 s reálného času</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="61"/>
+        <source>cannot write the screenshot &apos;%1&apos;</source>
+        <translation>snímek obrazovky &apos;%1&apos; nelze zapsat</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="64"/>
+        <source>screenshot of %1 s written to %2 (%3 x %4)</source>
+        <translation>snímek obrazovky v čase %1 s zapsán do %2 (%3 x %4)</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::SimControls</name>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="25"/>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="49"/>
+        <source>Simulation</source>
+        <translation>Simulace</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="52"/>
+        <location filename="../widgets/simcontrols.cpp" line="158"/>
+        <source>&amp;Play</source>
+        <translation>&amp;Spustit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="54"/>
+        <location filename="../widgets/simcontrols.cpp" line="159"/>
+        <source>Play (F5)</source>
+        <translation>Spustit (F5)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="55"/>
+        <source>&amp;Step</source>
+        <translation>&amp;Krok</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="57"/>
+        <source>Pause and advance one control cycle (F6)</source>
+        <translation>Pozastavit a posunout o jeden řídicí cyklus (F6)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="58"/>
+        <source>&amp;Reset</source>
+        <translation>&amp;Resetovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="60"/>
+        <source>Start the trial again at time 0 (Shift+F5)</source>
+        <translation>Spustit pokus znovu od času 0 (Shift+F5)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="62"/>
+        <source>S&amp;lower</source>
+        <translation>Po&amp;maleji</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="64"/>
+        <source>&amp;Faster</source>
+        <translation>R&amp;ychleji</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="66"/>
+        <source> Speed </source>
+        <translation> Rychlost </translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="72"/>
+        <source>Simulation speed: multiples of real time (the world&apos;s interval_real per step), or as fast as possible (Ctrl+[ slower, Ctrl+] faster)</source>
+        <translation>Rychlost simulace: násobky reálného času (interval_real světa na krok) nebo co nejrychleji (Ctrl+[ pomaleji, Ctrl+] rychleji)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="80"/>
+        <source>Simulated time</source>
+        <translation>Simulovaný čas</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="84"/>
+        <source>Measured simulated seconds per wall-clock second</source>
+        <translation>Naměřené simulované sekundy za sekundu reálného času</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="158"/>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pozastavit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="159"/>
+        <source>Pause (F5)</source>
+        <translation>Pozastavit (F5)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="170"/>
+        <source>trial over</source>
+        <translation>pokus skončil</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="172"/>
+        <source>paused</source>
+        <translation>pozastaveno</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="174"/>
+        <source>running</source>
+        <translation>běží</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="176"/>
+        <source>%1× real time</source>
+        <translation>%1× reálný čas</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::VariableTable</name>
+    <message>
+        <location filename="../widgets/variabletable.cpp" line="24"/>
+        <source>Filter variables…</source>
+        <translation>Filtrovat proměnné…</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::VariableTableModel</name>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="71"/>
+        <source>%1 of &apos;%2&apos; must be a number, not &apos;%3&apos;</source>
+        <translation>%1 proměnné &apos;%2&apos; musí být číslo, ne &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="75"/>
+        <source>%1 of &apos;%2&apos; must be a finite number, not &apos;%3&apos;</source>
+        <translation>%1 proměnné &apos;%2&apos; musí být konečné číslo, ne &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="85"/>
+        <source>the value</source>
+        <translation>hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="89"/>
+        <source>the value %1 of &apos;%2&apos; is outside its gene range [%3, %4]; widen the range first</source>
+        <translation>hodnota %1 proměnné &apos;%2&apos; je mimo rozsah jejího genu [%3, %4]; nejprve rozsah rozšiřte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="114"/>
+        <source>open an experiment (.exp) to make &apos;%1&apos; a gene</source>
+        <translation>chcete-li z &apos;%1&apos; udělat gen, otevřete experiment (.exp)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="129"/>
+        <source>make &apos;%1&apos; a gene before setting its range</source>
+        <translation>před nastavením rozsahu udělejte z &apos;%1&apos; gen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="133"/>
+        <source>the min</source>
+        <translation>minimum</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="133"/>
+        <source>the max</source>
+        <translation>maximum</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="140"/>
+        <source>the min %1 of &apos;%2&apos; is above its value %3; a gene&apos;s range must contain its value</source>
+        <translation>minimum %1 proměnné &apos;%2&apos; je nad její hodnotou %3; rozsah genu musí obsahovat jeho hodnotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="147"/>
+        <source>the max %1 of &apos;%2&apos; is below its value %3; a gene&apos;s range must contain its value</source>
+        <translation>maximum %1 proměnné &apos;%2&apos; je pod její hodnotou %3; rozsah genu musí obsahovat jeho hodnotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="263"/>
+        <source>Open an experiment (.exp) to choose genes.</source>
+        <translation>Geny vyberete po otevření experimentu (.exp).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="265"/>
+        <source>Genes are evolved by the genetic algorithm within [min, max].</source>
+        <translation>Genetický algoritmus vyvíjí geny v rozsahu [min, max].</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="267"/>
+        <source>Make the variable a gene to set its range.</source>
+        <translation>Chcete-li nastavit rozsah, udělejte z proměnné gen.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="300"/>
+        <source>Name</source>
+        <translation>Název</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="302"/>
+        <source>Value</source>
+        <translation>Hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="304"/>
+        <source>Gene</source>
+        <translation>Gen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="306"/>
+        <source>Min</source>
+        <translation>Min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="308"/>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::WorldPainter</name>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="149"/>
+        <source>No world loaded
+Open an experiment folder, .exp, .xml, .world or .cfg file (Ctrl+O)</source>
+        <translation>Není načten žádný svět
+Otevřete složku experimentu nebo soubor .exp, .xml, .world či .cfg (Ctrl+O)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <source>(idle)</source>
+        <translation>(nečinný)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <source>%1 (uncontrolled)</source>
+        <translation>%1 (neřízený)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::WorldView</name>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="45"/>
+        <source>World view</source>
+        <translation>Zobrazení světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="61"/>
+        <source>&amp;Trails</source>
+        <translation>&amp;Stopy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="61"/>
+        <source>Show the robots&apos; trails</source>
+        <translation>Zobrazit stopy robotů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="65"/>
+        <source>Sensor &amp;rays</source>
+        <translation>&amp;Paprsky senzorů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="65"/>
+        <source>Show sonar and laser rays</source>
+        <translation>Zobrazit paprsky sonaru a laseru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="69"/>
+        <source>&amp;Follow robot</source>
+        <translation>S&amp;ledovat robota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="69"/>
+        <source>Keep the selected robot in the centre</source>
+        <translation>Udržovat vybraného robota uprostřed</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="72"/>
+        <source>Zoom &amp;in</source>
+        <translation>Př&amp;iblížit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="72"/>
+        <source>Zoom in</source>
+        <translation>Přiblížit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="75"/>
+        <source>Zoom &amp;out</source>
+        <translation>&amp;Oddálit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="75"/>
+        <source>Zoom out</source>
+        <translation>Oddálit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="78"/>
+        <source>&amp;Whole world</source>
+        <translation>&amp;Celý svět</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="78"/>
+        <source>Show the world file&apos;s initial view</source>
+        <translation>Zobrazit počáteční pohled ze souboru světa</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::XmlSourceView</name>
+    <message>
+        <location filename="../widgets/xmlsourceview.cpp" line="85"/>
+        <location filename="../widgets/xmlsourceview.cpp" line="141"/>
+        <source>Editing: the text is applied when you pause typing.</source>
+        <translation>Úpravy: text se použije, když přestanete psát.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/xmlsourceview.cpp" line="130"/>
+        <source>line %1, column %2: %3</source>
+        <translation>řádek %1, sloupec %2: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/xmlsourceview.cpp" line="139"/>
+        <source>The XML does not parse; the behaviours keep their last valid state until it does.</source>
+        <translation>XML nelze zpracovat; chování si ponechají poslední platný stav, dokud se to nezmění.</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::XmlTextEdit</name>
+    <message>
+        <location filename="../widgets/xmltextedit.cpp" line="115"/>
+        <source>warning: %1</source>
+        <translation>varování: %1</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,2402 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="sk_SK">
+<context>
+    <name>BehaviourEdits</name>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="54"/>
+        <source>%1 cannot be empty</source>
+        <translation>chýba %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="63"/>
+        <source>&apos;%1&apos; contains a character that XML cannot store (U+%2); remove it</source>
+        <translation>&apos;%1&apos; obsahuje znak, ktorý XML nedokáže uložiť (U+%2); odstráňte ho</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="97"/>
+        <source>select a behaviour to add the condition to</source>
+        <translation>vyberte správanie, ku ktorému sa má podmienka pridať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="100"/>
+        <source>unknown sensor &apos;%1&apos;%2</source>
+        <translation>neznámy senzor &apos;%1&apos;%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="113"/>
+        <source>select a behaviour to add the call to</source>
+        <translation>vyberte správanie, ku ktorému sa má volanie pridať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="119"/>
+        <source>unknown behaviour &apos;%1&apos;%2</source>
+        <translation>neznáme správanie &apos;%1&apos;%2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="133"/>
+        <source>select a condition or a call to add a value to</source>
+        <translation>vyberte podmienku alebo volanie, ku ktorému sa má hodnota pridať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="176"/>
+        <source>a value</source>
+        <translation>hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="223"/>
+        <source>Duplicate behaviour &apos;%1&apos;</source>
+        <translation>Duplikovať správanie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="228"/>
+        <source>Duplicate condition &apos;%1&apos;</source>
+        <translation>Duplikovať podmienku &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="234"/>
+        <source>Duplicate call &apos;%1&apos;</source>
+        <translation>Duplikovať volanie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="241"/>
+        <source>Duplicate constraint &apos;%1&apos;</source>
+        <translation>Duplikovať obmedzenie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="251"/>
+        <source>Duplicate argument &apos;%1&apos;</source>
+        <translation>Duplikovať argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="285"/>
+        <source>select a constraint, an argument, a condition or a call to put &apos;%1&apos; in</source>
+        <translation>vyberte obmedzenie, argument, podmienku alebo volanie, kam sa má &apos;%1&apos; vložiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="323"/>
+        <source>Rename behaviour &apos;%1&apos; to &apos;%2&apos;</source>
+        <translation>Premenovať správanie &apos;%1&apos; na &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="340"/>
+        <source>a behaviour name</source>
+        <translation>názov správania</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="343"/>
+        <source>a sensor name</source>
+        <translation>názov senzora</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="346"/>
+        <source>the called behaviour</source>
+        <translation>volané správanie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="349"/>
+        <source>a value (a number, a variable or a constant)</source>
+        <translation>hodnota (číslo, premenná alebo konštanta)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="395"/>
+        <source>a type</source>
+        <translation>typ</translation>
+    </message>
+</context>
+<context>
+    <name>EditCommandText</name>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="22"/>
+        <source>Add behaviour &apos;%1&apos;</source>
+        <translation>Pridať správanie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="40"/>
+        <source>Remove behaviour &apos;%1&apos;</source>
+        <translation>Odstrániť správanie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="58"/>
+        <source>Raise priority of &apos;%1&apos;</source>
+        <translation>Zvýšiť prioritu &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="58"/>
+        <source>Lower priority of &apos;%1&apos;</source>
+        <translation>Znížiť prioritu &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="77"/>
+        <source>Add condition &apos;%1&apos;</source>
+        <translation>Pridať podmienku &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="96"/>
+        <source>Remove condition &apos;%1&apos;</source>
+        <translation>Odstrániť podmienku &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="113"/>
+        <source>Add constraint &apos;%1&apos;</source>
+        <translation>Pridať obmedzenie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="129"/>
+        <source>Remove constraint &apos;%1&apos;</source>
+        <translation>Odstrániť obmedzenie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="148"/>
+        <source>Add call &apos;%1&apos;</source>
+        <translation>Pridať volanie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="167"/>
+        <source>Remove call &apos;%1&apos;</source>
+        <translation>Odstrániť volanie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="184"/>
+        <source>Add argument &apos;%1&apos;</source>
+        <translation>Pridať argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="200"/>
+        <source>Remove argument &apos;%1&apos;</source>
+        <translation>Odstrániť argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="219"/>
+        <source>Set value &apos;%1&apos;</source>
+        <translation>Nastaviť hodnotu &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="240"/>
+        <source>Rename behaviour to &apos;%1&apos;</source>
+        <translation>Premenovať správanie na &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="243"/>
+        <source>Make behaviour &apos;%1&apos; a procedure</source>
+        <translation>Zmeniť správanie &apos;%1&apos; na procedúru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="244"/>
+        <source>Set type of &apos;%1&apos; to &apos;%2&apos;</source>
+        <translation>Nastaviť typ &apos;%1&apos; na &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="248"/>
+        <source>Set sensor to &apos;%1&apos;</source>
+        <translation>Nastaviť senzor na &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="251"/>
+        <source>Call &apos;%1&apos;</source>
+        <translation>Volať &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="254"/>
+        <source>Negate condition</source>
+        <translation>Negovať podmienku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="254"/>
+        <source>Remove negation</source>
+        <translation>Odstrániť negáciu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="274"/>
+        <source>Edit XML</source>
+        <translation>Upraviť XML</translation>
+    </message>
+</context>
+<context>
+    <name>ItemText</name>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="42"/>
+        <source>not %1</source>
+        <translation>nie %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <source>custom procedure</source>
+        <translation>vlastná procedúra</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <source>procedure</source>
+        <translation>procedúra</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <source>custom, priority %1</source>
+        <translation>vlastné, priorita %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <source>priority %1</source>
+        <translation>priorita %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <source>negated condition</source>
+        <translation>negovaná podmienka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <source>condition</source>
+        <translation>podmienka</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="73"/>
+        <source>call</source>
+        <translation>volanie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="79"/>
+        <source>constraint %1</source>
+        <translation>obmedzenie %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="80"/>
+        <source>argument %1</source>
+        <translation>argument %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="93"/>
+        <source>fires when all its conditions hold and no behaviour above it fires</source>
+        <translation>spustí sa, keď platia všetky jeho podmienky a nespustí sa žiadne správanie nad ním</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="94"/>
+        <source>a procedure: runs its calls when another behaviour calls it</source>
+        <translation>procedúra: vykoná svoje volania, keď ju zavolá iné správanie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="102"/>
+        <source>runs the behaviour &apos;%1&apos; of this document</source>
+        <translation>spustí správanie &apos;%1&apos; tohto dokumentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/itemtext.cpp" line="111"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../app/studio/projectloader.cpp" line="141"/>
+        <source>Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)</source>
+        <translation>Projekty Bebal (*.exp *.xml *.var *.world *.cfg);;Experimenty (*.exp);;Správania (*.xml);;Premenné (*.var);;Svety Stage (*.world);;Konfigurácie Player (*.cfg);;Všetky súbory (*)</translation>
+    </message>
+</context>
+<context>
+    <name>VariableCommandText</name>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="22"/>
+        <source>Set %1 to %2</source>
+        <translation>Nastaviť %1 na %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="39"/>
+        <source>Make %1 a gene</source>
+        <translation>Urobiť z %1 gén</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="39"/>
+        <source>Make %1 no gene</source>
+        <translation>Zrušiť gén %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variablecommands.cpp" line="56"/>
+        <source>Set range of %1 to [%2, %3]</source>
+        <translation>Nastaviť rozsah %1 na [%2, %3]</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::BehaviourEditor</name>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="29"/>
+        <source>Behaviour editing</source>
+        <translation>Úpravy správaní</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="48"/>
+        <source>Filter palette…</source>
+        <translation>Filtrovať paletu…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="57"/>
+        <source>Location</source>
+        <translation>Miesto</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="57"/>
+        <source>Message</source>
+        <translation>Správa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="67"/>
+        <source>Tree</source>
+        <translation>Strom</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="68"/>
+        <source>XML</source>
+        <translation>XML</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="136"/>
+        <source>Add Behaviour</source>
+        <translation>Pridať správanie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="136"/>
+        <source>Add a behaviour after the selected one</source>
+        <translation>Pridať správanie za vybrané</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <source>Add Value</source>
+        <translation>Pridať hodnotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <source>Add a constraint or an argument to the selected condition or call</source>
+        <translation>Pridať obmedzenie alebo argument k vybranej podmienke alebo volaniu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <source>Duplicate</source>
+        <translation>Duplikovať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <source>Copy the selected item</source>
+        <translation>Skopírovať vybranú položku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <source>Remove</source>
+        <translation>Odstrániť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <source>Remove the selected item and everything under it</source>
+        <translation>Odstrániť vybranú položku aj všetko pod ňou</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <source>Raise Priority</source>
+        <translation>Zvýšiť prioritu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <source>Move the selected behaviour up: it is tried earlier</source>
+        <translation>Posunúť vybrané správanie vyššie: skúša sa skôr</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <source>Lower Priority</source>
+        <translation>Znížiť prioritu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <source>Move the selected behaviour down: it is tried later</source>
+        <translation>Posunúť vybrané správanie nižšie: skúša sa neskôr</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <source>Negate</source>
+        <translation>Negovať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <source>The condition holds when the sensor test fails</source>
+        <translation>Podmienka platí, keď test senzora zlyhá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <source>Custom</source>
+        <translation>Vlastné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <source>The behaviour&apos;s action is the registered C++ behaviour of that name</source>
+        <translation>Akciou správania je registrované správanie v C++ s týmto názvom</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="146"/>
+        <source>Ctrl+D</source>
+        <translation>Ctrl+D</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="148"/>
+        <source>Ctrl+Up</source>
+        <translation>Ctrl+Up</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="149"/>
+        <source>Ctrl+Down</source>
+        <translation>Ctrl+Down</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="165"/>
+        <source>Add Condition</source>
+        <translation>Pridať podmienku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="166"/>
+        <source>Add a condition on a sensor to the selected behaviour</source>
+        <translation>Pridať k vybranému správaniu podmienku na senzor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="170"/>
+        <source>Add Call</source>
+        <translation>Pridať volanie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="171"/>
+        <source>Add a call of a behaviour to the selected behaviour</source>
+        <translation>Pridať k vybranému správaniu volanie správania</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="227"/>
+        <source>a candidate behaviour of this document</source>
+        <translation>kandidátske správanie tohto dokumentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behavioureditor.cpp" line="227"/>
+        <source>a procedure of this document</source>
+        <translation>procedúra tohto dokumentu</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::BehaviourPalette</name>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="98"/>
+        <source>Sensors</source>
+        <translation>Senzory</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="110"/>
+        <source>Constants</source>
+        <translation>Konštanty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="119"/>
+        <source>Variables</source>
+        <translation>Premenné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="122"/>
+        <source>value %1</source>
+        <translation>hodnota %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="124"/>
+        <source>Behaviours</source>
+        <translation>Správania</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="125"/>
+        <source>Built-in</source>
+        <translation>Vstavané</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="126"/>
+        <source>Custom</source>
+        <translation>Vlastné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="127"/>
+        <source>This document</source>
+        <translation>Tento dokument</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="140"/>
+        <source>a candidate behaviour of this document</source>
+        <translation>kandidátske správanie tohto dokumentu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourpalette.cpp" line="140"/>
+        <source>a procedure of this document</source>
+        <translation>procedúra tohto dokumentu</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::BehaviourTreeModel</name>
+    <message>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="620"/>
+        <source>warning: %1</source>
+        <translation>varovanie: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="677"/>
+        <source>Element</source>
+        <translation>Prvok</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="679"/>
+        <source>Detail</source>
+        <translation>Detail</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::DocumentController</name>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="92"/>
+        <source>behaviours (%1)</source>
+        <translation>správania (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <source>variables (%1)</source>
+        <translation>premenné (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <source>new .var file</source>
+        <translation>nový súbor .var</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="96"/>
+        <source>experiment (%1)</source>
+        <translation>experiment (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
+        <source>poses of %1 in %2</source>
+        <translation>polohy %1 v %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <source>edits</source>
+        <translation>úpravy</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <source>Unsaved changes</source>
+        <translation>Neuložené zmeny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <source>Save the changes to this project?</source>
+        <translation>Uložiť zmeny v tomto projekte?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="151"/>
+        <source>Not saved yet: %1.</source>
+        <translation>Zatiaľ neuložené: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="245"/>
+        <source>cannot read &apos;%1&apos;: %2</source>
+        <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="253"/>
+        <source>the poses were not saved: %1</source>
+        <translation>polohy sa neuložili: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="260"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="468"/>
+        <source>autosave failed: %1</source>
+        <translation>automatické ukladanie zlyhalo: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="498"/>
+        <source>Recover Unsaved Changes</source>
+        <translation>Obnoviť neuložené zmeny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="499"/>
+        <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
+        <translation>Bebal Studio sa neukončilo správne. Obnoviť neuložené zmeny v %1?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="503"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="569"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="571"/>
+        <source>behaviours</source>
+        <translation>správania</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="505"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="577"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="579"/>
+        <source>variables</source>
+        <translation>premenné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="507"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="585"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="587"/>
+        <source>experiment settings</source>
+        <translation>nastavenia experimentu</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/documentcontroller.cpp" line="509"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="612"/>
+        <source>poses of %n body(s)</source>
+        <translation>
+            <numerusform>polohy %n telesa</numerusform>
+            <numerusform>polohy %n telies</numerusform>
+            <numerusform>polohy %n telies</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="510"/>
+        <source>Autosaved %1: %2.</source>
+        <translation>Automaticky uložené %1: %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="512"/>
+        <source>Restore</source>
+        <translation>Obnoviť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="513"/>
+        <source>Discard</source>
+        <translation>Zahodiť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="514"/>
+        <source>Not Now</source>
+        <translation>Teraz nie</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="535"/>
+        <source>discarded the autosaved changes of %1: its files were saved after them</source>
+        <translation>automaticky uložené zmeny %1 boli zahodené: jeho súbory boli uložené neskôr</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="545"/>
+        <source>discarded the autosaved changes of %1</source>
+        <translation>automaticky uložené zmeny %1 boli zahodené</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="549"/>
+        <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
+        <translation>automaticky uložené zmeny %1 zostali v %2; automatické ukladanie je preň vypnuté, kým ich neobnovíte (otvorte projekt znova) alebo nezahodíte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="564"/>
+        <source>the autosaved %1 could not be read, the saved file is used: %2</source>
+        <translation>automaticky uložené %1 sa nepodarilo prečítať, použije sa uložený súbor: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="624"/>
+        <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
+        <translation>obnovené správania obsahujú chyby: simulácia spúšťa uložené, kým ich neopravíte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="628"/>
+        <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
+        <translation>obnovené automaticky uložené %1 projektu %2 (neuložené: ak ich chcete zachovať, uložte ich)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="629"/>
+        <source>changes</source>
+        <translation>zmeny</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::EvolutionHost</name>
+    <message>
+        <location filename="../app/studio/evolutionhost.cpp" line="65"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="80"/>
+        <source>an evolution is already running: stop it first</source>
+        <translation>evolúcia už beží: najprv ju zastavte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/evolutionhost.cpp" line="83"/>
+        <source>cannot resume &apos;%1&apos;: %2</source>
+        <translation>v &apos;%1&apos; sa nedá pokračovať: %2</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ExperimentController</name>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="69"/>
+        <source>evolution: %1</source>
+        <translation>evolúcia: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="111"/>
+        <source>open an experiment (.exp) to evolve</source>
+        <translation>na evolúciu otvorte experiment (.exp)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="128"/>
+        <source>an evolution is already running: stop it first</source>
+        <translation>evolúcia už beží: najprv ju zastavte</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="132"/>
+        <source>fix the experiment settings first: %1</source>
+        <translation>najprv opravte nastavenia experimentu: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="137"/>
+        <source>Evolve Unsaved Changes?</source>
+        <translation>Vyvíjať s neuloženými zmenami?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
+        <source>The project has unsaved changes (%1).</source>
+        <translation>Projekt má neuložené zmeny (%1).</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
+        <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
+        <translation>Beh použije dokumenty tak, ako sú v editoroch. Jeho záznam a kontrolný bod odkazujú na súbor experimentu na disku, preto ho najprv uložte, aby ste mohli v behu neskôr pokračovať.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="142"/>
+        <source>Save and Evolve</source>
+        <translation>Uložiť a vyvíjať</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
+        <source>Evolve Without Saving</source>
+        <translation>Vyvíjať bez uloženia</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="158"/>
+        <source>cannot evolve:
+%1</source>
+        <translation>evolúcia sa nedá spustiť:
+%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="163"/>
+        <source>cannot evolve: %1</source>
+        <translation>evolúcia sa nedá spustiť: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="166"/>
+        <source>evolving into %1</source>
+        <translation>evolúcia do %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
+        <source>cannot resume:
+%1</source>
+        <translation>v behu sa nedá pokračovať:
+%1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="184"/>
+        <source>resuming %1</source>
+        <translation>pokračovanie behu %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <source>Evolution paused (running trials finish first)</source>
+        <translation>Evolúcia pozastavená (bežiace pokusy sa najprv dokončia)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <source>Evolution continues</source>
+        <translation>Evolúcia pokračuje</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <source>Stopping the evolution after the running trials…</source>
+        <translation>Evolúcia sa zastaví po bežiacich pokusoch…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <source>nothing to replay: run an evolution first</source>
+        <translation>nie je čo prehrať: najprv spustite evolúciu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="212"/>
+        <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
+        <translation>prehráva sa generácia %1, jedinec %2 (semienko pokusu %3) v zobrazení sveta</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="226"/>
+        <source>best fitness %1 (generation %2, individual %3)</source>
+        <translation>najlepšia fitness %1 (generácia %2, jedinec %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <source>the evolution failed: %1; the last checkpoint is intact</source>
+        <translation>evolúcia zlyhala: %1; posledný kontrolný bod je neporušený</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/experimentcontroller.cpp" line="236"/>
+        <source>finished after %n generation(s): %1</source>
+        <translation>
+            <numerusform>dokončené po %n generácii: %1</numerusform>
+            <numerusform>dokončené po %n generáciách: %1</numerusform>
+            <numerusform>dokončené po %n generáciách: %1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
+        <source>target fitness reached in generation %1: %2</source>
+        <translation>cieľová fitness dosiahnutá v generácii %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="242"/>
+        <source>stopped before the first generation was completed (no checkpoint yet)</source>
+        <translation>zastavené pred dokončením prvej generácie (zatiaľ bez kontrolného bodu)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/experimentcontroller.cpp" line="243"/>
+        <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
+        <translation>zastavené; kontrolný bod obsahuje generáciu %1 (tlačidlo Pokračovať… v nej pokračuje): %2</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ExperimentPanel</name>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="29"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="32"/>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="33"/>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="49"/>
+        <source>Start</source>
+        <translation>Spustiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="49"/>
+        <location filename="../widgets/experimentpanel.cpp" line="234"/>
+        <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
+        <translation>Vyvíjať gény experimentu: nový beh v LOG_FOLDER/run_NNNN</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <source>Pause</source>
+        <translation>Pozastaviť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <source>Pause the evolution after the running trials (again to continue)</source>
+        <translation>Pozastaviť evolúciu po bežiacich pokusoch (opätovným stlačením pokračovať)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <source>Stop</source>
+        <translation>Zastaviť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <source>Stop after the running trials; the checkpoint keeps the last completed generation</source>
+        <translation>Zastaviť po bežiacich pokusoch; kontrolný bod uchová poslednú dokončenú generáciu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <source>Resume…</source>
+        <translation>Pokračovať…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <source>Continue a stopped or killed run from its folder&apos;s checkpoint</source>
+        <translation>Pokračovať v zastavenom alebo prerušenom behu od kontrolného bodu v jeho priečinku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <source>Export Best .var…</source>
+        <translation>Exportovať najlepší .var…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <source>Save the variables with the best individual&apos;s genes</source>
+        <translation>Uložiť premenné s génmi najlepšieho jedinca</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <source>Export Results CSV…</source>
+        <translation>Exportovať výsledky CSV…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <source>Save a copy of the run&apos;s results.csv</source>
+        <translation>Uložiť kópiu súboru results.csv behu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <source>Export Chart…</source>
+        <translation>Exportovať graf…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <source>Save the fitness chart as a PNG image or an SVG drawing</source>
+        <translation>Uložiť graf fitness ako obrázok PNG alebo kresbu SVG</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="141"/>
+        <source>Evolving into %1</source>
+        <translation>Evolúcia do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="142"/>
+        <source>Resumed %1 after generation %2</source>
+        <translation>Pokračovanie behu %1 po generácii %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="207"/>
+        <source>no run yet</source>
+        <translation>zatiaľ žiadny beh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="213"/>
+        <source>generation %1/%2 · individual %3/%4</source>
+        <translation>generácia %1/%2 · jedinec %3/%4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="220"/>
+        <source> · ETA %1</source>
+        <translation> · zostáva %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="222"/>
+        <source> · paused</source>
+        <translation> · pozastavené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="224"/>
+        <source> · stopping</source>
+        <translation> · zastavuje sa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="235"/>
+        <source>Open an experiment (.exp) to evolve</source>
+        <translation>Na evolúciu otvorte experiment (.exp)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="236"/>
+        <source>Fix the settings first: %1</source>
+        <translation>Najprv opravte nastavenia: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <source>Continue</source>
+        <translation>Pokračovať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="251"/>
+        <source>no generation has been evaluated yet: start a run first</source>
+        <translation>zatiaľ nebola vyhodnotená žiadna generácia: najprv spustite beh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="261"/>
+        <source>there is no run yet: start one first</source>
+        <translation>zatiaľ neexistuje žiadny beh: najprv nejaký spustite</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="265"/>
+        <source>cannot read &apos;%1&apos;: %2</source>
+        <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="269"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="291"/>
+        <source>Resume Run</source>
+        <translation>Pokračovať v behu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <source>Export Best Individual</source>
+        <translation>Exportovať najlepšieho jedinca</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <source>Variables (*.var)</source>
+        <translation>Premenné (*.var)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="301"/>
+        <source>exported the best individual (fitness %1) to %2</source>
+        <translation>najlepší jedinec (fitness %1) exportovaný do %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <source>Export Results</source>
+        <translation>Exportovať výsledky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <source>CSV files (*.csv)</source>
+        <translation>Súbory CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="309"/>
+        <source>exported the results to %1</source>
+        <translation>výsledky exportované do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="314"/>
+        <source>PNG images (*.png)</source>
+        <translation>Obrázky PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="316"/>
+        <source>Export Chart</source>
+        <translation>Exportovať graf</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="317"/>
+        <source>PNG images (*.png);;SVG drawings (*.svg)</source>
+        <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="322"/>
+        <source>exported the chart to %1</source>
+        <translation>graf exportovaný do %1</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ExperimentSettingsForm</name>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="46"/>
+        <source>Probability that two selected parents are crossed over (0–1)</source>
+        <translation>Pravdepodobnosť kríženia dvoch vybraných rodičov (0–1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="47"/>
+        <source>Probability that a gene is creep-mutated (0–1, per gene)</source>
+        <translation>Pravdepodobnosť, že sa gén zmutuje posunom (0–1, pre každý gén)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="48"/>
+        <source>Individuals per generation</source>
+        <translation>Jedincov v generácii</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="49"/>
+        <source>The fittest individuals copied unchanged into the next generation (less than the population)</source>
+        <translation>Najlepší jedinci skopírovaní bez zmeny do ďalšej generácie (menej ako populácia)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="50"/>
+        <source>Individuals drawn for each tournament selection (at most the population)</source>
+        <translation>Jedinci vybraní do každého turnajového výberu (najviac populácia)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="51"/>
+        <source>Probability that the fitter individual wins a duel of the tournament (0–1)</source>
+        <translation>Pravdepodobnosť, že zdatnejší jedinec vyhrá súboj v turnaji (0–1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="52"/>
+        <source>Creep mutation step as a fraction of the gene&apos;s range (above 0, at most 1)</source>
+        <translation>Krok mutácie posunom ako podiel rozsahu génu (nad 0, najviac 1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="54"/>
+        <source>Generations to evaluate</source>
+        <translation>Počet generácií na vyhodnotenie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="55"/>
+        <source>Trials per individual; the fitness is their average</source>
+        <translation>Pokusy na jedinca; fitness je ich priemer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="56"/>
+        <source>Evaluation threads; results are identical for any number</source>
+        <translation>Vlákna vyhodnocovania; výsledky sú rovnaké pri akomkoľvek počte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="57"/>
+        <source>all cores</source>
+        <translation>všetky jadrá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="62"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="63"/>
+        <source>the world&apos;s quit_time</source>
+        <translation>quit_time sveta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="64"/>
+        <source>MAX_SIM_TIME: simulated seconds per trial</source>
+        <translation>MAX_SIM_TIME: simulované sekundy na pokus</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="68"/>
+        <source>SEED: seeds the GA and every trial (a whole number)</source>
+        <translation>SEED: semienko pre GA a každý pokus (celé číslo)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="71"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="78"/>
+        <source>none</source>
+        <translation>nenastavené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="72"/>
+        <source>TARGET_FITNESS: stop as soon as a generation&apos;s best reaches it (empty = run all generations)</source>
+        <translation>TARGET_FITNESS: zastaviť, hneď ako ju dosiahne najlepší jedinec generácie (prázdne = spustiť všetky generácie)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="75"/>
+        <source>FITNESS: an expression over the trial metrics and the variables, e.g. NR_OF_BLOCKS_DROPPED * 100</source>
+        <translation>FITNESS: výraz z metrík pokusu a premenných, napr. NR_OF_BLOCKS_DROPPED * 100</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="79"/>
+        <source>ABORT: ends a trial early when it holds, e.g. GRIPPER_HOLDING</source>
+        <translation>ABORT: predčasne ukončí pokus, keď platí, napr. GRIPPER_HOLDING</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="94"/>
+        <source>Population</source>
+        <translation>Populácia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="95"/>
+        <source>Generations</source>
+        <translation>Generácie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="96"/>
+        <source>Elite</source>
+        <translation>Elita</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="97"/>
+        <source>Crossover rate</source>
+        <translation>Miera kríženia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="98"/>
+        <source>Mutation rate</source>
+        <translation>Miera mutácie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="99"/>
+        <source>Creep</source>
+        <translation>Krok mutácie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="100"/>
+        <source>Tournament size</source>
+        <translation>Veľkosť turnaja</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="101"/>
+        <source>Tournament p</source>
+        <translation>p turnaja</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="102"/>
+        <source>Trials</source>
+        <translation>Pokusy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="103"/>
+        <source>Max sim time</source>
+        <translation>Max. čas simulácie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="104"/>
+        <source>Seed</source>
+        <translation>Semienko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="105"/>
+        <source>Threads</source>
+        <translation>Vlákna</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="106"/>
+        <source>Fitness</source>
+        <translation>Fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="107"/>
+        <source>Abort</source>
+        <translation>Ukončenie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="108"/>
+        <source>Target fitness</source>
+        <translation>Cieľová fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="209"/>
+        <source>Open an experiment (.exp) to evolve its genes.</source>
+        <translation>Otvorte experiment (.exp), aby ste mohli vyvíjať jeho gény.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="211"/>
+        <source>&lt;b&gt;No genes yet&lt;/b&gt;: tick the variables to evolve in the Variables table.</source>
+        <translation>&lt;b&gt;Zatiaľ žiadne gény&lt;/b&gt;: v tabuľke Premenné zaškrtnite premenné, ktoré sa majú vyvíjať.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="213"/>
+        <source>&lt;b&gt;Genes&lt;/b&gt; (set in the Variables table): %1</source>
+        <translation>&lt;b&gt;Gény&lt;/b&gt; (nastavené v tabuľke Premenné): %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="273"/>
+        <source>FITNESS is empty: write the fitness as an expression, e.g. NR_OF_BLOCKS_DROPPED * 100</source>
+        <translation>FITNESS je prázdne: zapíšte fitness ako výraz, napr. NR_OF_BLOCKS_DROPPED * 100</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="281"/>
+        <source>column %1: %2</source>
+        <translation>stĺpec %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="300"/>
+        <source>SEED is empty: give a whole number, e.g. 1</source>
+        <translation>SEED je prázdne: zadajte celé číslo, napr. 1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="301"/>
+        <source>SEED must be a whole number from 0 to %1</source>
+        <translation>SEED musí byť celé číslo od 0 do %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentsettingsform.cpp" line="318"/>
+        <source>TARGET_FITNESS must be a number such as 95.5, or empty for none</source>
+        <translation>TARGET_FITNESS musí byť číslo, napríklad 95.5, alebo prázdne, ak nemá byť žiadne</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::FitnessChart</name>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="36"/>
+        <location filename="../widgets/fitnesschart.cpp" line="38"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="60"/>
+        <source>Fitness per generation</source>
+        <translation>Fitness podľa generácií</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="65"/>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="66"/>
+        <source>avg</source>
+        <translation>priemer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="67"/>
+        <source>min</source>
+        <translation>min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="69"/>
+        <source>generation</source>
+        <translation>generácia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="72"/>
+        <source>fitness</source>
+        <translation>fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="192"/>
+        <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
+        <translation>graf sa nedá zakódovať ako PNG pre &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="207"/>
+        <source>Minimum, average and maximum fitness per generation (Bebal Studio)</source>
+        <translation>Minimálna, priemerná a maximálna fitness podľa generácií (Bebal Studio)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="211"/>
+        <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
+        <translation>graf sa nedá vykresliť ako SVG pre &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::LiveProgramUpdater</name>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="56"/>
+        <source>the behaviours have errors: the simulation keeps running the last valid behaviours</source>
+        <translation>správania obsahujú chyby: simulácia ďalej spúšťa posledné platné správania</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="57"/>
+        <source>the behaviours have errors (%1): the simulation keeps running the last valid behaviours</source>
+        <translation>správania obsahujú chyby (%1): simulácia ďalej spúšťa posledné platné správania</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="58"/>
+        <source>The behaviours have errors: the simulation keeps running the last valid ones</source>
+        <translation>Správania obsahujú chyby: simulácia ďalej spúšťa posledné platné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="85"/>
+        <source>The behaviours are valid again</source>
+        <translation>Správania sú opäť platné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="92"/>
+        <source>The behaviours are valid again: the simulation runs them</source>
+        <translation>Správania sú opäť platné: simulácia ich spúšťa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="93"/>
+        <source>The simulation runs the edited behaviours</source>
+        <translation>Simulácia spúšťa upravené správania</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::LogConsole</name>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="49"/>
+        <source>Everything</source>
+        <translation>Všetko</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="50"/>
+        <source>Info and above</source>
+        <translation>Informácie a vyššie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="51"/>
+        <source>Warnings and errors</source>
+        <translation>Varovania a chyby</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="52"/>
+        <source>Errors only</source>
+        <translation>Iba chyby</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="54"/>
+        <source>Lowest level shown</source>
+        <translation>Najnižšia zobrazená úroveň</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="56"/>
+        <source>Clear</source>
+        <translation>Vymazať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="57"/>
+        <source>Forget every entry</source>
+        <translation>Zabudnúť všetky záznamy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="58"/>
+        <source>Show:</source>
+        <translation>Zobraziť:</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::MainWindow</name>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="73"/>
+        <source>&amp;Open…</source>
+        <translation>&amp;Otvoriť…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="74"/>
+        <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
+        <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="75"/>
+        <source>Open &amp;Folder…</source>
+        <translation>Otvoriť &amp;priečinok…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="76"/>
+        <source>Open an experiment folder</source>
+        <translation>Otvoriť priečinok experimentu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="77"/>
+        <source>&amp;Reload from Disk</source>
+        <translation>Znovu načítať z &amp;disku</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="78"/>
+        <source>Open the project&apos;s files again</source>
+        <translation>Znovu otvoriť súbory projektu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="79"/>
+        <source>&amp;Save</source>
+        <translation>&amp;Uložiť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="80"/>
+        <source>Save the changed behaviours, variables, experiment and world poses</source>
+        <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="81"/>
+        <source>Save &amp;As…</source>
+        <translation>Uložiť &amp;ako…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="82"/>
+        <source>Save the behaviours, variables and experiment under a new name</source>
+        <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <source>&amp;Close Project</source>
+        <translation>&amp;Zavrieť projekt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <source>Close the project</source>
+        <translation>Zavrieť projekt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Koniec</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <source>Quit Bebal Studio</source>
+        <translation>Ukončiť Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Späť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Znova</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Klávesové skratky</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <source>List the keyboard shortcuts</source>
+        <translation>Zobraziť zoznam klávesových skratiek</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <source>&amp;About Bebal Studio</source>
+        <translation>&amp;O programe Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <source>Version and licence</source>
+        <translation>Verzia a licencia</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <source>About &amp;Qt</source>
+        <translation>O &amp;Qt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <source>The Qt version in use</source>
+        <translation>Používaná verzia Qt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <source>Play/Pause</source>
+        <translation>Spustiť/Pozastaviť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <source>Behaviours</source>
+        <translation>Správania</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <source>Variables</source>
+        <translation>Premenné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="122"/>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <source>Log</source>
+        <translation>Protokol</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <source>File</source>
+        <translation>Súbor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="135"/>
+        <source>View</source>
+        <translation>Zobrazenie</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="150"/>
+        <source>&amp;File</source>
+        <translation>&amp;Súbor</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <source>Open &amp;Recent</source>
+        <translation>Otvoriť &amp;nedávne</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Upraviť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="165"/>
+        <source>&amp;View</source>
+        <translation>&amp;Zobraziť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="173"/>
+        <source>&amp;Simulation</source>
+        <translation>Si&amp;mulácia</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="179"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Pomocník</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="195"/>
+        <source>The trial is over at %1 s (reset to run it again)</source>
+        <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="210"/>
+        <source>x %1 m  y %2 m</source>
+        <translation>x %1 m  y %2 m</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="230"/>
+        <source>Could not save</source>
+        <translation>Nepodarilo sa uložiť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <source>saved %1</source>
+        <translation>uložené: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <source>Nothing to save</source>
+        <translation>Nie je čo uložiť</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <source>Saved %n file(s)</source>
+        <translation>
+            <numerusform>Uložený %n súbor</numerusform>
+            <numerusform>Uložené %n súbory</numerusform>
+            <numerusform>Uložených %n súborov</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="261"/>
+        <source>opened %1</source>
+        <translation>otvorené: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="278"/>
+        <source>Opened %1</source>
+        <translation>Otvorené: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="283"/>
+        <source>could not open %1:</source>
+        <translation>nepodarilo sa otvoriť %1:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <source>Could not open</source>
+        <translation>Nepodarilo sa otvoriť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <source>%1 could not be opened; nothing was changed.</source>
+        <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="293"/>
+        <source>
+… and %1 more</source>
+        <translation>
+… a ďalších %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="300"/>
+        <source>Open</source>
+        <translation>Otvoriť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="307"/>
+        <source>Open Experiment Folder</source>
+        <translation>Otvoriť priečinok experimentu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <source>Save Project As</source>
+        <translation>Uložiť projekt ako</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <source>Experiments (*.exp)</source>
+        <translation>Experimenty (*.exp)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="338"/>
+        <source>Clear List</source>
+        <translation>Vymazať zoznam</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <source>Bebal Studio</source>
+        <translation>Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <source>%1 — Bebal Studio</source>
+        <translation>%1 — Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="395"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>Klávesové skratky</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
+        <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="403"/>
+        <source>About Bebal Studio</source>
+        <translation>O programe Bebal Studio</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::PopulationModel</name>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="121"/>
+        <source>failed</source>
+        <translation>zlyhal</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="134"/>
+        <source>failed: %1 (fitness 0)</source>
+        <translation>zlyhal: %1 (fitness 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="140"/>
+        <source>double-click to replay individual %1 of generation %2 in the world view</source>
+        <translation>dvojitým kliknutím prehráte jedinca %1 z generácie %2 v zobrazení sveta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="156"/>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="158"/>
+        <source>fitness</source>
+        <translation>fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="160"/>
+        <source>time (ms)</source>
+        <translation>čas (ms)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="162"/>
+        <source>sim (s)</source>
+        <translation>sim. (s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="170"/>
+        <source>The individual&apos;s index in its generation</source>
+        <translation>Poradie jedinca v jeho generácii</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="172"/>
+        <source>Fitness, averaged over the trials (0 if a trial failed)</source>
+        <translation>Fitness, priemer cez pokusy (0, ak niektorý pokus zlyhal)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="174"/>
+        <source>Wall time of the individual&apos;s trials, milliseconds</source>
+        <translation>Reálny čas pokusov jedinca v milisekundách</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="176"/>
+        <source>Simulated time of the individual&apos;s trials, seconds</source>
+        <translation>Simulovaný čas pokusov jedinca v sekundách</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="178"/>
+        <source>Gene %1</source>
+        <translation>Gén %1</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::PopulationTable</name>
+    <message>
+        <location filename="../widgets/populationtable.cpp" line="33"/>
+        <source>Double-click an individual to replay its trial in the world view</source>
+        <translation>Dvojitým kliknutím na jedinca prehráte jeho pokus v zobrazení sveta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationtable.cpp" line="43"/>
+        <source>Replay</source>
+        <translation>Prehrať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationtable.cpp" line="78"/>
+        <source>Population: no generation evaluated yet</source>
+        <translation>Populácia: zatiaľ nebola vyhodnotená žiadna generácia</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/populationtable.cpp" line="80"/>
+        <source>Population of generation %1: %n individual(s) evaluated</source>
+        <translation>
+            <numerusform>Populácia generácie %1: vyhodnotený %n jedinec</numerusform>
+            <numerusform>Populácia generácie %1: vyhodnotení %n jedinci</numerusform>
+            <numerusform>Populácia generácie %1: vyhodnotených %n jedincov</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>bebal::RecoveryStore</name>
+    <message>
+        <location filename="../app/studio/recoverystore.cpp" line="26"/>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/recoverystore.cpp" line="57"/>
+        <source>cannot create the recovery folder &apos;%1&apos;</source>
+        <translation>nedá sa vytvoriť priečinok na obnovu &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::RobotInspector</name>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="103"/>
+        <source>The robot whose sensors are shown; click a robot in the world view to pick it</source>
+        <translation>Robot, ktorého senzory sa zobrazujú; iného robota vyberiete kliknutím v zobrazení sveta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="104"/>
+        <source>Robot:</source>
+        <translation>Robot:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="119"/>
+        <source>Behaviour:</source>
+        <translation>Správanie:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="120"/>
+        <source>Pose:</source>
+        <translation>Poloha:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="121"/>
+        <source>Motion:</source>
+        <translation>Pohyb:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="122"/>
+        <source>Gripper:</source>
+        <translation>Chápadlo:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="123"/>
+        <source>Travelled:</source>
+        <translation>Prejdené:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <source>Beam</source>
+        <translation>Lúč</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <source>Direction</source>
+        <translation>Smer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Range</source>
+        <translation>Vzdialenosť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <source>Sector</source>
+        <translation>Sektor</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <source>Minimum</source>
+        <translation>Minimum</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <source>At</source>
+        <translation>Uhol</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>front</source>
+        <translation>vpredu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>left</source>
+        <translation>vľavo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>right</source>
+        <translation>vpravo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <source>all</source>
+        <translation>všetky</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Colour</source>
+        <translation>Farba</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Bearing</source>
+        <translation>Azimut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <source>Area</source>
+        <translation>Plocha</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="142"/>
+        <source>Sonar</source>
+        <translation>Sonar</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="143"/>
+        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <source>Laser</source>
+        <translation>Laser</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="144"/>
+        <source>Camera</source>
+        <translation>Kamera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="160"/>
+        <source>(none)</source>
+        <translation>(žiadny)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="220"/>
+        <source>click a robot in the world view</source>
+        <translation>kliknite na robota v zobrazení sveta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <source>(none fired yet)</source>
+        <translation>(zatiaľ sa žiadne nespustilo)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <source>(uncontrolled)</source>
+        <translation>(neriadený)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="243"/>
+        <source>x %1 m, y %2 m, heading %3°</source>
+        <translation>x %1 m, y %2 m, smer %3°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="244"/>
+        <source>%1 m/s (commanded %2 m/s, %3°/s)%4</source>
+        <translation>%1 m/s (požadované %2 m/s, %3°/s)%4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="246"/>
+        <source> — stalled</source>
+        <translation> — zaseknutý</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="248"/>
+        <source>none</source>
+        <translation>žiadne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <source>open</source>
+        <translation>otvorené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <source>closed</source>
+        <translation>zatvorené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="252"/>
+        <source>, holding &apos;%1&apos;</source>
+        <translation>, drží &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="254"/>
+        <source>, beam broken</source>
+        <translation>, lúč prerušený</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="257"/>
+        <source>%1 m, collisions: %2</source>
+        <translation>%1 m, zrážky: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="268"/>
+        <source>%1 (max)</source>
+        <translation>%1 (max)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <source>Sonar (%1)</source>
+        <translation>Sonar (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <source>Sonar (none)</source>
+        <translation>Sonar (žiadny)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="274"/>
+        <source>no laser</source>
+        <translation>bez lasera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <source>Laser (none)</source>
+        <translation>Laser (žiadny)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="288"/>
+        <source>This robot has no camera.</source>
+        <translation>Tento robot nemá kameru.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="289"/>
+        <source>The camera has noise: its blobs are not listed, because computing them here would change the run.</source>
+        <translation>Kamera má šum: jej bloby sa nezobrazujú, pretože ich výpočet tu by zmenil priebeh behu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <source>Camera (none)</source>
+        <translation>Kamera (žiadna)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <source>Camera (%1)</source>
+        <translation>Kamera (%1)</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ScreenshotRunner</name>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="20"/>
+        <source>the simulation did not reach %1 s within %2 s of wall time</source>
+        <translation>simulácia nedosiahla %1 s počas %2 s reálneho času</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="61"/>
+        <source>cannot write the screenshot &apos;%1&apos;</source>
+        <translation>snímku obrazovky &apos;%1&apos; sa nedá zapísať</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="64"/>
+        <source>screenshot of %1 s written to %2 (%3 x %4)</source>
+        <translation>snímka obrazovky v čase %1 s zapísaná do %2 (%3 x %4)</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::SimControls</name>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="25"/>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="49"/>
+        <source>Simulation</source>
+        <translation>Simulácia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="52"/>
+        <location filename="../widgets/simcontrols.cpp" line="158"/>
+        <source>&amp;Play</source>
+        <translation>&amp;Spustiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="54"/>
+        <location filename="../widgets/simcontrols.cpp" line="159"/>
+        <source>Play (F5)</source>
+        <translation>Spustiť (F5)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="55"/>
+        <source>&amp;Step</source>
+        <translation>&amp;Krok</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="57"/>
+        <source>Pause and advance one control cycle (F6)</source>
+        <translation>Pozastaviť a posunúť o jeden riadiaci cyklus (F6)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="58"/>
+        <source>&amp;Reset</source>
+        <translation>&amp;Resetovať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="60"/>
+        <source>Start the trial again at time 0 (Shift+F5)</source>
+        <translation>Spustiť pokus znova od času 0 (Shift+F5)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="62"/>
+        <source>S&amp;lower</source>
+        <translation>Po&amp;malšie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="64"/>
+        <source>&amp;Faster</source>
+        <translation>Rý&amp;chlejšie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="66"/>
+        <source> Speed </source>
+        <translation> Rýchlosť </translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="72"/>
+        <source>Simulation speed: multiples of real time (the world&apos;s interval_real per step), or as fast as possible (Ctrl+[ slower, Ctrl+] faster)</source>
+        <translation>Rýchlosť simulácie: násobky reálneho času (interval_real sveta na krok) alebo čo najrýchlejšie (Ctrl+[ pomalšie, Ctrl+] rýchlejšie)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="80"/>
+        <source>Simulated time</source>
+        <translation>Simulovaný čas</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="84"/>
+        <source>Measured simulated seconds per wall-clock second</source>
+        <translation>Namerané simulované sekundy za sekundu reálneho času</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="158"/>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pozastaviť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="159"/>
+        <source>Pause (F5)</source>
+        <translation>Pozastaviť (F5)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="170"/>
+        <source>trial over</source>
+        <translation>pokus skončil</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="172"/>
+        <source>paused</source>
+        <translation>pozastavené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="174"/>
+        <source>running</source>
+        <translation>beží</translation>
+    </message>
+    <message>
+        <location filename="../widgets/simcontrols.cpp" line="176"/>
+        <source>%1× real time</source>
+        <translation>%1× reálny čas</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::VariableTable</name>
+    <message>
+        <location filename="../widgets/variabletable.cpp" line="24"/>
+        <source>Filter variables…</source>
+        <translation>Filtrovať premenné…</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::VariableTableModel</name>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="71"/>
+        <source>%1 of &apos;%2&apos; must be a number, not &apos;%3&apos;</source>
+        <translation>%1 premennej &apos;%2&apos; musí byť číslo, nie &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="75"/>
+        <source>%1 of &apos;%2&apos; must be a finite number, not &apos;%3&apos;</source>
+        <translation>%1 premennej &apos;%2&apos; musí byť konečné číslo, nie &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="85"/>
+        <source>the value</source>
+        <translation>hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="89"/>
+        <source>the value %1 of &apos;%2&apos; is outside its gene range [%3, %4]; widen the range first</source>
+        <translation>hodnota %1 premennej &apos;%2&apos; je mimo rozsahu jej génu [%3, %4]; najprv rozsah rozšírte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="114"/>
+        <source>open an experiment (.exp) to make &apos;%1&apos; a gene</source>
+        <translation>ak chcete z &apos;%1&apos; urobiť gén, otvorte experiment (.exp)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="129"/>
+        <source>make &apos;%1&apos; a gene before setting its range</source>
+        <translation>pred nastavením rozsahu urobte z &apos;%1&apos; gén</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="133"/>
+        <source>the min</source>
+        <translation>minimum</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="133"/>
+        <source>the max</source>
+        <translation>maximum</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="140"/>
+        <source>the min %1 of &apos;%2&apos; is above its value %3; a gene&apos;s range must contain its value</source>
+        <translation>minimum %1 premennej &apos;%2&apos; je nad jej hodnotou %3; rozsah génu musí obsahovať jeho hodnotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="147"/>
+        <source>the max %1 of &apos;%2&apos; is below its value %3; a gene&apos;s range must contain its value</source>
+        <translation>maximum %1 premennej &apos;%2&apos; je pod jej hodnotou %3; rozsah génu musí obsahovať jeho hodnotu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="263"/>
+        <source>Open an experiment (.exp) to choose genes.</source>
+        <translation>Gény vyberiete po otvorení experimentu (.exp).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="265"/>
+        <source>Genes are evolved by the genetic algorithm within [min, max].</source>
+        <translation>Genetický algoritmus vyvíja gény v rozsahu [min, max].</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="267"/>
+        <source>Make the variable a gene to set its range.</source>
+        <translation>Ak chcete nastaviť rozsah, urobte z premennej gén.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="300"/>
+        <source>Name</source>
+        <translation>Názov</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="302"/>
+        <source>Value</source>
+        <translation>Hodnota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="304"/>
+        <source>Gene</source>
+        <translation>Gén</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="306"/>
+        <source>Min</source>
+        <translation>Min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/variabletablemodel.cpp" line="308"/>
+        <source>Max</source>
+        <translation>Max</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::WorldPainter</name>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="149"/>
+        <source>No world loaded
+Open an experiment folder, .exp, .xml, .world or .cfg file (Ctrl+O)</source>
+        <translation>Nie je načítaný žiadny svet
+Otvorte priečinok experimentu alebo súbor .exp, .xml, .world či .cfg (Ctrl+O)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <source>(idle)</source>
+        <translation>(nečinný)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <source>%1 (uncontrolled)</source>
+        <translation>%1 (neriadený)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::WorldView</name>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="45"/>
+        <source>World view</source>
+        <translation>Zobrazenie sveta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="61"/>
+        <source>&amp;Trails</source>
+        <translation>&amp;Stopy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="61"/>
+        <source>Show the robots&apos; trails</source>
+        <translation>Zobraziť stopy robotov</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="65"/>
+        <source>Sensor &amp;rays</source>
+        <translation>&amp;Lúče senzorov</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="65"/>
+        <source>Show sonar and laser rays</source>
+        <translation>Zobraziť lúče sonaru a lasera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="69"/>
+        <source>&amp;Follow robot</source>
+        <translation>Sledovať &amp;robota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="69"/>
+        <source>Keep the selected robot in the centre</source>
+        <translation>Udržiavať vybraného robota v strede</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="72"/>
+        <source>Zoom &amp;in</source>
+        <translation>Pr&amp;iblížiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="72"/>
+        <source>Zoom in</source>
+        <translation>Priblížiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="75"/>
+        <source>Zoom &amp;out</source>
+        <translation>&amp;Oddialiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="75"/>
+        <source>Zoom out</source>
+        <translation>Oddialiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="78"/>
+        <source>&amp;Whole world</source>
+        <translation>&amp;Celý svet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/worldview.cpp" line="78"/>
+        <source>Show the world file&apos;s initial view</source>
+        <translation>Zobraziť počiatočný pohľad zo súboru sveta</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::XmlSourceView</name>
+    <message>
+        <location filename="../widgets/xmlsourceview.cpp" line="85"/>
+        <location filename="../widgets/xmlsourceview.cpp" line="141"/>
+        <source>Editing: the text is applied when you pause typing.</source>
+        <translation>Úpravy: text sa použije, keď prestanete písať.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/xmlsourceview.cpp" line="130"/>
+        <source>line %1, column %2: %3</source>
+        <translation>riadok %1, stĺpec %2: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/xmlsourceview.cpp" line="139"/>
+        <source>The XML does not parse; the behaviours keep their last valid state until it does.</source>
+        <translation>XML sa nedá spracovať; správania si ponechajú posledný platný stav, kým sa to nezmení.</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::XmlTextEdit</name>
+    <message>
+        <location filename="../widgets/xmltextedit.cpp" line="115"/>
+        <source>warning: %1</source>
+        <translation>varovanie: %1</translation>
+    </message>
+</context>
+</TS>
