@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-svg-dev
-  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
+  qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-translations-l10n
   libbox2d-dev libopencv-dev libmuparser-dev libgl-dev
   xvfb xauth imagemagick fonts-dejavu-core
 )

@@ -20,6 +20,7 @@ Result studio(const QStringList& args)
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    env.insert(QStringLiteral("LANGUAGE"), QStringLiteral("en")); // the messages checked are the English ones
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(BEBAL_BINARY_DIR "/bin/bebal-studio"), args);
     if (!p.waitForFinished(180000)) {
