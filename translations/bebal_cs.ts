@@ -726,116 +726,116 @@
 <context>
     <name>bebal::ExperimentController</name>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="69"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="70"/>
         <source>evolution: %1</source>
         <translation>evoluce: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="111"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="112"/>
         <source>open an experiment (.exp) to evolve</source>
         <translation>k evoluci otevřete experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="128"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="129"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evoluce už běží: nejprve ji zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="132"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="133"/>
         <source>fix the experiment settings first: %1</source>
         <translation>nejprve opravte nastavení experimentu: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="137"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
         <source>Evolve Unsaved Changes?</source>
         <translation>Vyvíjet s neuloženými změnami?</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="139"/>
         <source>The project has unsaved changes (%1).</source>
         <translation>Projekt má neuložené změny (%1).</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="141"/>
         <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
         <translation>Běh použije dokumenty tak, jak jsou v editorech. Jeho záznam a kontrolní bod odkazují na soubor experimentu na disku, proto jej nejprve uložte, abyste mohli v běhu později pokračovat.</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="142"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
         <source>Save and Evolve</source>
         <translation>Uložit a vyvíjet</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="144"/>
         <source>Evolve Without Saving</source>
         <translation>Vyvíjet bez uložení</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="158"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
         <source>cannot evolve:
 %1</source>
         <translation>evoluci nelze spustit:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="163"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
         <source>cannot evolve: %1</source>
         <translation>evoluci nelze spustit: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="166"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="179"/>
         <source>evolving into %1</source>
         <translation>evoluce do %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="189"/>
         <source>cannot resume:
 %1</source>
         <translation>v běhu nelze pokračovat:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="184"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
         <source>resuming %1</source>
         <translation>pokračování běhu %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
         <source>Evolution paused (running trials finish first)</source>
         <translation>Evoluce pozastavena (běžící pokusy se nejprve dokončí)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
         <source>Evolution continues</source>
         <translation>Evoluce pokračuje</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="210"/>
         <source>Stopping the evolution after the running trials…</source>
         <translation>Evoluce se zastaví po běžících pokusech…</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="217"/>
         <source>nothing to replay: run an evolution first</source>
         <translation>není co přehrát: nejprve spusťte evoluci</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="212"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="225"/>
         <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
         <translation>přehrává se generace %1, jedinec %2 (semínko pokusu %3) v zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="226"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
         <source>best fitness %1 (generation %2, individual %3)</source>
         <translation>nejlepší fitness %1 (generace %2, jedinec %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="245"/>
         <source>the evolution failed: %1; the last checkpoint is intact</source>
         <translation>evoluce selhala: %1; poslední kontrolní bod je neporušený</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/experimentcontroller.cpp" line="236"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="249"/>
         <source>finished after %n generation(s): %1</source>
         <translation>
             <numerusform>dokončeno po %n generaci: %1</numerusform>
@@ -844,17 +844,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="252"/>
         <source>target fitness reached in generation %1: %2</source>
         <translation>cílová fitness dosažena v generaci %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="242"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="255"/>
         <source>stopped before the first generation was completed (no checkpoint yet)</source>
         <translation>zastaveno před dokončením první generace (zatím bez kontrolního bodu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="243"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
         <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
         <translation>zastaveno; kontrolní bod obsahuje generaci %1 (tlačítko Pokračovat… v ní pokračuje): %2</translation>
     </message>
@@ -883,13 +883,13 @@
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="49"/>
-        <location filename="../widgets/experimentpanel.cpp" line="234"/>
+        <location filename="../widgets/experimentpanel.cpp" line="244"/>
         <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
         <translation>Vyvíjet geny experimentu: nový běh v LOG_FOLDER/run_NNNN</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="50"/>
-        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <location filename="../widgets/experimentpanel.cpp" line="250"/>
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
@@ -949,127 +949,127 @@
         <translation>Uložit graf fitness jako obrázek PNG nebo kresbu SVG</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="141"/>
+        <location filename="../widgets/experimentpanel.cpp" line="151"/>
         <source>Evolving into %1</source>
         <translation>Evoluce do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="142"/>
+        <location filename="../widgets/experimentpanel.cpp" line="152"/>
         <source>Resumed %1 after generation %2</source>
         <translation>Pokračování běhu %1 po generaci %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="207"/>
+        <location filename="../widgets/experimentpanel.cpp" line="217"/>
         <source>no run yet</source>
         <translation>zatím žádný běh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="213"/>
+        <location filename="../widgets/experimentpanel.cpp" line="223"/>
         <source>generation %1/%2 · individual %3/%4</source>
         <translation>generace %1/%2 · jedinec %3/%4</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="220"/>
+        <location filename="../widgets/experimentpanel.cpp" line="230"/>
         <source> · ETA %1</source>
         <translation> · zbývá %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="222"/>
+        <location filename="../widgets/experimentpanel.cpp" line="232"/>
         <source> · paused</source>
         <translation> · pozastaveno</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="224"/>
+        <location filename="../widgets/experimentpanel.cpp" line="234"/>
         <source> · stopping</source>
         <translation> · zastavuje se</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="235"/>
+        <location filename="../widgets/experimentpanel.cpp" line="245"/>
         <source>Open an experiment (.exp) to evolve</source>
         <translation>K evoluci otevřete experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="236"/>
+        <location filename="../widgets/experimentpanel.cpp" line="246"/>
         <source>Fix the settings first: %1</source>
         <translation>Nejprve opravte nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <location filename="../widgets/experimentpanel.cpp" line="250"/>
         <source>Continue</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="251"/>
+        <location filename="../widgets/experimentpanel.cpp" line="261"/>
         <source>no generation has been evaluated yet: start a run first</source>
         <translation>zatím nebyla vyhodnocena žádná generace: nejprve spusťte běh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="261"/>
+        <location filename="../widgets/experimentpanel.cpp" line="271"/>
         <source>there is no run yet: start one first</source>
         <translation>zatím neexistuje žádný běh: nejprve nějaký spusťte</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="265"/>
+        <location filename="../widgets/experimentpanel.cpp" line="275"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze přečíst &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="269"/>
+        <location filename="../widgets/experimentpanel.cpp" line="279"/>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>nelze zapsat &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="291"/>
+        <location filename="../widgets/experimentpanel.cpp" line="301"/>
         <source>Resume Run</source>
         <translation>Pokračovat v běhu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <location filename="../widgets/experimentpanel.cpp" line="309"/>
         <source>Export Best Individual</source>
         <translation>Exportovat nejlepšího jedince</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <location filename="../widgets/experimentpanel.cpp" line="309"/>
         <source>Variables (*.var)</source>
         <translation>Proměnné (*.var)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="301"/>
+        <location filename="../widgets/experimentpanel.cpp" line="311"/>
         <source>exported the best individual (fitness %1) to %2</source>
         <translation>nejlepší jedinec (fitness %1) exportován do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <location filename="../widgets/experimentpanel.cpp" line="317"/>
         <source>Export Results</source>
         <translation>Exportovat výsledky</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <location filename="../widgets/experimentpanel.cpp" line="317"/>
         <source>CSV files (*.csv)</source>
         <translation>Soubory CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="309"/>
+        <location filename="../widgets/experimentpanel.cpp" line="319"/>
         <source>exported the results to %1</source>
         <translation>výsledky exportovány do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="314"/>
+        <location filename="../widgets/experimentpanel.cpp" line="324"/>
         <source>PNG images (*.png)</source>
         <translation>Obrázky PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="316"/>
+        <location filename="../widgets/experimentpanel.cpp" line="326"/>
         <source>Export Chart</source>
         <translation>Exportovat graf</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="317"/>
+        <location filename="../widgets/experimentpanel.cpp" line="327"/>
         <source>PNG images (*.png);;SVG drawings (*.svg)</source>
         <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="322"/>
+        <location filename="../widgets/experimentpanel.cpp" line="332"/>
         <source>exported the chart to %1</source>
         <translation>graf exportován do %1</translation>
     </message>
@@ -1327,17 +1327,17 @@
         <translation>fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="192"/>
+        <location filename="../widgets/fitnesschart.cpp" line="196"/>
         <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
         <translation>graf nelze zakódovat jako PNG pro &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="207"/>
+        <location filename="../widgets/fitnesschart.cpp" line="211"/>
         <source>Minimum, average and maximum fitness per generation (Bebal Studio)</source>
         <translation>Minimální, průměrná a maximální fitness podle generací (Bebal Studio)</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="211"/>
+        <location filename="../widgets/fitnesschart.cpp" line="215"/>
         <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
         <translation>graf nelze vykreslit jako SVG pro &apos;%1&apos;</translation>
     </message>
@@ -1421,207 +1421,212 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="73"/>
+        <location filename="../app/studio/mainwindow.cpp" line="80"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="74"/>
+        <location filename="../app/studio/mainwindow.cpp" line="81"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="75"/>
+        <location filename="../app/studio/mainwindow.cpp" line="82"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="76"/>
+        <location filename="../app/studio/mainwindow.cpp" line="83"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="77"/>
+        <location filename="../app/studio/mainwindow.cpp" line="84"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="78"/>
+        <location filename="../app/studio/mainwindow.cpp" line="85"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="79"/>
+        <location filename="../app/studio/mainwindow.cpp" line="86"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="80"/>
+        <location filename="../app/studio/mainwindow.cpp" line="87"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="81"/>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="82"/>
+        <location filename="../app/studio/mainwindow.cpp" line="89"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="124"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="122"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <location filename="../app/studio/mainwindow.cpp" line="130"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="131"/>
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="139"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="135"/>
+        <location filename="../app/studio/mainwindow.cpp" line="145"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="150"/>
+        <location filename="../app/studio/mainwindow.cpp" line="160"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <location filename="../app/studio/mainwindow.cpp" line="162"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <location filename="../app/studio/mainwindow.cpp" line="170"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="165"/>
+        <location filename="../app/studio/mainwindow.cpp" line="175"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="173"/>
+        <location filename="../app/studio/mainwindow.cpp" line="183"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="179"/>
+        <location filename="../app/studio/mainwindow.cpp" line="189"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="195"/>
+        <location filename="../app/studio/mainwindow.cpp" line="205"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="210"/>
+        <location filename="../app/studio/mainwindow.cpp" line="220"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="230"/>
+        <location filename="../app/studio/mainwindow.cpp" line="245"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <location filename="../app/studio/mainwindow.cpp" line="249"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <location filename="../app/studio/mainwindow.cpp" line="250"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <location filename="../app/studio/mainwindow.cpp" line="250"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -1630,91 +1635,101 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="261"/>
+        <location filename="../app/studio/mainwindow.cpp" line="276"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="278"/>
+        <location filename="../app/studio/mainwindow.cpp" line="293"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="283"/>
+        <location filename="../app/studio/mainwindow.cpp" line="298"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <location filename="../app/studio/mainwindow.cpp" line="305"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <location filename="../app/studio/mainwindow.cpp" line="305"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="293"/>
+        <location filename="../app/studio/mainwindow.cpp" line="308"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="300"/>
+        <location filename="../app/studio/mainwindow.cpp" line="315"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="307"/>
+        <location filename="../app/studio/mainwindow.cpp" line="322"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="338"/>
+        <location filename="../app/studio/mainwindow.cpp" line="353"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <location filename="../app/studio/mainwindow.cpp" line="398"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <location filename="../app/studio/mainwindow.cpp" line="398"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="395"/>
+        <location filename="../app/studio/mainwindow.cpp" line="418"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <location filename="../app/studio/mainwindow.cpp" line="419"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="403"/>
+        <location filename="../app/studio/mainwindow.cpp" line="426"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <location filename="../app/studio/mainwindow.cpp" line="427"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="458"/>
+        <source>Evolution Running</source>
+        <translation>Evoluce běží</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="459"/>
+        <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
+        <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
     </message>
 </context>
 <context>
@@ -1783,22 +1798,22 @@
 <context>
     <name>bebal::PopulationTable</name>
     <message>
-        <location filename="../widgets/populationtable.cpp" line="33"/>
+        <location filename="../widgets/populationtable.cpp" line="36"/>
         <source>Double-click an individual to replay its trial in the world view</source>
         <translation>Dvojitým kliknutím na jedince přehrajete jeho pokus v zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../widgets/populationtable.cpp" line="43"/>
+        <location filename="../widgets/populationtable.cpp" line="46"/>
         <source>Replay</source>
         <translation>Přehrát</translation>
     </message>
     <message>
-        <location filename="../widgets/populationtable.cpp" line="78"/>
+        <location filename="../widgets/populationtable.cpp" line="81"/>
         <source>Population: no generation evaluated yet</source>
         <translation>Populace: zatím nebyla vyhodnocena žádná generace</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/populationtable.cpp" line="80"/>
+        <location filename="../widgets/populationtable.cpp" line="83"/>
         <source>Population of generation %1: %n individual(s) evaluated</source>
         <translation>
             <numerusform>Populace generace %1: vyhodnocen %n jedinec</numerusform>
@@ -2053,17 +2068,27 @@
 <context>
     <name>bebal::ScreenshotRunner</name>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="20"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="23"/>
         <source>the simulation did not reach %1 s within %2 s of wall time</source>
         <translation>simulace nedosáhla %1 s během %2 s reálného času</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="61"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="37"/>
+        <source>the evolution failed: %1</source>
+        <translation>evoluce selhala: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="42"/>
+        <source>cannot evolve for the screenshot: %1</source>
+        <translation>evoluci pro snímek obrazovky nelze spustit: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="84"/>
         <source>cannot write the screenshot &apos;%1&apos;</source>
         <translation>snímek obrazovky &apos;%1&apos; nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="64"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="87"/>
         <source>screenshot of %1 s written to %2 (%3 x %4)</source>
         <translation>snímek obrazovky v čase %1 s zapsán do %2 (%3 x %4)</translation>
     </message>

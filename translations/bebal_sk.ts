@@ -726,116 +726,116 @@
 <context>
     <name>bebal::ExperimentController</name>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="69"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="70"/>
         <source>evolution: %1</source>
         <translation>evolúcia: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="111"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="112"/>
         <source>open an experiment (.exp) to evolve</source>
         <translation>na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="128"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="129"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evolúcia už beží: najprv ju zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="132"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="133"/>
         <source>fix the experiment settings first: %1</source>
         <translation>najprv opravte nastavenia experimentu: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="137"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
         <source>Evolve Unsaved Changes?</source>
         <translation>Vyvíjať s neuloženými zmenami?</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="139"/>
         <source>The project has unsaved changes (%1).</source>
         <translation>Projekt má neuložené zmeny (%1).</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="141"/>
         <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
         <translation>Beh použije dokumenty tak, ako sú v editoroch. Jeho záznam a kontrolný bod odkazujú na súbor experimentu na disku, preto ho najprv uložte, aby ste mohli v behu neskôr pokračovať.</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="142"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
         <source>Save and Evolve</source>
         <translation>Uložiť a vyvíjať</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="144"/>
         <source>Evolve Without Saving</source>
         <translation>Vyvíjať bez uloženia</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="158"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
         <source>cannot evolve:
 %1</source>
         <translation>evolúcia sa nedá spustiť:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="163"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
         <source>cannot evolve: %1</source>
         <translation>evolúcia sa nedá spustiť: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="166"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="179"/>
         <source>evolving into %1</source>
         <translation>evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="189"/>
         <source>cannot resume:
 %1</source>
         <translation>v behu sa nedá pokračovať:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="184"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
         <source>resuming %1</source>
         <translation>pokračovanie behu %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
         <source>Evolution paused (running trials finish first)</source>
         <translation>Evolúcia pozastavená (bežiace pokusy sa najprv dokončia)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="191"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
         <source>Evolution continues</source>
         <translation>Evolúcia pokračuje</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="210"/>
         <source>Stopping the evolution after the running trials…</source>
         <translation>Evolúcia sa zastaví po bežiacich pokusoch…</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="217"/>
         <source>nothing to replay: run an evolution first</source>
         <translation>nie je čo prehrať: najprv spustite evolúciu</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="212"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="225"/>
         <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
         <translation>prehráva sa generácia %1, jedinec %2 (semienko pokusu %3) v zobrazení sveta</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="226"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
         <source>best fitness %1 (generation %2, individual %3)</source>
         <translation>najlepšia fitness %1 (generácia %2, jedinec %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="245"/>
         <source>the evolution failed: %1; the last checkpoint is intact</source>
         <translation>evolúcia zlyhala: %1; posledný kontrolný bod je neporušený</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/experimentcontroller.cpp" line="236"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="249"/>
         <source>finished after %n generation(s): %1</source>
         <translation>
             <numerusform>dokončené po %n generácii: %1</numerusform>
@@ -844,17 +844,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="252"/>
         <source>target fitness reached in generation %1: %2</source>
         <translation>cieľová fitness dosiahnutá v generácii %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="242"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="255"/>
         <source>stopped before the first generation was completed (no checkpoint yet)</source>
         <translation>zastavené pred dokončením prvej generácie (zatiaľ bez kontrolného bodu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="243"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
         <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
         <translation>zastavené; kontrolný bod obsahuje generáciu %1 (tlačidlo Pokračovať… v nej pokračuje): %2</translation>
     </message>
@@ -883,13 +883,13 @@
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="49"/>
-        <location filename="../widgets/experimentpanel.cpp" line="234"/>
+        <location filename="../widgets/experimentpanel.cpp" line="244"/>
         <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
         <translation>Vyvíjať gény experimentu: nový beh v LOG_FOLDER/run_NNNN</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="50"/>
-        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <location filename="../widgets/experimentpanel.cpp" line="250"/>
         <source>Pause</source>
         <translation>Pozastaviť</translation>
     </message>
@@ -949,127 +949,127 @@
         <translation>Uložiť graf fitness ako obrázok PNG alebo kresbu SVG</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="141"/>
+        <location filename="../widgets/experimentpanel.cpp" line="151"/>
         <source>Evolving into %1</source>
         <translation>Evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="142"/>
+        <location filename="../widgets/experimentpanel.cpp" line="152"/>
         <source>Resumed %1 after generation %2</source>
         <translation>Pokračovanie behu %1 po generácii %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="207"/>
+        <location filename="../widgets/experimentpanel.cpp" line="217"/>
         <source>no run yet</source>
         <translation>zatiaľ žiadny beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="213"/>
+        <location filename="../widgets/experimentpanel.cpp" line="223"/>
         <source>generation %1/%2 · individual %3/%4</source>
         <translation>generácia %1/%2 · jedinec %3/%4</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="220"/>
+        <location filename="../widgets/experimentpanel.cpp" line="230"/>
         <source> · ETA %1</source>
         <translation> · zostáva %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="222"/>
+        <location filename="../widgets/experimentpanel.cpp" line="232"/>
         <source> · paused</source>
         <translation> · pozastavené</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="224"/>
+        <location filename="../widgets/experimentpanel.cpp" line="234"/>
         <source> · stopping</source>
         <translation> · zastavuje sa</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="235"/>
+        <location filename="../widgets/experimentpanel.cpp" line="245"/>
         <source>Open an experiment (.exp) to evolve</source>
         <translation>Na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="236"/>
+        <location filename="../widgets/experimentpanel.cpp" line="246"/>
         <source>Fix the settings first: %1</source>
         <translation>Najprv opravte nastavenia: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="240"/>
+        <location filename="../widgets/experimentpanel.cpp" line="250"/>
         <source>Continue</source>
         <translation>Pokračovať</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="251"/>
+        <location filename="../widgets/experimentpanel.cpp" line="261"/>
         <source>no generation has been evaluated yet: start a run first</source>
         <translation>zatiaľ nebola vyhodnotená žiadna generácia: najprv spustite beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="261"/>
+        <location filename="../widgets/experimentpanel.cpp" line="271"/>
         <source>there is no run yet: start one first</source>
         <translation>zatiaľ neexistuje žiadny beh: najprv nejaký spustite</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="265"/>
+        <location filename="../widgets/experimentpanel.cpp" line="275"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="269"/>
+        <location filename="../widgets/experimentpanel.cpp" line="279"/>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="291"/>
+        <location filename="../widgets/experimentpanel.cpp" line="301"/>
         <source>Resume Run</source>
         <translation>Pokračovať v behu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <location filename="../widgets/experimentpanel.cpp" line="309"/>
         <source>Export Best Individual</source>
         <translation>Exportovať najlepšieho jedinca</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="299"/>
+        <location filename="../widgets/experimentpanel.cpp" line="309"/>
         <source>Variables (*.var)</source>
         <translation>Premenné (*.var)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="301"/>
+        <location filename="../widgets/experimentpanel.cpp" line="311"/>
         <source>exported the best individual (fitness %1) to %2</source>
         <translation>najlepší jedinec (fitness %1) exportovaný do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <location filename="../widgets/experimentpanel.cpp" line="317"/>
         <source>Export Results</source>
         <translation>Exportovať výsledky</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="307"/>
+        <location filename="../widgets/experimentpanel.cpp" line="317"/>
         <source>CSV files (*.csv)</source>
         <translation>Súbory CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="309"/>
+        <location filename="../widgets/experimentpanel.cpp" line="319"/>
         <source>exported the results to %1</source>
         <translation>výsledky exportované do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="314"/>
+        <location filename="../widgets/experimentpanel.cpp" line="324"/>
         <source>PNG images (*.png)</source>
         <translation>Obrázky PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="316"/>
+        <location filename="../widgets/experimentpanel.cpp" line="326"/>
         <source>Export Chart</source>
         <translation>Exportovať graf</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="317"/>
+        <location filename="../widgets/experimentpanel.cpp" line="327"/>
         <source>PNG images (*.png);;SVG drawings (*.svg)</source>
         <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="322"/>
+        <location filename="../widgets/experimentpanel.cpp" line="332"/>
         <source>exported the chart to %1</source>
         <translation>graf exportovaný do %1</translation>
     </message>
@@ -1327,17 +1327,17 @@
         <translation>fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="192"/>
+        <location filename="../widgets/fitnesschart.cpp" line="196"/>
         <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
         <translation>graf sa nedá zakódovať ako PNG pre &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="207"/>
+        <location filename="../widgets/fitnesschart.cpp" line="211"/>
         <source>Minimum, average and maximum fitness per generation (Bebal Studio)</source>
         <translation>Minimálna, priemerná a maximálna fitness podľa generácií (Bebal Studio)</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="211"/>
+        <location filename="../widgets/fitnesschart.cpp" line="215"/>
         <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
         <translation>graf sa nedá vykresliť ako SVG pre &apos;%1&apos;</translation>
     </message>
@@ -1421,207 +1421,212 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="73"/>
+        <location filename="../app/studio/mainwindow.cpp" line="80"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="74"/>
+        <location filename="../app/studio/mainwindow.cpp" line="81"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="75"/>
+        <location filename="../app/studio/mainwindow.cpp" line="82"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="76"/>
+        <location filename="../app/studio/mainwindow.cpp" line="83"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="77"/>
+        <location filename="../app/studio/mainwindow.cpp" line="84"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="78"/>
+        <location filename="../app/studio/mainwindow.cpp" line="85"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="79"/>
+        <location filename="../app/studio/mainwindow.cpp" line="86"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="80"/>
+        <location filename="../app/studio/mainwindow.cpp" line="87"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="81"/>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="82"/>
+        <location filename="../app/studio/mainwindow.cpp" line="89"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="124"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="122"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <location filename="../app/studio/mainwindow.cpp" line="130"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="131"/>
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="139"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="135"/>
+        <location filename="../app/studio/mainwindow.cpp" line="145"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="150"/>
+        <location filename="../app/studio/mainwindow.cpp" line="160"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <location filename="../app/studio/mainwindow.cpp" line="162"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <location filename="../app/studio/mainwindow.cpp" line="170"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="165"/>
+        <location filename="../app/studio/mainwindow.cpp" line="175"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="173"/>
+        <location filename="../app/studio/mainwindow.cpp" line="183"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="179"/>
+        <location filename="../app/studio/mainwindow.cpp" line="189"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="195"/>
+        <location filename="../app/studio/mainwindow.cpp" line="205"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="210"/>
+        <location filename="../app/studio/mainwindow.cpp" line="220"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="230"/>
+        <location filename="../app/studio/mainwindow.cpp" line="245"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <location filename="../app/studio/mainwindow.cpp" line="249"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <location filename="../app/studio/mainwindow.cpp" line="250"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="235"/>
+        <location filename="../app/studio/mainwindow.cpp" line="250"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -1630,91 +1635,101 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="261"/>
+        <location filename="../app/studio/mainwindow.cpp" line="276"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="278"/>
+        <location filename="../app/studio/mainwindow.cpp" line="293"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="283"/>
+        <location filename="../app/studio/mainwindow.cpp" line="298"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <location filename="../app/studio/mainwindow.cpp" line="305"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="290"/>
+        <location filename="../app/studio/mainwindow.cpp" line="305"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="293"/>
+        <location filename="../app/studio/mainwindow.cpp" line="308"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="300"/>
+        <location filename="../app/studio/mainwindow.cpp" line="315"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="307"/>
+        <location filename="../app/studio/mainwindow.cpp" line="322"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="338"/>
+        <location filename="../app/studio/mainwindow.cpp" line="353"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <location filename="../app/studio/mainwindow.cpp" line="398"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="375"/>
+        <location filename="../app/studio/mainwindow.cpp" line="398"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="395"/>
+        <location filename="../app/studio/mainwindow.cpp" line="418"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <location filename="../app/studio/mainwindow.cpp" line="419"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="403"/>
+        <location filename="../app/studio/mainwindow.cpp" line="426"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <location filename="../app/studio/mainwindow.cpp" line="427"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="458"/>
+        <source>Evolution Running</source>
+        <translation>Evolúcia beží</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="459"/>
+        <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
+        <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
     </message>
 </context>
 <context>
@@ -1783,22 +1798,22 @@
 <context>
     <name>bebal::PopulationTable</name>
     <message>
-        <location filename="../widgets/populationtable.cpp" line="33"/>
+        <location filename="../widgets/populationtable.cpp" line="36"/>
         <source>Double-click an individual to replay its trial in the world view</source>
         <translation>Dvojitým kliknutím na jedinca prehráte jeho pokus v zobrazení sveta</translation>
     </message>
     <message>
-        <location filename="../widgets/populationtable.cpp" line="43"/>
+        <location filename="../widgets/populationtable.cpp" line="46"/>
         <source>Replay</source>
         <translation>Prehrať</translation>
     </message>
     <message>
-        <location filename="../widgets/populationtable.cpp" line="78"/>
+        <location filename="../widgets/populationtable.cpp" line="81"/>
         <source>Population: no generation evaluated yet</source>
         <translation>Populácia: zatiaľ nebola vyhodnotená žiadna generácia</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/populationtable.cpp" line="80"/>
+        <location filename="../widgets/populationtable.cpp" line="83"/>
         <source>Population of generation %1: %n individual(s) evaluated</source>
         <translation>
             <numerusform>Populácia generácie %1: vyhodnotený %n jedinec</numerusform>
@@ -2053,17 +2068,27 @@
 <context>
     <name>bebal::ScreenshotRunner</name>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="20"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="23"/>
         <source>the simulation did not reach %1 s within %2 s of wall time</source>
         <translation>simulácia nedosiahla %1 s počas %2 s reálneho času</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="61"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="37"/>
+        <source>the evolution failed: %1</source>
+        <translation>evolúcia zlyhala: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="42"/>
+        <source>cannot evolve for the screenshot: %1</source>
+        <translation>evolúcia pre snímku obrazovky sa nedá spustiť: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="84"/>
         <source>cannot write the screenshot &apos;%1&apos;</source>
         <translation>snímku obrazovky &apos;%1&apos; sa nedá zapísať</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="64"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="87"/>
         <source>screenshot of %1 s written to %2 (%3 x %4)</source>
         <translation>snímka obrazovky v čase %1 s zapísaná do %2 (%3 x %4)</translation>
     </message>

@@ -1,6 +1,7 @@
-# Reusable Qt widgets of the studio. Two source lists, one per area, so they can grow apart:
+# Reusable Qt widgets of the studio. One source list per area, so they can grow apart:
 #   editor-sources.cmake  behaviour tree model/editor, undo commands, XML source view, variable table
-#   view-sources.cmake    world view, robot inspector, log console, fitness chart, experiment panel
+#   view-sources.cmake    world view and painter, robot inspector, log console, simulation controls
+#   experiment-sources.cmake  GA settings form, fitness chart, population table, experiment panel
 set(BEBAL_WIDGETS_EDITOR_SOURCES)
 set(BEBAL_WIDGETS_VIEW_SOURCES)
 include(${CMAKE_CURRENT_SOURCE_DIR}/editor-sources.cmake OPTIONAL)

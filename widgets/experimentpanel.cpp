@@ -89,12 +89,21 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     exports->addWidget(m_status, 1);
     for (QPushButton* b : {m_exportBest, m_exportCsv, m_exportChart})
         exports->addWidget(b);
-    auto* layout = new QVBoxLayout(this);
+    // Everything scrolls inside the panel, so that a dock tabbed with the log can be as low as the log.
+    auto* content = new QWidget;
+    auto* layout = new QVBoxLayout(content);
     layout->setContentsMargins(4, 4, 4, 4);
     layout->setSpacing(4);
     layout->addLayout(controls);
     layout->addWidget(split, 1);
     layout->addLayout(exports);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    outer->addWidget(scroll);
 
     connect(m_form, &ExperimentSettingsForm::edited, this, &ExperimentPanel::experimentEdited);
     connect(m_form, &ExperimentSettingsForm::validityChanged, this, &ExperimentPanel::updateButtons);

@@ -45,7 +45,7 @@ double niceCeiling(double v)
     if (!(v > 0))
         return 1;
     const double magnitude = std::pow(10.0, std::floor(std::log10(v)));
-    for (double step : {1.0, 2.0, 2.5, 5.0, 10.0})
+    for (double step : {1.0, 2.0, 5.0, 10.0})
         if (step * magnitude >= v)
             return step * magnitude;
     return 10 * magnitude;
@@ -146,9 +146,13 @@ void FitnessChart::clear()
 
 void FitnessChart::rescale()
 {
+    // Whole generations on the ticks: a step of 1, 2 or 5 × 10^k, at most ~10 intervals.
     const int last = std::max({m_generations - 1, m_lastGeneration, 1});
+    const auto step = static_cast<int>(niceCeiling(last / 10.0));
     m_x->setRange(0, last);
-    m_x->setTickCount(std::min(last, 10) + 1);
+    m_x->setTickType(QValueAxis::TicksDynamic);
+    m_x->setTickAnchor(0);
+    m_x->setTickInterval(std::max(1, step));
     m_y->setRange(0, niceCeiling(m_highest * 1.05));
     m_y->setTickCount(6);
 }

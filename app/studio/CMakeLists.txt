@@ -8,6 +8,9 @@ add_library(bebal_studio STATIC
   simulationhost.h simulationhost.cpp
   liveprogramupdater.h liveprogramupdater.cpp
   editorpanels.h editorpanels.cpp
+  documentexperiment.h documentexperiment.cpp
+  evolutionhost.h evolutionhost.cpp
+  experimentcontroller.h experimentcontroller.cpp
   mainwindow.h mainwindow.cpp
   screenshotrunner.h screenshotrunner.cpp
 )

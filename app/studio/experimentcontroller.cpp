@@ -13,6 +13,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QPushButton>
+#include <algorithm>
 
 namespace bebal {
 
@@ -151,6 +152,16 @@ bool ExperimentController::readyToRun()
 
 bool ExperimentController::start()
 {
+    return startRun(std::nullopt);
+}
+
+bool ExperimentController::startGenerations(int generations)
+{
+    return startRun(generations);
+}
+
+bool ExperimentController::startRun(std::optional<int> generations)
+{
     if (!readyToRun())
         return false;
     auto loaded = currentExperiment();
@@ -158,6 +169,8 @@ bool ExperimentController::start()
         fail(tr("cannot evolve:\n%1").arg(loaded.error()));
         return false;
     }
+    if (generations)
+        loaded->settings.generations = std::max(1, *generations);
     m_runVariables = loaded->run.variables;
     if (auto error = m_host->start(std::move(*loaded))) {
         fail(tr("cannot evolve: %1").arg(*error));

@@ -7,6 +7,7 @@
 #include <QObject>
 #include <QString>
 #include <expected>
+#include <optional>
 #include <memory>
 
 class QWidget;
@@ -47,6 +48,8 @@ public:
 public Q_SLOTS:
     /// Starts a new run from the current documents; false (and a message) if it cannot.
     bool start();
+    /// Like start(), with GENERATIONS = `generations` for this run only (the document keeps its value).
+    bool startGenerations(int generations);
     /// Continues the run in `runDirectory`; false (and a message) if it cannot.
     bool resume(const QString& runDirectory);
     void setPaused(bool paused);
@@ -68,6 +71,7 @@ private:
     void variablesChanged();
     void runFinished(std::optional<Evolution::Outcome> outcome, const QString& error, int lastGeneration, const BestIndividual& best);
     [[nodiscard]] bool readyToRun();
+    bool startRun(std::optional<int> generations);
     void fail(const QString& text);
 
     std::shared_ptr<const Registry> m_registry;

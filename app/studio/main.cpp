@@ -1,5 +1,6 @@
 // bebal-studio: the Bebal Studio GUI (SPEC §11).
-//   bebal-studio [--language sk|cs|en] [--tab tree|xml|variables] [--screenshot FILE] [--sim-seconds S] [PATH]
+//   bebal-studio [--language sk|cs|en] [--tab tree|xml|variables] [--screenshot FILE] [--sim-seconds S]
+//                [--evolve-generations N] [PATH]
 #include "app/studio/documentcontroller.h"
 #include "app/studio/mainwindow.h"
 #include "app/studio/screenshotrunner.h"
@@ -33,6 +34,10 @@ void configure(QCommandLineParser& parser)
     parser.addOption({QStringLiteral("sim-seconds"),
                       QStringLiteral("Simulated seconds to run before --screenshot (default 5)."), QStringLiteral("S"),
                       QStringLiteral("5")});
+    parser.addOption({QStringLiteral("evolve-generations"),
+                      QStringLiteral("With --screenshot: first evolve the experiment for N generations (a new run in its "
+                                     "LOG_FOLDER) and show the Experiment dock."),
+                      QStringLiteral("N"), QStringLiteral("0")});
     parser.addOption({QStringLiteral("tab"),
                       QStringLiteral("Show this part of the editor: tree (the behaviour tree, default), xml (the behaviours' "
                                      "XML source, in a wider dock) or variables (the variable table)."),
@@ -85,6 +90,13 @@ int main(int argc, char* argv[])
     const double simSeconds = parser.value(QStringLiteral("sim-seconds")).toDouble(&secondsOk);
     if (!secondsOk || !(simSeconds >= 0) || simSeconds > 1e6)
         return fail(QStringLiteral("--sim-seconds needs a number of seconds >= 0, not '%1'").arg(parser.value(QStringLiteral("sim-seconds"))));
+    bool generationsOk = false;
+    const int evolveGenerations = parser.value(QStringLiteral("evolve-generations")).toInt(&generationsOk);
+    if (!generationsOk || evolveGenerations < 0 || evolveGenerations > 100000)
+        return fail(QStringLiteral("--evolve-generations needs a whole number of generations from 0 to 100000, not '%1'")
+                        .arg(parser.value(QStringLiteral("evolve-generations"))));
+    if (evolveGenerations > 0 && !screenshot)
+        return fail(QStringLiteral("--evolve-generations works with --screenshot only (see --help)"));
     const QString language = parser.value(QStringLiteral("language"));
     if (parser.isSet(QStringLiteral("language")) && !bebal::UiLanguage::known().contains(language.toLower()))
         return fail(QStringLiteral("unknown --language '%1' (choose %2)").arg(language, bebal::UiLanguage::known().join(QStringLiteral(", "))));
@@ -118,6 +130,7 @@ int main(int argc, char* argv[])
         if (!tab.isEmpty())
             window.showEditorTab(tab);
         bebal::ScreenshotRunner runner(&window, parser.value(QStringLiteral("screenshot")), simSeconds);
+        runner.setEvolveGenerations(evolveGenerations);
         QObject::connect(&runner, &bebal::ScreenshotRunner::finished, &app, [](int code) { QCoreApplication::exit(code); });
         runner.start();
         return app.exec();

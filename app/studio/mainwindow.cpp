@@ -2,11 +2,14 @@
 
 #include "app/studio/documentcontroller.h"
 #include "app/studio/editorpanels.h"
+#include "app/studio/evolutionhost.h"
+#include "app/studio/experimentcontroller.h"
 #include "app/studio/liveprogramupdater.h"
 #include "app/studio/simulationhost.h"
 #include "core/control/program.h"
 #include "widgets/behavioureditor.h"
 #include "widgets/behaviourtreemodel.h"
+#include "widgets/experimentpanel.h"
 #include "widgets/logconsole.h"
 #include "widgets/robotinspector.h"
 #include "widgets/simcontrols.h"
@@ -50,6 +53,10 @@ MainWindow::MainWindow(std::shared_ptr<const Registry> registry, bool persistent
     m_documents = new DocumentController(registry, this, persistent, this);
     m_simulation = new SimulationHost(this);
     m_editors = new EditorPanels(registry, m_documents, this);
+    // After the editors: the controller's handler of variable-table changes must run after theirs.
+    m_experimentPanel = new ExperimentPanel(this);
+    m_experiments = new ExperimentController(registry, m_documents, m_editors->variableModel(), m_simulation, m_experimentPanel, this,
+                                             interactive, this);
     m_programUpdater = new LiveProgramUpdater(std::move(registry), m_editors->behaviourModel(), m_simulation->session(), this);
     m_view = new WorldView(this);
     setCentralWidget(m_view);
@@ -121,6 +128,9 @@ void MainWindow::createDocks()
     m_variablesDock = variables;
     QDockWidget* robot = dock(tr("Robot"), QStringLiteral("robotDock"), m_inspector, Qt::RightDockWidgetArea);
     QDockWidget* log = dock(tr("Log"), QStringLiteral("logDock"), m_log, Qt::BottomDockWidgetArea);
+    m_experimentDock = dock(tr("Experiment"), QStringLiteral("experimentDock"), m_experimentPanel, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(log, m_experimentDock);
+    log->raise();
     // At 1280 × 800: the editor's tree and palette wide enough for the longest symbol names, the
     // inspector's pose on one line, about 570 × 600 px for the world and four log lines.
     resizeDocks({behaviours, robot}, {kBehavioursDockWidth, kRobotDockWidth}, Qt::Horizontal);
@@ -212,6 +222,11 @@ void MainWindow::wire()
     // Behaviour edits reach the running simulation once they validate (SPEC §11).
     connect(m_programUpdater, &LiveProgramUpdater::message, m_log, &LogConsole::append);
     connect(m_programUpdater, &LiveProgramUpdater::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+
+    // Evolution (SPEC §11 experiment panel): progress and outcomes to the log and status bar.
+    connect(m_experiments, &ExperimentController::message, m_log, &LogConsole::append);
+    connect(m_experiments, &ExperimentController::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+    connect(m_experiments->host(), &EvolutionHost::runStarted, this, &MainWindow::showExperimentPanel);
 
     // Documents. The updater learns the project before the editors load (and validate) it.
     connect(m_documents, &DocumentController::projectOpened, m_programUpdater, &LiveProgramUpdater::setProject);
@@ -369,6 +384,14 @@ bool MainWindow::showEditorTab(const QString& name)
     return true;
 }
 
+void MainWindow::showExperimentPanel()
+{
+    m_experimentDock->show();
+    m_experimentDock->raise();
+    if (m_experimentDock->height() < kExperimentDockHeight)
+        resizeDocks({m_experimentDock}, {kExperimentDockHeight}, Qt::Vertical);
+}
+
 void MainWindow::updateTitle()
 {
     const QString name = m_documents->title();
@@ -431,6 +454,13 @@ void MainWindow::saveSettings() const
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
+    if (m_interactive && m_experiments->host()->isBusy()
+        && QMessageBox::question(this, tr("Evolution Running"),
+                                 tr("An evolution is running. Quit anyway? It stops after the running trials; Resume… "
+                                    "continues it from its last completed generation.")) != QMessageBox::Yes) {
+        event->ignore();
+        return;
+    }
     m_editors->commitPendingEdits();
     if (!m_documents->maybeSave()) {
         event->ignore();

@@ -14,6 +14,8 @@ namespace bebal {
 
 class DocumentController;
 class EditorPanels;
+class ExperimentController;
+class ExperimentPanel;
 class LiveProgramUpdater;
 class LogConsole;
 class Registry;
@@ -32,6 +34,8 @@ public:
     static constexpr int kBehavioursDockWidth = 400;
     static constexpr int kRobotDockWidth = 310;
     static constexpr int kLogDockHeight = 120;
+    /// Height the Experiment dock (tabbed with the Log) grows to when a run starts.
+    static constexpr int kExperimentDockHeight = 300;
     /// Width of the Behaviours dock when showEditorTab("xml") makes room for the source.
     static constexpr int kWideEditorWidth = 560;
 
@@ -48,6 +52,10 @@ public:
     [[nodiscard]] SimControls* simControls() const { return m_simControls; }
     [[nodiscard]] EditorPanels* editors() const { return m_editors; }
     [[nodiscard]] LiveProgramUpdater* programUpdater() const { return m_programUpdater; }
+    [[nodiscard]] ExperimentPanel* experimentPanel() const { return m_experimentPanel; }
+    [[nodiscard]] ExperimentController* experiments() const { return m_experiments; }
+    /// Raises the Experiment dock and gives it at least kExperimentDockHeight.
+    void showExperimentPanel();
 
     /// What the studio does once the window is shown: opens `path` (which asks about its
     /// recovery set, if any), or without a path offers to recover a project that was not
@@ -83,6 +91,9 @@ private:
     SimulationHost* m_simulation = nullptr;
     EditorPanels* m_editors = nullptr;
     LiveProgramUpdater* m_programUpdater = nullptr;
+    ExperimentPanel* m_experimentPanel = nullptr;
+    ExperimentController* m_experiments = nullptr;
+    QDockWidget* m_experimentDock = nullptr;
     QDockWidget* m_behavioursDock = nullptr;
     QDockWidget* m_variablesDock = nullptr;
     WorldView* m_view = nullptr;

@@ -1,7 +1,10 @@
 #include "app/studio/screenshotrunner.h"
 
+#include "app/studio/evolutionhost.h"
+#include "app/studio/experimentcontroller.h"
 #include "app/studio/mainwindow.h"
 #include "app/studio/simulationhost.h"
+#include "widgets/experimentpanel.h"
 #include "widgets/simcontrols.h"
 #include "widgets/worldview.h"
 
@@ -22,13 +25,33 @@ ScreenshotRunner::ScreenshotRunner(MainWindow* window, QString file, double simS
 
 void ScreenshotRunner::start()
 {
+    m_timeout.start(kTimeoutSeconds * 1000);
+    if (m_evolveGenerations <= 0) {
+        simulate();
+        return;
+    }
+    EvolutionHost* host = m_window->experiments()->host();
+    connect(host, &EvolutionHost::finished, this,
+            [this](std::optional<Evolution::Outcome> outcome, const QString& error) {
+                if (!outcome)
+                    fail(tr("the evolution failed: %1").arg(error));
+                else
+                    simulate();
+            }, Qt::SingleShotConnection);
+    if (!m_window->experiments()->startGenerations(m_evolveGenerations))
+        fail(tr("cannot evolve for the screenshot: %1").arg(m_window->experimentPanel()->statusText()));
+}
+
+void ScreenshotRunner::simulate()
+{
+    if (m_done)
+        return;
     LiveSession* session = m_window->simulation()->session();
     connect(session, &LiveSession::snapshotReady, this, &ScreenshotRunner::onSnapshot);
     connect(m_window->worldView(), &WorldView::framePainted, this, &ScreenshotRunner::onFramePainted);
     m_window->simControls()->setSpeed(0); // shows "max" and tells the session
     const double seconds = m_simSeconds;
     QMetaObject::invokeMethod(session, [session, seconds] { session->playUntil(seconds); }, Qt::QueuedConnection);
-    m_timeout.start(kTimeoutSeconds * 1000);
 }
 
 void ScreenshotRunner::onSnapshot(const Snapshot& snapshot)

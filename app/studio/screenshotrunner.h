@@ -12,7 +12,8 @@ class MainWindow;
 
 /// Drives `bebal-studio --screenshot FILE`: runs the loaded project as fast as possible to
 /// `simSeconds` of simulated time, waits until the world view has painted the snapshot of that
-/// moment, grabs the whole main window into FILE (PNG) and reports the exit code.
+/// moment, grabs the whole main window into FILE (PNG) and reports the exit code. With
+/// setEvolveGenerations(), a short evolution runs first (`--evolve-generations N`).
 class ScreenshotRunner : public QObject {
     Q_OBJECT
 public:
@@ -20,6 +21,10 @@ public:
     static constexpr int kTimeoutSeconds = 120;
 
     ScreenshotRunner(MainWindow* window, QString file, double simSeconds, QObject* parent = nullptr);
+
+    /// Before start(): first evolve the experiment for `generations` generations (0 = not) on
+    /// the Experiment dock, then simulate and grab as usual.
+    void setEvolveGenerations(int generations) { m_evolveGenerations = generations; }
 
     /// Starts the run (call once the project is open).
     void start();
@@ -29,6 +34,7 @@ Q_SIGNALS:
     void finished(int exitCode);
 
 private:
+    void simulate();
     void onSnapshot(const bebal::Snapshot& snapshot);
     void onFramePainted(quint64 sequence, double time);
     void grab();
@@ -37,6 +43,7 @@ private:
     MainWindow* m_window;
     QString m_file;
     double m_simSeconds;
+    int m_evolveGenerations = 0;
     quint64 m_targetSequence = 0; ///< the snapshot to be painted before grabbing, 0 = not reached yet
     bool m_done = false;
     QTimer m_timeout;

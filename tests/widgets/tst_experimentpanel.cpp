@@ -538,11 +538,14 @@ void TestExperimentPanel::exportsWriteFiles()
     QVERIFY(studio.opened);
     QCOMPARE(*studio.panel->exportBestVar(root.filePath(QStringLiteral("x.var"))),
              QStringLiteral("no generation has been evaluated yet: start a run first"));
-    studio.setField("GENERATIONS", 3);
-    QVERIFY(studio.controller.start());
+    // Three generations for this run only (as --evolve-generations does): the document keeps 50.
+    QVERIFY(studio.controller.startGenerations(3));
     QTRY_COMPARE_WITH_TIMEOUT(studio.finishedCount, 1, 60000);
+    QCOMPARE(studio.documents.experiment()->generations, 50);
+    QVERIFY(!studio.documents.isDirty());
 
     FitnessChart* chart = studio.panel->chart();
+    QCOMPARE(chart->pointCount(), 3);
     const QString png = root.filePath(QStringLiteral("out/chart.png"));
     QDir().mkpath(root.filePath(QStringLiteral("out")));
     QCOMPARE(chart->exportPng(png), std::nullopt);
