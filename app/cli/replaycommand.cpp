@@ -80,9 +80,14 @@ int replayCommand(const QStringList& args)
         const QStringList cells = lines[l].split(u',');
         if (cells.size() < 3 || cells[0].toInt() != individual)
             continue;
-        loggedFitness = cells[2].toDouble();
-        for (qsizetype c = 3; c < cells.size(); ++c)
-            genes.push_back(cells[c].toDouble());
+        bool ok = false;
+        loggedFitness = cells[2].toDouble(&ok);
+        for (qsizetype c = 3; ok && c < cells.size(); ++c)
+            genes.push_back(cells[c].toDouble(&ok));
+        if (!ok) {
+            err(QStringLiteral("%1:%2: not a number in the row of individual %3").arg(genPath).arg(l + 1).arg(individual));
+            return kExitBadInput;
+        }
     }
     if (loggedFitness < 0) {
         err(QStringLiteral("%1: no individual %2 (the generation has %3)").arg(genPath).arg(individual).arg(lines.size() - 1));
@@ -91,6 +96,19 @@ int replayCommand(const QStringList& args)
     auto loaded = loadExperiment(expPath, Registry::createDefault());
     if (!loaded) {
         printDiagnostics(loaded.error());
+        return kExitBadInput;
+    }
+    // `bebal evolve --seed N` overrides SEED: the run's own seed is in its checkpoint.
+    if (const QString seed = checkpoint->settings.value(QStringLiteral("SEED")); !seed.isEmpty())
+        loaded->settings.seed = seed.toULongLong();
+    // The experiment must be the one the run was made with, or the replay means nothing.
+    const QStringList changed = Checkpoint::differences(checkpoint->settings, Checkpoint::fingerprint(loaded->settings, loaded->run.variables));
+    if (!changed.isEmpty()) {
+        err(QStringLiteral("bebal replay: %1 differs from the run's experiment in %2").arg(expPath, changed.join(QStringLiteral(", "))));
+        return kExitBadInput;
+    }
+    if (genes.size() != static_cast<size_t>(loaded->settings.genes.size())) {
+        err(QStringLiteral("%1: individual %2 has %3 gene(s), the experiment %4").arg(genPath).arg(individual).arg(genes.size()).arg(loaded->settings.genes.size()));
         return kExitBadInput;
     }
     auto evaluator = TrialEvaluator::create(*loaded);

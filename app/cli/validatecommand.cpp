@@ -3,6 +3,7 @@
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/control/validator.h"
+#include "core/evolve/trialevaluator.h"
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/experimentfile.h"
 #include "core/formats/varfile.h"
@@ -56,31 +57,18 @@ Result checkXml(const QString& path, const VarFile* vars, const std::shared_ptr<
 
 Result checkExp(const QString& path, const std::shared_ptr<const Registry>& registry)
 {
+    // Exactly what `bebal evolve` loads: the files it names, the world, robots and zones, the
+    // genes, the time limit and the FITNESS / ABORT expressions.
     Result r;
-    auto exp = ExperimentFile::load(path);
-    if (!exp) {
-        r.diagnostics = exp.error();
+    auto loaded = loadExperiment(path, registry);
+    if (!loaded) {
+        r.diagnostics = loaded.error();
         return r;
     }
-    r.diagnostics << exp->notices();
-    std::optional<VarFile> vars;
-    if (exp->varFile.isEmpty()) {
-        r.diagnostics << makeError(path, 0, 0, QStringLiteral("no VAR-FILE is set"));
-    } else {
-        vars = loadVars(exp->resolve(exp->varFile), &r.diagnostics);
-        if (vars)
-            r.diagnostics << exp->checkGenes(*vars);
-    }
-    if (exp->behavioursFile.isEmpty()) {
-        r.diagnostics << makeError(path, 0, 0, QStringLiteral("no BEHAVIOURS-FILE (or RULES-FILE) is set"));
-    } else {
-        const Result xml = checkXml(exp->resolve(exp->behavioursFile), vars ? &*vars : nullptr, registry);
-        r.diagnostics << xml.diagnostics;
-    }
-    if (exp->world.isEmpty() && exp->playerConfig.isEmpty())
-        r.diagnostics << makeError(path, 0, 0, QStringLiteral("no WORLD or PLAYER_CONFIG is set: the experiment has nothing to simulate"));
+    r.diagnostics = loaded->notices;
+    const ExperimentFile& exp = loaded->settings;
     r.summary = QStringLiteral("%1: %2 gene(s), population %3, %4 generation(s)")
-                    .arg(path).arg(exp->genes.size()).arg(exp->populationSize).arg(exp->generations);
+                    .arg(path).arg(exp.genes.size()).arg(exp.populationSize).arg(exp.generations);
     return r;
 }
 

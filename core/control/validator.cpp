@@ -335,7 +335,12 @@ private:
                 cc.kind = CompiledCall::Kind::Custom;
                 specs = target.custom->args;
                 if (call.arguments.isEmpty() && !specs.isEmpty()) {
-                    // The behaviour's own <Argument>s are used.
+                    // The behaviour's own <Argument>s are used; it must have them all.
+                    if (m_doc.behaviours[userIndex].arguments.size() != specs.size()) {
+                        error(call.pos, QStringLiteral("'%1' takes %2 argument(s): give them in the call or as <Argument>s of '%1'")
+                                            .arg(call.behaviour).arg(specs.size()));
+                        return;
+                    }
                     cb.calls.push_back(std::move(cc));
                     return;
                 }

@@ -52,7 +52,7 @@ std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPa
     else if (!exp->playerConfig.isEmpty())
         files.playerConfig = exp->resolve(exp->playerConfig);
     else
-        missing(QStringLiteral("neither WORLD nor PLAYER_CONFIG"));
+        errors << makeError(expPath, 0, 0, QStringLiteral("neither WORLD nor PLAYER_CONFIG is set: the experiment has nothing to simulate"));
     if (exp->behavioursFile.isEmpty())
         missing(QStringLiteral("BEHAVIOURS-FILE (or RULES-FILE)"));
     if (exp->varFile.isEmpty())

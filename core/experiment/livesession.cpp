@@ -245,7 +245,8 @@ void LiveSession::reset()
 
 void LiveSession::setSpeed(double multiple)
 {
-    m_speed = std::isfinite(multiple) && multiple >= 0 ? multiple : 1.0;
+    // 0 = as fast as possible; multiples are capped so the pacing arithmetic stays in range.
+    m_speed = std::isfinite(multiple) && multiple >= 0 ? std::min(multiple, 1e4) : 1.0;
     restartPacing();
     if (m_running)
         schedule();

@@ -406,7 +406,10 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
         return intField(minimum, requirement, [&](int v) { field = v; });
     };
     auto interval = [&](std::optional<int>& field) {
-        return intField(1, QStringLiteral("greater than 0 (milliseconds)"), [&](int v) { field = v; });
+        // The simulator steps 1 ms to 1 s (as for a world's interval_sim); pacing has no upper bound.
+        const bool simulated = &field == &f.simIntervalSim;
+        return intField(1, QStringLiteral("greater than 0 (milliseconds)"), [&](int v) { field = v; }) &&
+               (!simulated || *field <= 1000 || fail(QStringLiteral("at most 1000 (milliseconds per step)")));
     };
     const QString atLeastOne = QStringLiteral("at least 1");
 

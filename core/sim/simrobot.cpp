@@ -140,17 +140,21 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
     double best = kInf;
     for (int i : beams) {
         const size_t k = static_cast<size_t>(i);
-        const bool exact = m_sonarLimit[k] >= 0 && (m_sonarValue[k] < m_sonarLimit[k] || m_sonarLimit[k] == kInf);
+        // A cached beam is exact (limit +infinity) if its cast hit something or reached the
+        // maximum range; otherwise it is only known to read at least its cast limit.
+        const bool exact = m_sonarLimit[k] == kInf;
         if (!exact && m_sonarLimit[k] < limit) {
             // One ulp further than asked: a GREATER_THAN test asks just past the threshold that a
             // SMALLER_THAN test on the same beams asked for, and then finds the beam cached.
             const double reach = std::nextafter(limit + margin, kInf);
             const double castTo = reach >= s.maxRange ? s.maxRange : reach;
             double d = castBeam(s.beams[k], m_sonarDir[k], s.maxRange, castTo, nullptr);
+            // Decided before noise: a noisy miss must not pass for an exact reading.
+            const bool hit = d < castTo;
             if (s.noise > 0)
                 d = std::clamp(d + s.noise * m_noise.gaussian(), s.minRange, s.maxRange);
             m_sonarValue[k] = std::max(d, s.minRange);
-            m_sonarLimit[k] = castTo >= s.maxRange ? kInf : castTo;
+            m_sonarLimit[k] = hit || castTo >= s.maxRange ? kInf : castTo;
         }
         const double v = m_sonarValue[k];
         // A finite limit asks "anything closer?": the first beam below it answers. +infinity
@@ -165,16 +169,17 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
 double SimRobot::laserBeam(size_t k, double limit)
 {
     const LaserSpec& l = m_spec.laser;
-    const bool exact = m_laserLimit[k] >= 0 && (m_laserValue[k] < m_laserLimit[k] || m_laserLimit[k] == kInf);
+    const bool exact = m_laserLimit[k] == kInf; // see sonarMin
     if (!exact && m_laserLimit[k] < limit) {
         const double reach = std::nextafter(limit + 4 * l.noise, kInf); // see sonarMin
         const double castTo = reach >= l.maxRange ? l.maxRange : reach;
         bool robot = false;
         double d = castBeam(m_laserBeams[k], m_laserDir[k], l.maxRange, castTo, &robot);
+        const bool hit = d < castTo;
         if (l.noise > 0)
             d = std::clamp(d + l.noise * m_noise.gaussian(), l.minRange, l.maxRange);
         m_laserValue[k] = std::max(d, l.minRange);
-        m_laserLimit[k] = castTo >= l.maxRange ? kInf : castTo;
+        m_laserLimit[k] = hit || castTo >= l.maxRange ? kInf : castTo;
         m_laserRobot[k] = robot ? 1 : 0;
     }
     return m_laserValue[k];
@@ -369,7 +374,7 @@ bool SimRobot::gripper(GripperQuery query)
         const GripperSpec& g = m_spec.gripper;
         if (!g.present)
             return false;
-        const double c = std::cos(m_heading), s = std::sin(m_heading);
+        const double c = m_cos, s = m_sin;
         for (int i = 0; i < m_world.objectCount(); ++i) {
             const ObjectState& o = m_world.object(i);
             if (o.heldBy >= 0)

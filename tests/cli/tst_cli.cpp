@@ -105,6 +105,20 @@ private Q_SLOTS:
         QCOMPARE(u.exitCode, 2);
         QVERIFY2(u.err.contains(QStringLiteral("unknown symbol 'VAR_AVOID_RIGHT_MOVE_SPED' (did you mean 'VAR_AVOID_RIGHT_MOVE_SPEED'?)")), qPrintable(u.err));
     }
+    void validateChecksAnExperimentLikeEvolve()
+    {
+        QTemporaryDir dir;
+        copyExample(dir.path(), "gripper");
+        const QString exp = dir.filePath(QStringLiteral("examples/gripper/gripper.exp"));
+        QFile f(exp);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray text = f.readAll();
+        f.close();
+        write(exp, text.replace("FITNESS             1000000 / (ACTUAL_RUNTIME * 1000)", "FITNESS             1000000 / (ACTUAL_RUNTME * 1000)"));
+        const Result r = bebal({QStringLiteral("validate"), exp});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(QStringLiteral("gripper.exp:21:32: unknown variable 'ACTUAL_RUNTME' (did you mean 'ACTUAL_RUNTIME'?)")), qPrintable(r.err));
+    }
     void usageErrorsExitWithTwo()
     {
         QCOMPARE(bebal({}).exitCode, 2);
@@ -159,6 +173,16 @@ private Q_SLOTS:
                                      QStringLiteral("--individual"), QStringLiteral("5")});
         QVERIFY2(replay.exitCode == 0, qPrintable(replay.out + replay.err));
         QVERIFY(replay.out.contains(QStringLiteral(": identical")));
+        // A changed experiment is refused, naming what changed.
+        QFile e(exp);
+        QVERIFY(e.open(QIODevice::ReadOnly));
+        QByteArray text = e.readAll();
+        e.close();
+        write(exp, text.replace("CREEP               0.05", "CREEP               0.07"));
+        const Result changed = bebal({QStringLiteral("replay"), log + QStringLiteral("run_0001"), QStringLiteral("--generation"), QStringLiteral("3"),
+                                      QStringLiteral("--individual"), QStringLiteral("5")});
+        QCOMPARE(changed.exitCode, 2);
+        QVERIFY2(changed.err.contains(QStringLiteral("differs from the run's experiment in CREEP")), qPrintable(changed.err));
     }
     void badExperimentWritesNothing()
     {
