@@ -1,6 +1,9 @@
 #include "core/evolve/checkpoint.h"
 
 #include "core/formats/experimentfile.h"
+
+#include <QCryptographicHash>
+#include <QFile>
 #include "core/formats/varfile.h"
 
 #include <QFile>
@@ -222,6 +225,16 @@ QMap<QString, QString> Checkpoint::fingerprint(const ExperimentFile& s, const Va
     for (const QString& name : vars.names()) {
         if (!s.genes.contains(name))
             f.insert(u"variable "_qs + name, number(*vars.value(name)));
+    }
+    // The files' contents, not just their names: an edited controller or world would score the
+    // rest of a resumed run differently. (Files the world includes are not covered.)
+    for (const auto& [key, path] : {std::pair{u"WORLD"_qs, s.world}, std::pair{u"PLAYER_CONFIG"_qs, s.playerConfig},
+                                    std::pair{u"BEHAVIOURS-FILE"_qs, s.behavioursFile}}) {
+        if (path.isEmpty())
+            continue;
+        QFile file(s.resolve(path));
+        const QByteArray bytes = file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+        f.insert(u"contents of "_qs + key, QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex()));
     }
     return f;
 }

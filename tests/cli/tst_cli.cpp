@@ -184,6 +184,24 @@ private Q_SLOTS:
         QCOMPARE(changed.exitCode, 2);
         QVERIFY2(changed.err.contains(QStringLiteral("differs from the run's experiment in CREEP")), qPrintable(changed.err));
     }
+    void resumeRefusesAnEditedController()
+    {
+        QTemporaryDir dir;
+        copyExample(dir.path(), "gripper");
+        const QString exp = dir.filePath(QStringLiteral("examples/gripper/gripper.exp"));
+        const Result first = bebal({QStringLiteral("evolve"), QStringLiteral("-e"), exp, QStringLiteral("--generations"), QStringLiteral("2")});
+        QVERIFY2(first.exitCode == 0, qPrintable(first.err + first.out));
+        const QString xml = dir.filePath(QStringLiteral("examples/gripper/gripper.xml"));
+        QFile f(xml);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray text = f.readAll();
+        f.close();
+        write(xml, text.replace("VAR_WANDER_SPEED", "VAR_AVOID_SPEED"));
+        const Result resumed = bebal({QStringLiteral("evolve"), QStringLiteral("--resume"), dir.filePath(QStringLiteral("examples/gripper/log/gripper/run_0001")),
+                                      QStringLiteral("--generations"), QStringLiteral("3")});
+        QCOMPARE(resumed.exitCode, 2);
+        QVERIFY2(resumed.err.contains(QStringLiteral("contents of BEHAVIOURS-FILE")), qPrintable(resumed.err));
+    }
     void badExperimentWritesNothing()
     {
         QTemporaryDir dir;
