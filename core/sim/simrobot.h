@@ -34,6 +34,9 @@ public:
 
     /// Every sonar reading, exact (for display and logs).
     [[nodiscard]] const std::vector<double>& sonarRanges();
+    /// The beams of a laser sector as an index range [first, last) of the angle-sorted scan: the
+    /// split the LASER_DIRECTION_* conditions use.
+    [[nodiscard]] std::pair<int, int> laserSector(LaserSector sector) const { return m_laserSectors[static_cast<size_t>(sector)]; }
     /// Every laser reading, exact.
     [[nodiscard]] const std::vector<double>& laserRanges();
 

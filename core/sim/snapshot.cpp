@@ -12,8 +12,6 @@ namespace bebal {
 
 namespace {
 
-constexpr double kSectorEdge = 30.0 * std::numbers::pi / 180.0;
-
 /// Casts one beam of `robot` exactly, without noise and without touching its caches.
 /// Returns the range (metres) and writes the end point.
 double castExact(const World& world, const SimRobot& robot, Vec2 localOrigin, double localAngle,
@@ -26,15 +24,6 @@ double castExact(const World& world, const SimRobot& robot, Vec2 localOrigin, do
     if (end)
         *end = origin + dir * d;
     return d;
-}
-
-int sectorOf(double angle)
-{
-    if (angle > kSectorEdge)
-        return static_cast<int>(LaserSector::Left);
-    if (angle < -kSectorEdge)
-        return static_cast<int>(LaserSector::Right);
-    return static_cast<int>(LaserSector::Front);
 }
 
 double laserAngle(const LaserSpec& l, int i)
@@ -99,7 +88,14 @@ void Snapshot::capture(World& world, bool rays, int selectedRobot)
         for (int k = 0; k < spec.laser.samples; ++k) {
             const double angle = laserAngle(spec.laser, k);
             const double d = castExact(world, r, spec.laser.origin, angle, spec.laser.minRange, spec.laser.maxRange, nullptr);
-            for (int sector : {sectorOf(angle), static_cast<int>(LaserSector::All)}) {
+            // The sector split is the robot's own, so the inspector shows what conditions test.
+            int sectorOfBeam = static_cast<int>(LaserSector::Front);
+            for (LaserSector candidate : {LaserSector::Front, LaserSector::Left, LaserSector::Right}) {
+                const auto [first, last] = r.laserSector(candidate);
+                if (k >= first && k < last)
+                    sectorOfBeam = static_cast<int>(candidate);
+            }
+            for (int sector : {sectorOfBeam, static_cast<int>(LaserSector::All)}) {
                 const auto at = static_cast<size_t>(sector);
                 if (d < s.laserMin[at]) {
                     s.laserMin[at] = d;
