@@ -3,6 +3,7 @@ project(BebalStudio VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Design and evolve behaviour-based robot controllers")
 
 option(BEBAL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(BEBAL_SANITIZE_THREAD "Build with ThreadSanitizer (see the tsan preset and tools/tsan.supp)" OFF)
 option(BEBAL_BUILD_TESTS "Build the tests (top level only)" ${PROJECT_IS_TOP_LEVEL})
 option(BEBAL_BUILD_STUDIO "Build the Qt Widgets studio" ON)
 
@@ -34,6 +35,10 @@ target_include_directories(bebal_settings INTERFACE ${PROJECT_SOURCE_DIR})
 if(BEBAL_SANITIZE)
   target_compile_options(bebal_settings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(bebal_settings INTERFACE -fsanitize=address,undefined)
+endif()
+if(BEBAL_SANITIZE_THREAD)
+  target_compile_options(bebal_settings INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(bebal_settings INTERFACE -fsanitize=thread)
 endif()
 
 add_subdirectory(core)

@@ -13,8 +13,12 @@ function(bebal_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endfunction()
 
-foreach(area formats control sim experiment evolve cli widgets)
+foreach(area formats control sim experiment evolve cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
+# The studio's tests only when the studio is built (not in the headless preset).
+if(TARGET bebal_widgets)
+  add_subdirectory(widgets)
+endif()
