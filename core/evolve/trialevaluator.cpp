@@ -6,33 +6,11 @@
 #include "core/experiment/trial.h"
 #include "core/formats/nearestname.h"
 
-#include <QFile>
+#include <algorithm>
 #include <cmath>
 
 namespace bebal {
 
-namespace {
-
-/// Column where the value of `key` starts on its line of the .exp (1-based), for expression errors.
-int valueColumn(const QString& expPath, int line, const QString& key)
-{
-    QFile f(expPath);
-    if (line <= 0 || !f.open(QIODevice::ReadOnly | QIODevice::Text))
-        return 1;
-    const QStringList lines = QString::fromUtf8(f.readAll()).split(u'\n');
-    if (line > lines.size())
-        return 1;
-    const QString& text = lines[line - 1];
-    qsizetype i = text.indexOf(key);
-    if (i < 0)
-        return 1;
-    i += key.size();
-    while (i < text.size() && text[i].isSpace())
-        ++i;
-    return static_cast<int>(i) + 1;
-}
-
-} // namespace
 
 std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry)
 {
@@ -85,8 +63,7 @@ std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPa
         const QString text = key == QStringLiteral("FITNESS") ? exp->fitness : exp->abort;
         if (text.isEmpty())
             continue;
-        const int line = exp->lineOf(key);
-        auto compiled = FitnessExpression::compile(text, names, expPath, line, valueColumn(expPath, line, key));
+        auto compiled = FitnessExpression::compile(text, names, expPath, exp->lineOf(key), exp->valueColumnOf(key));
         if (!compiled)
             errors << compiled.error();
     }
@@ -110,13 +87,15 @@ TrialEvaluator::create(const LoadedExperiment& experiment, FitnessFunction fitne
     if (!e->m_fitness) {
         if (exp.fitness.isEmpty())
             return std::unexpected(Diagnostics{makeError(exp.fileName(), 0, 0, QStringLiteral("no fitness: set FITNESS (e.g. 'FITNESS NR_OF_BLOCKS_DROPPED * 100')"))});
-        auto f = FitnessExpression::compile(exp.fitness, names, exp.fileName(), exp.lineOf(QStringLiteral("FITNESS")));
+        auto f = FitnessExpression::compile(exp.fitness, names, exp.fileName(), exp.lineOf(QStringLiteral("FITNESS")),
+                                            std::max(1, exp.valueColumnOf(QStringLiteral("FITNESS"))));
         if (!f)
             return std::unexpected(Diagnostics{f.error()});
         e->m_fitnessExpression = std::make_unique<FitnessExpression>(std::move(*f));
     }
     if (!e->m_abort && !exp.abort.isEmpty()) {
-        auto a = FitnessExpression::compile(exp.abort, names, exp.fileName(), exp.lineOf(QStringLiteral("ABORT")));
+        auto a = FitnessExpression::compile(exp.abort, names, exp.fileName(), exp.lineOf(QStringLiteral("ABORT")),
+                                            std::max(1, exp.valueColumnOf(QStringLiteral("ABORT"))));
         if (!a)
             return std::unexpected(Diagnostics{a.error()});
         e->m_abortExpression = std::make_unique<FitnessExpression>(std::move(*a));

@@ -740,6 +740,12 @@ int ExperimentFile::lineOf(const QString& key) const
     return line ? line->line : 0;
 }
 
+int ExperimentFile::valueColumnOf(const QString& key) const
+{
+    const Line* line = lineFor(key);
+    return line ? static_cast<int>(line->valueStart) + 1 : 0;
+}
+
 const ExperimentFile::Line* ExperimentFile::lineFor(const QString& key) const
 {
     const QString canonical = key == kRulesFile ? kBehavioursFile : key;

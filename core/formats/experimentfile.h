@@ -80,6 +80,9 @@ public:
     [[nodiscard]] bool isSet(const QString& key) const;
     /// 1-based line of a key in the file, 0 if not written.
     [[nodiscard]] int lineOf(const QString& key) const;
+    /// 1-based column where the value of a key starts on its line (for diagnostics inside the
+    /// value, e.g. a FITNESS expression), 0 if the key was not written.
+    [[nodiscard]] int valueColumnOf(const QString& key) const;
     [[nodiscard]] const QString& fileName() const { return m_fileName; }
     /// Notes and warnings from a successful parse, in line order: PLAYER-EXECUTABLE is ignored,
     /// PLAYER_CONFIG is ignored when WORLD is set. (A failed parse returns only its errors.)
