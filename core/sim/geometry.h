@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <vector>
@@ -112,5 +113,29 @@ struct Bounds {
         return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
     }
 };
+
+/// Convex hull (Andrew's monotone chain), counter-clockwise, duplicate and collinear points dropped.
+[[nodiscard]] inline std::vector<Vec2> convexHull(std::vector<Vec2> pts)
+{
+    std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    if (pts.size() < 3)
+        return pts;
+    std::vector<Vec2> hull(2 * pts.size());
+    std::size_t k = 0;
+    auto turn = [](Vec2 o, Vec2 a, Vec2 b) { return (a - o).cross(b - o); };
+    for (const Vec2& p : pts) {
+        while (k >= 2 && turn(hull[k - 2], hull[k - 1], p) <= 0)
+            --k;
+        hull[k++] = p;
+    }
+    for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+        while (k >= t && turn(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0)
+            --k;
+        hull[k++] = pts[i - 1];
+    }
+    hull.resize(k - 1);
+    return hull;
+}
 
 } // namespace bebal

@@ -265,28 +265,6 @@ private:
         }
     }
 
-    static Polygon convexHull(std::vector<Vec2> pts)
-    {
-        std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-        if (pts.size() < 3)
-            return Polygon{pts};
-        std::vector<Vec2> hull(2 * pts.size());
-        size_t k = 0;
-        auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
-        for (const Vec2& p : pts) {
-            while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0)
-                --k;
-            hull[k++] = p;
-        }
-        for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-            while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0)
-                --k;
-            hull[k++] = pts[i - 1];
-        }
-        hull.resize(k - 1);
-        return Polygon{hull};
-    }
-
     static double radiusOf(const Polygon& p)
     {
         double r = 0;
@@ -375,7 +353,7 @@ private:
             std::vector<Vec2> pts;
             for (const Polygon& poly : outline(e, sz))
                 pts.insert(pts.end(), poly.points.begin(), poly.points.end());
-            o.shape = convexHull(pts);
+            o.shape = Polygon{convexHull(pts)};
             o.radius = radiusOf(o.shape);
             o.colour = colour(e, 0x00FF00);
             o.movable = true;
@@ -541,7 +519,7 @@ private:
         std::vector<Vec2> pts;
         for (const Polygon& poly : outline(e, sz))
             pts.insert(pts.end(), poly.points.begin(), poly.points.end());
-        r.shape = convexHull(pts);
+        r.shape = Polygon{convexHull(pts)};
         r.radius = radiusOf(r.shape);
         r.colour = colour(e, 0xFF0000);
         // Stage 4 velocity_bounds [xmin xmax ymin ymax zmin zmax amin amax] (amax in deg/s).

@@ -33,30 +33,6 @@ constexpr double kWeld = 0.005;
 /// The smallest half extent of a body (m): anything thinner becomes a box this thick.
 constexpr double kMinHalf = 0.01;
 
-/// Convex hull (Andrew's monotone chain), counter-clockwise, collinear points dropped.
-std::vector<Vec2> convexHull(std::vector<Vec2> pts)
-{
-    std::sort(pts.begin(), pts.end(), [](Vec2 a, Vec2 b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-    if (pts.size() < 3)
-        return pts;
-    std::vector<Vec2> hull(2 * pts.size());
-    size_t k = 0;
-    auto turn = [](Vec2 o, Vec2 a, Vec2 b) { return (a - o).cross(b - o); };
-    for (const Vec2& p : pts) {
-        while (k >= 2 && turn(hull[k - 2], hull[k - 1], p) <= 0)
-            --k;
-        hull[k++] = p;
-    }
-    for (size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
-        while (k >= t && turn(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0)
-            --k;
-        hull[k++] = pts[i - 1];
-    }
-    hull.resize(k - 1);
-    return hull;
-}
-
 /// A body outline Box2D accepts and the sensors share: the convex hull of `poly`, with vertices
 /// closer than kWeld merged and at most b2_maxPolygonVertices (the vertex whose removal loses
 /// the least area goes first). Degenerate outlines (fewer than three distinct points, slivers,
