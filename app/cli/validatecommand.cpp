@@ -6,7 +6,11 @@
 #include "core/evolve/trialevaluator.h"
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/experimentfile.h"
+#include "core/formats/nearestname.h"
+#include "core/formats/playerconfig.h"
 #include "core/formats/varfile.h"
+#include "core/sim/scenebuilder.h"
+#include "core/sim/scenesummary.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -23,12 +27,17 @@ Checks each file and prints every problem as file:line:column: message.
   .xml  behaviours: resolved against the .var files given on the same command line,
         otherwise against the .var of the same name beside it
   .var  variables
-  .exp  experiment: also checks the behaviours and variables files it names and its genes
+  .exp  experiment: also checks the behaviours and variables files it names, its genes and
+        FITNESS/ABORT, exactly as bebal evolve loads them; every error is reported
+  .world  a Stage world (2.x to 4.x), with its includes and bitmaps: prints what it holds
+  .cfg  a Player config and the world it names: which robot each port drives, and the
+        devices the config provides
 exit codes: 0 all files valid (warnings allowed), 2 errors found or bad usage)";
 
 struct Result {
     Diagnostics diagnostics;
     QString summary;
+    QStringList details; ///< printed under the summary
 };
 
 std::optional<VarFile> loadVars(const QString& path, Diagnostics* sink)
@@ -72,6 +81,67 @@ Result checkExp(const QString& path, const std::shared_ptr<const Registry>& regi
     return r;
 }
 
+Result checkWorld(const QString& path)
+{
+    Result r;
+    Diagnostics warnings;
+    auto scene = SceneBuilder::load(path, &warnings);
+    r.diagnostics = warnings;
+    if (!scene) {
+        r.diagnostics << scene.error();
+        return r;
+    }
+    QStringList lines = describeScene(*scene, path);
+    r.summary = lines.takeFirst();
+    r.details = lines;
+    return r;
+}
+
+Result checkCfg(const QString& path)
+{
+    Result r;
+    auto cfg = PlayerConfig::load(path);
+    if (!cfg) {
+        r.diagnostics = cfg.error();
+        return r;
+    }
+    r.diagnostics = cfg->warnings();
+    Diagnostics warnings;
+    auto scene = SceneBuilder::load(cfg->worldFile(), &warnings);
+    r.diagnostics << warnings;
+    if (!scene) {
+        r.diagnostics << scene.error();
+        return r;
+    }
+    applyPlayerConfig(*scene, *cfg, r.diagnostics);
+    // Every model a driver names must be in the world (Player would stop with "no model").
+    QStringList known;
+    for (const RobotSpecScene& robot : scene->robots)
+        known << robot.name << robot.stageName;
+    for (const ObjectSpec& o : scene->objects)
+        known << o.name;
+    for (const BitmapSpec& b : scene->bitmaps)
+        known << b.model;
+    for (const ZoneSpec& z : scene->zones)
+        known << z.name;
+    QStringList robots;
+    for (const RobotSpecScene& robot : scene->robots)
+        robots << robot.name;
+    for (const PlayerConfig::Driver& d : cfg->drivers())
+        if (!d.model.isEmpty() && !known.contains(d.model))
+            r.diagnostics << makeError(d.file, d.line, d.column,
+                                       QStringLiteral("driver for model '%1': the world '%2' has no such model%3")
+                                           .arg(d.model, cfg->worldFileAsWritten(),
+                                                robots.isEmpty() ? QString() : didYouMean(d.model, known)));
+    QStringList lines = describeScene(*scene, cfg->worldFile());
+    r.summary = QStringLiteral("%1: world %2, %3 port(s) with a robot").arg(path, cfg->worldFileAsWritten()).arg(cfg->ports().size());
+    for (int port : cfg->ports())
+        for (const QString& model : cfg->positionModels(port))
+            r.details << QStringLiteral("  port %1 drives %2 (provides %3)").arg(port).arg(model, cfg->interfacesOf(model).join(QStringLiteral(", ")));
+    r.details << lines;
+    return r;
+}
+
 } // namespace
 
 int validateCommand(const QStringList& args)
@@ -105,7 +175,7 @@ int validateCommand(const QStringList& args)
         auto vars = loadVars(path, &d);
         all << d;
         if (vars) {
-            summaries << QStringLiteral("%1: %2 variable(s)").arg(path).arg(vars->names().size());
+            summaries << QStringLiteral("ok: %1: %2 variable(s)").arg(path).arg(vars->names().size());
             if (!sharedVars)
                 sharedVars = std::move(vars);
             else
@@ -135,18 +205,24 @@ int validateCommand(const QStringList& args)
             r.summary = x.summary;
         } else if (suffix == QStringLiteral("exp")) {
             r = checkExp(path, registry);
+        } else if (suffix == QStringLiteral("world") || suffix == QStringLiteral("inc")) {
+            r = checkWorld(path);
+        } else if (suffix == QStringLiteral("cfg")) {
+            r = checkCfg(path);
         } else {
-            r.diagnostics << makeError(path, 0, 0, QStringLiteral("unknown file type '.%1': expected .xml, .var or .exp").arg(suffix));
+            r.diagnostics << makeError(path, 0, 0, QStringLiteral("unknown file type '.%1': expected .xml, .var, .exp, .world or .cfg").arg(suffix));
         }
         all << r.diagnostics;
-        if (!hasErrors(r.diagnostics) && !r.summary.isEmpty())
-            summaries << r.summary;
+        if (!hasErrors(r.diagnostics) && !r.summary.isEmpty()) {
+            summaries << QStringLiteral("ok: ") + r.summary;
+            summaries << r.details;
+        }
     }
     printDiagnostics(all);
     if (hasErrors(all))
         return kExitBadInput;
     for (const QString& s : summaries)
-        out(QStringLiteral("ok: ") + s);
+        out(s);
     return kExitOk;
 }
 

@@ -64,45 +64,9 @@ std::expected<LoadedExperiment, Diagnostics> experimentFromDocuments(const Proje
     setup->maxSimTime = experiment.maxSimTime ? *experiment.maxSimTime : scene->quitTime;
 
     // Robots as loadRun() matches them: by name, or by port through the .cfg.
-    std::optional<PlayerConfig> cfg;
-    if (!project.files.playerConfig.isEmpty()) {
-        auto loaded = PlayerConfig::load(project.files.playerConfig);
-        if (!loaded)
-            return std::unexpected(loaded.error());
-        cfg = std::move(*loaded);
-    }
-    QStringList sceneRobots;
-    for (const RobotSpecScene& r : scene->robots)
-        sceneRobots << r.name;
-    std::vector<bool> controlled(static_cast<size_t>(scene->robots.size()), false);
-    for (const RobotDecl& r : e.run.document.robots) {
-        QString model = r.name;
-        if (cfg) {
-            bool ok = false;
-            const int port = r.port.toInt(&ok);
-            if (const QString byPort = ok ? cfg->modelForPort(port) : QString(); !byPort.isEmpty())
-                model = byPort;
-        }
-        const int index = scene->robotIndex(model);
-        if (index < 0) {
-            errors << makeError(e.run.document.fileName(), r.pos.line, r.pos.column,
-                                QStringLiteral("robot '%1' is not in the world '%2'%3")
-                                    .arg(model, project.files.world,
-                                         sceneRobots.isEmpty() ? QStringLiteral(" (it has no robots)") : didYouMean(model, sceneRobots)));
-            continue;
-        }
-        if (controlled[static_cast<size_t>(index)]) {
-            errors << makeError(e.run.document.fileName(), r.pos.line, r.pos.column, QStringLiteral("robot '%1' is controlled twice").arg(model));
-            continue;
-        }
-        controlled[static_cast<size_t>(index)] = true;
-        setup->robotOfController.push_back(index);
-    }
-    for (int i = 0; i < scene->robots.size(); ++i)
-        if (!controlled[static_cast<size_t>(i)])
-            e.run.warnings << makeWarning(scene->robots[i].file, scene->robots[i].line, 0,
-                                          QStringLiteral("robot '%1' is not listed in '%2': it stays uncontrolled")
-                                              .arg(scene->robots[i].name, e.run.document.fileName()));
+    RunBinding binding = project.run.binding;
+    binding.scene = scene;
+    bindRobots(e.run.document, binding, *setup, errors, e.run.warnings);
     for (const QString& zone : setup->program->zoneNames)
         setup->zoneMap.push_back(scene->zoneIndex(zone));
 

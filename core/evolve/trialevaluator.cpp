@@ -5,14 +5,17 @@
 #include "core/experiment/fitnessexpression.h"
 #include "core/experiment/trial.h"
 #include "core/formats/nearestname.h"
+#include "core/formats/varfile.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace bebal {
 
 
-std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry)
+std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry,
+                                                            ExperimentLoadOptions options)
 {
     auto exp = ExperimentFile::load(expPath);
     if (!exp)
@@ -21,8 +24,8 @@ std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPa
     e.settings = *exp;
     e.notices = exp->notices();
     Diagnostics errors;
-    auto missing = [&](const QString& what) {
-        errors << makeError(expPath, 0, 0, QStringLiteral("%1 is not set").arg(what));
+    auto missing = [&](const QString& key, const QString& what) {
+        errors << makeError(expPath, 0, 0, QStringLiteral("%1 is not set: %2").arg(key, what));
     };
     RunFiles files;
     if (!exp->world.isEmpty())
@@ -30,35 +33,63 @@ std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPa
     else if (!exp->playerConfig.isEmpty())
         files.playerConfig = exp->resolve(exp->playerConfig);
     else
-        errors << makeError(expPath, 0, 0, QStringLiteral("neither WORLD nor PLAYER_CONFIG is set: the experiment has nothing to simulate"));
+        errors << makeError(expPath, 0, 0, QStringLiteral("neither WORLD nor PLAYER_CONFIG is set: the experiment has nothing to simulate "
+                                                          "(add e.g. WORLD arena.world)"));
     if (exp->behavioursFile.isEmpty())
-        missing(QStringLiteral("BEHAVIOURS-FILE (or RULES-FILE)"));
+        missing(QStringLiteral("BEHAVIOURS-FILE (or RULES-FILE)"), QStringLiteral("name the controller's .xml"));
     if (exp->varFile.isEmpty())
-        missing(QStringLiteral("VAR-FILE"));
+        missing(QStringLiteral("VAR-FILE"), QStringLiteral("name the .var that holds the genes"));
     if (exp->genes.isEmpty())
-        missing(QStringLiteral("GENES"));
-    if (!errors.isEmpty())
-        return std::unexpected(errors);
-    files.behaviours = exp->resolve(exp->behavioursFile);
-    files.variables = exp->resolve(exp->varFile);
-    auto run = loadRun(files, registry);
-    if (!run)
-        return std::unexpected(run.error());
-    e.run = std::move(*run);
-    e.notices << e.run.warnings;
-    errors << exp->checkGenes(e.run.variables);
-    for (const QString& gene : exp->genes)
-        e.geneVariables.push_back(e.run.setup->program->variableIndex(gene));
-    TrialSetup& setup = *e.run.setup;
-    if (exp->simIntervalSim)
-        setup.interval = *exp->simIntervalSim / 1000.0;
-    if (exp->maxSimTime)
-        setup.maxSimTime = *exp->maxSimTime;
-    if (!(setup.maxSimTime > 0))
-        errors << makeError(expPath, 0, 0, QStringLiteral("no time limit: set MAX_SIM_TIME (seconds) or the world's quit_time"));
+        missing(QStringLiteral("GENES"), QStringLiteral("list the variables to evolve, separated by ':'"));
+    if (exp->fitness.isEmpty() && !options.fitnessInCode)
+        errors << makeError(expPath, 0, 0,
+                            QStringLiteral("no fitness: add a FITNESS line, e.g. 'FITNESS NR_OF_BLOCKS_DROPPED * 100' (the thesis set its "
+                                           "fitness in C++; a program can still pass a FitnessFunction to TrialEvaluator::create)"));
+    if (!exp->behavioursFile.isEmpty())
+        files.behaviours = exp->resolve(exp->behavioursFile);
+    if (!exp->varFile.isEmpty())
+        files.variables = exp->resolve(exp->varFile);
+
+    // The variables the genes and expressions may name: the run's, or the .var alone when the
+    // run cannot be loaded (so that its errors and the genes' are reported together).
+    QStringList variableNames;
+    std::optional<VarFile> variables;
+    const bool runnable = !files.behaviours.isEmpty() && !(files.world.isEmpty() && files.playerConfig.isEmpty());
+    if (runnable) {
+        auto run = loadRun(files, registry);
+        if (run) {
+            e.run = std::move(*run);
+            e.notices << e.run.warnings;
+            variables = e.run.variables;
+            variableNames = e.run.setup->program->variableNames;
+        } else {
+            errors << run.error();
+        }
+    }
+    if (!variables && !files.variables.isEmpty()) {
+        if (auto vars = VarFile::load(files.variables)) {
+            variables = *vars;
+            variableNames = vars->names();
+        } else if (!runnable) {
+            errors << vars.error(); // loadRun() reports them otherwise
+        }
+    }
+    if (variables)
+        errors << exp->checkGenes(*variables);
+    if (e.run.setup) {
+        for (const QString& gene : exp->genes)
+            e.geneVariables.push_back(e.run.setup->program->variableIndex(gene));
+        TrialSetup& setup = *e.run.setup;
+        if (exp->simIntervalSim)
+            setup.interval = *exp->simIntervalSim / 1000.0;
+        if (exp->maxSimTime)
+            setup.maxSimTime = *exp->maxSimTime;
+        if (!(setup.maxSimTime > 0))
+            errors << makeError(expPath, 0, 0, QStringLiteral("no time limit: set MAX_SIM_TIME (seconds) or the world's quit_time"));
+    }
     // Compile the expressions once here so their errors are reported at load time.
     QStringList names = FitnessExpression::metricNames();
-    names << setup.program->variableNames;
+    names << variableNames;
     for (const QString& key : {QStringLiteral("FITNESS"), QStringLiteral("ABORT")}) {
         const QString text = key == QStringLiteral("FITNESS") ? exp->fitness : exp->abort;
         if (text.isEmpty())

@@ -28,9 +28,17 @@ struct LoadedExperiment {
     Diagnostics notices;            ///< warnings and notes for the user
 };
 
-/// Loads every file an experiment names and checks them together. File errors come with
-/// file:line:column; nothing half-loaded is returned.
-[[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry);
+/// What the caller brings that the `.exp` then need not say.
+struct ExperimentLoadOptions {
+    bool fitnessInCode = false; ///< a C++ FitnessFunction will be given to TrialEvaluator::create
+};
+
+/// Loads every file an experiment names and checks them together, reporting every error it can
+/// find (a missing key does not hide the errors of the files the others name). File errors come
+/// with file:line:column; nothing half-loaded is returned. `bebal validate` and `bebal evolve`
+/// both call this, so they accept and refuse the same experiments.
+[[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry,
+                                                                        ExperimentLoadOptions options = {});
 
 /// Evaluates a genome by running one trial of the experiment (Evaluator for the GA).
 class TrialEvaluator : public Evaluator {

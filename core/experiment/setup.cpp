@@ -6,6 +6,8 @@
 #include "core/formats/nearestname.h"
 #include "core/sim/scenebuilder.h"
 
+#include <algorithm>
+
 namespace bebal {
 
 std::expected<LoadedRun, Diagnostics> loadRun(const RunFiles& files, std::shared_ptr<const Registry> registry)
@@ -27,6 +29,8 @@ std::expected<LoadedRun, Diagnostics> loadRun(const RunFiles& files, std::shared
     auto scene = SceneBuilder::load(worldPath, &run.warnings);
     if (!scene)
         errors << scene.error();
+    else if (run.binding.playerConfig)
+        applyPlayerConfig(*scene, *run.binding.playerConfig, run.warnings);
     if (!files.variables.isEmpty()) {
         auto vars = VarFile::load(files.variables);
         if (!vars)
@@ -50,6 +54,97 @@ std::expected<LoadedRun, Diagnostics> loadRun(const RunFiles& files, std::shared
     return run;
 }
 
+namespace {
+
+/// " (its robots: a, b, c; did you mean 'a'?)", at most kShown names.
+QString robotsHint(const QString& name, const QStringList& robots)
+{
+    constexpr qsizetype kShown = 12;
+    if (robots.isEmpty())
+        return QStringLiteral(" (it has no robots: add a position model, e.g. pioneer2dx ( name \"%1\" ))").arg(name);
+    QStringList shown = robots.mid(0, kShown);
+    QString list = shown.join(QStringLiteral(", "));
+    if (robots.size() > kShown)
+        list += QStringLiteral(" and %1 more").arg(robots.size() - kShown);
+    const QString nearest = nearestName(name, robots);
+    return QStringLiteral(" (its robots: %1%2)").arg(list, nearest.isEmpty() ? QString() : QStringLiteral("; did you mean '%1'?").arg(nearest));
+}
+
+} // namespace
+
+void bindRobots(const BehaviourDocument& document, const RunBinding& binding, TrialSetup& setup, Diagnostics& errors,
+                Diagnostics& warnings)
+{
+    const Scene& scene = *binding.scene;
+    QStringList sceneRobots;
+    for (const RobotSpecScene& r : scene.robots)
+        sceneRobots << r.name;
+    std::vector<bool> controlled(static_cast<size_t>(scene.robots.size()), false);
+    const PlayerConfig* cfg = binding.playerConfig ? &*binding.playerConfig : nullptr;
+    for (const RobotDecl& r : document.robots) {
+        QString model = r.name;
+        bool ok = false;
+        const int port = r.port.trimmed().toInt(&ok);
+        if (cfg && ok) {
+            const QStringList onPort = cfg->positionModels(port);
+            if (onPort.contains(r.name))
+                model = r.name;
+            else if (!onPort.isEmpty())
+                model = onPort.first();
+            else if (scene.robotIndex(r.name) < 0) {
+                QStringList ports;
+                for (int p : cfg->ports())
+                    ports << QStringLiteral("%1 (%2)").arg(p).arg(cfg->positionModels(p).join(QStringLiteral(", ")));
+                errors << makeError(document.fileName(), r.pos.line, r.pos.column,
+                                    QStringLiteral("robot '%1': no driver in '%2' provides position2d on port %3, and the world '%4' "
+                                                   "has no robot of that name%5")
+                                        .arg(r.name, cfg->fileName()).arg(port).arg(binding.worldPath,
+                                             ports.isEmpty() ? QStringLiteral(" (the .cfg provides no position2d at all)")
+                                                             : QStringLiteral(" (position2d ports: %1)").arg(ports.join(QStringLiteral("; ")))));
+                continue;
+            }
+        }
+        const int index = scene.robotIndex(model);
+        if (index < 0) {
+            const QString via = model == r.name ? QString() : QStringLiteral(" (the model of port %1 in '%2')").arg(port).arg(cfg->fileName());
+            errors << makeError(document.fileName(), r.pos.line, r.pos.column,
+                                QStringLiteral("robot '%1'%2 is not in the world '%3'%4").arg(model, via, binding.worldPath, robotsHint(model, sceneRobots)));
+            continue;
+        }
+        if (controlled[static_cast<size_t>(index)]) {
+            errors << makeError(document.fileName(), r.pos.line, r.pos.column, QStringLiteral("robot '%1' is controlled twice").arg(model));
+            continue;
+        }
+        controlled[static_cast<size_t>(index)] = true;
+        setup.robotOfController.push_back(index);
+    }
+    for (int i = 0; i < scene.robots.size(); ++i)
+        if (!controlled[static_cast<size_t>(i)])
+            warnings << makeWarning(scene.robots[i].file, scene.robots[i].line, 0,
+                                    QStringLiteral("robot '%1' is not listed in '%2': it stays uncontrolled").arg(scene.robots[i].name, document.fileName()));
+}
+
+void applyPlayerConfig(Scene& scene, const PlayerConfig& config, Diagnostics& warnings)
+{
+    for (RobotSpecScene& r : scene.robots) {
+        const QStringList provided = config.interfacesOf(r.name);
+        if (provided.isEmpty())
+            continue;
+        auto limit = [&](bool& present, const QString& device, const QStringList& interfaces) {
+            if (!present || std::any_of(interfaces.begin(), interfaces.end(), [&](const QString& i) { return provided.contains(i); }))
+                return;
+            present = false;
+            warnings << makeWarning(r.file, r.line, 0,
+                                    QStringLiteral("robot '%1' has a %2 in the world, but '%3' provides no %4 for it: the %2 is off, as under Player")
+                                        .arg(r.name, device, config.fileName(), interfaces.join(QStringLiteral(" or "))));
+        };
+        limit(r.sonar.present, QStringLiteral("sonar"), {QStringLiteral("sonar"), QStringLiteral("ranger")});
+        limit(r.laser.present, QStringLiteral("laser"), {QStringLiteral("laser"), QStringLiteral("ranger")});
+        limit(r.camera.present, QStringLiteral("camera"), {QStringLiteral("blobfinder")});
+        limit(r.gripper.present, QStringLiteral("gripper"), {QStringLiteral("gripper")});
+    }
+}
+
 std::expected<std::shared_ptr<TrialSetup>, Diagnostics>
 compileSetup(const BehaviourDocument& document, const VarFile* variables, const RunBinding& binding,
              std::shared_ptr<const Registry> registry, Diagnostics* warnings)
@@ -71,38 +166,7 @@ compileSetup(const BehaviourDocument& document, const VarFile* variables, const 
     setup->program = *program;
     setup->interval = scene.intervalSim;
     setup->maxSimTime = scene.quitTime;
-    QStringList sceneRobots;
-    for (const RobotSpecScene& r : scene.robots)
-        sceneRobots << r.name;
-    std::vector<bool> controlled(static_cast<size_t>(scene.robots.size()), false);
-    for (const RobotDecl& r : document.robots) {
-        QString model = r.name;
-        if (binding.playerConfig) {
-            bool ok = false;
-            const int port = r.port.toInt(&ok);
-            const QString byPort = ok ? binding.playerConfig->modelForPort(port) : QString();
-            if (!byPort.isEmpty())
-                model = byPort;
-        }
-        const int index = scene.robotIndex(model);
-        if (index < 0) {
-            errors << makeError(document.fileName(), r.pos.line, r.pos.column,
-                                QStringLiteral("robot '%1' is not in the world '%2'%3")
-                                    .arg(model, binding.worldPath, sceneRobots.isEmpty() ? QStringLiteral(" (it has no robots)") : didYouMean(model, sceneRobots)));
-            continue;
-        }
-        if (controlled[static_cast<size_t>(index)]) {
-            errors << makeError(document.fileName(), r.pos.line, r.pos.column,
-                                QStringLiteral("robot '%1' is controlled twice").arg(model));
-            continue;
-        }
-        controlled[static_cast<size_t>(index)] = true;
-        setup->robotOfController.push_back(index);
-    }
-    for (int i = 0; i < scene.robots.size(); ++i)
-        if (!controlled[static_cast<size_t>(i)])
-            found << makeWarning(scene.robots[i].file, scene.robots[i].line, 0,
-                                 QStringLiteral("robot '%1' is not listed in '%2': it stays uncontrolled").arg(scene.robots[i].name, document.fileName()));
+    bindRobots(document, binding, *setup, errors, found);
     for (const QString& zone : setup->program->zoneNames)
         setup->zoneMap.push_back(scene.zoneIndex(zone));
     if (!errors.isEmpty())

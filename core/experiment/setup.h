@@ -50,6 +50,22 @@ struct LoadedRun {
 /// constants only). The setup shares `binding.scene`; its interval and time limit are the
 /// world's (callers that take them from an .exp set them again). Warnings are appended to
 /// `warnings` if given. Nothing is returned unless everything compiles.
+/// Matches every `<Robot>` of `document` to a robot of `binding.scene` and fills
+/// `setup.robotOfController`: through the Player config when there is one (the model whose
+/// `position2d` is on the Robot's port; of several on one port, the one named like the Robot,
+/// else the lowest index), else by name. Errors (a robot the world lacks, listing the robots it
+/// has, with "did you mean"; a robot controlled twice) go to `errors`; world robots left
+/// uncontrolled are warnings in `warnings`.
+void bindRobots(const BehaviourDocument& document, const RunBinding& binding, TrialSetup& setup, Diagnostics& errors,
+                Diagnostics& warnings);
+
+/// Limits each robot's devices to what a Player config provides for its model, as under Player:
+/// a robot whose model some driver names keeps its sonar only with a `sonar` or `ranger`
+/// interface, its laser only with `laser` or `ranger`, its camera only with `blobfinder`, its
+/// gripper only with `gripper`. Robots no driver names keep their devices. Each device turned
+/// off is a warning at the robot, naming the .cfg.
+void applyPlayerConfig(Scene& scene, const PlayerConfig& config, Diagnostics& warnings);
+
 [[nodiscard]] std::expected<std::shared_ptr<TrialSetup>, Diagnostics>
 compileSetup(const BehaviourDocument& document, const VarFile* variables, const RunBinding& binding,
              std::shared_ptr<const Registry> registry, Diagnostics* warnings = nullptr);

@@ -244,7 +244,7 @@ std::expected<PlayerConfig, Diagnostics> PlayerConfig::parse(const QString& text
         int line = 0;
     };
     QHash<QString, int> addressLines;       // "host:port:interface:index" → line of first provides
-    QHash<int, Provided> portModels;        // port → first model providing on it
+    QHash<int, Provided> portModels;        // port → first model with a position2d on it
     const QStringList singleOptions{u"name"_qs, u"plugin"_qs, u"model"_qs, u"worldfile"_qs};
 
     for (const Section& s : parser.sections) {
@@ -322,14 +322,14 @@ std::expected<PlayerConfig, Diagnostics> PlayerConfig::parse(const QString& text
                 continue;
             }
             addressLines.insert(key, i.line);
-            if (d.model.isEmpty())
+            if (d.model.isEmpty() || i.interface != u"position2d"_qs)
                 continue;
             if (const auto it = portModels.constFind(i.port); it == portModels.cend())
                 portModels.insert(i.port, Provided{d.model, i.line});
             else if (it->model != d.model)
                 diagnostics.append(makeWarning(fileName, i.line, i.column,
-                                               QStringLiteral("port %1 is provided for models '%2' (line %3) and '%4'; "
-                                                              "Robot@%1 uses '%2'")
+                                               QStringLiteral("port %1 has a position2d for models '%2' (line %3) and '%4'; "
+                                                              "a <Robot port=\"%1\"> drives the one it is named after, else the lowest position2d index")
                                                    .arg(i.port).arg(it->model).arg(it->line).arg(d.model)));
         }
         config.m_drivers.append(std::move(d));
@@ -388,15 +388,26 @@ std::expected<PlayerConfig, Diagnostics> PlayerConfig::load(const QString& path)
 
 QString PlayerConfig::modelForPort(int port) const
 {
+    const QStringList models = positionModels(port);
+    return models.isEmpty() ? QString() : models.first();
+}
+
+QStringList PlayerConfig::positionModels(int port) const
+{
+    QList<std::pair<int, QString>> found; // (index, model), in file order
     for (const Driver& d : m_drivers) {
         if (d.model.isEmpty())
             continue;
-        for (const Interface& i : d.provides) {
-            if (i.port == port)
-                return d.model;
-        }
+        for (const Interface& i : d.provides)
+            if (i.port == port && i.interface == u"position2d"_qs)
+                found.append({i.index, d.model});
     }
-    return {};
+    std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    QStringList out;
+    for (const auto& f : found)
+        if (!out.contains(f.second))
+            out.append(f.second);
+    return out;
 }
 
 QList<int> PlayerConfig::ports() const
@@ -406,11 +417,24 @@ QList<int> PlayerConfig::ports() const
         if (d.model.isEmpty())
             continue;
         for (const Interface& i : d.provides) {
-            if (!out.contains(i.port))
+            if (i.interface == u"position2d"_qs && !out.contains(i.port))
                 out.append(i.port);
         }
     }
     std::sort(out.begin(), out.end());
+    return out;
+}
+
+QStringList PlayerConfig::interfacesOf(const QString& model) const
+{
+    QStringList out;
+    for (const Driver& d : m_drivers) {
+        if (d.model != model)
+            continue;
+        for (const Interface& i : d.provides)
+            if (!out.contains(i.interface))
+                out.append(i.interface);
+    }
     return out;
 }
 

@@ -64,12 +64,19 @@ public:
     [[nodiscard]] const QString& worldFileAsWritten() const { return m_worldFileAsWritten; }
     /// Every driver section, in file order.
     [[nodiscard]] const QList<Driver>& drivers() const { return m_drivers; }
-    /// The model of the first driver that has a `model` and provides an interface on `port`;
-    /// empty if none.
+    /// The model of the driver that provides `position2d` on `port` (the one with the lowest
+    /// index if several do); empty if none. As under Player, a `<Robot port="…">` drives the
+    /// position2d device on its port: `simulation` and `map` drivers never own a robot.
     [[nodiscard]] QString modelForPort(int port) const;
-    /// The ports that map to a model, ascending, each once.
+    /// Every model with a `position2d` on `port`, by ascending interface index.
+    [[nodiscard]] QStringList positionModels(int port) const;
+    /// The ports on which some model provides `position2d`, ascending, each once.
     [[nodiscard]] QList<int> ports() const;
-    /// Warnings: unknown sections, duplicate options, a port shared by two models.
+    /// The interfaces (`position2d`, `sonar`, `ranger`, `laser`, `blobfinder` …) that the drivers
+    /// naming `model` provide, each once, in file order; empty if no driver names it.
+    [[nodiscard]] QStringList interfacesOf(const QString& model) const;
+    /// Warnings: unknown sections, duplicate options, a port whose position2d is provided for
+    /// two models.
     [[nodiscard]] const Diagnostics& warnings() const { return m_warnings; }
     /// The config's file name, as given.
     [[nodiscard]] const QString& fileName() const { return m_fileName; }

@@ -8,6 +8,7 @@ add_library(bebal_sim STATIC
   colours.h colours.cpp
   scene.h
   scenebuilder.h scenebuilder.cpp
+  scenesummary.h scenesummary.cpp
   bodygrid.h bodygrid.cpp
   simrobot.h simrobot.cpp
   world.h world.cpp

@@ -172,6 +172,8 @@ std::expected<MapGeometry, QString> MapBuilder::build(const QString& imagePath, 
     const double epsilon = 2 * std::max(0.0, std::isfinite(simplifyTolerance) ? simplifyTolerance : 0.0);
 
     MapGeometry map;
+    map.pixelWidth = image.cols;
+    map.pixelHeight = image.rows;
     for (std::size_t k = 0; k < contours.size(); ++k) {
         Contour loop = dropStraightRuns(restoreCorners(contours[k], lattice));
         if (epsilon > 0 && loop.size() > 4) {

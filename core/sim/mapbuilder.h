@@ -18,6 +18,8 @@ struct MapGeometry {
     std::vector<Polygon> obstacles;
     /// Every edge of every loop, for the RayCaster.
     std::vector<Segment> edges;
+    int pixelWidth = 0;  ///< the image's size in pixels
+    int pixelHeight = 0;
 };
 
 /// Turns a map bitmap into polygons with OpenCV: threshold → obstacle mask → contours traced

@@ -18,6 +18,7 @@ struct Beam {
 /// Ranges and noise of a ring of sonar transducers (one ray each).
 struct SonarSpec {
     bool present = false;
+    QString model; ///< the Stage name of the world-file model that provides it (e.g. "r0.ranger:1")
     std::vector<Beam> beams;
     std::vector<int> groups; ///< per beam: the SonarGroup it belongs to (All is implicit)
     double minRange = 0;
@@ -28,6 +29,7 @@ struct SonarSpec {
 /// A scanning laser: `samples` beams spread evenly over `fov`, centred on `heading`.
 struct LaserSpec {
     bool present = false;
+    QString model; ///< the Stage name of the world-file model that provides it (e.g. "r0.ranger:1")
     Vec2 origin;
     double heading = 0;
     double fov = 3.14159265358979323846; ///< radians
@@ -40,6 +42,7 @@ struct LaserSpec {
 /// A colour camera (blobfinder).
 struct CameraSpec {
     bool present = false;
+    QString model; ///< the Stage name of the world-file model that provides it (e.g. "r0.ranger:1")
     Vec2 origin;
     double heading = 0;
     double fov = 60.0 * 3.14159265358979323846 / 180.0; ///< radians
@@ -53,6 +56,7 @@ struct CameraSpec {
 /// A two-paddle gripper at the front of the robot.
 struct GripperSpec {
     bool present = false;
+    QString model; ///< the Stage name of the world-file model that provides it (e.g. "r0.ranger:1")
     Vec2 origin;            ///< the paddles' centre, robot frame
     double reach = 0.25;    ///< metres in front of `origin` that lie between the paddles
     double width = 0.3;     ///< metres between the paddles
@@ -61,7 +65,8 @@ struct GripperSpec {
 
 /// A robot (`position` model) as the world file describes it.
 struct RobotSpecScene {
-    QString name;
+    QString name;                       ///< the `name` property, else the name Stage gives it (`position:0`)
+    QString stageName;                  ///< the name Stage generates (`position:0`); also found by Scene::robotIndex
     Vec2 position;
     double heading = 0;                 ///< radians
     Polygon shape;                      ///< robot frame, metres, counter-clockwise
@@ -100,6 +105,16 @@ struct ZoneSpec {
     std::uint32_t colour = 0xFFFF00;
 };
 
+/// A `map`/`floorplan` bitmap as the world uses it.
+struct BitmapSpec {
+    QString model;       ///< the model's name (or the name Stage gives it)
+    QString path;        ///< the image file, resolved
+    Vec2 size;           ///< metres the image is scaled to
+    int pixelWidth = 0;
+    int pixelHeight = 0;
+    int edges = 0;       ///< wall edges traced from it
+};
+
 /// The initial view of the studio (`window` block).
 struct ViewSpec {
     Vec2 size{700, 700}; ///< pixels
@@ -120,10 +135,16 @@ struct Scene {
     QList<RobotSpecScene> robots;
     QList<ObjectSpec> objects;
     QList<ZoneSpec> zones;
+    QList<BitmapSpec> bitmaps;
     ViewSpec view;
     std::uint64_t noiseSeed = 0;
+    /// The Stage generation (2, 3 or 4) whose syntax the world is written in: 3-value poses mean
+    /// Stage 2; `laser` models or `scount` sonar rings without `sensor` blocks, Stage 3; else 4.
+    /// Unnamed models get the names that version of Stage gives them.
+    int stageVersion = 4;
 
-    /// Index of the robot called `name`, -1 if absent.
+    /// Index of the robot called `name` (its `name`, or else the name Stage generates for it,
+    /// as Stage 3/4 register both), -1 if absent.
     [[nodiscard]] int robotIndex(const QString& name) const;
     /// Index of the zone whose upper-case name is `upper`, -1 if absent.
     [[nodiscard]] int zoneIndex(const QString& upper) const;

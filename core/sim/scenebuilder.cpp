@@ -8,9 +8,11 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QHash>
 #include <QSet>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 namespace bebal {
@@ -19,34 +21,46 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-/// Properties Stage models accept that only affect Stage's own GUI or bookkeeping.
-const QSet<QString>& cosmeticProperties()
+/// Properties the simulator reads somewhere (a model, device, map, zone or the world).
+const QSet<QString>& simulatedProperties()
 {
     static const QSet<QString> names{
-        QStringLiteral("gui_nose"), QStringLiteral("gui_grid"), QStringLiteral("gui_outline"), QStringLiteral("gui_move"),
-        QStringLiteral("gui_boundary"), QStringLiteral("gui_movemask"), QStringLiteral("gui_disable"), QStringLiteral("gui_interval"),
-        QStringLiteral("fiducial_return"), QStringLiteral("fiducial_key"), QStringLiteral("ranger_return"), QStringLiteral("laser_return"),
-        QStringLiteral("blob_return"), QStringLiteral("obstacle_return"), QStringLiteral("gripper_return"), QStringLiteral("visibility_mask"),
-        QStringLiteral("map_resolution"), QStringLiteral("mass"), QStringLiteral("watts"), QStringLiteral("stack_children"),
-        QStringLiteral("boundary"), QStringLiteral("origin"), QStringLiteral("name"), QStringLiteral("color"), QStringLiteral("color_rgba"),
-        QStringLiteral("pose"), QStringLiteral("size"), QStringLiteral("bitmap"), QStringLiteral("noise"), QStringLiteral("ctrl"),
-        QStringLiteral("say"), QStringLiteral("alwayson"), QStringLiteral("update_interval"), QStringLiteral("interval"),
-        QStringLiteral("drive"), QStringLiteral("localization"), QStringLiteral("localization_origin"), QStringLiteral("odom_error"),
-        QStringLiteral("velocity_bounds"), QStringLiteral("acceleration_bounds"), QStringLiteral("max_speed"), QStringLiteral("max_turn"),
-        QStringLiteral("velocity"), QStringLiteral("ranger_bounds"), QStringLiteral("blob_threshold"), QStringLiteral("obstacle_threshold"),
-        QStringLiteral("range"), QStringLiteral("range_max"), QStringLiteral("range_min"), QStringLiteral("fov"), QStringLiteral("samples"),
-        QStringLiteral("resolution"), QStringLiteral("colors_count"), QStringLiteral("colors"), QStringLiteral("image"),
-        QStringLiteral("paddle_size"), QStringLiteral("paddle_state"), QStringLiteral("autoclose"), QStringLiteral("points"),
-        QStringLiteral("z"), QStringLiteral("scount"), QStringLiteral("sview"), QStringLiteral("ssize"), QStringLiteral("view"),
-        QStringLiteral("laser_sample_skip"), QStringLiteral("ranger_sample_skip"), QStringLiteral("pantilt"),
-        QStringLiteral("width"), QStringLiteral("height"), QStringLiteral("center"), QStringLiteral("scale"), QStringLiteral("show_data"),
-        QStringLiteral("show_flags"), QStringLiteral("show_blocks"), QStringLiteral("show_clock"), QStringLiteral("show_follow"),
-        QStringLiteral("show_footprints"), QStringLiteral("show_grid"), QStringLiteral("show_status"), QStringLiteral("show_trailarrows"),
-        QStringLiteral("show_trailrise"), QStringLiteral("show_trailfast"), QStringLiteral("show_occupancy"), QStringLiteral("show_tree"),
-        QStringLiteral("pcam_on"), QStringLiteral("screenshots"), QStringLiteral("rotate"), QStringLiteral("ranger"), QStringLiteral("color_range"),
-        QStringLiteral("polygons"), QStringLiteral("polygon"), QStringLiteral("spose"),
+        QStringLiteral("name"), QStringLiteral("color"), QStringLiteral("color_rgba"), QStringLiteral("pose"), QStringLiteral("size"),
+        QStringLiteral("bitmap"), QStringLiteral("noise"), QStringLiteral("origin"), QStringLiteral("boundary"),
+        QStringLiteral("obstacle_return"), QStringLiteral("gripper_return"), QStringLiteral("blob_return"), QStringLiteral("points"),
+        QStringLiteral("point"), QStringLiteral("polygons"), QStringLiteral("polygon"), QStringLiteral("range"), QStringLiteral("range_min"),
+        QStringLiteral("range_max"), QStringLiteral("fov"), QStringLiteral("samples"), QStringLiteral("scount"), QStringLiteral("spose"),
+        QStringLiteral("sview"), QStringLiteral("image"), QStringLiteral("colors"), QStringLiteral("colors_count"),
+        QStringLiteral("max_speed"), QStringLiteral("max_turn"), QStringLiteral("velocity_bounds"), QStringLiteral("acceleration_bounds"),
+        QStringLiteral("ranger_return"), QStringLiteral("laser_return"), QStringLiteral("center"), QStringLiteral("scale"),
+        QStringLiteral("interval_sim"), QStringLiteral("interval_real"), QStringLiteral("quit_time"), QStringLiteral("drive"),
     };
     return names;
+}
+
+/// Properties that only steer Stage's own GUI, pacing or threads: accepted with a note saying
+/// what takes their place here. Keys ending in '_' match every property with that prefix.
+QString noteFor(const QString& property)
+{
+    static const QList<std::pair<QString, QString>> notes{
+        {QStringLiteral("speedup"), QStringLiteral("headless runs go as fast as they can; the studio's speed control sets the pace")},
+        {QStringLiteral("paused"), QStringLiteral("the studio opens a world paused; headless runs always run")},
+        {QStringLiteral("threads"), QStringLiteral("trials run on worker threads: set THREADS in the .exp or --threads")},
+        {QStringLiteral("resolution"), QStringLiteral("Bebal casts rays against exact geometry, not a raster")},
+        {QStringLiteral("gui_"), QStringLiteral("a Stage GUI setting; the studio's view has its own")},
+        {QStringLiteral("show_"), QStringLiteral("a Stage GUI setting; the studio's view has its own")},
+        {QStringLiteral("ssize"), QStringLiteral("Stage draws the transducers this size; it does not change what they sense")},
+        {QStringLiteral("trail_length"), QStringLiteral("the studio keeps trails itself (T toggles them)")},
+        {QStringLiteral("rotate"), QStringLiteral("a Stage GUI setting; the studio's view has its own")},
+        {QStringLiteral("confirm_on_quit"), QStringLiteral("a Stage GUI setting")},
+        {QStringLiteral("screenshots"), QStringLiteral("use bebal-studio --screenshot FILE")},
+        {QStringLiteral("pcam_on"), QStringLiteral("a Stage GUI setting")},
+        {QStringLiteral("lasttime"), QStringLiteral("Stage's bookkeeping")},
+    };
+    for (const auto& [key, text] : notes)
+        if (key.endsWith(u'_') ? property.startsWith(key) : property == key)
+            return text;
+    return {};
 }
 
 /// True for a `block ( points N point[i] … )` outline child. A world may redefine `block`
@@ -68,10 +82,12 @@ public:
     std::expected<Scene, Diagnostics> run(Diagnostics* warnings)
     {
         m_scene.fileName = m_world.fileName();
+        m_stage = m_scene.stageVersion = detectStage(m_world.root());
         readTopLevel(m_world.root());
         for (const WorldEntity& e : m_world.root().children)
-            readEntity(e, Vec2{0, 0}, 0.0);
+            readEntity(e, Vec2{0, 0}, 0.0, QString());
         checkNames();
+        flushUnused();
         if (warnings) {
             *warnings << m_world.warnings();
             *warnings << m_warnings;
@@ -103,6 +119,8 @@ private:
         return *v;
     }
 
+    /// Records every property of `e` that nothing reads; reported once per property name, at its
+    /// first position, by flushUnused().
     void warnUnused(const WorldEntity& e, const QSet<QString>& used)
     {
         for (const WorldProperty& p : e.properties) {
@@ -110,9 +128,32 @@ private:
             const qsizetype bracket = base.indexOf(u'[');
             if (bracket > 0)
                 base = base.left(bracket);
-            if (used.contains(base) || cosmeticProperties().contains(base))
+            if (const qsizetype dot = base.indexOf(u'.'); dot > 0) // polygon[0].point[1]
+                base = base.left(dot);
+            if (used.contains(base) || simulatedProperties().contains(base))
                 continue;
-            warn(p.file, p.line, p.column, QStringLiteral("property '%1' of %2 is not simulated: ignored").arg(p.name, e.type));
+            auto it = m_unused.find(base);
+            if (it == m_unused.end()) {
+                m_unusedOrder << base;
+                it = m_unused.insert(base, Unused{p.file, p.line, p.column, e.type, 0});
+            }
+            ++it->count;
+        }
+    }
+
+    void flushUnused()
+    {
+        for (const QString& name : m_unusedOrder) {
+            const Unused& u = m_unused[name];
+            const QString where = u.count > 1 ? QStringLiteral(" (on %1 models)").arg(u.count) : QString();
+            if (const QString note = noteFor(name); !note.isEmpty()) {
+                Diagnostic d = makeWarning(u.file, u.line, u.column, QStringLiteral("'%1' is accepted and not needed here: %2%3").arg(name, note, where));
+                d.severity = Diagnostic::Severity::Note;
+                m_warnings << d;
+            } else {
+                m_warnings << makeWarning(u.file, u.line, u.column,
+                                          QStringLiteral("property '%1' of %2 is not simulated: ignored%3").arg(name, u.type, where));
+            }
         }
     }
 
@@ -128,8 +169,7 @@ private:
         m_scene.intervalSim = std::clamp(intervalSim, 1.0, 1000.0) / 1000.0;
         m_scene.intervalReal = std::max(0.0, num(root, QStringLiteral("interval_real"), 0, intervalSim)) / 1000.0;
         m_scene.quitTime = std::max(0.0, num(root, QStringLiteral("quit_time"), 0, 0));
-        warnUnused(root, {QStringLiteral("size"), QStringLiteral("interval_sim"), QStringLiteral("interval_real"), QStringLiteral("quit_time"),
-                          QStringLiteral("speedup"), QStringLiteral("paused"), QStringLiteral("threads"), QStringLiteral("lasttime")});
+        warnUnused(root, {});
     }
 
     /// Pose [x y a] (Stage 2) or [x y z a] (Stage 3/4), relative to the parent.
@@ -273,12 +313,50 @@ private:
         return r;
     }
 
-    QString nameOf(const WorldEntity& e, const QString& fallbackPrefix, int index)
+    /// The Stage generation a world is written for (Scene::stageVersion).
+    static int detectStage(const WorldEntity& root)
     {
-        return e.name.isEmpty() ? QStringLiteral("%1%2").arg(fallbackPrefix).arg(index) : e.name;
+        bool threeValuePose = false, stage3Devices = false, sensors = false;
+        std::function<void(const WorldEntity&)> walk = [&](const WorldEntity& e) {
+            if (const WorldProperty* p = e.property(QStringLiteral("pose")); p && p->values.size() == 3)
+                threeValuePose = true;
+            const QString base = e.baseType();
+            if (base == QStringLiteral("laser") || e.has(QStringLiteral("scount")))
+                stage3Devices = true;
+            if (base == QStringLiteral("sensor"))
+                sensors = true;
+            for (const WorldEntity& c : e.children)
+                walk(c);
+        };
+        for (const WorldEntity& c : root.children)
+            walk(c);
+        if (threeValuePose)
+            return 2;
+        return stage3Devices && !sensors ? 3 : 4;
     }
 
-    void readEntity(const WorldEntity& e, Vec2 parentPos, double parentHeading)
+    /// The name Stage gives the next model of `base` type under `parent` ("" = the world):
+    /// `base:n` at the top level, `parent.base:n` below it, n counting every model of that type
+    /// the parent already has, named or not (Stage's child_type_counts).
+    QString stageName(const QString& parent, const QString& base)
+    {
+        int& n = m_typeCounts[parent][base];
+        // Stage 4 creates a hidden ground model first: the world's own models start at model:1.
+        if (parent.isEmpty() && n == 0 && base == QStringLiteral("model") && m_stage >= 4)
+            n = 1;
+        const QString name = parent.isEmpty() ? QStringLiteral("%1:%2").arg(base).arg(n) : QStringLiteral("%1.%2:%3").arg(parent, base).arg(n);
+        ++n;
+        return name;
+    }
+
+    /// True for entities Stage makes a model of (and so counts for names).
+    static bool isModel(const WorldEntity& e)
+    {
+        const QString base = e.baseType();
+        return base != QStringLiteral("window") && base != QStringLiteral("sensor") && !isOutline(e);
+    }
+
+    void readEntity(const WorldEntity& e, Vec2 parentPos, double parentHeading, const QString& parentName)
     {
         const QString base = e.baseType();
         auto [localPos, localHeading] = pose(e);
@@ -288,15 +366,21 @@ private:
             m_scene.view.size = Vec2{num(e, QStringLiteral("size"), 0, 700), num(e, QStringLiteral("size"), 1, 700)};
             m_scene.view.centre = Vec2{num(e, QStringLiteral("center"), 0, 0), num(e, QStringLiteral("center"), 1, 0)};
             m_scene.view.scale = num(e, QStringLiteral("scale"), 0, 0);
+            warnUnused(e, {});
             return;
         }
+        if (isOutline(e))
+            return; // handled by its parent's outline
+        const QString generated = stageName(parentName, base);
+        const QString name = e.name.isEmpty() ? generated : e.name;
         if (base == QStringLiteral("position")) {
-            readRobot(e, pos, heading);
+            readRobot(e, pos, heading, name, generated);
             return;
         }
         if (base == QStringLiteral("zone") || e.isA(QStringLiteral("zone"))) {
             ZoneSpec z;
-            z.name = nameOf(e, QStringLiteral("zone"), static_cast<int>(m_scene.zones.size()));
+            // A zone's name becomes the constant ZONE_<NAME>, so an unnamed one gets an identifier.
+            z.name = e.name.isEmpty() ? QStringLiteral("zone%1").arg(m_scene.zones.size()) : e.name;
             z.position = pos;
             z.heading = heading;
             z.size = size(e, Vec2{1, 1});
@@ -304,16 +388,14 @@ private:
             m_scene.zones << z;
             return;
         }
-        if (isOutline(e))
-            return; // handled by its parent's outline
         if (base == QStringLiteral("model") || base == QStringLiteral("map") || base == QStringLiteral("floorplan")) {
-            readModel(e, pos, heading);
+            readModel(e, pos, heading, name);
             return;
         }
         warn(e.file, e.line, e.column, QStringLiteral("%1 models are not simulated here: ignored").arg(base));
     }
 
-    void readModel(const WorldEntity& e, Vec2 pos, double heading)
+    void readModel(const WorldEntity& e, Vec2 pos, double heading, const QString& name)
     {
         const Vec2 sz = size(e, Vec2{1, 1});
         const auto bitmap = e.stringAt(QStringLiteral("bitmap"), QString());
@@ -334,6 +416,7 @@ private:
             }
             // MapBuilder centres the image at the pose; a turned pose turns the map about it.
             auto turn = [&](Vec2 v) { return heading == 0 ? v : toWorld(v - pos, pos, heading); };
+            m_scene.bitmaps << BitmapSpec{name, path, sz, map->pixelWidth, map->pixelHeight, static_cast<int>(map->edges.size())};
             for (const Segment& s : map->edges)
                 m_scene.walls.push_back(Segment{turn(s.a), turn(s.b)});
             for (Polygon poly : map->obstacles) {
@@ -347,7 +430,7 @@ private:
         const bool hasBlocks = std::any_of(e.children.begin(), e.children.end(), isOutline) || e.has(QStringLiteral("polygons"));
         if (movable) {
             ObjectSpec o;
-            o.name = nameOf(e, QStringLiteral("object"), static_cast<int>(m_scene.objects.size()));
+            o.name = name;
             o.position = pos;
             o.heading = heading;
             std::vector<Vec2> pts;
@@ -364,7 +447,7 @@ private:
         }
         warnUnused(e, {});
         for (const WorldEntity& child : e.children)
-            readEntity(child, pos, heading);
+            readEntity(child, pos, heading, name);
     }
 
     /// A bitmap named in `writtenIn`: relative to that file's folder (an include's bitmap sits
@@ -455,24 +538,54 @@ private:
             r.sonar.beams.push_back(Beam{p, h});
             r.sonar.groups.push_back(sonarGroupOf(h / kDeg));
         }
-        if (!any)
+        if (any)
+            return;
+        if (m_stage <= 3)
+            defaultSonarRing(rangerPos, rangerHeading, r);
+        else
             warn(ranger.file, ranger.line, ranger.column, QStringLiteral("ranger without sensor blocks or scount: no transducers"));
     }
 
-    void readDevices(const WorldEntity& parent, Vec2 parentPos, double parentHeading, RobotSpecScene& r)
+    /// Stage 2 and 3 give a ranger without transducers 16 of their own, evenly around its centre.
+    void defaultSonarRing(Vec2 rangerPos, double rangerHeading, RobotSpecScene& r)
+    {
+        r.sonar.present = true;
+        r.sonar.minRange = 0;
+        r.sonar.maxRange = 5;
+        for (int c = 0; c < 16; ++c) {
+            const double a = rangerHeading + c * std::numbers::pi / 8;
+            r.sonar.beams.push_back(Beam{rangerPos, a});
+            r.sonar.groups.push_back(sonarGroupOf(a / kDeg));
+        }
+    }
+
+    /// The devices among `parent`'s children (and theirs: a Stage 2 blobfinder sits in a ptz on
+    /// a laser), each named as Stage names it under `parentName`.
+    void readDevices(const WorldEntity& parent, Vec2 parentPos, double parentHeading, RobotSpecScene& r, const QString& parentName)
     {
         for (const WorldEntity& d : parent.children) {
+            if (!isModel(d) || d.baseType() == QStringLiteral("block"))
+                continue;
             const QString base = d.baseType();
             auto [lp, lh] = pose(d);
             const Vec2 p = toWorld(lp, parentPos, parentHeading);
             const double h = parentHeading + lh;
+            const QString generated = stageName(parentName, base);
+            const QString name = d.name.isEmpty() ? generated : d.name;
             if (base == QStringLiteral("ranger")) {
+                const bool hadSonar = r.sonar.present, hadLaser = r.laser.present;
                 readRanger(d, p, h, r);
+                if (r.sonar.present && !hadSonar)
+                    r.sonar.model = name;
+                if (r.laser.present && !hadLaser)
+                    r.laser.model = name;
             } else if (base == QStringLiteral("laser")) {
-                // Stage 3 laser: range_max, fov, samples; Stage 2: range_min/range_max too.
-                readLaser(d, p, h, r, 0, 8, 180, 181);
+                // Stage 2/3 laser: range_min/range_max, fov, samples (Stage's default is 180).
+                readLaser(d, p, h, r, 0, 8, 180, 180);
+                r.laser.model = name;
             } else if (base == QStringLiteral("blobfinder")) {
                 r.camera.present = true;
+                r.camera.model = name;
                 r.camera.origin = p;
                 r.camera.heading = h;
                 r.camera.range = std::max(0.01, num(d, QStringLiteral("range"), 0, num(d, QStringLiteral("range_max"), 0, 8)));
@@ -489,28 +602,33 @@ private:
                     }
             } else if (base == QStringLiteral("gripper")) {
                 r.gripper.present = true;
+                r.gripper.model = name;
                 const Vec2 gsz = size(d, Vec2{0.2, 0.3});
                 r.gripper.origin = p;
                 r.gripper.reach = std::max(0.05, gsz.x);
                 r.gripper.width = std::max(0.05, gsz.y);
                 r.gripper.colour = colour(d, 0xFF0000);
-            } else if (isOutline(d) || base == QStringLiteral("block")) {
-                continue;
-            } else if (base == QStringLiteral("model") || base == QStringLiteral("position")) {
-                readDevices(d, p, h, r);
+            } else if (base == QStringLiteral("model") || base == QStringLiteral("position") || base == QStringLiteral("ptz")) {
+                // Containers: their devices belong to the robot (a ptz does not pan here).
+                if (base == QStringLiteral("ptz"))
+                    warn(d.file, d.line, d.column, QStringLiteral("ptz does not pan or tilt here: the devices on it look straight ahead"));
+                readDevices(d, p, h, r, name);
                 continue;
             } else {
                 warn(d.file, d.line, d.column, QStringLiteral("%1 devices are not simulated: ignored").arg(base));
                 continue;
             }
             warnUnused(d, {});
+            if (base != QStringLiteral("ranger"))
+                readDevices(d, p, h, r, name);
         }
     }
 
-    void readRobot(const WorldEntity& e, Vec2 pos, double heading)
+    void readRobot(const WorldEntity& e, Vec2 pos, double heading, const QString& name, const QString& generated)
     {
         RobotSpecScene r;
-        r.name = nameOf(e, QStringLiteral("robot"), static_cast<int>(m_scene.robots.size()));
+        r.name = name;
+        r.stageName = generated;
         r.position = pos;
         r.heading = heading;
         r.file = e.file;
@@ -527,7 +645,11 @@ private:
         r.maxTurn = std::clamp(num(e, QStringLiteral("max_turn"), 0, num(e, QStringLiteral("velocity_bounds"), 7, 100.0)), 1.0, 1000.0) * kDeg;
         r.acceleration = std::clamp(num(e, QStringLiteral("acceleration_bounds"), 1, 2.0), 0.01, 100.0);
         r.turnAcceleration = std::clamp(num(e, QStringLiteral("acceleration_bounds"), 7, 460.0), 1.0, 10000.0) * kDeg;
-        readDevices(e, Vec2{0, 0}, 0.0, r);
+        if (const WorldProperty* drive = e.property(QStringLiteral("drive")); drive && !drive->values.isEmpty()
+            && drive->values.front().text != QStringLiteral("diff"))
+            warn(drive->file, drive->line, drive->column,
+                 QStringLiteral("drive \"%1\" is simulated as a differential drive (\"diff\")").arg(drive->values.front().text));
+        readDevices(e, Vec2{0, 0}, 0.0, r, name);
         warnUnused(e, {});
         m_scene.robots << r;
     }
@@ -537,16 +659,29 @@ private:
         QSet<QString> names;
         for (const RobotSpecScene& r : m_scene.robots) {
             if (names.contains(r.name))
-                m_errors << makeError(r.file, r.line, 0, QStringLiteral("two robots are called '%1': robot names must be unique").arg(r.name));
+                m_errors << makeError(r.file, r.line, 0, QStringLiteral("two robots are called '%1': robot names must be unique "
+                                                                        "(give each its own name \"…\")").arg(r.name));
             names.insert(r.name);
         }
     }
+
+    struct Unused {
+        QString file;
+        int line = 0;
+        int column = 0;
+        QString type;
+        int count = 0;
+    };
 
     const WorldFile& m_world;
     Scene m_scene;
     Diagnostics m_errors;
     Diagnostics m_warnings;
     QSet<QString> m_seen;
+    QHash<QString, Unused> m_unused; ///< property name → first place and how often
+    QStringList m_unusedOrder;       ///< first-seen order, for stable output
+    QHash<QString, QHash<QString, int>> m_typeCounts; ///< parent's name ("" = world) → base type → models so far
+    int m_stage = 4;                 ///< the Stage version whose names unnamed models get
 };
 
 } // namespace
@@ -555,6 +690,9 @@ int Scene::robotIndex(const QString& name) const
 {
     for (qsizetype i = 0; i < robots.size(); ++i)
         if (robots[i].name == name)
+            return static_cast<int>(i);
+    for (qsizetype i = 0; i < robots.size(); ++i)
+        if (robots[i].stageName == name)
             return static_cast<int>(i);
     return -1;
 }

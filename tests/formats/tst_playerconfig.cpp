@@ -191,7 +191,7 @@ driver ( name "stage" provides [ "6665:position2d:1" ] model "r2" )
                  (QStringList{u"cfg/t.cfg:1:1: warning: unknown section 'drivr' (did you mean 'driver'?), ignored"_qs,
                               u"cfg/t.cfg:2:1: warning: top-level option 'threads' is ignored (options belong inside a driver ( … ) section)"_qs,
                               u"cfg/t.cfg:3:43: warning: duplicate option 'name' (overrides the one at line 3)"_qs,
-                              u"cfg/t.cfg:5:34: warning: port 6665 is provided for models 'r1' (line 4) and 'r2'; Robot@6665 uses 'r1'"_qs}));
+                              u"cfg/t.cfg:5:34: warning: port 6665 has a position2d for models 'r1' (line 4) and 'r2'; a <Robot port=\"6665\"> drives the one it is named after, else the lowest position2d index"_qs}));
         QCOMPARE(config->drivers().size(), 3);
         QCOMPARE(config->drivers().first().name, u"stage2"_qs);
         QCOMPARE(config->modelForPort(6665), u"r1"_qs);

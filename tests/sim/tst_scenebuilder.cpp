@@ -49,6 +49,26 @@ QStringList messages(const Diagnostics& diagnostics)
 /// One line per diagnostic (QCOMPARE then shows every message when they differ).
 QString joined(const Diagnostics& diagnostics) { return messages(diagnostics).join(u'\n'); }
 
+/// Only the warnings (notes left out), joined.
+QString joinedWarnings(const Diagnostics& diagnostics)
+{
+    Diagnostics only;
+    for (const Diagnostic& d : diagnostics)
+        if (d.severity == Diagnostic::Severity::Warning)
+            only << d;
+    return joined(only);
+}
+
+/// Only the notes, as messages.
+QStringList notes(const Diagnostics& diagnostics)
+{
+    Diagnostics only;
+    for (const Diagnostic& d : diagnostics)
+        if (d.severity == Diagnostic::Severity::Note)
+            only << d;
+    return messages(only);
+}
+
 /// The vertices of a polygon as "x y" strings rounded to 1e-9, sorted (start-independent).
 QStringList corners(const Polygon& p)
 {
@@ -149,8 +169,19 @@ private Q_SLOTS:
         QCOMPARE(scene->objects.size(), 1);
         QCOMPARE(scene->objects[0].name, u"block1"_qs);
         QCOMPARE(scene->objects[0].colour, 0x00FF00u);
-        // Only what the simulator does not model is reported.
-        QCOMPARE(joined(warnings), QString(kData + u"stage2/simple.world:33:3: warning: property 'watchdog_timeout' of pioneer2dx is not simulated: ignored"_qs));
+        // What the simulator does not model is reported once per property, at its first use.
+        QCOMPARE(joinedWarnings(warnings),
+                 QString(kData + u"stage2/map.inc:11:3: warning: property 'fiducial_return' of map is not simulated: ignored\n"_qs
+                         + kData + u"stage2/pioneer.inc:38:3: warning: property 'mass' of pioneer2dx is not simulated: ignored (on 2 models)\n"_qs
+                         + kData + u"stage2/simple.world:33:3: warning: property 'watchdog_timeout' of pioneer2dx is not simulated: ignored"_qs));
+        // Stage's GUI settings are accepted with a note, never silently dropped.
+        QCOMPARE(notes(warnings).size(), 8);
+        QCOMPARE(notes(warnings).at(1), QString(kData + u"stage2/simple.world:8:1: note: 'gui_interval' is accepted and not needed here: "
+                                                        "a Stage GUI setting; the studio's view has its own"_qs));
+        // Unnamed models would get Stage 2's names; these are named, and keep Stage's as aliases.
+        QCOMPARE(scene->stageVersion, 2);
+        QCOMPARE(scene->robots[0].stageName, u"position:0"_qs);
+        QCOMPARE(scene->robotIndex(u"position:1"_qs), 1);
     }
 
     void stage43WorldLoads()
@@ -158,7 +189,16 @@ private Q_SLOTS:
         Diagnostics warnings;
         auto scene = SceneBuilder::load(kData + u"stage4/simple.world"_qs, &warnings);
         QVERIFY2(scene.has_value(), scene ? "" : qPrintable(messages(scene.error()).join(u'\n')));
-        QCOMPARE(joined(warnings), QString(kData + u"stage4/simple.world:15:1: warning: property 'show_clock_interval' of world is not simulated: ignored"_qs));
+        QCOMPARE(joinedWarnings(warnings),
+                 QString(kData + u"stage4/map.inc:16:3: warning: property 'fiducial_return' of floorplan is not simulated: ignored (on 3 models)\n"_qs
+                         + kData + u"stage4/simple.world:55:3: warning: property 'localization' of pioneer2dx is not simulated: ignored (on 2 models)\n"_qs
+                         + kData + u"stage4/simple.world:56:3: warning: property 'localization_origin' of pioneer2dx is not simulated: ignored (on 2 models)\n"_qs
+                         + kData + u"stage4/pioneer.inc:67:3: warning: property 'mass' of pioneer2dx is not simulated: ignored (on 2 models)"_qs));
+        QVERIFY(notes(warnings).contains(kData + u"stage4/simple.world:12:1: note: 'speedup' is accepted and not needed here: headless runs go as "
+                                                 "fast as they can; the studio's speed control sets the pace"_qs));
+        QVERIFY(notes(warnings).contains(kData + u"stage4/simple.world:13:1: note: 'threads' is accepted and not needed here: trials run on "
+                                                 "worker threads: set THREADS in the .exp or --threads"_qs));
+        QCOMPARE(scene->stageVersion, 4);
         QCOMPARE(scene->intervalSim, 0.1);
         QCOMPARE(scene->intervalReal, 0.02);
         QCOMPARE(scene->quitTime, 3600.0);
@@ -447,8 +487,8 @@ bebal_block( pose [ 3 3 0 0 ] )
         Diagnostics warnings;
         auto scene = buildText(u"model( size [ 1 1 ] wobble 3 )\nfiducial( pose [ 0 0 0 0 ] )\n"_qs, &warnings);
         QVERIFY(scene.has_value());
-        QCOMPARE(messages(warnings), (QStringList{u"t.world:1:21: warning: property 'wobble' of model is not simulated: ignored"_qs,
-                                                 u"t.world:2:1: warning: fiducial models are not simulated here: ignored"_qs}));
+        QCOMPARE(messages(warnings), (QStringList{u"t.world:2:1: warning: fiducial models are not simulated here: ignored"_qs,
+                                                 u"t.world:1:21: warning: property 'wobble' of model is not simulated: ignored"_qs}));
     }
 
     void badNumbersAreErrors()

@@ -139,7 +139,8 @@ void TestLiveEdit::compileSetupReportsWhatLoadRunReports()
     QVERIFY(!setup);
     QCOMPARE(setup.error().size(), 1);
     QCOMPARE(setup.error().front().toString(),
-             QStringLiteral("spin.xml:4:5: robot 'robot7' is not in the world '%1' (did you mean 'robot1'?)").arg(run.binding.worldPath));
+             QStringLiteral("spin.xml:4:5: robot 'robot7': no driver in '%1' provides position2d on port 6690, and the world '%2' has no robot "
+                            "of that name (position2d ports: 6665 (robot1))").arg(run.binding.playerConfig->fileName(), run.binding.worldPath));
 
     BehaviourDocument unknown = parse(kLeftFirst);
     unknown.behaviours[0].conditions[0].constraints[1].text = QStringLiteral("VAR_NOPE");
