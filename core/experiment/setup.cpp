@@ -127,7 +127,10 @@ void bindRobots(const BehaviourDocument& document, const RunBinding& binding, Tr
 void applyPlayerConfig(Scene& scene, const PlayerConfig& config, Diagnostics& warnings)
 {
     for (RobotSpecScene& r : scene.robots) {
-        const QStringList provided = config.interfacesOf(r.name);
+        // A driver may name the robot by its name or by the name Stage gives it.
+        QStringList provided = config.interfacesOf(r.name);
+        if (r.stageName != r.name)
+            provided << config.interfacesOf(r.stageName);
         if (provided.isEmpty())
             continue;
         auto limit = [&](bool& present, const QString& device, const QStringList& interfaces) {

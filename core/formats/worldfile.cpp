@@ -849,7 +849,9 @@ const QStringList& WorldFile::baseTypes()
         QStringLiteral("actuator"),  QStringLiteral("map"),          QStringLiteral("floorplan"),
         QStringLiteral("zone"),      QStringLiteral("window"),       QStringLiteral("block"),
         QStringLiteral("bumper"),    QStringLiteral("blinkenlight"), QStringLiteral("speech"),
-        QStringLiteral("light"),
+        QStringLiteral("light"),     QStringLiteral("ptz"),          QStringLiteral("fiducialfinder"),
+        QStringLiteral("wifi"),      QStringLiteral("audio"),        QStringLiteral("indicator"),
+        QStringLiteral("lightindicator"),
     };
     return kTypes;
 }

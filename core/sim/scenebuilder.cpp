@@ -87,6 +87,7 @@ public:
         for (const WorldEntity& e : m_world.root().children)
             readEntity(e, Vec2{0, 0}, 0.0, QString());
         checkNames();
+        fitSize();
         flushUnused();
         if (warnings) {
             *warnings << m_world.warnings();
@@ -652,6 +653,30 @@ private:
         readDevices(e, Vec2{0, 0}, 0.0, r, name);
         warnUnused(e, {});
         m_scene.robots << r;
+    }
+
+    /// Stage 3 and 4 worlds have no `size`: the arena is then what the world holds, centred.
+    void fitSize()
+    {
+        if (m_world.root().has(QStringLiteral("size")))
+            return;
+        double hx = 0, hy = 0;
+        auto include = [&](Vec2 p, double margin) {
+            hx = std::max(hx, std::abs(p.x) + margin);
+            hy = std::max(hy, std::abs(p.y) + margin);
+        };
+        for (const Segment& s : m_scene.walls) {
+            include(s.a, 0);
+            include(s.b, 0);
+        }
+        for (const RobotSpecScene& r : m_scene.robots)
+            include(r.position, r.radius);
+        for (const ObjectSpec& o : m_scene.objects)
+            include(o.position, o.radius);
+        for (const ZoneSpec& z : m_scene.zones)
+            include(z.position, std::hypot(z.size.x, z.size.y) / 2);
+        if (hx > 0 && hy > 0 && std::isfinite(hx) && std::isfinite(hy))
+            m_scene.size = Vec2{2 * hx, 2 * hy};
     }
 
     void checkNames()

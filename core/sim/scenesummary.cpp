@@ -16,7 +16,8 @@ QString metres(double v)
 
 QString degrees(double radians)
 {
-    return QString::number(std::round(radians * 180 / std::numbers::pi * 10) / 10, 'g', 8) + u'°';
+    const double deg = std::remainder(radians * 180 / std::numbers::pi, 360.0);
+    return QString::number(std::round(deg * 10) / 10, 'g', 8) + u'°';
 }
 
 QString plural(qsizetype n, const QString& one, const QString& many)

@@ -2,3 +2,6 @@
 bebal_add_test(tst_cli SOURCES tst_cli.cpp)
 target_compile_definitions(tst_cli PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
 add_dependencies(tst_cli bebal)
+bebal_add_test(tst_stagecompat SOURCES tst_stagecompat.cpp)
+target_compile_definitions(tst_stagecompat PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
+add_dependencies(tst_stagecompat bebal)
