@@ -395,7 +395,15 @@ private:
     bool include(const Statement& st)
     {
         const QString name = st.argument.text;
-        const QString path = joinPath(m_stack.last().display, name);
+        QString path = joinPath(m_stack.last().display, name);
+        // Stage resolves every include against the main world file's folder; we look beside the
+        // including file first (SPEC §5) and fall back to Stage's rule.
+        if (m_stack.size() > 1 && !QDir::isAbsolutePath(name)) {
+            const QString fromTop = joinPath(m_stack.first().display, name);
+            const auto exists = [&](const QString& p) { return m_resolver ? m_resolver(p).has_value() : QFileInfo(p).isFile(); };
+            if (fromTop != path && !exists(path) && exists(fromTop))
+                path = fromTop;
+        }
         const QString identity = identityOf(path);
         for (qsizetype i = 0; i < m_stack.size(); ++i) {
             if (m_stack[i].identity != identity)

@@ -1,6 +1,9 @@
 #include "core/formats/worldfile.h"
 
+#include <QDir>
+#include <QFile>
 #include <QHash>
+#include <QTemporaryDir>
 #include <QRandomGenerator>
 #include <QTest>
 
@@ -84,6 +87,26 @@ int height(const WorldEntity& e)
 class TestWorldFile : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void includesFallBackToTheWorldsFolderAsStageDoes()
+    {
+        // Stage resolves an include inside an include against the main world's folder.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QDir().mkpath(dir.filePath(u"include"_qs));
+        auto put = [&](const QString& name, const QByteArray& text) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        };
+        put(u"main.world"_qs, "include \"include/robot.inc\"\nbot( name \"r\" )\n");
+        put(u"include/robot.inc"_qs, "include \"include/laser.inc\"\ndefine bot position ( beam( ) )\n");
+        put(u"include/laser.inc"_qs, "define beam laser ( range_max 4 )\n");
+        const auto world = WorldFile::load(dir.filePath(u"main.world"_qs));
+        QVERIFY2(world, world ? "" : qPrintable(world.error().front().toString()));
+        QCOMPARE(world->includedFiles(), (QStringList{dir.filePath(u"include/robot.inc"_qs), dir.filePath(u"include/laser.inc"_qs)}));
+        QCOMPARE(world->root().children.front().children.front().baseType(), u"laser"_qs);
+    }
+
     // --- tokens ----------------------------------------------------------------------------
     void tokenizesEveryKindWithPositions()
     {
