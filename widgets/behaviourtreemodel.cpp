@@ -114,6 +114,19 @@ void BehaviourTreeModel::setValidatorOptions(Validator::Options options)
     Q_EMIT symbolsChanged();
 }
 
+void BehaviourTreeModel::setWorld(RunBinding world)
+{
+    Q_ASSERT(world.scene);
+    m_world = std::move(world);
+    m_validateTimer.start();
+}
+
+void BehaviourTreeModel::clearWorld()
+{
+    m_world.reset();
+    m_validateTimer.start();
+}
+
 void BehaviourTreeModel::replaceDocument(const BehaviourDocument& document, const QString& sourceText)
 {
     const QString text = matchingSource(document, sourceText);
@@ -179,6 +192,15 @@ void BehaviourTreeModel::validateNow()
     Diagnostics diagnostics = validator.check(positioned, variablesOrNull());
     if (!parsed)
         diagnostics = parsed.error() + diagnostics;
+    if (m_world && !hasErrors(diagnostics)) {
+        // What only the world can tell, with the messages `bebal run` gives; the compiler's
+        // own diagnostics are already listed.
+        auto compiled = compileSetup(positioned, variablesOrNull(), *m_world, m_catalog.sharedRegistry());
+        if (!compiled)
+            for (const Diagnostic& d : compiled.error())
+                if (d.file == positioned.fileName() && !diagnostics.contains(d))
+                    diagnostics << d;
+    }
 
     QHash<quint64, Node*> byPosition;
     QHash<int, Node*> byLine;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/control/validator.h"
+#include "core/experiment/setup.h"
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/diagnostic.h"
 #include "core/formats/varfile.h"
@@ -24,7 +25,8 @@ class Registry;
 /// The behaviour priority list as a tree model over a BehaviourDocument (SPEC §11):
 /// behaviour → arguments, conditions → constraints, calls → arguments. Two columns: the
 /// element (name, sensor, called behaviour or value; editable) and a detail (priority, the
-/// argument's name and unit). Every user edit (edits(), setData(), drops) goes through the
+/// argument's name and unit). A number that stands for a constant shows the constant's name
+/// (`7 (SONAR_DIRECTION_NW)`) in Qt::DisplayRole; Qt::EditRole is always the file's text. Every user edit (edits(), setData(), drops) goes through the
 /// QUndoStack given to the constructor; the document is validated 150 ms after each change
 /// and every diagnostic is shown on the item whose element it points to (icon, red text,
 /// tooltip).
@@ -79,6 +81,14 @@ public:
     /// Zones of the world etc.; revalidates.
     void setValidatorOptions(Validator::Options options);
     [[nodiscard]] const Validator::Options& validatorOptions() const { return m_options; }
+    /// The world the document runs in (scene and .cfg, as compileSetup() takes them; the scene
+    /// must be set). Once the document alone is valid, each validation also reports what
+    /// compileSetup() finds in it — a `<Robot>` the world lacks, a condition on a device a
+    /// robot does not carry (core/experiment/devicecheck) — on the items they point to. Revalidates.
+    void setWorld(RunBinding world);
+    /// Validation checks the document alone again.
+    void clearWorld();
+    [[nodiscard]] const std::optional<RunBinding>& world() const { return m_world; }
     [[nodiscard]] QUndoStack* undoStack() const { return m_undoStack; }
     [[nodiscard]] const SymbolCatalog& catalog() const { return m_catalog; }
 
@@ -189,6 +199,7 @@ private:
     VarFile m_variables;
     bool m_hasVariables = false; ///< setVariables() was called (else values cannot name variables)
     Validator::Options m_options;
+    std::optional<RunBinding> m_world;
     Diagnostics m_diagnostics;
     QList<QPersistentModelIndex> m_diagnosticItems; ///< parallel to m_diagnostics
     QStringList m_behaviourNames;                   ///< for symbolsChanged()

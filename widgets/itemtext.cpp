@@ -1,5 +1,6 @@
 #include "widgets/itemtext.h"
 
+#include "core/control/validator.h"
 #include "widgets/symbolcatalog.h"
 
 namespace bebal {
@@ -31,6 +32,18 @@ std::optional<ArgSpec> ItemText::argSpec(const ItemPath& path) const
     return std::nullopt;
 }
 
+QString ItemText::valueDisplay(const ItemPath& path, const QString& text) const
+{
+    double number = 0;
+    if (!Validator::parseNumber(text, &number))
+        return text;
+    const std::optional<ArgSpec> spec = argSpec(path);
+    if (!spec || spec->kind != ArgKind::Constant)
+        return text;
+    const ConstantInfo* constant = m_catalog.registry().constantOfGroup(spec->group, number);
+    return constant ? tr("%1 (%2)").arg(text, constant->name) : text;
+}
+
 QString ItemText::display(const ItemPath& path) const
 {
     const BehaviourDecl& b = m_document.behaviours[path.behaviour];
@@ -44,11 +57,11 @@ QString ItemText::display(const ItemPath& path) const
     case ItemKind::Call:
         return b.calls[path.child].behaviour;
     case ItemKind::BehaviourArgument:
-        return b.arguments[path.child].text;
+        return valueDisplay(path, b.arguments[path.child].text);
     case ItemKind::Constraint:
-        return b.conditions[path.child].constraints[path.value].text;
+        return valueDisplay(path, b.conditions[path.child].constraints[path.value].text);
     case ItemKind::CallArgument:
-        return b.calls[path.child].arguments[path.value].text;
+        return valueDisplay(path, b.calls[path.child].arguments[path.value].text);
     }
     return {};
 }

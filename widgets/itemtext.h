@@ -23,7 +23,8 @@ public:
     /// All three must outlive this object; `vars` may be null.
     ItemText(const SymbolCatalog& catalog, const BehaviourDocument& document, const VarFile* vars);
 
-    /// Name, "sensor" / "not sensor", called behaviour or value text.
+    /// Name, "sensor" / "not sensor", called behaviour or value text; a number that stands for
+    /// a constant of the value's group is followed by the constant's name: "7 (SONAR_DIRECTION_NW)".
     [[nodiscard]] QString display(const ItemPath& path) const;
     /// "priority 2", "procedure", "condition", "call", "range [m]", "argument 3" …
     [[nodiscard]] QString detail(const ItemPath& path) const;
@@ -33,6 +34,9 @@ public:
     [[nodiscard]] std::optional<ArgSpec> argSpec(const ItemPath& path) const;
 
 private:
+    /// `text`, with the constant's name if it is a number standing for one.
+    [[nodiscard]] QString valueDisplay(const ItemPath& path, const QString& text) const;
+
     const SymbolCatalog& m_catalog;
     const BehaviourDocument& m_document;
     const VarFile* m_vars;

@@ -27,6 +27,9 @@ bool SymbolCatalog::fits(const QString& text, const ArgSpec& spec, const VarFile
     if (spec.kind == ArgKind::Constant) {
         if (spec.group == kZoneGroup)
             return t.startsWith(kZonePrefix) && t.size() > kZonePrefix.size();
+        double number = 0;
+        if (Validator::parseNumber(t, &number))
+            return m_registry->constantOfGroup(spec.group, number) != nullptr; // as the validator takes it
         return constant && constant->group == spec.group;
     }
     if (Validator::parseNumber(t, nullptr) || (vars && vars->contains(t)))
@@ -171,6 +174,8 @@ QString SymbolCatalog::formTitle(const SensorInfo& sensor, int form)
     QStringList names;
     for (const ArgSpec& a : sensor.forms[form].args)
         names << a.name;
+    if (names.isEmpty())
+        return QStringLiteral("%1 (no constraints)").arg(sensor.name);
     return QStringLiteral("%1 (%2)").arg(sensor.name, names.join(QStringLiteral(", ")));
 }
 

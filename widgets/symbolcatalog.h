@@ -37,7 +37,8 @@ public:
     /// The spec of `<Argument>` `index` directly under a custom behaviour.
     [[nodiscard]] std::optional<ArgSpec> behaviourArgumentSpec(const BehaviourDecl& behaviour, int index) const;
 
-    /// True if `text` is acceptable for `spec` (number, variable of `vars`, constant of the group).
+    /// True if `text` is acceptable for `spec` (number, variable of `vars`, constant of the group
+    /// or a number that equals one).
     [[nodiscard]] bool fits(const QString& text, const ArgSpec& spec, const VarFile* vars) const;
     /// Every symbol that fits `spec`: constants of the group (zones from `options`), variables,
     /// colour constants. Numbers are not listed.

@@ -2,6 +2,7 @@
 #include "app/cli/console.h"
 #include "core/control/program.h"
 #include "core/control/registry.h"
+#include "core/control/registrymarkdown.h"
 #include "core/control/validator.h"
 #include "core/evolve/trialevaluator.h"
 #include "core/formats/behaviourdocument.h"
@@ -17,7 +18,7 @@ namespace bebal::cli {
 namespace {
 
 const char* kHelp = R"(usage: bebal validate FILE…
-       bebal validate --list
+       bebal validate --list [--markdown]
 
 Checks each file and prints every problem as file:line:column: message.
   .xml  behaviours: resolved against the .var files given on the same command line,
@@ -86,7 +87,7 @@ int validateCommand(const QStringList& args)
     }
     const std::shared_ptr<Registry> registry = Registry::createDefault();
     if (args.contains(QStringLiteral("--list"))) {
-        out(registry->describe());
+        out(args.contains(QStringLiteral("--markdown")) ? registryMarkdown(*registry) : registry->describe());
         return kExitOk;
     }
 

@@ -1,5 +1,6 @@
 add_library(bebal_control STATIC
   registry.h registry.cpp
+  registrymarkdown.h registrymarkdown.cpp
   robotio.h
   program.h
   random.h random.cpp

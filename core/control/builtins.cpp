@@ -58,6 +58,7 @@ void registerSonar(Registry& r)
                  constantArg(QStringLiteral("comparison"), QStringLiteral("SONAR_COMPARE"), QStringLiteral("smaller or greater")),
                  numberArg(QStringLiteral("range"), QStringLiteral("m"), QStringLiteral("threshold"))},
                 QStringLiteral("minimum range of a transducer group compared with a threshold")}};
+    s.devices = Device::Sonar;
     s.evaluate = [](RobotIO& io, std::span<const double> a) {
         const auto group = static_cast<SonarGroup>(std::clamp(asInt(a[0]), 0, 8));
         return compareRange(asInt(a[1]), a[2], [&](double limit) { return io.sonarMin(group, limit); });
@@ -87,6 +88,7 @@ void registerLaser(Registry& r)
                  constantArg(QStringLiteral("comparison"), QStringLiteral("LASER_COMPARE"), QStringLiteral("smaller or greater, all or robots only")),
                  numberArg(QStringLiteral("range"), QStringLiteral("m"), QStringLiteral("threshold"))},
                 QStringLiteral("minimum range of a scan sector compared with a threshold")}};
+    s.devices = Device::Laser;
     s.evaluate = [](RobotIO& io, std::span<const double> a) {
         const auto sector = static_cast<LaserSector>(std::clamp(asInt(a[0]), 0, 3));
         const int cmp = asInt(a[1]);
@@ -107,16 +109,21 @@ void registerBlob(Registry& r)
     SensorInfo s;
     s.name = QStringLiteral("blob");
     s.aliases = {QStringLiteral("blobfinder")};
-    s.description = QStringLiteral("colour camera, 60° field of view, 80×60 px, 0–8 m, occluded by walls and objects");
+    s.description = QStringLiteral("colour camera (Stage blobfinder), 60° field of view, 80×60 px, sees 0–8 m, occluded by walls and objects; "
+                                   "blob ranges are metres from the camera to the blob's nearest visible point");
     const ArgSpec colour{QStringLiteral("colour"), ArgKind::Colour, QString(), QString(), QStringLiteral("0xRRGGBB or COLOR_*")};
     const ArgSpec other{QStringLiteral("other colour"), ArgKind::Colour, QString(), QString(), QStringLiteral("0xRRGGBB or COLOR_*")};
-    s.forms = {{{colour}, QStringLiteral("sees a blob of the colour")},
+    s.forms = {{{}, QStringLiteral("sees a blob of any colour (thesis BlobSensor::eval with 0 arguments)")},
+               {{colour}, QStringLiteral("sees a blob of the colour")},
                {{colour, constantArg(QStringLiteral("comparison"), QStringLiteral("BLOB_COMPARE"), QStringLiteral("smaller or greater")),
                  numberArg(QStringLiteral("range"), QStringLiteral("m"), QStringLiteral("threshold"))},
                 QStringLiteral("the nearest blob of the colour compared with a threshold")},
                {{colour, constantArg(QStringLiteral("relation"), QStringLiteral("BLOB_NEAR"), QStringLiteral("BLOB_NOT_NEAR_COLOR")), other},
                 QStringLiteral("sees a blob of the colour that is not next to a blob of the other colour (e.g. a block not held by a robot)")}};
+    s.devices = Device::Camera;
     s.evaluate = [](RobotIO& io, std::span<const double> a) {
+        if (a.empty())
+            return !io.blobs().empty();
         const std::uint32_t wanted = colourOf(a[0]);
         if (a.size() == 3 && asInt(a[1]) == kNotNear) {
             const std::uint32_t excluded = colourOf(a[2]);
@@ -156,6 +163,7 @@ void registerGripper(Registry& r)
     s.description = QStringLiteral("two-paddle gripper at the front, with a break-beam");
     s.forms = {{{constantArg(QStringLiteral("state"), QStringLiteral("GRIPPER_STATE"), QStringLiteral("what to test"))},
                 QStringLiteral("tests the gripper's state")}};
+    s.devices = Device::Gripper;
     s.evaluate = [](RobotIO& io, std::span<const double> a) {
         return io.gripper(static_cast<GripperQuery>(std::clamp(asInt(a[0]), 0, 4)));
     };
@@ -208,10 +216,11 @@ void registerColours(Registry& r)
 
 void registerActions(Registry& r)
 {
-    auto action = [&](const char* name, BuiltinAction a, QList<ArgSpec> args, const char* description) {
+    auto action = [&](const char* name, BuiltinAction a, QList<ArgSpec> args, const char* description, Devices devices = {}) {
         BehaviourInfo b;
         b.name = QLatin1String(name);
         b.action = a;
+        b.devices = devices;
         b.args = std::move(args);
         b.description = QLatin1String(description);
         r.registerBuiltin(std::move(b));
@@ -222,7 +231,7 @@ void registerActions(Registry& r)
            "drive: the command persists until replaced");
     action("gripper", BuiltinAction::Gripper,
            {constantArg(QStringLiteral("command"), QStringLiteral("GRIPPER_COMMAND"), QStringLiteral("GRIPPER_OPEN or GRIPPER_CLOSE"))},
-           "open or close the gripper");
+           "open or close the gripper", Device::Gripper);
     action("stop", BuiltinAction::Stop, {}, "stand still");
     action("wait", BuiltinAction::Wait, {numberArg(QStringLiteral("duration"), QStringLiteral("s"), QStringLiteral("simulated seconds"))},
            "stand still; arbitration is suspended for the duration, then the remaining calls run");
@@ -258,13 +267,13 @@ void registerBuiltins(Registry& registry)
     registerColours(registry);
     registerActions(registry);
     registry.registerCustomBehaviour(QStringLiteral("approach_block"),
-                                     QStringLiteral("thesis §5.5: drive to the nearest green blob, speed (m/s) = range (mm) / VAR_APPROACH_BLOCK_SPEED_COEF, at most 1"),
-                                     {}, [] { return std::make_unique<ApproachBlockBehaviour>(); });
+                                     QStringLiteral("thesis §5.5: drive to the nearest green blob, speed (m/s) = 1000 × range (m) / VAR_APPROACH_BLOCK_SPEED_COEF, at most 1"),
+                                     {}, [] { return std::make_unique<ApproachBlockBehaviour>(); }, Device::Camera);
     const ArgSpec skip1{QStringLiteral("skip near"), ArgKind::Colour, QString(), QString(), QStringLiteral("blocks next to this colour are left alone")};
     const ArgSpec skip2{QStringLiteral("and near"), ArgKind::Colour, QString(), QString(), QStringLiteral("blocks next to this colour are left alone too")};
     registry.registerCustomBehaviour(QStringLiteral("approach_free_block"),
                                      QStringLiteral("like approach_block, but skips green blobs next to either colour (held by a robot, already built in)"),
-                                     {skip1, skip2}, [] { return std::make_unique<ApproachBlockBehaviour>(); });
+                                     {skip1, skip2}, [] { return std::make_unique<ApproachBlockBehaviour>(); }, Device::Camera);
 }
 
 } // namespace bebal

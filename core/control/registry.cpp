@@ -7,6 +7,30 @@
 
 namespace bebal {
 
+QString deviceName(Device device)
+{
+    switch (device) {
+    case Device::Sonar:
+        return QStringLiteral("sonar");
+    case Device::Laser:
+        return QStringLiteral("laser");
+    case Device::Camera:
+        return QStringLiteral("camera");
+    case Device::Gripper:
+        return QStringLiteral("gripper");
+    }
+    return QStringLiteral("device");
+}
+
+QStringList deviceNames(Devices devices)
+{
+    QStringList names;
+    for (Device d : kAllDevices)
+        if (devices.testFlag(d))
+            names << deviceName(d);
+    return names;
+}
+
 std::shared_ptr<Registry> Registry::createDefault()
 {
     auto registry = std::make_shared<Registry>();
@@ -52,9 +76,10 @@ void Registry::registerBuiltin(BehaviourInfo behaviour)
 }
 
 void Registry::registerCustomBehaviour(const QString& name, const QString& description, QList<ArgSpec> args,
-                                       std::function<std::unique_ptr<CustomBehaviour>()> factory)
+                                       std::function<std::unique_ptr<CustomBehaviour>()> factory, Devices devices)
 {
     BehaviourInfo info;
+    info.devices = devices;
     info.name = name;
     info.description = description;
     info.args = std::move(args);
@@ -117,7 +142,31 @@ QStringList Registry::constantsOfGroup(const QString& group) const
     return names;
 }
 
+const ConstantInfo* Registry::constantOfGroup(const QString& group, double value) const
+{
+    for (const ConstantInfo& c : m_constants)
+        if (c.group == group && c.value == value)
+            return &c;
+    return nullptr;
+}
+
+QString Registry::describeGroup(const QString& group) const
+{
+    QStringList parts;
+    for (const ConstantInfo& c : m_constants)
+        if (c.group == group)
+            parts << QStringLiteral("%1 (%2)").arg(c.name, QString::number(c.value));
+    return parts.join(QStringLiteral(", "));
+}
+
 namespace {
+
+/// " (needs: laser)", or nothing.
+QString needsText(Devices devices)
+{
+    const QStringList names = deviceNames(devices);
+    return names.isEmpty() ? QString() : QStringLiteral(" (needs: %1)").arg(names.join(QStringLiteral(", ")));
+}
 
 /// `name: WHAT [unit]`: WHAT lists the group's constants (A | B), or GROUP_* for a large group whose
 /// constants all start with the group's name.
@@ -155,15 +204,16 @@ QString Registry::describe() const
         out += QStringLiteral("  %1").arg(s.name);
         if (!s.aliases.isEmpty())
             out += QStringLiteral(" (alias %1)").arg(s.aliases.join(QStringLiteral(", ")));
-        out += QStringLiteral(" — %1\n").arg(s.description);
+        out += QStringLiteral(" — %1%2\n").arg(s.description, needsText(s.devices));
         for (const ConditionForm& f : s.forms)
             out += QStringLiteral("      [%1] — %2\n").arg(describeArgs(f.args, *this), f.description);
     }
     out += QStringLiteral("\nBehaviours (Call behaviour):\n");
     for (const BehaviourInfo& b : m_behaviours)
-        out += QStringLiteral("  %1(%2)%3 — %4\n")
-                   .arg(b.name, describeArgs(b.args, *this), b.custom ? QStringLiteral(" [custom]") : QString(), b.description);
-    out += QStringLiteral("\nConstants:\n");
+        out += QStringLiteral("  %1(%2)%3 — %4%5\n")
+                   .arg(b.name, describeArgs(b.args, *this), b.custom ? QStringLiteral(" [custom]") : QString(), b.description,
+                        needsText(b.devices));
+    out += QStringLiteral("\nConstants (an argument that takes a constant also takes its number, e.g. 7 for SONAR_DIRECTION_NW):\n");
     QString group;
     for (const ConstantInfo& c : m_constants) {
         if (c.group != group) {

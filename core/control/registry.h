@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QFlags>
 #include <QHash>
 #include <QList>
 #include <QString>
@@ -13,10 +14,28 @@ namespace bebal {
 class RobotIO;
 class CustomBehaviour;
 
+/// A device of a robot (a model inside its Stage `position` model) that a sensor or a behaviour
+/// needs. The drive (motor) and the simulation are always there and are never listed.
+enum class Device : unsigned {
+    Sonar = 0x1,   ///< a sonar ring (RobotSpecScene::sonar)
+    Laser = 0x2,   ///< a laser scanner (RobotSpecScene::laser)
+    Camera = 0x4,  ///< a colour camera, Stage's `blobfinder` (RobotSpecScene::camera)
+    Gripper = 0x8, ///< a gripper (RobotSpecScene::gripper)
+};
+Q_DECLARE_FLAGS(Devices, Device)
+Q_DECLARE_OPERATORS_FOR_FLAGS(Devices)
+
+/// Every Device, in the order messages and listings name them.
+inline constexpr Device kAllDevices[] = {Device::Sonar, Device::Laser, Device::Camera, Device::Gripper};
+/// "sonar", "laser", "camera", "gripper".
+[[nodiscard]] QString deviceName(Device device);
+/// The names of `devices` in kAllDevices order.
+[[nodiscard]] QStringList deviceNames(Devices devices);
+
 /// What a condition constraint or call argument accepts.
 enum class ArgKind {
     Number,   ///< a number or a variable (metres, seconds, m/s …: see ArgSpec::unit)
-    Constant, ///< a registered constant of ArgSpec::group (e.g. "SONAR_DIRECTION")
+    Constant, ///< a registered constant of ArgSpec::group (e.g. "SONAR_DIRECTION"), or its number (e.g. 7)
     Colour,   ///< 0xRRGGBB number, a variable, or a COLOR_* constant
 };
 
@@ -46,6 +65,9 @@ struct SensorInfo {
     QString description;
     QList<ConditionForm> forms;
     SensorEvaluator evaluate;
+    /// What a robot must carry for a condition on this sensor (none for motor and simulation):
+    /// a condition on a robot that lacks one is an error (core/experiment/devicecheck).
+    Devices devices;
 };
 
 /// A named integer constant usable as a value (directions, comparators, colours, zones …).
@@ -68,6 +90,9 @@ struct BehaviourInfo {
     BuiltinAction action = BuiltinAction::Stop;
     /// Factory for custom behaviours: a fresh instance per robot.
     std::function<std::unique_ptr<CustomBehaviour>()> create;
+    /// What a robot must carry to run it (the gripper for `gripper`, the camera for
+    /// approach_block): calling it on a robot that lacks one is an error.
+    Devices devices;
 };
 
 /// The single source of truth for sensors, behaviours and constants: validation, the editor's
@@ -86,9 +111,10 @@ public:
     /// Adds a built-in action (used by createDefault()).
     void registerBuiltin(BehaviourInfo behaviour);
     /// Registers a C++ behaviour under `name`; XML refers to it with `<Behaviour name="…" type="custom">`
-    /// or calls it directly. `factory` makes one instance per robot.
+    /// or calls it directly. `factory` makes one instance per robot. `devices`: what a robot must
+    /// carry to run it (e.g. Device::Camera for a behaviour that reads RobotIO::blobs()).
     void registerCustomBehaviour(const QString& name, const QString& description, QList<ArgSpec> args,
-                                 std::function<std::unique_ptr<CustomBehaviour>()> factory);
+                                 std::function<std::unique_ptr<CustomBehaviour>()> factory, Devices devices = {});
 
     [[nodiscard]] const SensorInfo* sensor(const QString& nameOrAlias) const;
     [[nodiscard]] const ConstantInfo* constant(const QString& name) const;
@@ -98,6 +124,11 @@ public:
     [[nodiscard]] QStringList constantNames() const;  ///< registration order
     [[nodiscard]] QStringList behaviourNames() const; ///< built-ins then custom, registration order
     [[nodiscard]] QStringList constantsOfGroup(const QString& group) const;
+    /// The constant of `group` whose value is exactly `value` (the first registered), or null:
+    /// a number stands for that constant wherever the group is expected.
+    [[nodiscard]] const ConstantInfo* constantOfGroup(const QString& group, double value) const;
+    /// "SONAR_DIRECTION_FRONT (0), SONAR_DIRECTION_NE (1), …": the group's constants and their numbers.
+    [[nodiscard]] QString describeGroup(const QString& group) const;
     [[nodiscard]] const QList<SensorInfo>& sensors() const { return m_sensors; }
     [[nodiscard]] const QList<ConstantInfo>& constants() const { return m_constants; }
     [[nodiscard]] const QList<BehaviourInfo>& behaviours() const { return m_behaviours; }

@@ -182,11 +182,21 @@ private:
                 out->literal = constant->value;
                 return true;
             }
+            // The thesis registered its constants as plain numbers, so a number stands for the
+            // constant of the group with that value.
+            if (isNumber && m_registry.constantOfGroup(spec.group, number)) {
+                out->literal = number;
+                return true;
+            }
             const QStringList group = m_registry.constantsOfGroup(spec.group);
             if (constant)
                 return fail(QStringLiteral("'%1' is not a %2_* constant (the %3 argument)%4").arg(text, spec.group, argName, didYouMean(text, group)));
-            if (isNumber || variable >= 0)
-                return fail(QStringLiteral("the %1 argument must be a %2_* constant, not '%3'").arg(argName, spec.group, text));
+            if (isNumber)
+                return fail(QStringLiteral("the %1 argument %2 does not stand for a constant: use one of %3")
+                                .arg(argName, text, m_registry.describeGroup(spec.group)));
+            if (variable >= 0)
+                return fail(QStringLiteral("the %1 argument must be a constant or its number, not the variable '%2': use one of %3")
+                                .arg(argName, text, m_registry.describeGroup(spec.group)));
             return fail(QStringLiteral("unknown symbol '%1'%2").arg(text, didYouMean(text, group + symbolCandidates())));
         }
         if (isNumber) {

@@ -3,6 +3,7 @@ set(BEBAL_EXPERIMENT_SOURCES
   fitnessexpression.h fitnessexpression.cpp
   trial.h trial.cpp
   setup.h setup.cpp
+  devicecheck.h devicecheck.cpp
   livesession.h livesession.cpp
 )
 add_library(bebal_experiment STATIC ${BEBAL_EXPERIMENT_SOURCES})

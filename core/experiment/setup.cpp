@@ -3,6 +3,7 @@
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/control/validator.h"
+#include "core/experiment/devicecheck.h"
 #include "core/formats/nearestname.h"
 #include "core/sim/scenebuilder.h"
 
@@ -105,6 +106,7 @@ compileSetup(const BehaviourDocument& document, const VarFile* variables, const 
                                  QStringLiteral("robot '%1' is not listed in '%2': it stays uncontrolled").arg(scene.robots[i].name, document.fileName()));
     for (const QString& zone : setup->program->zoneNames)
         setup->zoneMap.push_back(scene.zoneIndex(zone));
+    errors << checkDevices(document, *setup->program->registry, scene, setup->robotOfController);
     if (!errors.isEmpty())
         return std::unexpected(errors);
     if (warnings)

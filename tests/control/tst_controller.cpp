@@ -368,6 +368,58 @@ private Q_SLOTS:
         c.cycle(io, p->variableValues.data(), 0.1);
         QCOMPARE(c.activeBehaviourName(), u"near_green"_qs);
     }
+    void blobWithZeroOneAndThreeConstraints()
+    {
+        // Thesis §5.4, BlobSensor::eval "takes 0/1/3 arguments": any blob, a colour, a colour
+        // and a range test (metres).
+        auto p = compile(behaviour("near_red", QStringLiteral(R"(<Condition type="blob"><Constraint value="COLOR_RED"/><Constraint value="BLOB_MIN_RANGE_SMALLER_THAN"/><Constraint value="1.5"/></Condition>)"), move("0.3", "0"))
+                         + behaviour("green", QStringLiteral(R"(<Condition type="blob"><Constraint value="COLOR_GREEN"/></Condition>)"), move("0.2", "0"))
+                         + behaviour("anything", QStringLiteral(R"(<Condition type="blob"/>)"), move("0.1", "0")));
+        QVERIFY(p);
+        QCOMPARE(p->behaviours[2].conditions[0].args.size(), size_t(0));
+        PriorityController c(p, 0, 1);
+        ScriptedRobot io;
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviour(), -1); // nothing seen: not even "anything" holds
+        io.seen = {Blob{0x0000FF, 40, 30, 10, 3.0, 0}};
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviourName(), u"anything"_qs); // a blue blob is a blob
+        io.seen.push_back(Blob{0x00FF00, 40, 30, 10, 4.0, 0});
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviourName(), u"green"_qs);
+        io.seen.push_back(Blob{0xFF0000, 40, 30, 10, 2.0, 0});
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviourName(), u"green"_qs); // red at 2 m is not closer than 1.5 m
+        io.seen.back().range = 1.4;
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviourName(), u"near_red"_qs);
+    }
+    void numbersStandForConstants()
+    {
+        // <Constraint value="7"/> is SONAR_DIRECTION_NW, 0 SONAR_MIN_RANGE_SMALLER_THAN, gripper 1 GRIPPER_OPEN.
+        auto p = compile(behaviour("left", QStringLiteral(R"(<Condition type="sonar"><Constraint value="7"/><Constraint value="0"/><Constraint value="1"/></Condition>)"),
+                                   QStringLiteral(R"(<Call behaviour="gripper"><Argument value="1"/></Call>)") + move("0.2", "15"))
+                         + behaviour("held", QStringLiteral(R"(<Condition type="gripper"><Constraint value="0"/></Condition>)"),
+                                     QStringLiteral(R"(<Call behaviour="gripper"><Argument value="0.0"/></Call>)")));
+        QVERIFY(p);
+        QCOMPARE(p->behaviours[0].conditions[0].args[0].literal, 7.0);
+        PriorityController c(p, 0, 1);
+        ScriptedRobot io;
+        io.open = false;
+        io.sonar[int(SonarGroup::NE)] = 0.5; // the other side: "left" does not hold
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviour(), -1);
+        io.sonar[int(SonarGroup::NW)] = 0.5;
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviourName(), u"left"_qs);
+        QCOMPARE(io.open, true);
+        QCOMPARE(io.turn, 15.0);
+        io.sonar[int(SonarGroup::NW)] = 5;
+        io.holding = true; // 0 = GRIPPER_HOLDING_OBJECT
+        c.cycle(io, p->variableValues.data(), 0.1);
+        QCOMPARE(c.activeBehaviourName(), u"held"_qs);
+        QCOMPARE(io.open, false); // 0.0 = GRIPPER_CLOSE
+    }
 };
 
 QTEST_GUILESS_MAIN(TestController)

@@ -50,6 +50,41 @@ private Q_SLOTS:
         QVERIFY(r->behaviour(u"dance"_qs)->custom);
         QVERIFY(r->behaviourNames().contains(u"dance"_qs));
     }
+    void sensorsAndBehavioursNameTheDevicesTheyNeed()
+    {
+        auto r = Registry::createDefault();
+        QCOMPARE(r->sensor(u"sonar"_qs)->devices, Devices(Device::Sonar));
+        QCOMPARE(r->sensor(u"laser"_qs)->devices, Devices(Device::Laser));
+        QCOMPARE(r->sensor(u"blobfinder"_qs)->devices, Devices(Device::Camera));
+        QCOMPARE(r->sensor(u"gripper"_qs)->devices, Devices(Device::Gripper));
+        QCOMPARE(r->sensor(u"motor"_qs)->devices, Devices());
+        QCOMPARE(r->sensor(u"simulation"_qs)->devices, Devices());
+        QCOMPARE(r->behaviour(u"gripper"_qs)->devices, Devices(Device::Gripper));
+        QCOMPARE(r->behaviour(u"move"_qs)->devices, Devices());
+        QCOMPARE(r->behaviour(u"approach_block"_qs)->devices, Devices(Device::Camera));
+        QCOMPARE(r->behaviour(u"approach_free_block"_qs)->devices, Devices(Device::Camera));
+        QCOMPARE(deviceNames(Device::Gripper | Device::Sonar), (QStringList{u"sonar"_qs, u"gripper"_qs}));
+
+        struct Nothing : CustomBehaviour {
+            Status run(CustomContext&, std::span<const double>) override { return Status::Done; }
+        };
+        r->registerCustomBehaviour(u"fetch"_qs, u"carry a block home"_qs, {}, [] { return std::make_unique<Nothing>(); },
+                                   Device::Camera | Device::Gripper);
+        QCOMPARE(r->behaviour(u"fetch"_qs)->devices, Device::Camera | Device::Gripper);
+        QVERIFY(r->describe().contains(u"  fetch() [custom] — carry a block home (needs: camera, gripper)\n"_qs));
+    }
+    void numbersFindTheirConstant()
+    {
+        auto r = Registry::createDefault();
+        QCOMPARE(r->constantOfGroup(u"SONAR_DIRECTION"_qs, 7)->name, u"SONAR_DIRECTION_NW"_qs);
+        QCOMPARE(r->constantOfGroup(u"GRIPPER_COMMAND"_qs, 1)->name, u"GRIPPER_OPEN"_qs);
+        QCOMPARE(r->constantOfGroup(u"GRIPPER_COMMAND"_qs, 0)->name, u"GRIPPER_CLOSE"_qs);
+        QCOMPARE(r->constantOfGroup(u"BLOB_NEAR"_qs, 2)->name, u"BLOB_NOT_NEAR_COLOR"_qs);
+        QCOMPARE(r->constantOfGroup(u"SONAR_DIRECTION"_qs, 9), nullptr);
+        QCOMPARE(r->constantOfGroup(u"SONAR_DIRECTION"_qs, 6.5), nullptr);
+        QCOMPARE(r->constantOfGroup(u"NO_SUCH_GROUP"_qs, 0), nullptr);
+        QCOMPARE(r->describeGroup(u"GRIPPER_COMMAND"_qs), u"GRIPPER_OPEN (1), GRIPPER_CLOSE (0)"_qs);
+    }
     void describeListsEverything()
     {
         auto r = Registry::createDefault();
@@ -59,6 +94,17 @@ private Q_SLOTS:
         QVERIFY(text.contains(u"SONAR_DIRECTION_FRONT = 0 — minimum over the two front transducers (±10°)"_qs));
         QVERIFY(text.contains(u"move(speed [m/s], turn [deg/s])"_qs));
         QVERIFY(text.contains(u"COLOR_GREEN = 0x00FF00"_qs));
+        QVERIFY(text.contains(u"\n  laser — SICK-like laser scanner, 180°, 181 samples, 0–8 m; robots are bright returns (needs: laser)\n"_qs));
+        QVERIFY(text.contains(u"\n  motor — the differential drive\n"_qs));
+        QVERIFY(text.contains(u"gripper(command: GRIPPER_OPEN | GRIPPER_CLOSE) — open or close the gripper (needs: gripper)\n"_qs));
+        // The blob entry: 0/1/3 constraints, and the unit of its ranges.
+        QVERIFY(text.contains(u"\n  blob (alias blobfinder) — colour camera (Stage blobfinder), 60° field of view, 80×60 px, sees 0–8 m, "
+                              "occluded by walls and objects; blob ranges are metres from the camera to the blob's nearest visible point (needs: camera)\n"
+                              "      [] — sees a blob of any colour (thesis BlobSensor::eval with 0 arguments)\n"
+                              "      [colour: colour] — sees a blob of the colour\n"
+                              "      [colour: colour, comparison: BLOB_MIN_RANGE_SMALLER_THAN | BLOB_MIN_RANGE_GREATER_THAN, range [m]] — "
+                              "the nearest blob of the colour compared with a threshold\n"_qs));
+        QVERIFY(text.contains(u"Constants (an argument that takes a constant also takes its number, e.g. 7 for SONAR_DIRECTION_NW):\n"_qs));
         for (const ConstantInfo& c : r->constants())
             QVERIFY2(text.contains(c.name), qPrintable(c.name));
     }

@@ -100,16 +100,30 @@ private Q_SLOTS:
             << QStringList{u"t.xml:7:11: unknown symbol 'SONAR_DIRECTION_NWW' (did you mean 'SONAR_DIRECTION_NW'?)"_qs};
         QTest::newRow("constant of the wrong group") << wrap(sonar("LASER_DIRECTION_FRONT", "SONAR_MIN_RANGE_SMALLER_THAN", "1"))
             << QStringList{u"t.xml:7:11: 'LASER_DIRECTION_FRONT' is not a SONAR_DIRECTION_* constant (the direction argument) (did you mean 'SONAR_DIRECTION_FRONT'?)"_qs};
-        QTest::newRow("number where a constant belongs") << wrap(sonar("3", "SONAR_MIN_RANGE_SMALLER_THAN", "1"))
-            << QStringList{u"t.xml:7:11: the direction argument must be a SONAR_DIRECTION_* constant, not '3'"_qs};
+        QTest::newRow("number that is no direction") << wrap(sonar("12", "SONAR_MIN_RANGE_SMALLER_THAN", "1"))
+            << QStringList{u"t.xml:7:11: the direction argument 12 does not stand for a constant: use one of SONAR_DIRECTION_FRONT (0), "
+                           "SONAR_DIRECTION_NE (1), SONAR_DIRECTION_E (2), SONAR_DIRECTION_SE (3), SONAR_DIRECTION_BACK (4), "
+                           "SONAR_DIRECTION_SW (5), SONAR_DIRECTION_W (6), SONAR_DIRECTION_NW (7), SONAR_DIRECTION_ALL (8)"_qs};
+        QTest::newRow("fraction that is no comparison") << wrap(sonar("7", "0.5", "1"))
+            << QStringList{u"t.xml:8:11: the comparison argument 0.5 does not stand for a constant: use one of "
+                           "SONAR_MIN_RANGE_SMALLER_THAN (0), SONAR_MIN_RANGE_GREATER_THAN (1)"_qs};
+        QTest::newRow("variable where a constant belongs") << wrap(sonar("VAR_MIN", "SONAR_MIN_RANGE_SMALLER_THAN", "1"))
+            << QStringList{u"t.xml:7:11: the direction argument must be a constant or its number, not the variable 'VAR_MIN': use one of "
+                           "SONAR_DIRECTION_FRONT (0), SONAR_DIRECTION_NE (1), SONAR_DIRECTION_E (2), SONAR_DIRECTION_SE (3), "
+                           "SONAR_DIRECTION_BACK (4), SONAR_DIRECTION_SW (5), SONAR_DIRECTION_W (6), SONAR_DIRECTION_NW (7), SONAR_DIRECTION_ALL (8)"_qs};
+        QTest::newRow("gripper command that is no command") << wrap(simple("g", u"      <Conditions>\n        <Condition type=\"motor\">\n          <Constraint value=\"0\"/>\n        </Condition>\n      </Conditions>\n      <Calls>\n        <Call behaviour=\"gripper\">\n          <Argument value=\"2\"/>\n        </Call>\n      </Calls>\n"_qs))
+            << QStringList{u"t.xml:12:11: the command argument 2 does not stand for a constant: use one of GRIPPER_OPEN (1), GRIPPER_CLOSE (0)"_qs};
+        QTest::newRow("laser comparison out of range") << wrap(simple("l", u"      <Conditions>\n        <Condition type=\"laser\">\n          <Constraint value=\"3\"/>\n          <Constraint value=\"4\"/>\n          <Constraint value=\"1\"/>\n        </Condition>\n      </Conditions>\n"_qs))
+            << QStringList{u"t.xml:8:11: the comparison argument 4 does not stand for a constant: use one of LASER_MIN_RANGE_SMALLER_THAN (0), "
+                           "LASER_MIN_RANGE_GREATER_THAN (1), LASER_ROBOT_MIN_RANGE_SMALLER_THAN (2), LASER_ROBOT_MIN_RANGE_GREATER_THAN (3)"_qs};
         QTest::newRow("constant where a number belongs") << wrap(sonar("SONAR_DIRECTION_NW", "SONAR_MIN_RANGE_SMALLER_THAN", "COLOR_RED"))
             << QStringList{u"t.xml:9:11: the range argument must be a number or a variable, not the constant 'COLOR_RED'"_qs};
         QTest::newRow("unknown sensor") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"sonr\"/>\n      </Conditions>\n"_qs))
             << QStringList{u"t.xml:6:9: unknown sensor 'sonr' (did you mean 'sonar'?)"_qs};
         QTest::newRow("wrong constraint count") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"sonar\">\n          <Constraint value=\"SONAR_DIRECTION_NW\"/>\n        </Condition>\n      </Conditions>\n"_qs))
             << QStringList{u"t.xml:6:9: sensor 'sonar' takes 3 constraints [direction, comparison, range], got 1"_qs};
-        QTest::newRow("blob takes 1 or 3") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"blob\">\n          <Constraint value=\"COLOR_RED\"/>\n          <Constraint value=\"BLOB_MIN_RANGE_SMALLER_THAN\"/>\n        </Condition>\n      </Conditions>\n"_qs))
-            << QStringList{u"t.xml:6:9: sensor 'blob' takes 1 or 3 constraints [colour] or [colour, comparison, range] or [colour, relation, other colour], got 2"_qs};
+        QTest::newRow("blob takes 0, 1 or 3") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"blob\">\n          <Constraint value=\"COLOR_RED\"/>\n          <Constraint value=\"BLOB_MIN_RANGE_SMALLER_THAN\"/>\n        </Condition>\n      </Conditions>\n"_qs))
+            << QStringList{u"t.xml:6:9: sensor 'blob' takes 0, 1 or 3 constraints [] or [colour] or [colour, comparison, range] or [colour, relation, other colour], got 2"_qs};
         QTest::newRow("unknown behaviour") << wrap(sonar("SONAR_DIRECTION_NW", "SONAR_MIN_RANGE_SMALLER_THAN", "1", "mvoe"))
             << QStringList{u"t.xml:13:9: unknown behaviour 'mvoe' (did you mean 'move'?)"_qs};
         QTest::newRow("wrong argument count") << wrap(simple("s", u"      <Conditions>\n        <Condition type=\"motor\">\n          <Constraint value=\"MOTOR_STALLED\"/>\n        </Condition>\n      </Conditions>\n      <Calls>\n        <Call behaviour=\"move\">\n          <Argument value=\"1\"/>\n        </Call>\n      </Calls>\n"_qs))
@@ -156,6 +170,51 @@ private Q_SLOTS:
         QCOMPARE(diagnose(xml), expected);
     }
 
+    void numbersStandForConstants_data()
+    {
+        QTest::addColumn<QString>("xml");
+        QTest::addColumn<std::vector<double>>("literals");
+        // The thesis's own example with numbers: SONAR_DIRECTION_NW = 7, SMALLER_THAN = 0.
+        QTest::newRow("sonar") << wrap(sonar("7", "0", "VAR_MIN")) << std::vector<double>{7, 0, 0};
+        QTest::newRow("written as 7.0 and 1e0") << wrap(sonar("7.0", "1e0", "2")) << std::vector<double>{7, 1, 2};
+        QTest::newRow("laser robots") << wrap(simple("l", u"      <Conditions>\n        <Condition type=\"laser\">\n          <Constraint value=\"3\"/>\n          <Constraint value=\"2\"/>\n          <Constraint value=\"1.5\"/>\n        </Condition>\n      </Conditions>\n"_qs))
+            << std::vector<double>{3, 2, 1.5};
+        QTest::newRow("blob not near") << wrap(simple("b", u"      <Conditions>\n        <Condition type=\"blob\">\n          <Constraint value=\"0x00FF00\"/>\n          <Constraint value=\"2\"/>\n          <Constraint value=\"COLOR_RED\"/>\n        </Condition>\n      </Conditions>\n"_qs))
+            << std::vector<double>{65280, 2, double(0xFF0000)};
+        QTest::newRow("blob range") << wrap(simple("b", u"      <Conditions>\n        <Condition type=\"blob\">\n          <Constraint value=\"0x00FF00\"/>\n          <Constraint value=\"1\"/>\n          <Constraint value=\"2\"/>\n        </Condition>\n      </Conditions>\n"_qs))
+            << std::vector<double>{65280, 1, 2};
+        QTest::newRow("gripper state") << wrap(simple("g", u"      <Conditions>\n        <Condition type=\"gripper\">\n          <Constraint value=\"4\"/>\n        </Condition>\n      </Conditions>\n"_qs))
+            << std::vector<double>{4};
+        QTest::newRow("simulation time") << wrap(simple("t", u"      <Conditions>\n        <Condition type=\"simulation\">\n          <Constraint value=\"0\"/>\n          <Constraint value=\"30\"/>\n        </Condition>\n      </Conditions>\n"_qs))
+            << std::vector<double>{0, 30};
+        QTest::newRow("blob, no constraints") << wrap(simple("b", u"      <Conditions>\n        <Condition type=\"blob\"/>\n      </Conditions>\n"_qs))
+            << std::vector<double>{};
+    }
+    void numbersStandForConstants()
+    {
+        QFETCH(QString, xml);
+        QFETCH(std::vector<double>, literals);
+        auto doc = BehaviourDocument::parse(xml, u"t.xml"_qs);
+        QVERIFY(doc);
+        auto vars = VarFile::parse(u"VAR_MIN 1\nVAR_SPEED 0.5\n"_qs, u"t.var"_qs);
+        Diagnostics warnings;
+        auto program = Validator(Registry::createDefault()).compile(*doc, &*vars, &warnings);
+        QVERIFY(program);
+        QCOMPARE(warnings, Diagnostics{});
+        std::vector<double> got;
+        for (const Operand& op : (*program)->behaviours[0].conditions[0].args)
+            got.push_back(op.variable >= 0 ? op.variable : op.literal);
+        QCOMPARE(got, literals);
+    }
+    void gripperCommandAsANumber()
+    {
+        const QString xml = wrap(simple("g", u"      <Conditions>\n        <Condition type=\"motor\">\n          <Constraint value=\"0\"/>\n        </Condition>\n      </Conditions>\n      <Calls>\n        <Call behaviour=\"gripper\">\n          <Argument value=\"1\"/>\n        </Call>\n      </Calls>\n"_qs));
+        QCOMPARE(diagnose(xml), QStringList());
+        auto doc = BehaviourDocument::parse(xml, u"t.xml"_qs);
+        auto program = Validator(Registry::createDefault()).compile(*doc, nullptr);
+        QVERIFY(program);
+        QCOMPARE((*program)->behaviours[0].calls[0].args[0].literal, 1.0); // GRIPPER_OPEN
+    }
     void zonesAreCheckedAgainstTheWorld()
     {
         const QString xml = wrap(simple("z", u"      <Conditions>\n        <Condition type=\"simulation\">\n          <Constraint value=\"SIM_ROBOT_IN_ZONE\"/>\n          <Constraint value=\"ZONE_BUILD_SIT\"/>\n        </Condition>\n      </Conditions>\n"_qs));

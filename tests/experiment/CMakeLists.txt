@@ -1,1 +1,2 @@
 bebal_add_test(tst_fitnessexpression SOURCES tst_fitnessexpression.cpp)
+bebal_add_test(tst_devicecheck SOURCES tst_devicecheck.cpp)

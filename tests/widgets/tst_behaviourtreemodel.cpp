@@ -1,4 +1,6 @@
+#include "core/control/program.h"
 #include "core/control/registry.h"
+#include "core/experiment/setup.h"
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/varfile.h"
 #include "tests/widgets/avoidtexts.h"
@@ -30,6 +32,16 @@ const QString kProcedures = QStringLiteral(R"(<bbl><Robots><Robot name="r" host=
     <Condition type="sonr"><Constraint value="1"/></Condition>
   </Conditions><Calls><Call behaviour="forward"/></Calls></Behaviour>
   <Behaviour name="forward"><Calls><Call behaviour="move"><Argument value="0.3"/><Argument value="0"/></Call></Calls></Behaviour>
+</Behaviours></bbl>
+)");
+
+// Numbers where constants belong: SONAR_DIRECTION_NW, SMALLER_THAN, BLOB_NOT_NEAR_COLOR, GRIPPER_OPEN.
+const QString kNumbers = QStringLiteral(R"(<bbl><Robots><Robot name="r" host="localhost" port="6665"/></Robots>
+<Behaviours>
+  <Behaviour name="left"><Conditions>
+    <Condition type="sonar"><Constraint value="7"/><Constraint value="0.0"/><Constraint value="1"/></Condition>
+    <Condition type="blob"><Constraint value="0x00FF00"/><Constraint value="2"/><Constraint value="COLOR_RED"/></Condition>
+  </Conditions><Calls><Call behaviour="gripper"><Argument value="1"/></Call></Calls></Behaviour>
 </Behaviours></bbl>
 )");
 
@@ -254,10 +266,10 @@ private Q_SLOTS:
         QCOMPARE(sonr.data(Qt::ToolTipRole).toString(), u"unknown sensor 'sonr' (did you mean 'sonar'?)"_qs);
 
         // Fixing it in the tree: the error goes, positions now refer to the canonical text.
-        QVERIFY(model.setData(sonr, u"gripper"_qs));
+        QVERIFY(model.setData(sonr, u"motor"_qs));
         model.validateNow();
         QCOMPARE(model.diagnostics().size(), 1);
-        QCOMPARE(model.diagnostics().front().message, u"the state argument must be a GRIPPER_STATE_* constant, not '1'"_qs);
+        QCOMPARE(model.diagnostics().front().message, u"the state argument 1 does not stand for a constant: use one of MOTOR_STALLED (0)"_qs);
         QCOMPARE(model.indexForDiagnostic(0), model.index(0, 0, sonr));
         QCOMPARE(model.sourceText(), model.document().toXml());
     }
@@ -330,7 +342,7 @@ private Q_SLOTS:
         BehaviourTreeModel model(m_registry, &stack);
         loadAvoid(model);
         const QModelIndex wander = model.index(2, 0);
-        QModelIndex condition = model.edits().insertPaletteEntry({PaletteEntry::Kind::Sensor, u"blob"_qs, 1}, wander);
+        QModelIndex condition = model.edits().insertPaletteEntry({PaletteEntry::Kind::Sensor, u"blob"_qs, 2}, wander);
         QCOMPARE(model.document().behaviours[2].conditions.size(), 2);
         const ConditionDecl& blob = model.document().behaviours[2].conditions[1];
         QCOMPARE(blob.type, u"blob"_qs);
@@ -357,8 +369,81 @@ private Q_SLOTS:
         model.validateNow();
         QCOMPARE(model.diagnostics().size(), 1);
         QCOMPARE(model.diagnostics().front().message,
-                 u"sensor 'blob' takes 1 or 3 constraints [colour] or [colour, comparison, range] or [colour, relation, other colour], got 4"_qs);
+                 u"sensor 'blob' takes 0, 1 or 3 constraints [] or [colour] or [colour, comparison, range] or [colour, relation, other colour], got 4"_qs);
         QCOMPARE(model.indexForDiagnostic(0), condition);
+    }
+
+    void numbersShowTheConstantTheyStandFor()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        auto doc = BehaviourDocument::parse(kNumbers, u"numbers.xml"_qs);
+        QVERIFY(doc);
+        model.setDocument(*doc, kNumbers);
+        QCOMPARE(model.diagnostics(), Diagnostics{});
+        const QModelIndex sonar = model.index(0, 0, model.index(0, 0));
+        QCOMPARE(model.index(0, 0, sonar).data().toString(), u"7 (SONAR_DIRECTION_NW)"_qs);
+        QCOMPARE(model.index(0, 0, sonar).data(Qt::EditRole).toString(), u"7"_qs);
+        QCOMPARE(model.index(1, 0, sonar).data().toString(), u"0.0 (SONAR_MIN_RANGE_SMALLER_THAN)"_qs);
+        QCOMPARE(model.index(1, 0, sonar).data(Qt::EditRole).toString(), u"0.0"_qs);
+        QCOMPARE(model.index(2, 0, sonar).data().toString(), u"1"_qs); // a range: just a number
+        const QModelIndex blob = model.index(1, 0, model.index(0, 0));
+        QCOMPARE(model.index(0, 0, blob).data().toString(), u"0x00FF00"_qs); // a colour, not a constant group
+        QCOMPARE(model.index(1, 0, blob).data().toString(), u"2 (BLOB_NOT_NEAR_COLOR)"_qs);
+        const QModelIndex gripper = model.index(2, 0, model.index(0, 0));
+        QCOMPARE(model.kindOf(gripper), ItemKind::Call);
+        QCOMPARE(model.index(0, 0, gripper).data().toString(), u"1 (GRIPPER_OPEN)"_qs);
+        QCOMPARE(model.index(0, 0, gripper).data(Qt::EditRole).toString(), u"1"_qs);
+        QCOMPARE(model.index(0, 1, gripper).data().toString(), u"command"_qs);
+
+        // A number that is no constant of the group stays as written, and is an error on the item.
+        QVERIFY(model.setData(model.index(0, 0, sonar), u"12"_qs));
+        model.validateNow();
+        QCOMPARE(model.index(0, 0, sonar).data().toString(), u"12"_qs);
+        QCOMPARE(model.index(0, 0, sonar).data(BehaviourTreeModel::DiagnosticsRole).toStringList(),
+                 QStringList{u"the direction argument 12 does not stand for a constant: use one of SONAR_DIRECTION_FRONT (0), "
+                             "SONAR_DIRECTION_NE (1), SONAR_DIRECTION_E (2), SONAR_DIRECTION_SE (3), SONAR_DIRECTION_BACK (4), "
+                             "SONAR_DIRECTION_SW (5), SONAR_DIRECTION_W (6), SONAR_DIRECTION_NW (7), SONAR_DIRECTION_ALL (8)"_qs});
+        // Saving keeps the number the user wrote.
+        stack.undo();
+        QVERIFY(saved(model).contains(u"<Constraint value=\"7\"/>"_qs));
+    }
+
+    void aDeviceTheRobotLacksIsAnErrorOnTheCondition()
+    {
+        // The avoid example's robot has sonars only (its .cfg provides position2d and sonar).
+        RunFiles files;
+        files.playerConfig = avoidPath("avoid.cfg");
+        files.behaviours = avoidPath("avoid.xml");
+        files.variables = avoidPath("avoid.var");
+        auto run = loadRun(files, m_registry);
+        QVERIFY(run);
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        loadAvoid(model);
+        RunBinding world = run->binding;
+        world.scene = run->setup->scene;
+        model.setWorld(world);
+        model.validateNow();
+        QCOMPARE(model.diagnostics(), Diagnostics{});
+
+        const QModelIndex wander = model.index(2, 0);
+        const QModelIndex laser = model.edits().addCondition(wander, u"laser"_qs);
+        QVERIFY(laser.isValid());
+        model.validateNow();
+        QCOMPARE(model.diagnostics().size(), 1);
+        const Diagnostic& d = model.diagnostics().front();
+        QCOMPARE(d.message, u"robot1 has no laser: add one to its model, or remove this condition"_qs);
+        QCOMPARE(d.file, avoidPath("avoid.xml"));
+        QCOMPARE(model.indexForDiagnostic(0), laser);
+        QCOMPARE(laser.data(BehaviourTreeModel::SeverityRole).toInt(), int(Diagnostic::Severity::Error));
+        QCOMPARE(laser.data(BehaviourTreeModel::DiagnosticsRole).toStringList(), QStringList{d.message});
+
+        // Without the world, the document alone is valid.
+        model.clearWorld();
+        model.validateNow();
+        QCOMPARE(model.diagnostics(), Diagnostics{});
+        QCOMPARE(laser.data(BehaviourTreeModel::SeverityRole).toInt(), -1);
     }
 };
 
