@@ -5,8 +5,9 @@
 namespace bebal {
 
 /// The thesis's ApproachBlockBehaviour (§5.5), a built-in custom behaviour: steer towards the
-/// nearest green blob and slow down as it gets closer. Speed = range in mm (as Player reported
-/// it) / VAR_APPROACH_BLOCK_SPEED_COEF (m/s, at most 1), turn = (image centre − blob column) deg/s, 0 if that exceeds ±90.
+/// nearest green blob and slow down as it gets closer. Speed (m/s, at most 1) = 1000 × range
+/// (m) / VAR_APPROACH_BLOCK_SPEED_COEF — the thesis divided Player's millimetre range — and
+/// turn = (image centre − blob column) deg/s, 0 if that exceeds ±90. Needs the camera.
 /// It is C++ because it computes its command from the blob's column and range, which the XML
 /// language (conditions + constant arguments) cannot express.
 ///

@@ -173,7 +173,9 @@ QString needsText(Devices devices)
 QString describeArg(const ArgSpec& a, const Registry& registry)
 {
     QString text = a.name;
-    if (a.kind == ArgKind::Constant) {
+    if (a.kind == ArgKind::Constant && a.group == QStringLiteral("ZONE")) {
+        text += QStringLiteral(": ZONE_<NAME>"); // the world's zones
+    } else if (a.kind == ArgKind::Constant) {
         const QStringList members = registry.constantsOfGroup(a.group);
         const QString prefix = a.group + u'_';
         const bool shared = std::all_of(members.begin(), members.end(), [&](const QString& m) { return m.startsWith(prefix); });

@@ -1,5 +1,8 @@
 #include "core/control/custombehaviour.h"
 #include "core/control/registry.h"
+#include "core/control/registrymarkdown.h"
+
+#include <QFile>
 
 #include <QTest>
 
@@ -104,9 +107,38 @@ private Q_SLOTS:
                               "      [colour: colour] — sees a blob of the colour\n"
                               "      [colour: colour, comparison: BLOB_MIN_RANGE_SMALLER_THAN | BLOB_MIN_RANGE_GREATER_THAN, range [m]] — "
                               "the nearest blob of the colour compared with a threshold\n"_qs));
+        QVERIFY(text.contains(u"      [query: SIM_ROBOT_IN_ZONE, zone: ZONE_<NAME>] — the robot is inside a zone\n"_qs));
         QVERIFY(text.contains(u"Constants (an argument that takes a constant also takes its number, e.g. 7 for SONAR_DIRECTION_NW):\n"_qs));
         for (const ConstantInfo& c : r->constants())
             QVERIFY2(text.contains(c.name), qPrintable(c.name));
+    }
+    void docsTablesAreWhatTheRegistryPrints()
+    {
+        // docs/behaviours.md pastes `bebal validate --list --markdown` between the markers.
+        QFile f(QStringLiteral(BEBAL_SOURCE_DIR "/docs/behaviours.md"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(f.readAll());
+        const QString begin = u"<!-- registry:begin -->\n"_qs;
+        const qsizetype from = text.indexOf(begin);
+        const qsizetype to = text.indexOf(u"<!-- registry:end -->"_qs);
+        QVERIFY(from >= 0 && to > from);
+        const QString pasted = text.mid(from + begin.size(), to - from - begin.size());
+        const QString printed = registryMarkdown(*Registry::createDefault());
+        QVERIFY2(pasted == printed, "docs/behaviours.md is out of date: paste `bebal validate --list --markdown` between its registry markers");
+    }
+    void markdownEscapesAndListsEachForm()
+    {
+        auto r = Registry::createDefault();
+        SensorInfo s;
+        s.name = u"pipe"_qs;
+        s.description = u"a | b"_qs;
+        s.forms = {{{}, u"x | y"_qs}};
+        r->registerSensor(s);
+        const QString text = registryMarkdown(*r);
+        QVERIFY(text.contains(u"| `pipe` | — | none | 0 | x \\| y |\n"_qs));
+        QVERIFY(text.contains(u"| `blob` (alias `blobfinder`) | camera | none | 0 | sees a blob of any colour (thesis BlobSensor::eval with 0 arguments) |\n"_qs));
+        QVERIFY(text.contains(u"| `SONAR_DIRECTION_NW` | 7 | `SONAR_DIRECTION` | minimum over front-left (30°, 50°) |\n"_qs));
+        QVERIFY(text.contains(u"| `approach_block` | custom | camera | none |"_qs));
     }
 };
 
