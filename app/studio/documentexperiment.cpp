@@ -3,6 +3,7 @@
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/control/validator.h"
+#include "core/experiment/devicecheck.h"
 #include "core/experiment/fitnessexpression.h"
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/nearestname.h"
@@ -69,6 +70,7 @@ std::expected<LoadedExperiment, Diagnostics> experimentFromDocuments(const Proje
     bindRobots(e.run.document, binding, *setup, errors, e.run.warnings);
     for (const QString& zone : setup->program->zoneNames)
         setup->zoneMap.push_back(scene->zoneIndex(zone));
+    errors << checkDevices(e.run.document, *registry, *scene, setup->robotOfController);
 
     errors << experiment.checkGenes(e.run.variables);
     for (const QString& gene : experiment.genes)

@@ -40,6 +40,9 @@ void EditorPanels::load(const Project& project)
     for (const ZoneSpec& z : project.run.setup->scene->zones)
         options.zones << z.name.toUpper();
     m_behaviours->setValidatorOptions(options);
+    RunBinding world = project.run.binding; // what LiveProgramUpdater compiles against
+    world.scene = project.run.setup->scene;
+    m_behaviours->setWorld(std::move(world));
     m_behaviours->setVariables(project.run.variables);
     m_behaviours->setDocument(project.run.document, source);
     m_variables->setFiles(project.run.variables, project.experiment);
