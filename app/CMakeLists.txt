@@ -1,4 +1,4 @@
 add_subdirectory(cli)
-if(BEBAL_BUILD_STUDIO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+if(BEBAL_BUILD_STUDIO)
   add_subdirectory(studio)
 endif()

@@ -13,12 +13,12 @@ function(bebal_add_test name)
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endfunction()
 
+# Every area unconditionally: a missing or renamed file is a configure error, never a test
+# silently dropped.
 foreach(area formats control sim experiment evolve cli)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+  add_subdirectory(${area})
 endforeach()
 # The studio's tests only when the studio is built (not in the headless preset).
-if(TARGET bebal_widgets)
+if(BEBAL_BUILD_STUDIO)
   add_subdirectory(widgets)
 endif()

@@ -4,9 +4,9 @@
 #   experiment-sources.cmake  GA settings form, fitness chart, population table, experiment panel
 set(BEBAL_WIDGETS_EDITOR_SOURCES)
 set(BEBAL_WIDGETS_VIEW_SOURCES)
-include(${CMAKE_CURRENT_SOURCE_DIR}/editor-sources.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/view-sources.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/experiment-sources.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/editor-sources.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/view-sources.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/experiment-sources.cmake)
 add_library(bebal_widgets STATIC ${BEBAL_WIDGETS_EDITOR_SOURCES} ${BEBAL_WIDGETS_VIEW_SOURCES} ${BEBAL_WIDGETS_EXPERIMENT_SOURCES})
 add_library(bebal::widgets ALIAS bebal_widgets)
 target_link_libraries(bebal_widgets PUBLIC bebal::core Qt6::Widgets Qt6::Charts Qt6::Svg)

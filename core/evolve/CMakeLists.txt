@@ -11,7 +11,4 @@ add_library(bebal_evolve STATIC
 )
 add_library(bebal::evolve ALIAS bebal_evolve)
 find_package(Threads REQUIRED)
-target_link_libraries(bebal_evolve PUBLIC bebal::formats bebal::control Qt6::Core Threads::Threads)
-if(TARGET bebal_experiment)
-  target_link_libraries(bebal_evolve PUBLIC bebal::experiment)
-endif()
+target_link_libraries(bebal_evolve PUBLIC bebal::formats bebal::control bebal::experiment Qt6::Core Threads::Threads)

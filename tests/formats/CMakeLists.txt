@@ -1,6 +1,4 @@
 bebal_add_test(tst_diagnostic SOURCES tst_diagnostic.cpp)
 foreach(t tst_varfile tst_experimentfile tst_behaviourdocument tst_worldfile tst_playerconfig)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
-    bebal_add_test(${t} SOURCES ${t}.cpp)
-  endif()
+  bebal_add_test(${t} SOURCES ${t}.cpp)
 endforeach()

@@ -1,5 +1,3 @@
 # Tests of the experiment panel (widgets/experiment-sources.cmake) and its studio side
 # (app/studio: evolution host, experiment controller).
-if(TARGET bebal_studio AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tst_experimentpanel.cpp)
-  bebal_add_test(tst_experimentpanel SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_experimentpanel.cpp LIBS bebal_studio)
-endif()
+bebal_add_test(tst_experimentpanel SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_experimentpanel.cpp LIBS bebal_studio)

@@ -1,14 +1,8 @@
 # Tests of the watching half of the studio (widgets/view-sources.cmake, app/studio).
 bebal_add_test(tst_livesession SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_livesession.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sessionfixture.h)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tst_worldview.cpp)
-  bebal_add_test(tst_worldview SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_worldview.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sessionfixture.h
-                 LIBS bebal::widgets)
-endif()
-if(TARGET bebal-studio)
-  foreach(t tst_studioproject tst_studioscreenshot tst_liveedit tst_studiorecovery tst_studiowindow)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
-      bebal_add_test(${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp LIBS bebal_studio)
-      add_dependencies(${t} bebal-studio)
-    endif()
-  endforeach()
-endif()
+bebal_add_test(tst_worldview SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_worldview.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sessionfixture.h
+               LIBS bebal::widgets)
+foreach(t tst_studioproject tst_studioscreenshot tst_liveedit tst_studiorecovery tst_studiowindow)
+  bebal_add_test(${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp LIBS bebal_studio)
+  add_dependencies(${t} bebal-studio)
+endforeach()

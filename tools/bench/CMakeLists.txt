@@ -1,6 +1,9 @@
 # Benchmarks: small programs that print timings and ratios (tests never assert time).
-foreach(bench evolve-threads raycast sim-throughput construction worldview-paint)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}/CMakeLists.txt)
-    add_subdirectory(${bench})
-  endif()
+foreach(bench evolve-threads raycast sim-throughput)
+  add_subdirectory(${bench})
 endforeach()
+# These two draw (charts, the world view): they need Qt Gui, which the headless build leaves out.
+if(BEBAL_BUILD_STUDIO)
+  add_subdirectory(construction)
+  add_subdirectory(worldview-paint)
+endif()
