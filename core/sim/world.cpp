@@ -6,6 +6,7 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -507,6 +508,16 @@ bool World::moveObject(int index, Vec2 position, double heading)
     for (auto& r : m_robots)
         r->invalidate();
     return true;
+}
+
+bool World::box2dTimersAreFree()
+{
+    // A real b2Timer reports the time since its construction; the replacement always 0.
+    const b2Timer timer;
+    const auto start = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2)) {
+    }
+    return timer.GetMilliseconds() == 0.0f;
 }
 
 } // namespace bebal

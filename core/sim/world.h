@@ -51,6 +51,11 @@ public:
     [[nodiscard]] qint64 steps() const { return m_steps; }
     [[nodiscard]] const Scene& scene() const { return m_scene; }
 
+    /// True when Box2D's per-phase profiling timers cost nothing (world.cpp replaces them; the
+    /// replacement only takes effect where the executable's definitions win over the shared
+    /// library's). Tests assert it, and benchmarks print it, so it cannot stop working unseen.
+    [[nodiscard]] static bool box2dTimersAreFree();
+
     [[nodiscard]] int robotCount() const { return static_cast<int>(m_robots.size()); }
     [[nodiscard]] SimRobot& robot(int index) { return *m_robots[static_cast<size_t>(index)]; }
     [[nodiscard]] const SimRobot& robot(int index) const { return *m_robots[static_cast<size_t>(index)]; }

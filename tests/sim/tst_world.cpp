@@ -366,6 +366,13 @@ std::uint64_t runTrial(const std::shared_ptr<const TrialSetup>& setup, std::vect
 class TestWorld : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void box2dTimersAreFree()
+    {
+        // world.cpp replaces b2Timer so that b2World::Step does not call gettimeofday per phase;
+        // if the linker ever lets the library's own definitions win, this fails.
+        QVERIFY(World::box2dTimersAreFree());
+    }
+
     // ---- sensor ground truth ------------------------------------------------------------
 
     void sonarGroundTruth_data()

@@ -379,6 +379,8 @@ int main(int argc, char** argv)
                 "         (Pioneer front ring +-90..+-10 deg, 0-2 m, no noise). r-steps/s = robots x steps / wall second;\n"
                 "         m/robot = distance travelled per robot; beams/r-s = sonar beams cast per robot-step.\n");
     if (options->bebal) {
+        std::printf("         Box2D's profiling timers: %s\n", bebal::World::box2dTimersAreFree()
+                        ? "free (replaced in core/sim/world.cpp)" : "ACTIVE: the replacement did not take effect, figures are slower");
         if (beams > 0 && bebalRobotSteps > 0)
             std::printf("         measured: %.2f beams cast per robot-step (of 8 transducers; counted by wrapping RayCaster::cast)\n",
                         static_cast<double>(beams) / static_cast<double>(bebalRobotSteps));
