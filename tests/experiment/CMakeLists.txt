@@ -1,2 +1,3 @@
 bebal_add_test(tst_fitnessexpression SOURCES tst_fitnessexpression.cpp)
 bebal_add_test(tst_devicecheck SOURCES tst_devicecheck.cpp)
+bebal_add_test(tst_construction SOURCES tst_construction.cpp)
