@@ -33,8 +33,9 @@ target_compile_definitions(bebal_settings INTERFACE QT_NO_CAST_FROM_ASCII QT_NO_
                            QT_NO_KEYWORDS BEBAL_VERSION="${PROJECT_VERSION}")
 target_include_directories(bebal_settings INTERFACE ${PROJECT_SOURCE_DIR})
 if(BEBAL_SANITIZE)
-  target_compile_options(bebal_settings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(bebal_settings INTERFACE -fsanitize=address,undefined)
+  # UBSan findings stop the program (and fail the test) instead of printing and going on.
+  target_compile_options(bebal_settings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(bebal_settings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 if(BEBAL_SANITIZE_THREAD)
   target_compile_options(bebal_settings INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
