@@ -2,16 +2,15 @@
 #include "app/cli/console.h"
 #include "core/control/program.h"
 #include "core/control/registry.h"
+#include "core/experiment/movementlog.h"
+#include "core/experiment/runlength.h"
 #include "core/experiment/setup.h"
 #include "core/experiment/trial.h"
+#include "core/experiment/trialmovementlog.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
 
-#include <QDir>
 #include <QElapsedTimer>
-#include <QFile>
-#include <QSaveFile>
-#include <QTextStream>
 #include <memory>
 #include <optional>
 
@@ -28,42 +27,17 @@ Runs the controller in the embedded simulator, headless and as fast as possible.
   -b FILE        behaviours (.xml)
   -v FILE        variables (.var)
   -d [LEVEL]     debug: print every change of active behaviour
-  --time S       simulated seconds to run (default: the world's quit_time, else 60)
+  --time S       simulated seconds to run (default: the longest robot timeout, but
+                 at most the world's quit_time; else quit_time; else 60)
   --seed N       seed for sensor noise and random_wait (default 1)
   --trail FILE   write every robot's pose each step: time,robot,x,y,heading,behaviour
-  --log-dir DIR  where log_movement="true" robots write <robot>_movement.csv (default .)
+  --log-dir DIR  where log_movement="true" robots write <robot>_movement.csv (default .;
+                 made if missing)
   -h HOST, -p PORT  accepted for compatibility with the thesis's programs, ignored
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
 
-/// A CSV trail written through QSaveFile (so a failed run leaves the old file intact).
-class TrailWriter {
-public:
-    bool open(const QString& path)
-    {
-        m_file = std::make_unique<QSaveFile>(path);
-        if (!m_file->open(QIODevice::WriteOnly | QIODevice::Text))
-            return false;
-        m_out.setDevice(m_file.get());
-        m_out << "time,robot,x,y,heading,behaviour\n";
-        return true;
-    }
-    void write(double time, const QString& robot, const SimRobot& r, const QString& behaviour)
-    {
-        m_out << QString::number(time, 'f', 3) << ',' << robot << ',' << QString::number(r.position().x, 'f', 4) << ','
-              << QString::number(r.position().y, 'f', 4) << ',' << QString::number(r.heading() * 180.0 / 3.14159265358979323846, 'f', 2)
-              << ',' << behaviour << '\n';
-    }
-    bool commit()
-    {
-        m_out.flush();
-        return m_file->commit();
-    }
-    [[nodiscard]] QString errorString() const { return m_file->errorString(); }
-
-private:
-    std::unique_ptr<QSaveFile> m_file;
-    QTextStream m_out;
-};
+/// `bebal run`'s length when neither --time, a robot's timeout nor the world's quit_time sets one.
+constexpr double kDefaultRunSeconds = 60.0;
 
 } // namespace
 
@@ -141,24 +115,26 @@ int runCommand(const QStringList& args)
     }
     printDiagnostics(loaded->warnings);
     TrialSetup& setup = *loaded->setup;
-    setup.maxSimTime = time ? *time : (setup.maxSimTime > 0 ? setup.maxSimTime : 60.0);
+    // The thesis's <Robot timeout> is how long the robot acts: the run lasts that long unless told otherwise.
+    const RunLength length = runLength(setup, time, QStringLiteral("--time"), kDefaultRunSeconds);
+    setup.maxSimTime = length.seconds;
+    if (const QString note = length.note(QStringLiteral("the run")); !note.isEmpty())
+        err(QStringLiteral("note: ") + note);
     const Program& program = *setup.program;
 
-    TrailWriter trail;
-    if (!trailPath.isEmpty() && !trail.open(trailPath)) {
-        err(QStringLiteral("bebal run: cannot write '%1': %2").arg(trailPath, trail.errorString()));
-        return kExitRuntime;
-    }
-    std::vector<std::unique_ptr<TrailWriter>> movement(setup.robotOfController.size());
-    for (size_t i = 0; i < movement.size(); ++i) {
-        if (!program.robots[static_cast<qsizetype>(i)].logMovement)
-            continue;
-        movement[i] = std::make_unique<TrailWriter>();
-        const QString path = QDir(logDir).filePath(program.robots[static_cast<qsizetype>(i)].name + QStringLiteral("_movement.csv"));
-        if (!movement[i]->open(path)) {
-            err(QStringLiteral("bebal run: cannot write '%1': %2").arg(path, movement[i]->errorString()));
+    std::unique_ptr<MovementLog> trail;
+    if (!trailPath.isEmpty()) {
+        auto opened = MovementLog::open(trailPath);
+        if (!opened) {
+            err(QStringLiteral("bebal run: %1").arg(opened.error()));
             return kExitRuntime;
         }
+        trail = std::move(*opened);
+    }
+    TrialMovementLog movement(logDir);
+    if (auto error = movement.open(setup)) {
+        err(QStringLiteral("bebal run: %1").arg(*error));
+        return kExitRuntime;
     }
 
     Trial trialRun(loaded->setup, program.variableValues, seed);
@@ -174,28 +150,30 @@ int runCommand(const QStringList& args)
                 const PriorityController& c = trialRun.controller(i);
                 const SimRobot& robot = world.robot(setup.robotOfController[static_cast<size_t>(i)]);
                 const QString name = program.robots[i].name;
-                if (!trailPath.isEmpty())
-                    trail.write(world.time(), name, robot, c.activeBehaviourName());
-                if (movement[static_cast<size_t>(i)])
-                    movement[static_cast<size_t>(i)]->write(world.time(), name, robot, c.activeBehaviourName());
+                if (trail)
+                    trail->write(world.time(), name, robot, c.activeBehaviourName());
                 if (debug && c.activeBehaviour() != lastActive[static_cast<size_t>(i)]) {
                     lastActive[static_cast<size_t>(i)] = c.activeBehaviour();
                     out(QStringLiteral("%1 s  %2: %3").arg(world.time(), 8, 'f', 1).arg(name, c.activeBehaviour() < 0 ? QStringLiteral("(none)") : c.activeBehaviourName()));
                 }
             }
+            movement.record(trialRun);
         }
     } catch (const std::exception& e) {
         err(QStringLiteral("bebal run: the controller failed at %1 s: %2").arg(world.time()).arg(QString::fromUtf8(e.what())));
         return kExitRuntime;
     }
     const double wall = static_cast<double>(clock.nsecsElapsed()) / 1e9;
-    if (!trailPath.isEmpty() && !trail.commit()) {
-        err(QStringLiteral("bebal run: cannot write '%1': %2").arg(trailPath, trail.errorString()));
+    if (trail) {
+        if (auto error = trail->commit()) {
+            err(QStringLiteral("bebal run: %1").arg(*error));
+            return kExitRuntime;
+        }
+    }
+    if (auto error = movement.commit()) {
+        err(QStringLiteral("bebal run: %1").arg(*error));
         return kExitRuntime;
     }
-    for (auto& m : movement)
-        if (m && !m->commit())
-            err(QStringLiteral("bebal run: cannot write a movement log: %1").arg(m->errorString()));
 
     const TrialMetrics m = trialRun.metrics();
     out(QStringLiteral("simulated %1 s in %2 s wall (%3× real time), %4 step(s)")

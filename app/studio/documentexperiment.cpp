@@ -60,8 +60,7 @@ std::expected<LoadedExperiment, Diagnostics> experimentFromDocuments(const Proje
     auto setup = std::make_shared<TrialSetup>();
     setup->scene = scene;
     setup->program = *program;
-    setup->interval = experiment.simIntervalSim ? *experiment.simIntervalSim / 1000.0 : scene->intervalSim;
-    setup->maxSimTime = experiment.maxSimTime ? *experiment.maxSimTime : scene->quitTime;
+    setup->interval = scene->intervalSim;
 
     // Robots as loadRun() matches them: by name, or by port through the .cfg.
     std::optional<PlayerConfig> cfg;
@@ -109,8 +108,9 @@ std::expected<LoadedExperiment, Diagnostics> experimentFromDocuments(const Proje
     errors << experiment.checkGenes(e.run.variables);
     for (const QString& gene : experiment.genes)
         e.geneVariables.push_back(setup->program->variableIndex(gene));
-    if (!(setup->maxSimTime > 0))
-        errors << makeError(expPath, 0, 0, QStringLiteral("no time limit: set MAX_SIM_TIME (seconds) or the world's quit_time"));
+    // SIM_INTERVAL_SIM and the trials' length (MAX_SIM_TIME, else the robots' timeout, else quit_time) as loadExperiment() applies them.
+    for (const Diagnostic& d : applyExperimentTiming(experiment, *setup))
+        (d.severity == Diagnostic::Severity::Error ? errors : e.notices) << d;
     if (experiment.fitness.isEmpty())
         errors << makeError(expPath, 0, 0, QStringLiteral("no fitness: set FITNESS (e.g. 'FITNESS NR_OF_BLOCKS_DROPPED * 100')"));
     QStringList names = FitnessExpression::metricNames();

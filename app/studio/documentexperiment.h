@@ -16,7 +16,8 @@ class VarFile;
 /// the editors hold them now (saved or not): `behaviours` and `variables` are validated and
 /// compiled against the project's world (robots matched by name, or by port through the
 /// project's .cfg), `experiment`'s genes are mapped to variables, its SIM_INTERVAL_SIM and
-/// MAX_SIM_TIME applied and FITNESS / ABORT compiled. The world is the one the project loaded
+/// trial length applied (applyExperimentTiming(): MAX_SIM_TIME, else the robots' timeout, else
+/// the world's quit_time) and FITNESS / ABORT compiled. The world is the one the project loaded
 /// (bodies moved in the view count once they are saved). Errors come as diagnostics with
 /// file:line:column, and nothing half-built is returned.
 [[nodiscard]] std::expected<LoadedExperiment, Diagnostics> experimentFromDocuments(const Project& project, const BehaviourDocument& behaviours,

@@ -3,6 +3,7 @@
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/experiment/fitnessexpression.h"
+#include "core/experiment/runlength.h"
 #include "core/experiment/trial.h"
 #include "core/formats/nearestname.h"
 
@@ -11,6 +12,20 @@
 
 namespace bebal {
 
+Diagnostics applyExperimentTiming(const ExperimentFile& experiment, TrialSetup& setup)
+{
+    Diagnostics out;
+    if (experiment.simIntervalSim)
+        setup.interval = *experiment.simIntervalSim / 1000.0;
+    const RunLength length = runLength(setup, experiment.maxSimTime, QStringLiteral("MAX_SIM_TIME"), 0);
+    setup.maxSimTime = length.seconds;
+    const QString& file = experiment.fileName();
+    if (!(setup.maxSimTime > 0))
+        out << makeError(file, 0, 0, QStringLiteral("no time limit: set MAX_SIM_TIME (seconds), a robot's timeout or the world's quit_time"));
+    if (const QString note = length.note(QStringLiteral("each trial")); !note.isEmpty())
+        out << Diagnostic{file, experiment.lineOf(QStringLiteral("MAX_SIM_TIME")), 0, note, Diagnostic::Severity::Note};
+    return out;
+}
 
 std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry)
 {
@@ -50,12 +65,8 @@ std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPa
     for (const QString& gene : exp->genes)
         e.geneVariables.push_back(e.run.setup->program->variableIndex(gene));
     TrialSetup& setup = *e.run.setup;
-    if (exp->simIntervalSim)
-        setup.interval = *exp->simIntervalSim / 1000.0;
-    if (exp->maxSimTime)
-        setup.maxSimTime = *exp->maxSimTime;
-    if (!(setup.maxSimTime > 0))
-        errors << makeError(expPath, 0, 0, QStringLiteral("no time limit: set MAX_SIM_TIME (seconds) or the world's quit_time"));
+    for (const Diagnostic& d : applyExperimentTiming(*exp, setup))
+        (d.severity == Diagnostic::Severity::Error ? errors : e.notices) << d;
     // Compile the expressions once here so their errors are reported at load time.
     QStringList names = FitnessExpression::metricNames();
     names << setup.program->variableNames;
@@ -119,7 +130,8 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
     return evaluate(genes, seed, nullptr);
 }
 
-Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metricsOut) const
+Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metricsOut,
+                                    const std::function<void(const Trial&)>& afterStep) const
 {
     Trial trial(m_setup, variablesFor(genes), seed);
     constexpr size_t metricCount = TrialMetrics::kCount;
@@ -140,7 +152,7 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
             fill(m);
             return abortExpr->holds(values);
         };
-    const TrialMetrics m = trial.run(stop);
+    const TrialMetrics m = trial.run(stop, afterStep);
     if (metricsOut)
         *metricsOut = m;
     Evaluation e;

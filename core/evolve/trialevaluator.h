@@ -29,9 +29,17 @@ struct LoadedExperiment {
 };
 
 /// Loads every file an experiment names and checks them together. File errors come with
-/// file:line:column; nothing half-loaded is returned.
+/// file:line:column; nothing half-loaded is returned. The trials' length is MAX_SIM_TIME, or if
+/// the .exp has none the longest robot timeout (at most the world's quit_time), else the
+/// world's quit_time (applyExperimentTiming()).
 [[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry);
 
+/// Applies the `.exp`'s SIM_INTERVAL_SIM and the trials' length to `setup` (shared by
+/// loadExperiment() and the studio's experiment built from its open documents): the length is
+/// runLength() with MAX_SIM_TIME as the requested length, no fallback. Returns an error if
+/// nothing limits a trial, and a note (at the MAX_SIM_TIME line) naming robots whose timeout a
+/// trial does not reach: "robot1's timeout is 300 s but each trial stops at 60 s (MAX_SIM_TIME)".
+[[nodiscard]] Diagnostics applyExperimentTiming(const ExperimentFile& experiment, TrialSetup& setup);
 /// Evaluates a genome by running one trial of the experiment (Evaluator for the GA).
 class TrialEvaluator : public Evaluator {
 public:
@@ -42,8 +50,12 @@ public:
     ~TrialEvaluator() override;
 
     [[nodiscard]] Evaluation evaluate(std::span<const double> genes, std::uint64_t seed) const override;
-    /// Runs a trial and returns its metrics too (for `bebal replay`).
-    [[nodiscard]] Evaluation evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metrics) const;
+    /// Runs a trial and returns its metrics too (for `bebal replay`); `afterStep`, if given,
+    /// sees the trial after every step (movement logs).
+    [[nodiscard]] Evaluation evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metrics,
+                                      const std::function<void(const Trial&)>& afterStep = {}) const;
+    /// The setup every trial runs (shared, read-only).
+    [[nodiscard]] const TrialSetup& setup() const { return *m_setup; }
     /// The variable values a genome gives (the .var values with the genes applied).
     [[nodiscard]] std::vector<double> variablesFor(std::span<const double> genes) const;
 

@@ -2,6 +2,9 @@
 set(BEBAL_EXPERIMENT_SOURCES
   fitnessexpression.h fitnessexpression.cpp
   trial.h trial.cpp
+  runlength.h runlength.cpp
+  movementlog.h movementlog.cpp
+  trialmovementlog.h trialmovementlog.cpp
   setup.h setup.cpp
   livesession.h livesession.cpp
 )

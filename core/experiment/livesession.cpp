@@ -4,6 +4,7 @@
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
 
+#include <QFileInfo>
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
@@ -49,7 +50,11 @@ LiveSession::LiveSession(QObject* parent) : QObject(parent), m_timer(new QTimer(
     m_clock.start();
 }
 
-LiveSession::~LiveSession() = default;
+LiveSession::~LiveSession()
+{
+    if (m_movement)
+        (void)m_movement->commit(); // nobody is listening any more
+}
 
 void LiveSession::load(const LiveRun& run)
 {
@@ -59,6 +64,7 @@ void LiveSession::load(const LiveRun& run)
     }
     setRunning(false);
     m_stopAt = -1;
+    finishMovementLog();
     m_setup = run.setup;
     m_trial.reset();
     if (!m_setup) {
@@ -66,6 +72,10 @@ void LiveSession::load(const LiveRun& run)
         return;
     }
     m_seed = run.seed;
+    m_movementFolder = !run.movementFolder.isEmpty() ? run.movementFolder
+                       : m_setup->scene->fileName.isEmpty() ? QString()
+                                                             : QFileInfo(m_setup->scene->fileName).absolutePath();
+    m_movementFileName = run.movementFileName;
     const Program& program = *m_setup->program;
     m_variables = program.variableValues;
     m_variables.resize(static_cast<size_t>(program.variableNames.size()), 0);
@@ -99,6 +109,7 @@ void LiveSession::load(const LiveRun& run)
 void LiveSession::unload()
 {
     setRunning(false);
+    finishMovementLog();
     m_trial.reset();
     m_setup.reset();
     ++m_loadId;
@@ -128,7 +139,10 @@ void LiveSession::rebuildTrial()
         m_setup = std::move(setup);
         m_startsEdited = false;
     }
+    finishMovementLog();
     m_trial = std::make_unique<Trial>(m_setup, m_variables, m_seed);
+    if (!m_movementFolder.isEmpty())
+        m_movement = std::make_unique<TrialMovementLog>(m_movementFolder, m_movementFileName);
     ++m_epoch;
     const World& world = m_trial->world();
     const auto robots = static_cast<size_t>(world.robotCount());
@@ -393,12 +407,15 @@ bool LiveSession::advance()
         return false;
     }
     recordTrails(false);
+    if (m_movement)
+        m_movement->record(*m_trial);
     const World& world = m_trial->world();
     if (m_trial->over()) {
         m_stopAt = -1;
         setRunning(false);
         Q_EMIT trialOver(world.time());
         Q_EMIT message(QtInfoMsg, tr("the trial is over at %1 s").arg(world.time()));
+        finishMovementLog();
         return false;
     }
     if (m_stopAt >= 0 && world.time() + 0.5 * world.interval() >= m_stopAt) {
@@ -407,6 +424,21 @@ bool LiveSession::advance()
         return false;
     }
     return true;
+}
+
+void LiveSession::finishMovementLog()
+{
+    if (!m_movement)
+        return;
+    const std::unique_ptr<TrialMovementLog> log = std::move(m_movement);
+    const auto error = log->commit();
+    const QStringList paths = log->paths();
+    if (error)
+        Q_EMIT message(QtWarningMsg, tr("the movement log could not be written: %1").arg(*error));
+    else if (!paths.isEmpty())
+        Q_EMIT message(QtInfoMsg, tr("movement log of the trial up to %1 s written to %2")
+                                      .arg(m_trial ? m_trial->world().time() : 0.0)
+                                      .arg(paths.join(QStringLiteral(", "))));
 }
 
 void LiveSession::recordTrails(bool force)

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/experiment/trial.h"
+#include "core/experiment/trialmovementlog.h"
 #include "core/sim/snapshot.h"
 
 #include <QElapsedTimer>
@@ -20,6 +21,11 @@ struct LiveRun {
     std::vector<double> variables;           ///< Program::variableNames order; missing values come from the program
     quint64 seed = 1;
     double intervalReal = 0;                 ///< wall seconds per step at speed 1 (SIM_INTERVAL_REAL), 0 = the world's
+    /// Where robots with log_movement="true" write their movement CSV; empty = the folder of
+    /// the world file.
+    QString movementFolder = {};
+    /// The file name of a robot's movement CSV; empty = "<robot>_movement.csv" (as `bebal run`).
+    TrialMovementLog::FileName movementFileName = {};
 };
 
 /// A trial stepped on its own thread for the studio (ARCHITECTURE.md "Studio"). Create it
@@ -30,6 +36,11 @@ struct LiveRun {
 /// emits a Snapshot at most ~60 times per second whatever the speed, plus one after every
 /// user action (step, reset, move, select …). Runtime faults (a custom behaviour that throws)
 /// are caught here, reported through message() and pause the session.
+///
+/// Robots whose `<Robot>` says log_movement="true" get a movement CSV (TrialMovementLog, the
+/// columns of `bebal run`) of every cycle the trial runs, in LiveRun::movementFolder. It is
+/// written when the trial ends, is reset or replaced, or the session unloads or is destroyed
+/// (a reset rewrites it from time 0), and message() names the files written.
 class LiveSession : public QObject {
     Q_OBJECT
 public:
@@ -115,6 +126,8 @@ private:
     void emitSnapshot();
     void recordTrails(bool force);
     void rebuildTrial();
+    /// Writes the movement logs of the trial so far (and says where), then forgets them.
+    void finishMovementLog();
     [[nodiscard]] double secondsPerStep() const;
 
     std::shared_ptr<const TrialSetup> m_setup;
@@ -148,6 +161,10 @@ private:
     qint64 m_rateStartSteps = 0;
     double m_realTimeFactor = 0;
     double m_stepsPerSecond = 0;
+
+    QString m_movementFolder;
+    TrialMovementLog::FileName m_movementFileName;
+    std::unique_ptr<TrialMovementLog> m_movement; ///< of m_trial
 
     std::vector<std::vector<Vec2>> m_trails; ///< per robot: points since the last snapshot
     std::vector<Vec2> m_trailLast;           ///< per robot: last recorded point

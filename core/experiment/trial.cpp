@@ -92,10 +92,13 @@ bool Trial::step()
     return !m_over;
 }
 
-TrialMetrics Trial::run(const std::function<bool(const TrialMetrics&)>& abort)
+TrialMetrics Trial::run(const std::function<bool(const TrialMetrics&)>& abort, const std::function<void(const Trial&)>& afterStep)
 {
-    while (step()) {
-        if (abort && abort(metrics()))
+    for (bool more = !m_over; more;) {
+        more = step();
+        if (afterStep)
+            afterStep(*this);
+        if (more && abort && abort(metrics()))
             break;
     }
     m_over = true;

@@ -20,7 +20,7 @@ struct TrialSetup {
     std::vector<int> robotOfController; ///< program robot i → scene robot index
     std::vector<int> zoneMap;           ///< program zone i → scene zone index
     double interval = 0.1;              ///< seconds per step (SIM_INTERVAL_SIM or the world's)
-    double maxSimTime = 0;              ///< seconds, 0 = until every controller finished
+    double maxSimTime = 0;              ///< seconds, 0 = until every controller finished (see runLength())
 };
 
 /// The metrics of SPEC §4, as the fitness and abort expressions read them.
@@ -52,8 +52,11 @@ public:
     /// One control cycle and one physics step. Returns false once the trial is over (time
     /// limit, or every controller finished); then it does nothing.
     bool step();
-    /// Steps until over or `abort` returns true (checked after every step). Returns the metrics.
-    TrialMetrics run(const std::function<bool(const TrialMetrics&)>& abort = {});
+    /// Steps until over or `abort` returns true (checked after every step). `afterStep`, if
+    /// given, sees the trial after every step, the last one included (movement logs). Returns
+    /// the metrics.
+    TrialMetrics run(const std::function<bool(const TrialMetrics&)>& abort = {},
+                     const std::function<void(const Trial&)>& afterStep = {});
 
     [[nodiscard]] TrialMetrics metrics() const;
     [[nodiscard]] bool over() const { return m_over; }

@@ -1,1 +1,3 @@
 bebal_add_test(tst_fitnessexpression SOURCES tst_fitnessexpression.cpp)
+bebal_add_test(tst_runlength SOURCES tst_runlength.cpp)
+bebal_add_test(tst_movementlog SOURCES tst_movementlog.cpp)
