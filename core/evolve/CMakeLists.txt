@@ -8,6 +8,7 @@ add_library(bebal_evolve STATIC
   checkpoint.h checkpoint.cpp
   evolution.h evolution.cpp
   trialevaluator.h trialevaluator.cpp
+  movementrecorder.h movementrecorder.cpp
 )
 add_library(bebal::evolve ALIAS bebal_evolve)
 find_package(Threads REQUIRED)

@@ -128,7 +128,7 @@ const QHash<QString, QString ExperimentFile::*>& textFields()
     static const QHash<QString, QString ExperimentFile::*> fields{
         {kPlayerConfig, &ExperimentFile::playerConfig},   {kWorld, &ExperimentFile::world},
         {kBehavioursFile, &ExperimentFile::behavioursFile}, {QStringLiteral("VAR-FILE"), &ExperimentFile::varFile},
-        {QStringLiteral("LOG_FOLDER"), &ExperimentFile::logFolder},
+        {QStringLiteral("LOG_FOLDER"), &ExperimentFile::logFolder}, {QStringLiteral("LOG_MOVEMENT"), &ExperimentFile::logMovement},
         {kPlayerExecutable, &ExperimentFile::playerExecutable},
         {QStringLiteral("FITNESS"), &ExperimentFile::fitness},  {QStringLiteral("ABORT"), &ExperimentFile::abort},
     };
@@ -455,6 +455,13 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
         f.seed = v;
         return true;
     }
+    if (key == u"LOG_MOVEMENT") {
+        const QString mode = value.toLower();
+        if (mode != u"best" && mode != u"all" && mode != u"none")
+            return fail(QStringLiteral("best, all or none"));
+        f.logMovement = mode;
+        return true;
+    }
     if (key == kGenes)
         return genes(value, at);
     if (key == kGeneRanges)
@@ -770,7 +777,7 @@ QStringList ExperimentFile::knownKeys()
         // extensions
         QStringLiteral("WORLD"), QStringLiteral("TOURNAMENT_P"), QStringLiteral("CREEP"), QStringLiteral("TRIALS"),
         QStringLiteral("SEED"), QStringLiteral("THREADS"), QStringLiteral("MAX_SIM_TIME"), QStringLiteral("FITNESS"),
-        QStringLiteral("ABORT"), QStringLiteral("TARGET_FITNESS"),
+        QStringLiteral("ABORT"), QStringLiteral("LOG_MOVEMENT"), QStringLiteral("TARGET_FITNESS"),
     };
     return keys;
 }
@@ -816,7 +823,7 @@ bool operator==(const ExperimentFile& a, const ExperimentFile& b)
         && a.world == b.world && a.behavioursFile == b.behavioursFile && a.varFile == b.varFile
         && a.logFolder == b.logFolder && a.playerExecutable == b.playerExecutable
         && a.simIntervalReal == b.simIntervalReal && a.simIntervalSim == b.simIntervalSim
-        && a.maxSimTime == b.maxSimTime && a.fitness == b.fitness && a.abort == b.abort;
+        && a.maxSimTime == b.maxSimTime && a.logMovement == b.logMovement && a.fitness == b.fitness && a.abort == b.abort;
 }
 
 } // namespace bebal

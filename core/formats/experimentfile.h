@@ -52,6 +52,7 @@ public:
     std::optional<int> simIntervalReal; ///< ms, GUI pacing only
     std::optional<int> simIntervalSim;  ///< ms of simulated time per step, overrides the world
     std::optional<double> maxSimTime;   ///< seconds of simulated time per trial
+    QString logMovement;                ///< LOG_MOVEMENT: "best", "all" or "none" (lower case); empty = best
 
     // expressions (muparser syntax), empty = not set
     QString fitness;

@@ -216,6 +216,7 @@ private Q_SLOTS:
         row("crossover rate", u"CROSSOVER_RATE 1.5\n"_qs, u"t.exp:1:16: CROSSOVER_RATE must be between 0 and 1, not '1.5'"_qs);
         row("mutation rate", u"MUTATION_RATE -0.1\n"_qs, u"t.exp:1:15: MUTATION_RATE must be between 0 and 1, not '-0.1'"_qs);
         row("tournament p", u"TOURNAMENT_P 2\n"_qs, u"t.exp:1:14: TOURNAMENT_P must be between 0 and 1, not '2'"_qs);
+        row("log movement", u"LOG_MOVEMENT every\n"_qs, u"t.exp:1:14: LOG_MOVEMENT must be best, all or none, not 'every'"_qs);
         row("creep zero", u"CREEP 0\n"_qs, u"t.exp:1:7: CREEP must be greater than 0 and at most 1, not '0'"_qs);
         row("creep above one", u"CREEP 1.01\n"_qs, u"t.exp:1:7: CREEP must be greater than 0 and at most 1, not '1.01'"_qs);
         row("population", u"POPULATION_SIZE 0\n"_qs, u"t.exp:1:17: POPULATION_SIZE must be at least 1, not '0'"_qs);
@@ -450,10 +451,20 @@ MUTATION_RATE   x y
         QVERIFY(!(parsed(u"ABORT 1"_qs) == parsed(QString())));
     }
 
+    void logMovementModes()
+    {
+        QCOMPARE(parsed(QString()).logMovement, QString()); // unset: best
+        QCOMPARE(parsed(u"LOG_MOVEMENT best\n"_qs).logMovement, u"best"_qs);
+        QCOMPARE(parsed(u"LOG_MOVEMENT All\n"_qs).logMovement, u"all"_qs);
+        QCOMPARE(parsed(u"LOG_MOVEMENT none\n"_qs).logMovement, u"none"_qs);
+        ExperimentFile e = parsed(QString());
+        e.logMovement = u"all"_qs;
+        QCOMPARE(e.toText(), u"LOG_MOVEMENT        all\n"_qs);
+    }
     void knownKeys()
     {
         const QStringList keys = ExperimentFile::knownKeys();
-        QCOMPARE(keys.size(), 25);
+        QCOMPARE(keys.size(), 26);
         QCOMPARE(keys.first(), u"CROSSOVER_RATE"_qs);
         QCOMPARE(keys[14], u"PLAYER-EXECUTABLE"_qs);
         QCOMPARE(keys.last(), u"TARGET_FITNESS"_qs);
