@@ -722,6 +722,16 @@
         <source>cannot resume &apos;%1&apos;: %2</source>
         <translation>v &apos;%1&apos; sa nedá pokračovať: %2</translation>
     </message>
+    <message>
+        <location filename="../app/studio/evolutionhost.cpp" line="121"/>
+        <source>movement logs (LOG_MOVEMENT %1) go to %2</source>
+        <translation>záznamy pohybu (LOG_MOVEMENT %1) sa ukladajú do %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/evolutionhost.cpp" line="127"/>
+        <source>movement log of generation %1 failed: %2</source>
+        <translation>záznam pohybu generácie %1 zlyhal: %2</translation>
+    </message>
 </context>
 <context>
     <name>bebal::ExperimentController</name>

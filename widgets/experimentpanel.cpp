@@ -139,9 +139,9 @@ void ExperimentPanel::runStarted(const EvolutionRunInfo& info)
     m_info = info;
     m_best = {};
     for (const GenerationStats& g : info.history)
-        if (m_best.generation < 0 || g.maxFitness > m_best.fitness)
+        if (m_best.generation < 1 || g.maxFitness > m_best.fitness)
             m_best = {g.generation, g.bestIndividual, g.maxFitness, g.best};
-    m_firstGeneration = info.history.empty() ? 0 : info.history.back().generation + 1;
+    m_firstGeneration = info.history.empty() ? 1 : info.history.back().generation + 1;
     m_generation = m_firstGeneration;
     m_done = 0;
     m_clock.start();
@@ -170,7 +170,7 @@ void ExperimentPanel::individualDone(int generation, int individual, const Evalu
 void ExperimentPanel::generationDone(const GenerationStats& stats)
 {
     m_chart->appendGeneration(stats);
-    if (m_best.generation < 0 || stats.maxFitness > m_best.fitness)
+    if (m_best.generation < 1 || stats.maxFitness > m_best.fitness)
         m_best = {stats.generation, stats.bestIndividual, stats.maxFitness, stats.best};
     m_generation = stats.generation + 1;
     m_done = 0;
@@ -198,7 +198,7 @@ QString ExperimentPanel::statusText() const
 
 double ExperimentPanel::progress() const
 {
-    const int left = m_info.generations - m_firstGeneration;
+    const int left = m_info.generations - m_firstGeneration + 1;
     if (m_info.runDirectory.isEmpty() || left <= 0)
         return m_info.runDirectory.isEmpty() ? 0.0 : 1.0;
     const double done = (m_generation - m_firstGeneration) + m_done / double(std::max(1, m_info.populationSize));
@@ -219,11 +219,11 @@ void ExperimentPanel::updateProgress()
     }
     const double fraction = progress();
     m_progress->setValue(static_cast<int>(fraction * 1000 + 0.5));
-    const int shownGeneration = std::min(m_generation, m_info.generations - 1);
+    const int shownGeneration = std::min(m_generation, m_info.generations);
     QString text = tr("generation %1/%2 · individual %3/%4")
-                       .arg(shownGeneration + 1)
+                       .arg(shownGeneration)
                        .arg(m_info.generations)
-                       .arg(m_generation >= m_info.generations ? m_info.populationSize : m_done)
+                       .arg(m_generation > m_info.generations ? m_info.populationSize : m_done)
                        .arg(m_info.populationSize);
     if (m_state == RunState::Running && fraction > 0 && fraction < 1) {
         const double elapsed = m_clock.nsecsElapsed() / 1e9;
@@ -250,14 +250,14 @@ void ExperimentPanel::updateButtons()
     m_pause->setText(m_state == RunState::Paused ? tr("Continue") : tr("Pause"));
     m_stop->setEnabled(m_state == RunState::Running || m_state == RunState::Paused);
     m_form->setEnabled(idle);
-    m_exportBest->setEnabled(m_best.generation >= 0);
+    m_exportBest->setEnabled(m_best.generation >= 1);
     m_exportCsv->setEnabled(!m_info.runDirectory.isEmpty());
     m_exportChart->setEnabled(m_chart->pointCount() > 0);
 }
 
 std::optional<QString> ExperimentPanel::exportBestVar(const QString& path) const
 {
-    if (m_best.generation < 0)
+    if (m_best.generation < 1)
         return tr("no generation has been evaluated yet: start a run first");
     VarFile vars = m_info.variables;
     for (qsizetype i = 0; i < m_info.geneNames.size() && static_cast<size_t>(i) < m_best.genes.size(); ++i)

@@ -54,7 +54,7 @@ public:
     [[nodiscard]] RunState runState() const { return m_state; }
     /// The run folder of the current or last run, empty if none.
     [[nodiscard]] const QString& runDirectory() const { return m_info.runDirectory; }
-    /// The best individual of the current or last run (generation -1 if none).
+    /// The best individual of the current or last run (generation 0 if none).
     [[nodiscard]] const BestIndividual& best() const { return m_best; }
     /// The counters and ETA line (for tests and screenshots).
     [[nodiscard]] QString progressText() const;
@@ -75,7 +75,7 @@ public Q_SLOTS:
     void setRunState(bebal::ExperimentPanel::RunState state);
     /// A run started: resets the chart and table (or shows the resumed history).
     void runStarted(const bebal::EvolutionRunInfo& info);
-    /// Generation `generation` is about to be evaluated; `genomes` are its individuals' genes.
+    /// Generation `generation` (1-based) is about to be evaluated; `genomes` are its individuals' genes.
     void generationStarted(int generation, const bebal::Population& genomes);
     /// An individual's trials are all done.
     void individualDone(int generation, int individual, const bebal::Evaluation& evaluation);
@@ -127,8 +127,8 @@ private:
     RunState m_state = RunState::Idle;
     EvolutionRunInfo m_info;
     BestIndividual m_best;
-    int m_firstGeneration = 0;   ///< the first generation this session evaluates
-    int m_generation = 0;        ///< being evaluated
+    int m_firstGeneration = 1;   ///< the first generation this session evaluates (1-based)
+    int m_generation = 1;        ///< being evaluated (GENERATIONS + 1 once all are done)
     int m_done = 0;              ///< individuals of m_generation finished
     QElapsedTimer m_clock;       ///< since runStarted()
 };

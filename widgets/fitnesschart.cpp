@@ -123,7 +123,7 @@ void FitnessChart::setHistory(std::span<const GenerationStats> history)
 {
     QList<QPointF> mins, avgs, maxs;
     m_highest = 0;
-    m_lastGeneration = -1;
+    m_lastGeneration = 0;
     for (const GenerationStats& g : history) {
         const auto x = static_cast<qreal>(g.generation);
         mins.append({x, g.minFitness});
@@ -146,10 +146,11 @@ void FitnessChart::clear()
 
 void FitnessChart::rescale()
 {
-    // Whole generations on the ticks: a step of 1, 2 or 5 × 10^k, at most ~10 intervals.
-    const int last = std::max({m_generations - 1, m_lastGeneration, 1});
-    const auto step = static_cast<int>(niceCeiling(last / 10.0));
-    m_x->setRange(0, last);
+    // Generations 1 … N (as results.csv numbers them); whole generations on the ticks: a step of
+    // 1, 2 or 5 × 10^k, at most ~10 intervals, on its multiples (1 itself when the step is 1).
+    const int last = std::max({m_generations, m_lastGeneration, 2});
+    const auto step = static_cast<int>(niceCeiling((last - 1) / 10.0));
+    m_x->setRange(1, last);
     m_x->setTickType(QValueAxis::TicksDynamic);
     m_x->setTickAnchor(0);
     m_x->setTickInterval(std::max(1, step));

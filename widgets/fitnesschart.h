@@ -17,7 +17,7 @@ namespace bebal {
 
 /// The fitness chart of the experiment panel (SPEC §11): minimum, average and maximum fitness
 /// per generation as three lines, appended live as generations complete. The x axis is the
-/// generation number as results.csv writes it (0-based); the y axis is fitness, from 0 to a
+/// generation number as results.csv writes it (from 1); the y axis is fitness, from 0 to a
 /// little above the highest maximum so far. Exports the chart as PNG or SVG. GUI thread only.
 class FitnessChart : public QChartView {
     Q_OBJECT
@@ -32,7 +32,7 @@ public:
     [[nodiscard]] int pointCount() const;
     /// The points of one line, (generation, fitness), in order.
     [[nodiscard]] QList<QPointF> points(Line line) const;
-    /// The x range the axis shows at least: generations 0 … `generations` - 1 (>= 1).
+    /// The x range the axis shows at least: generations 1 … `generations` (at least 1 … 2).
     void setGenerationCount(int generations);
 
     /// Writes the chart as a PNG image through QSaveFile; an error message on failure.
@@ -64,7 +64,7 @@ private:
     QValueAxis* m_y = nullptr;
     int m_generations = 1;
     double m_highest = 0;
-    int m_lastGeneration = -1;
+    int m_lastGeneration = 0;
 };
 
 } // namespace bebal

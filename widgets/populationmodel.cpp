@@ -15,8 +15,8 @@ void PopulationModel::setGeneNames(const QStringList& names)
     beginResetModel();
     m_geneNames = names;
     m_rows.clear();
-    m_generation = -1;
-    m_pendingGeneration = -1;
+    m_generation = 0;
+    m_pendingGeneration = 0;
     m_pendingGenomes.clear();
     endResetModel();
 }
@@ -29,7 +29,7 @@ void PopulationModel::startGeneration(int generation, const Population& genomes)
 
 bool PopulationModel::addResult(int generation, int individual, const Evaluation& evaluation)
 {
-    if (generation != m_pendingGeneration || individual < 0 || individual >= static_cast<int>(m_pendingGenomes.size()))
+    if (generation < 1 || generation != m_pendingGeneration || individual < 0 || individual >= static_cast<int>(m_pendingGenomes.size()))
         return false;
     if (generation != m_generation) {
         // The first result of a new generation replaces the rows of the last one.
@@ -59,8 +59,8 @@ void PopulationModel::clear()
 {
     beginResetModel();
     m_rows.clear();
-    m_generation = -1;
-    m_pendingGeneration = -1;
+    m_generation = 0;
+    m_pendingGeneration = 0;
     m_pendingGenomes.clear();
     endResetModel();
 }

@@ -36,7 +36,7 @@ public:
     /// Gene names, in chromosome order (one column each). Clears the rows.
     void setGeneNames(const QStringList& names);
     [[nodiscard]] const QStringList& geneNames() const { return m_geneNames; }
-    /// Announces `generation` with its genomes (index = individual). Rows of an older
+    /// Announces `generation` (1-based) with its genomes (index = individual, 0-based). Rows of an older
     /// generation stay until the first result of this one arrives.
     void startGeneration(int generation, const Population& genomes);
     /// Records a finished individual of the announced generation; results of any other
@@ -45,7 +45,7 @@ public:
     /// Forgets rows and the announced generation (gene names stay).
     void clear();
 
-    /// The generation the rows belong to, -1 if none.
+    /// The generation the rows belong to (1-based), 0 if none.
     [[nodiscard]] int generation() const { return m_generation; }
     /// The row at `row`, or nullptr.
     [[nodiscard]] const Row* rowAt(int row) const;
@@ -61,8 +61,8 @@ public:
 private:
     QStringList m_geneNames;
     std::vector<Row> m_rows;      ///< sorted by individual
-    int m_generation = -1;        ///< of m_rows
-    int m_pendingGeneration = -1; ///< announced by startGeneration()
+    int m_generation = 0;         ///< of m_rows, 0 = none
+    int m_pendingGeneration = 0;  ///< announced by startGeneration(), 0 = none
     Population m_pendingGenomes;
 };
 

@@ -77,7 +77,7 @@ void PopulationTable::activated(const QModelIndex& index)
 
 void PopulationTable::updateCaption()
 {
-    if (m_model->generation() < 0)
+    if (m_model->generation() < 1)
         m_caption->setText(tr("Population: no generation evaluated yet"));
     else
         m_caption->setText(tr("Population of generation %1: %n individual(s) evaluated", nullptr, m_model->rowCount())

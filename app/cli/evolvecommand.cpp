@@ -3,6 +3,7 @@
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/evolution.h"
+#include "core/evolve/movementrecorder.h"
 #include "core/evolve/trialevaluator.h"
 
 #include <QDir>
@@ -21,9 +22,12 @@ const char* kHelp = R"(usage: bebal evolve -e experiment.exp [--threads N] [--se
        bebal evolve --resume RUN_DIR [--threads N]
 
 Evolves the experiment's genes with the genetic algorithm (SPEC §8), evaluating individuals in
-parallel. Logs go to LOG_FOLDER/run_NNNN/: results.csv, NNNN.gen, run.log, best.var, and a
-checkpoint after every generation. Ctrl-C stops after the last completed generation; resume
-with --resume RUN_DIR. Results are identical for any --threads.
+parallel. Logs go to LOG_FOLDER/run_NNNN/: results.csv, NNNN.gen (0001.gen is the first
+generation), run.log, best.var, and a checkpoint after every generation; robots with
+log_movement="true" get movement/GGGG_<robot>.csv per LOG_MOVEMENT (best, all, none).
+Generations are numbered from 1, individuals from 0: the summary's (generation G, individual I)
+replays with bebal replay RUN_DIR --generation G --individual I. Ctrl-C stops after the last completed
+generation; resume with --resume RUN_DIR. Results are identical for any --threads.
   -e FILE          the experiment (.exp)
   --threads N      worker threads (default: THREADS, else all cores)
   --seed N         overrides SEED
@@ -116,7 +120,7 @@ int evolveCommand(const QStringList& args)
     if (!resumeDir.isEmpty()) {
         auto checkpoint = Checkpoint::load(resumeDir);
         if (!checkpoint) {
-            err(QStringLiteral("bebal evolve: cannot resume '%1': %2").arg(resumeDir, checkpoint.error()));
+            err(QStringLiteral("bebal evolve: cannot resume: %1").arg(checkpoint.error()));
             return kExitBadInput;
         }
         if (expPath.isEmpty())
@@ -160,8 +164,10 @@ int evolveCommand(const QStringList& args)
     std::mutex printing;
     QElapsedTimer clock;
     clock.start();
+    // Generations are numbered from 1: the first this session evaluates, and the one being evaluated.
     const int firstGeneration = evo.lastGeneration() + 1;
     int currentGeneration = firstGeneration;
+    const MovementRecorder movement(*evaluator, s, evo.runDirectory());
     double lastMin = 0, lastAvg = 0, lastMax = 0;
 
     std::signal(SIGINT, onInterrupt);
@@ -170,8 +176,12 @@ int evolveCommand(const QStringList& args)
         out(QStringLiteral("evolving %1: %2 generation(s) × %3 individual(s) × %4 trial(s), %5 thread(s), logs in %6")
                 .arg(QFileInfo(expPath).fileName()).arg(s.generations).arg(population).arg(s.trials).arg(evo.threadCount())
                 .arg(QDir::current().relativeFilePath(evo.runDirectory())));
+    if (!quiet && movement.active())
+        out(QStringLiteral("movement logs (LOG_MOVEMENT %1) in %2")
+                .arg(movement.mode() == MovementRecorder::Mode::All ? QStringLiteral("all") : QStringLiteral("best"),
+                     QDir::current().relativeFilePath(MovementRecorder::folder(evo.runDirectory()))));
     auto progress = [&]() {
-        const int generationsLeft = s.generations - firstGeneration;
+        const int generationsLeft = s.generations - firstGeneration + 1;
         const double fraction = generationsLeft > 0
                                     ? ((currentGeneration - firstGeneration) + done.load() / double(population)) / generationsLeft
                                     : 1.0;
@@ -180,7 +190,7 @@ int evolveCommand(const QStringList& args)
         // min/avg/max are those of the last completed generation ("-" before the first).
         auto figure = [&](double v) { return currentGeneration > firstGeneration ? QString::number(v, 'f', 1) : QStringLiteral("-"); };
         const QString line = QStringLiteral("\r[%1] gen %2/%3 ind %4/%5  min %6 avg %7 max %8  ETA %9  ")
-                                 .arg(bar(fraction, 24)).arg(currentGeneration + 1).arg(s.generations).arg(done.load()).arg(population)
+                                 .arg(bar(fraction, 24)).arg(std::min(currentGeneration, s.generations)).arg(s.generations).arg(done.load()).arg(population)
                                  .arg(figure(lastMin), figure(lastAvg), figure(lastMax), duration(eta));
         std::fputs(line.toUtf8().constData(), stdout);
         std::fflush(stdout);
@@ -202,12 +212,19 @@ int evolveCommand(const QStringList& args)
         done.store(0);
         if (g_interrupted.load())
             evo.requestStop();
+        // The movement of this generation's best (or every individual), re-run now that it is logged.
+        const auto movementError = movement.record(g, evo.population(), evo.threadCount());
         std::lock_guard lock(printing);
+        if (movementError) {
+            if (terminal)
+                std::fputs("\n", stdout);
+            err(QStringLiteral("bebal evolve: warning: %1").arg(*movementError));
+        }
         if (terminal)
             progress();
         else if (!quiet)
             out(QStringLiteral("generation %1/%2: min %3 avg %4 max %5 (%6 s)")
-                    .arg(g.generation + 1).arg(s.generations).arg(g.minFitness, 0, 'f', 2).arg(g.avgFitness, 0, 'f', 2)
+                    .arg(g.generation).arg(s.generations).arg(g.minFitness, 0, 'f', 2).arg(g.avgFitness, 0, 'f', 2)
                     .arg(g.maxFitness, 0, 'f', 2).arg(g.timeSeconds, 0, 'f', 2));
     });
     evo.setOnLog([&](const QString& message) {
@@ -232,10 +249,13 @@ int evolveCommand(const QStringList& args)
     const QString runDir = QDir::current().relativeFilePath(evo.runDirectory());
     switch (*outcome) {
     case Evolution::Outcome::Stopped:
-        out(QStringLiteral("stopped after generation %1; continue with: bebal evolve --resume %2").arg(evo.lastGeneration() + 1).arg(runDir));
+        if (evo.lastGeneration() < 1)
+            out(QStringLiteral("stopped before generation 1 was completed: there is nothing to resume"));
+        else
+            out(QStringLiteral("stopped after generation %1; continue with: bebal evolve --resume %2").arg(evo.lastGeneration()).arg(runDir));
         return kExitRuntime;
     case Evolution::Outcome::TargetReached:
-        out(QStringLiteral("target fitness reached in generation %1").arg(evo.lastGeneration() + 1));
+        out(QStringLiteral("target fitness reached in generation %1").arg(evo.lastGeneration()));
         break;
     case Evolution::Outcome::Finished:
         break;
@@ -244,7 +264,7 @@ int evolveCommand(const QStringList& args)
     for (qsizetype i = 0; i < s.genes.size() && static_cast<size_t>(i) < best.genes.size(); ++i)
         genes << QStringLiteral("%1 = %2").arg(s.genes[i]).arg(best.genes[static_cast<size_t>(i)], 0, 'g', 6);
     out(QStringLiteral("done in %1 wall: best fitness %2 (generation %3, individual %4)")
-            .arg(duration(wall)).arg(best.fitness, 0, 'f', 2).arg(best.generation + 1).arg(best.individual));
+            .arg(duration(wall)).arg(best.fitness, 0, 'f', 2).arg(best.generation).arg(best.individual));
     out(QStringLiteral("best genes: %1").arg(genes.join(QStringLiteral(", "))));
     out(QStringLiteral("logs: %1 (results.csv, best.var)").arg(runDir));
     return kExitOk;

@@ -3,7 +3,10 @@
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/geneticoperators.h"
+#include "core/evolve/movementrecorder.h"
+#include "core/evolve/runlog.h"
 #include "core/evolve/trialevaluator.h"
+#include "core/experiment/trialmovementlog.h"
 
 #include <QDir>
 #include <QFile>
@@ -13,42 +16,51 @@ namespace bebal::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: bebal replay RUN_DIR --generation G --individual I [-e experiment.exp]
+const char* kHelp = R"(usage: bebal replay RUN_DIR --generation G --individual I [-e experiment.exp] [--log-dir DIR]
 
 Re-runs one logged individual of an evolution run with the same seeds and prints its fitness
-next to the logged one (they are equal: runs are deterministic). G is the generation number of
-results.csv (0-based), I the individual of NNNN.gen. The experiment defaults to the run's own.
+next to the logged one (they are equal: runs are deterministic). G is the generation as
+results.csv, NNNN.gen and bebal evolve number it (from 1: 0001.gen is the first), I the
+individual column of NNNN.gen (from 0). The experiment defaults to the run's own.
+Robots with log_movement="true" get GGGG_III_<robot>.csv (trial 0; GGGG_III_tT_<robot>.csv
+for trial T) in RUN_DIR/movement, or in --log-dir DIR.
 exit codes: 0 the fitness matches, 1 it differs or the trial failed, 2 bad input or usage)";
 
 } // namespace
 
 int replayCommand(const QStringList& args)
 {
-    QString runDir, expPath;
+    QString runDir, expPath, logDir;
     int generation = -1, individual = -1;
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
-        auto number = [&](int* out) {
+        auto number = [&](int* out, int min, const QString& why) {
             bool ok = false;
             if (i + 1 < args.size())
                 *out = args[++i].toInt(&ok);
-            if (!ok || *out < 0)
-                err(QStringLiteral("bebal replay: %1 needs a whole number ≥ 0").arg(a));
-            return ok && *out >= 0;
+            if (!ok || *out < min)
+                err(QStringLiteral("bebal replay: %1 needs a whole number ≥ %2%3").arg(a).arg(min).arg(why));
+            return ok && *out >= min;
         };
         if (a == QStringLiteral("--help") || a == QStringLiteral("-h")) {
             out(QString::fromUtf8(kHelp));
             return kExitOk;
         } else if (a == QStringLiteral("--generation") || a == QStringLiteral("-g")) {
-            if (!number(&generation)) return kExitBadInput;
+            if (!number(&generation, 1, QStringLiteral(" (generations are numbered from 1: 0001.gen is the first)"))) return kExitBadInput;
         } else if (a == QStringLiteral("--individual") || a == QStringLiteral("-i")) {
-            if (!number(&individual)) return kExitBadInput;
+            if (!number(&individual, 0, QStringLiteral(" (the individual column of NNNN.gen)"))) return kExitBadInput;
         } else if (a == QStringLiteral("-e")) {
             if (i + 1 >= args.size()) {
                 err(QStringLiteral("bebal replay: -e needs a file"));
                 return kExitBadInput;
             }
             expPath = args[++i];
+        } else if (a == QStringLiteral("--log-dir")) {
+            if (i + 1 >= args.size()) {
+                err(QStringLiteral("bebal replay: --log-dir needs a folder"));
+                return kExitBadInput;
+            }
+            logDir = args[++i];
         } else if (!a.startsWith(u'-') && runDir.isEmpty()) {
             runDir = a;
         } else {
@@ -62,15 +74,15 @@ int replayCommand(const QStringList& args)
     }
     auto checkpoint = Checkpoint::load(runDir);
     if (!checkpoint) {
-        err(QStringLiteral("bebal replay: '%1' is not a run folder: %2").arg(runDir, checkpoint.error()));
+        err(QStringLiteral("bebal replay: %1").arg(checkpoint.error()));
         return kExitBadInput;
     }
     if (expPath.isEmpty())
         expPath = checkpoint->experiment;
-    const QString genPath = QDir(runDir).filePath(QStringLiteral("%1.gen").arg(generation, 4, 10, QLatin1Char('0')));
+    const QString genPath = QDir(runDir).filePath(RunLog::generationFileName(generation));
     QFile gen(genPath);
     if (!gen.open(QIODevice::ReadOnly | QIODevice::Text)) {
-        err(QStringLiteral("bebal replay: %1: no such generation log (the run has generations 0 to %2)").arg(genPath).arg(checkpoint->generation));
+        err(QStringLiteral("bebal replay: %1: no such generation log (the run has generations 1 to %2)").arg(genPath).arg(checkpoint->generation));
         return kExitBadInput;
     }
     const QStringList lines = QString::fromUtf8(gen.readAll()).split(u'\n', Qt::SkipEmptyParts);
@@ -117,14 +129,37 @@ int replayCommand(const QStringList& args)
         return kExitBadInput;
     }
     const ExperimentFile& s = loaded->settings;
+    const bool logMovement = TrialMovementLog::wanted((*evaluator)->setup());
+    const QString movementFolder = logDir.isEmpty() ? MovementRecorder::folder(runDir) : logDir;
+    QStringList movementFiles;
     std::vector<Evaluation> trials;
     for (int t = 0; t < s.trials; ++t) {
         TrialMetrics m;
-        Evaluation e = (*evaluator)->evaluate(genes, trialSeed(s.seed, generation, individual, t), &m);
+        TrialMovementLog movement(movementFolder, [&](const QString& robot) {
+            return MovementRecorder::individualFileName(generation, individual, t, robot);
+        });
+        std::function<void(const Trial&)> afterStep;
+        if (logMovement) {
+            if (auto error = movement.open((*evaluator)->setup())) {
+                err(QStringLiteral("bebal replay: %1").arg(*error));
+                return kExitRuntime;
+            }
+            afterStep = [&movement](const Trial& trial) { movement.record(trial); };
+        }
+        Evaluation e = (*evaluator)->evaluate(genes, trialSeed(s.seed, generation, individual, t), &m, afterStep);
+        if (logMovement) {
+            if (auto error = movement.commit()) {
+                err(QStringLiteral("bebal replay: %1").arg(*error));
+                return kExitRuntime;
+            }
+            movementFiles << movement.paths();
+        }
         out(QStringLiteral("trial %1: fitness %2, sim time %3 s, blocks dropped %4, distance %5 m, collisions %6")
                 .arg(t).arg(e.fitness, 0, 'g', 10).arg(m.actualRuntime, 0, 'f', 1).arg(m.blocksDropped).arg(m.distance, 0, 'f', 1).arg(m.collisions));
         trials.push_back(e);
     }
+    for (const QString& file : movementFiles)
+        out(QStringLiteral("movement log: %1").arg(QDir::current().relativeFilePath(file)));
     const Evaluation combined = combineTrials(trials);
     out(QStringLiteral("replayed fitness %1, logged %2: %3").arg(combined.fitness, 0, 'g', 17).arg(loggedFitness, 0, 'g', 17)
             .arg(combined.fitness == loggedFitness ? QStringLiteral("identical") : QStringLiteral("DIFFERENT")));

@@ -2,7 +2,9 @@
 
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/geneticoperators.h"
+#include "core/evolve/movementrecorder.h"
 
+#include <QDir>
 #include <QThread>
 #include <algorithm>
 #include <cerrno>
@@ -33,12 +35,12 @@ QString joined(const Diagnostics& diagnostics)
     return lines.join(u'\n');
 }
 
-/// The generation after `last` will be evaluated (Evolution's own stopping rule).
+/// The generation after `last` (1-based) will be evaluated (Evolution's own stopping rule).
 bool continuesAfter(const ExperimentFile& s, int last, double maxFitness)
 {
     if (s.targetFitness && maxFitness >= *s.targetFitness)
         return false;
-    return last + 1 < s.generations;
+    return last < s.generations;
 }
 
 } // namespace
@@ -114,8 +116,15 @@ void EvolutionHost::launch(Evolution evolution, std::unique_ptr<LoadedExperiment
         }
         post(IndividualEvent{generation, individual, evaluation});
     });
-    m_evolution->setOnGeneration([this](const GenerationStats& stats) {
+    auto movement = std::make_shared<const MovementRecorder>(m_evaluator, settings, m_runDirectory);
+    if (movement->active())
+        post(LogEvent{tr("movement logs (LOG_MOVEMENT %1) go to %2")
+                          .arg(movement->mode() == MovementRecorder::Mode::All ? QStringLiteral("all") : QStringLiteral("best"),
+                               QDir::toNativeSeparators(MovementRecorder::folder(m_runDirectory)))});
+    m_evolution->setOnGeneration([this, movement](const GenerationStats& stats) {
         post(stats);
+        if (auto error = movement->record(stats, m_evolution->population(), m_evolution->threadCount()))
+            post(LogEvent{tr("movement log of generation %1 failed: %2").arg(stats.generation).arg(*error)});
         // The engine breeds the next generation the documented way (breed() seeded with
         // breedingSeed(SEED, g + 1)) from this one; doing the same here shows its genes while
         // its individuals are still being evaluated. This runs on run()'s thread, between
@@ -137,8 +146,8 @@ void EvolutionHost::launch(Evolution evolution, std::unique_ptr<LoadedExperiment
     // What the GUI hears first: the run, and the genes of the first generation to evaluate.
     Q_EMIT runStarted(m_runDirectory, settings, m_evolution->history());
     const int last = m_evolution->lastGeneration();
-    if (last < 0) {
-        Q_EMIT generationStarted(0, m_evolution->population());
+    if (last < 1) {
+        Q_EMIT generationStarted(1, m_evolution->population());
     } else if (continuesAfter(settings, last, m_evolution->history().back().maxFitness)) {
         Random rng(breedingSeed(settings.seed, last + 1));
         Q_EMIT generationStarted(last + 1, breed(m_evolution->population(), lastFitness, settings, rng));
@@ -181,6 +190,11 @@ std::optional<LiveRun> EvolutionHost::replayRun(int generation, int individual, 
     run.variables = m_evaluator->variablesFor(genes);
     run.seed = trialSeed(s.seed, generation, individual, trial);
     run.intervalReal = s.simIntervalReal ? *s.simIntervalReal / 1000.0 : 0.0;
+    // Movement logs of a replay go where `bebal replay` writes them, under the same names.
+    run.movementFolder = MovementRecorder::folder(m_runDirectory);
+    run.movementFileName = [generation, individual, trial](const QString& robot) {
+        return MovementRecorder::individualFileName(generation, individual, trial, robot);
+    };
     return run;
 }
 

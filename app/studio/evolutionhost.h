@@ -24,7 +24,9 @@ namespace bebal {
 /// scheduling priority than the GUI's. The engine's callbacks (worker threads and the run
 /// thread) are queued, coalesced for at most kFlushMs, and re-emitted on the GUI thread in the
 /// order they happened: runStarted, then per generation generationStarted, individualDone × N,
-/// generationDone, with log lines in between, and finally finished().
+/// generationDone, with log lines in between, and finally finished(). Generations are numbered
+/// from 1 and individuals from 0, as in the run's files. Robots with log_movement="true" get
+/// their movement logs per the .exp's LOG_MOVEMENT (MovementRecorder), announced in log().
 ///
 /// pause() and stop() return at once; stop() lets the running trials end, and finished()
 /// arrives later. The GUI thread never waits for the evolution, except in the destructor
@@ -63,7 +65,8 @@ public:
 
     /// What replaying `individual` of `generation` (genes `genes`) must load into a LiveSession
     /// to repeat its logged trial `trial`: the run's setup, the variables with the genes applied,
-    /// the seed trialSeed(SEED, generation, individual, trial). Nullopt before the first run.
+    /// the seed trialSeed(SEED, generation, individual, trial), movement logs as `bebal replay`
+    /// writes them (run_NNNN/movement/GGGG_III_<robot>.csv). Nullopt before the first run.
     [[nodiscard]] std::optional<LiveRun> replayRun(int generation, int individual, const Genome& genes, int trial = 0) const;
 
 Q_SIGNALS:
@@ -71,7 +74,7 @@ Q_SIGNALS:
     /// A run began: its folder, settings and the generations a resumed run already has.
     void runStarted(const QString& runDirectory, const bebal::ExperimentFile& settings,
                     const std::vector<bebal::GenerationStats>& history);
-    /// `generation` is about to be evaluated; `genomes[i]` are individual i's genes.
+    /// `generation` (1-based) is about to be evaluated; `genomes[i]` are individual i's genes (0-based).
     void generationStarted(int generation, const bebal::Population& genomes);
     /// All trials of an individual are done (combined evaluation: mean fitness, 0 if failed).
     void individualDone(int generation, int individual, const bebal::Evaluation& evaluation);
@@ -80,7 +83,7 @@ Q_SIGNALS:
     /// A run.log line (without the timestamp).
     void log(const QString& message);
     /// The run ended: `outcome` set, or `error` (an I/O failure; the last checkpoint is intact).
-    /// `lastGeneration` is the last completed generation (-1 if none), `best` the best so far.
+    /// `lastGeneration` is the last completed generation (1-based, 0 if none), `best` the best so far.
     void finished(std::optional<bebal::Evolution::Outcome> outcome, const QString& error, int lastGeneration,
                   const bebal::BestIndividual& best);
 

@@ -236,7 +236,7 @@ void ExperimentController::runFinished(std::optional<Evolution::Outcome> outcome
                                        const BestIndividual& best)
 {
     QString summary;
-    const QString bestText = best.generation >= 0 ? tr("best fitness %1 (generation %2, individual %3)")
+    const QString bestText = best.generation >= 1 ? tr("best fitness %1 (generation %2, individual %3)")
                                                         .arg(number(best.fitness))
                                                         .arg(best.generation)
                                                         .arg(best.individual)
@@ -246,13 +246,13 @@ void ExperimentController::runFinished(std::optional<Evolution::Outcome> outcome
     } else {
         switch (*outcome) {
         case Evolution::Outcome::Finished:
-            summary = tr("finished after %n generation(s): %1", nullptr, lastGeneration + 1).arg(bestText);
+            summary = tr("finished after %n generation(s): %1", nullptr, lastGeneration).arg(bestText);
             break;
         case Evolution::Outcome::TargetReached:
             summary = tr("target fitness reached in generation %1: %2").arg(lastGeneration).arg(bestText);
             break;
         case Evolution::Outcome::Stopped:
-            summary = lastGeneration < 0 ? tr("stopped before the first generation was completed (no checkpoint yet)")
+            summary = lastGeneration < 1 ? tr("stopped before the first generation was completed (no checkpoint yet)")
                                          : tr("stopped; the checkpoint holds generation %1 (Resume… continues it): %2")
                                                .arg(lastGeneration)
                                                .arg(bestText);

@@ -18,7 +18,9 @@ namespace bebal {
 
 namespace {
 
-constexpr int kVersion = 1;
+// Version 2 numbers generations from 1 (version 1, from 0, is refused: see oldNumberingMessage()).
+constexpr int kVersion = 2;
+constexpr int kZeroBasedVersion = 1;
 const auto kFormat = QStringLiteral("bebal-checkpoint");
 
 QString number(double v) { return VarFile::formatNumber(v); }
@@ -88,6 +90,13 @@ public:
 
 QString Checkpoint::fileName() { return QStringLiteral("checkpoint.json"); }
 
+QString Checkpoint::oldNumberingMessage(const QString& runDirectory)
+{
+    return QStringLiteral("%1: this run numbers its generations from 0 (its first is 0000.gen); this bebal numbers them "
+                          "from 1, as the thesis does (0001.gen), and cannot resume or replay it: start a new run")
+        .arg(runDirectory);
+}
+
 std::optional<QString> Checkpoint::save(const QString& runDirectory) const
 {
     QJsonObject settingsObject;
@@ -125,6 +134,9 @@ std::optional<QString> Checkpoint::save(const QString& runDirectory) const
 std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
 {
     const QString path = runDirectory + u'/' + fileName();
+    // Before anything else: a 0-based run would otherwise be read with every number shifted.
+    if (QFile::exists(runDirectory + u"/0000.gen"_qs))
+        return std::unexpected(oldNumberingMessage(runDirectory));
     QFile f(path);
     if (!f.exists())
         return std::unexpected(QStringLiteral("%1: no checkpoint (the run did not complete a generation; start it again)").arg(path));
@@ -137,6 +149,8 @@ std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
     const QJsonObject root = doc.object();
     if (root.value(u"format"_qs).toString() != kFormat)
         return std::unexpected(QStringLiteral("%1: not a bebal checkpoint").arg(path));
+    if (root.value(u"version"_qs).toInt() == kZeroBasedVersion)
+        return std::unexpected(oldNumberingMessage(runDirectory));
     if (root.value(u"version"_qs).toInt() != kVersion)
         return std::unexpected(QStringLiteral("%1: checkpoint version %2 is not supported (this build reads %3)")
                                    .arg(path)
@@ -155,8 +169,8 @@ std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
     if (genes == 0)
         r.fail(QStringLiteral("'genes' is empty"));
     c.generation = r.integer(root.value(u"generation"_qs), u"generation"_qs);
-    if (r.problem.isEmpty() && c.generation < 0)
-        r.fail(QStringLiteral("'generation' is negative"));
+    if (r.problem.isEmpty() && c.generation < 1)
+        r.fail(QStringLiteral("'generation' is not at least 1"));
 
     const QJsonArray populationArray = root.value(u"population"_qs).toArray();
     if (populationArray.isEmpty())
@@ -166,13 +180,13 @@ std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
     c.fitness = r.numbers(root.value(u"fitness"_qs), u"fitness"_qs, populationArray.size());
 
     const QJsonArray historyArray = root.value(u"history"_qs).toArray();
-    if (r.problem.isEmpty() && historyArray.size() != c.generation + 1)
-        r.fail(QStringLiteral("'history' does not have %1 entries").arg(c.generation + 1));
+    if (r.problem.isEmpty() && historyArray.size() != c.generation)
+        r.fail(QStringLiteral("'history' does not have %1 entries").arg(c.generation));
     for (const QJsonValue& v : historyArray) {
         const QJsonObject o = v.toObject();
         GenerationStats s;
         s.generation = r.integer(o.value(u"generation"_qs), u"history.generation"_qs);
-        if (r.problem.isEmpty() && s.generation != static_cast<int>(c.history.size()))
+        if (r.problem.isEmpty() && s.generation != static_cast<int>(c.history.size()) + 1)
             r.fail(QStringLiteral("'history' is out of order at generation %1").arg(s.generation));
         s.minFitness = r.number(o.value(u"min"_qs), u"history.min"_qs);
         s.avgFitness = r.number(o.value(u"avg"_qs), u"history.avg"_qs);
@@ -189,6 +203,8 @@ std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
     c.best.individual = r.integer(bestObject.value(u"individual"_qs), u"best.individual"_qs);
     c.best.fitness = r.number(bestObject.value(u"fitness"_qs), u"best.fitness"_qs);
     c.best.genes = r.numbers(bestObject.value(u"genes"_qs), u"best.genes"_qs, genes);
+    if (r.problem.isEmpty() && (c.best.generation < 1 || c.best.generation > c.generation))
+        r.fail(QStringLiteral("'best.generation' is not one of generations 1 to %1").arg(c.generation));
 
     if (!r.problem.isEmpty())
         return std::unexpected(QStringLiteral("%1: %2; the checkpoint is damaged").arg(path, r.problem));

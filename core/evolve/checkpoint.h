@@ -27,18 +27,23 @@ public:
     QString experiment;               ///< absolute path of the `.exp` the run came from
     QMap<QString, QString> settings;  ///< fingerprint() of the experiment at the start of the run
     QStringList geneNames;            ///< GENES, in chromosome order
-    int generation = -1;              ///< the last completed generation (0-based)
+    int generation = 0;               ///< the last completed generation (1-based, >= 1 once saved)
     Population population;            ///< that generation's genomes
     std::vector<double> fitness;      ///< their fitness (failed individuals: 0)
-    std::vector<GenerationStats> history; ///< generations 0 … generation, one each
+    std::vector<GenerationStats> history; ///< generations 1 … generation, one each
     BestIndividual best;              ///< best so far
 
     /// "checkpoint.json".
     [[nodiscard]] static QString fileName();
+    /// Why a run folder from a version that numbered generations from 0 cannot be resumed or
+    /// replayed: "DIR: this run numbers its generations from 0 (0000.gen) …".
+    [[nodiscard]] static QString oldNumberingMessage(const QString& runDirectory);
     /// Writes `runDirectory/checkpoint.json` through QSaveFile; an error message on failure.
     [[nodiscard]] std::optional<QString> save(const QString& runDirectory) const;
     /// Reads `runDirectory/checkpoint.json`; a message naming the file and what is wrong
-    /// if it is missing, not a checkpoint, or inconsistent.
+    /// if it is missing, not a checkpoint, or inconsistent. A run folder written when
+    /// generations were numbered from 0 (a `0000.gen`, or a version 1 checkpoint) is refused
+    /// with a message saying so (oldNumberingMessage()), never read with shifted numbers.
     [[nodiscard]] static std::expected<Checkpoint, QString> load(const QString& runDirectory);
 
     /// What a resumed run must share with the original, as canonical key → value text:

@@ -23,8 +23,8 @@ struct Evolution::State {
     QString experimentPath;
     QMap<QString, QString> fingerprint;
 
-    int lastGeneration = -1;
-    Population population;       ///< of lastGeneration (the initial population while it is -1)
+    int lastGeneration = 0;      ///< 1-based, 0 = none yet
+    Population population;       ///< of lastGeneration (the initial population while it is 0)
     std::vector<double> fitness; ///< of lastGeneration
     std::vector<GenerationStats> history;
     BestIndividual best;
@@ -58,7 +58,7 @@ struct Evolution::State {
     {
         if (settings.targetFitness && maxFitness >= *settings.targetFitness)
             return Outcome::TargetReached;
-        if (generation + 1 >= settings.generations)
+        if (generation >= settings.generations)
             return Outcome::Finished;
         return std::nullopt;
     }
@@ -140,7 +140,7 @@ std::expected<Evolution, QString> Evolution::create(ExperimentFile settings, Var
     if (!log)
         return std::unexpected(log.error());
     s->log = std::move(*log);
-    Random rng(breedingSeed(settings.seed, 0));
+    Random rng(breedingSeed(settings.seed, 1));
     s->population = initialPopulation(initial, settings.populationSize,
                                       {settings.geneRanges.constData(), static_cast<std::size_t>(settings.geneRanges.size())},
                                       settings.creep, rng);
@@ -273,9 +273,9 @@ std::expected<Evolution::Outcome, QString> Evolution::State::runGenerations()
         }
     } detach{*this};
 
-    int generation = 0;
+    int generation = 1;
     Population current;
-    if (lastGeneration < 0) {
+    if (lastGeneration < 1) {
         current = population;
     } else {
         if (const auto outcome = finishedAfter(lastGeneration, history.back().maxFitness)) {
@@ -294,7 +294,7 @@ std::expected<Evolution::Outcome, QString> Evolution::State::runGenerations()
     for (;;) {
         auto evaluations = evaluate(workers, generation, current);
         if (!evaluations) {
-            message(lastGeneration < 0
+            message(lastGeneration < 1
                         ? QStringLiteral("stopped during generation %1; no generation was completed").arg(generation)
                         : QStringLiteral("stopped during generation %1; the checkpoint holds generation %2")
                               .arg(generation)
@@ -385,9 +385,9 @@ std::optional<QString> Evolution::State::record(int generation, const Population
 
     if (auto error = log->writeGeneration(stats, current, evaluations))
         return error;
-    if (best.generation < 0 || stats.maxFitness > best.fitness) {
+    if (best.generation < 1 || stats.maxFitness > best.fitness) {
         best = {generation, stats.bestIndividual, stats.maxFitness, stats.best};
-        if (auto error = log->writeBest(vars, best.genes))
+        if (auto error = log->writeBest(vars, best))
             return error;
         message(QStringLiteral("new best fitness %1 (generation %2, individual %3); best.var updated")
                     .arg(num(best.fitness))
@@ -420,7 +420,7 @@ void Evolution::State::announce(Outcome outcome)
                     .arg(num(history.back().maxFitness)));
     } else {
         message(QStringLiteral("finished after %1 generations; best fitness %2 (generation %3, individual %4)")
-                    .arg(lastGeneration + 1)
+                    .arg(lastGeneration)
                     .arg(num(best.fitness))
                     .arg(best.generation)
                     .arg(best.individual));

@@ -15,15 +15,17 @@ namespace bebal {
 
 /// The genetic algorithm of SPEC §8 / thesis §2.5 over an abstract Evaluator.
 ///
-/// Generation g's population is evaluated (TRIALS trials per individual, each seeded
-/// trialSeed(SEED, g, individual, trial), fitness averaged; a failed, NaN, infinite or negative
-/// trial gives the individual fitness 0 and a line in run.log), logged, checkpointed, and bred
-/// into generation g + 1 (breed() with a Random seeded breedingSeed(SEED, g + 1)); elite copies
-/// are evaluated again with generation g + 1's seeds, like every individual. The initial
-/// population comes from the `.var` values (initialPopulation(), Random seeded
-/// breedingSeed(SEED, 0)). The run stops after GENERATIONS generations or when a generation's
-/// best reaches TARGET_FITNESS. The results are the same for any THREADS and any order in
-/// which evaluations finish, and a resumed run ends exactly as an uninterrupted one.
+/// Generations are numbered from 1 (thesis §5.7: `0001.gen` is the first) and individuals
+/// from 0, in every callback, message, file and accessor. Generation g's population is
+/// evaluated (TRIALS trials per individual, each seeded trialSeed(SEED, g, individual, trial),
+/// fitness averaged; a failed, NaN, infinite or negative trial gives the individual fitness 0
+/// and a line in run.log), logged, checkpointed, and bred into generation g + 1 (breed() with
+/// a Random seeded breedingSeed(SEED, g + 1)); elite copies are evaluated again with
+/// generation g + 1's seeds, like every individual. Generation 1 is the initial population
+/// from the `.var` values (initialPopulation(), Random seeded breedingSeed(SEED, 1)). The run
+/// stops after GENERATIONS generations or when a generation's best reaches TARGET_FITNESS.
+/// The results are the same for any THREADS and any order in which evaluations finish, and a
+/// resumed run ends exactly as an uninterrupted one.
 ///
 /// Threads: run() blocks the thread that calls it (the CLI's main thread, or a QThread in
 /// the studio) and evaluates on its own worker pool. requestStop() and setPaused() may be
@@ -36,7 +38,8 @@ public:
         Stopped,       ///< requestStop(): the checkpoint holds the last completed generation
     };
     /// Called when all trials of one individual are done, on a worker thread (concurrently,
-    /// in no particular order). The evaluation is the combined one (mean fitness, 0 if failed).
+    /// in no particular order). `generation` 1-based, `individual` 0-based. The evaluation is
+    /// the combined one (mean fitness, 0 if failed).
     using IndividualCallback = std::function<void(int generation, int individual, const Evaluation& evaluation)>;
     /// Called on run()'s thread after a generation is written and checkpointed.
     using GenerationCallback = std::function<void(const GenerationStats& stats)>;
@@ -51,7 +54,8 @@ public:
                                                                   std::shared_ptr<const Evaluator> evaluator);
     /// Continues the run in `runDirectory` from its checkpoint.json. Refused (with the keys
     /// that differ) if the experiment changed in anything but GENERATIONS, TARGET_FITNESS and
-    /// THREADS (see Checkpoint::fingerprint()). results.csv is cut back to the checkpoint.
+    /// THREADS (see Checkpoint::fingerprint()), and for a folder written when generations were
+    /// numbered from 0 (see Checkpoint::load()). results.csv is cut back to the checkpoint.
     [[nodiscard]] static std::expected<Evolution, QString> resume(const QString& runDirectory, ExperimentFile settings,
                                                                   VarFile vars,
                                                                   std::shared_ptr<const Evaluator> evaluator);
@@ -78,11 +82,11 @@ public:
 
     /// The run folder (absolute).
     [[nodiscard]] const QString& runDirectory() const;
-    /// The last completed generation, -1 if none.
+    /// The last completed generation (1-based; the number of generations completed), 0 if none.
     [[nodiscard]] int lastGeneration() const;
     /// One entry per completed generation.
     [[nodiscard]] const std::vector<GenerationStats>& history() const;
-    /// The best individual so far (generation -1 before the first generation).
+    /// The best individual so far (generation 0 before the first generation).
     [[nodiscard]] const BestIndividual& best() const;
     /// The population of the last completed generation (the initial one if none).
     [[nodiscard]] const Population& population() const;

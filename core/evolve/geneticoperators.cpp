@@ -20,12 +20,12 @@ std::span<const GeneRange> rangesOf(const ExperimentFile& settings)
 
 std::uint64_t breedingSeed(std::uint64_t seed, int generation)
 {
-    return Random::mix(seed, static_cast<std::uint64_t>(generation), kBreedingSalt);
+    return Random::mix(seed, static_cast<std::uint64_t>(generation - 1), kBreedingSalt);
 }
 
 std::uint64_t trialSeed(std::uint64_t seed, int generation, int individual, int trial)
 {
-    return Random::mix(seed, static_cast<std::uint64_t>(generation), static_cast<std::uint64_t>(individual),
+    return Random::mix(seed, static_cast<std::uint64_t>(generation - 1), static_cast<std::uint64_t>(individual),
                        static_cast<std::uint64_t>(trial));
 }
 

@@ -19,12 +19,15 @@ using Population = std::vector<Genome>;
 // The genetic operators of thesis §2.5 / SPEC §8, as pure functions. Every random draw comes
 // from the Random passed in, so a caller that seeds it the same way gets the same result.
 
-/// The seed of the Random that makes generation `generation`'s population (the initial one
-/// for generation 0, breeding from generation - 1 otherwise): Random::mix(seed, generation,
-/// 0xB1EED). Deriving it per generation, instead of carrying one stream through the run, makes
+/// The seed of the Random that makes generation `generation`'s population (generations are
+/// numbered from 1: the initial population for generation 1, breeding from generation - 1
+/// otherwise): Random::mix(seed, generation - 1, 0xB1EED). The generation's 0-based index
+/// goes into the mix, so a SEED gives the same run it gave before generations were numbered
+/// from 1. Deriving it per generation, instead of carrying one stream through the run, makes
 /// a run resumable from its population alone and independent of evaluation order.
 [[nodiscard]] std::uint64_t breedingSeed(std::uint64_t seed, int generation);
-/// The seed of one trial: Random::mix(seed, generation, individual, trial).
+/// The seed of one trial of individual `individual` (0-based) of generation `generation`
+/// (1-based), trial `trial` (0-based): Random::mix(seed, generation - 1, individual, trial).
 [[nodiscard]] std::uint64_t trialSeed(std::uint64_t seed, int generation, int individual, int trial);
 
 /// Thesis §2.5.2: `size` copies of `initial`. The first is unchanged; every other copy is

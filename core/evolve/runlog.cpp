@@ -91,7 +91,7 @@ std::expected<RunLog, QString> RunLog::reopen(const QString& runDirectory, const
     RunLog log(info.absoluteFilePath(), geneNames);
     if (auto error = log.writeResults(history))
         return std::unexpected(*error);
-    const int last = history.empty() ? -1 : history.back().generation;
+    const int last = history.empty() ? 0 : history.back().generation;
     QDir dir(log.m_directory);
     for (const QString& name : dir.entryList({u"*.gen"_qs}, QDir::Files)) {
         const auto m = generationFilePattern().match(name);
@@ -144,12 +144,24 @@ std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, con
     return appendText(path(u"results.csv"_qs), resultsRow(stats) + u'\n');
 }
 
-std::optional<QString> RunLog::writeBest(const VarFile& vars, const Genome& genes) const
+QString RunLog::bestComment(const BestIndividual& best) const
 {
-    VarFile best = vars;
-    for (qsizetype i = 0; i < m_geneNames.size() && i < static_cast<qsizetype>(genes.size()); ++i)
-        best.setValue(m_geneNames[i], genes[static_cast<std::size_t>(i)]);
-    return best.save(path(u"best.var"_qs));
+    return QStringLiteral("# best individual of the run: generation %1, individual %2, fitness %3")
+        .arg(best.generation)
+        .arg(best.individual)
+        .arg(number(best.fitness));
+}
+
+std::optional<QString> RunLog::writeBest(const VarFile& vars, const BestIndividual& best) const
+{
+    VarFile file = vars;
+    for (qsizetype i = 0; i < m_geneNames.size() && i < static_cast<qsizetype>(best.genes.size()); ++i)
+        file.setValue(m_geneNames[i], best.genes[static_cast<std::size_t>(i)]);
+    QString text = file.toText();
+    // The comment goes after a byte order mark, which must stay first, and ends lines as the file does.
+    const qsizetype at = text.startsWith(QChar(0xFEFF)) ? 1 : 0;
+    text.insert(at, bestComment(best) + (text.contains(u"\r\n"_qs) ? u"\r\n"_qs : u"\n"_qs));
+    return saveText(path(u"best.var"_qs), text);
 }
 
 std::optional<QString> RunLog::log(const QString& message) const

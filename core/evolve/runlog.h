@@ -13,11 +13,13 @@ namespace bebal {
 
 class VarFile;
 
-/// The files of one run (SPEC §8), in `LOG_FOLDER/run_NNNN/`:
+/// The files of one run (SPEC §8, thesis §5.7), in `LOG_FOLDER/run_NNNN/`, generations
+/// numbered from 1 and individuals from 0:
 /// - `results.csv`: `generation,min_fitness,avg_fitness,max_fitness,time`, one row per
-///   generation, time in seconds (summed evaluation wall time);
-/// - `NNNN.gen` per generation: `individual,time_ms,fitness,<gene names…>`;
-/// - `run.log`: timestamped log lines; `best.var`: the `.var` with the best genes.
+///   generation (the first row is generation 1), time in seconds (summed evaluation wall time);
+/// - `NNNN.gen` per generation (`0001.gen` is the first): `individual,time_ms,fitness,<gene names…>`;
+/// - `run.log`: timestamped log lines; `best.var`: the `.var` with the best genes, under a
+///   comment naming the generation, individual and fitness they come from.
 /// Fitness and genes are written in the shortest form that reads back to the same double.
 /// Not thread-safe: used from the engine thread only.
 class RunLog {
@@ -27,7 +29,7 @@ public:
     /// results.csv header. Errors name the folder that could not be made.
     [[nodiscard]] static std::expected<RunLog, QString> create(const QString& logFolder, const QStringList& geneNames);
     /// Opens an existing run folder to continue it after `history` (the checkpoint's
-    /// generations): rewrites results.csv from `history` (a kill may have left a row the
+    /// generations 1 …): rewrites results.csv from `history` (a kill may have left a row the
     /// checkpoint does not have) and deletes `.gen` files of later generations.
     [[nodiscard]] static std::expected<RunLog, QString> reopen(const QString& runDirectory, const QStringList& geneNames,
                                                                std::span<const GenerationStats> history);
@@ -36,7 +38,7 @@ public:
     [[nodiscard]] const QString& directory() const { return m_directory; }
     /// `directory()/fileName`.
     [[nodiscard]] QString path(const QString& fileName) const;
-    /// "0007.gen" for generation 7 (at least four digits).
+    /// "0007.gen" for generation 7 (1-based; at least four digits).
     [[nodiscard]] static QString generationFileName(int generation);
     /// The header line of results.csv (without newline).
     [[nodiscard]] static QString resultsHeader();
@@ -48,8 +50,12 @@ public:
     /// Returns an error message if a file cannot be written.
     [[nodiscard]] std::optional<QString> writeGeneration(const GenerationStats& stats, const Population& population,
                                                          std::span<const Evaluation> evaluations) const;
-    /// Writes best.var: `vars` with the genes set to `genes` (comments and order kept).
-    [[nodiscard]] std::optional<QString> writeBest(const VarFile& vars, const Genome& genes) const;
+    /// Writes best.var: `vars` with the genes set to `best.genes` (comments and order kept),
+    /// after a first line "# best individual of the run: generation G, individual I, fitness F"
+    /// (the numbers `bebal replay` takes).
+    [[nodiscard]] std::optional<QString> writeBest(const VarFile& vars, const BestIndividual& best) const;
+    /// The first line of best.var (without newline).
+    [[nodiscard]] QString bestComment(const BestIndividual& best) const;
     /// Appends "<ISO local time with ms> <message>" to run.log.
     [[nodiscard]] std::optional<QString> log(const QString& message) const;
 

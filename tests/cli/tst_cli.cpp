@@ -48,6 +48,23 @@ void copyExample(const QString& dir, const char* example)
         QFile::copy(source("resources/worlds/") + f, dir + QStringLiteral("/resources/worlds/") + f);
 }
 
+/// Replaces `from` by `to` in the file at `path` (which must contain it).
+void replaceIn(const QString& path, const QByteArray& from, const QByteArray& to)
+{
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QByteArray text = f.readAll();
+    f.close();
+    QVERIFY2(text.contains(from), from.constData());
+    write(path, text.replace(from, to));
+}
+
+QByteArray readFile(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("<cannot read ") + path.toUtf8() + '>';
+}
+
 /// The fitness columns (generation, min, avg, max) of results.csv, without the time column.
 QStringList fitnessColumns(const QString& resultsCsv)
 {
@@ -164,11 +181,49 @@ private Q_SLOTS:
         const QStringList b = fitnessColumns(log + QStringLiteral("run_0002/results.csv"));
         QCOMPARE(a.size(), 7);
         QCOMPARE(a.front(), QStringLiteral("generation,min_fitness,avg_fitness,max_fitness"));
+        // Generations are numbered from 1, as in the thesis: results.csv's first row, 0001.gen.
+        QCOMPARE(a[1].section(u',', 0, 0), QStringLiteral("1"));
+        QCOMPARE(a[6].section(u',', 0, 0), QStringLiteral("6"));
         QCOMPARE(a, b);
         // The best fitness rises over the generations.
         QVERIFY2(a.back().section(u',', 3, 3).toDouble() > a[1].section(u',', 3, 3).toDouble(), qPrintable(a.join(u'\n')));
-        for (const char* f : {"run_0001/0005.gen", "run_0001/run.log", "run_0001/best.var", "run_0001/checkpoint.json"})
+        for (const char* f : {"run_0001/0001.gen", "run_0001/0006.gen", "run_0001/run.log", "run_0001/best.var", "run_0001/checkpoint.json"})
             QVERIFY2(QFile::exists(log + QLatin1String(f)), f);
+        for (const char* f : {"run_0001/0000.gen", "run_0001/0007.gen"})
+            QVERIFY2(!QFile::exists(log + QLatin1String(f)), f);
+
+        // What the console prints pastes into replay: the same generation and individual.
+        const QRegularExpressionMatch best =
+            QRegularExpression(QStringLiteral("best fitness ([0-9.]+) \\(generation (\\d+), individual (\\d+)\\)\n")).match(one.out);
+        QVERIFY2(best.hasMatch(), qPrintable(one.out));
+        const QString g = best.captured(2), ind = best.captured(3);
+        QVERIFY(g.toInt() >= 1 && g.toInt() <= 6);
+        const Result pasted = bebal({QStringLiteral("replay"), log + QStringLiteral("run_0001"), QStringLiteral("--generation"), g,
+                                     QStringLiteral("--individual"), ind});
+        QVERIFY2(pasted.exitCode == 0, qPrintable(pasted.out + pasted.err));
+        QVERIFY2(pasted.out.contains(QStringLiteral(": identical\n")), qPrintable(pasted.out));
+        QCOMPARE(QString::number(pasted.out.section(QStringLiteral("replayed fitness "), 1).section(u',', 0, 0).toDouble(), 'f', 2),
+                 best.captured(1));
+        // run.log and best.var name the same individual.
+        QFile runLog(log + QStringLiteral("run_0001/run.log"));
+        QVERIFY(runLog.open(QIODevice::ReadOnly));
+        const QStringList logLines = QString::fromUtf8(runLog.readAll()).split(u'\n', Qt::SkipEmptyParts);
+        QVERIFY2(logLines.back().endsWith(QStringLiteral("finished after 6 generations; best fitness %1 (generation %2, individual %3)")
+                                              .arg(logLines.back().section(QStringLiteral("best fitness "), 1).section(u' ', 0, 0), g, ind)),
+                 qPrintable(logLines.back()));
+        QVERIFY2(logLines[1].endsWith(QStringLiteral(" evaluating generation 1 on 1 thread")), qPrintable(logLines[1]));
+        QFile bestVar(log + QStringLiteral("run_0001/best.var"));
+        QVERIFY(bestVar.open(QIODevice::ReadOnly));
+        QVERIFY(bestVar.readLine().startsWith(QStringLiteral("# best individual of the run: generation %1, individual %2, fitness ").arg(g, ind).toUtf8()));
+        // Generation 0 does not exist, nor does one after the last.
+        const Result zero = bebal({QStringLiteral("replay"), log + QStringLiteral("run_0001"), QStringLiteral("--generation"), QStringLiteral("0"),
+                                   QStringLiteral("--individual"), QStringLiteral("0")});
+        QCOMPARE(zero.exitCode, 2);
+        QCOMPARE(zero.err, QStringLiteral("bebal replay: --generation needs a whole number ≥ 1 (generations are numbered from 1: 0001.gen is the first)\n"));
+        const Result seventh = bebal({QStringLiteral("replay"), log + QStringLiteral("run_0001"), QStringLiteral("--generation"), QStringLiteral("7"),
+                                      QStringLiteral("--individual"), QStringLiteral("0")});
+        QCOMPARE(seventh.exitCode, 2);
+        QCOMPARE(seventh.err, QStringLiteral("bebal replay: %1run_0001/0007.gen: no such generation log (the run has generations 1 to 6)\n").arg(log));
         const Result replay = bebal({QStringLiteral("replay"), log + QStringLiteral("run_0001"), QStringLiteral("--generation"), QStringLiteral("3"),
                                      QStringLiteral("--individual"), QStringLiteral("5")});
         QVERIFY2(replay.exitCode == 0, qPrintable(replay.out + replay.err));
@@ -216,6 +271,160 @@ private Q_SLOTS:
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(QStringLiteral("gripper.exp:9:21: gene 'VAR_APPROACH_BLOCK_SPEED_COEFF' is not a variable of")), qPrintable(r.err));
         QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("examples/gripper/log"))));
+    }
+    void runLastsTheRobotsTimeout()
+    {
+        QTemporaryDir dir;
+        copyExample(dir.path(), "avoid");
+        const QString folder = dir.filePath(QStringLiteral("examples/avoid/"));
+        const QString xml = folder + QStringLiteral("avoid.xml");
+        replaceIn(xml, R"(<Robot name="robot1" host="localhost" port="6665"/>)",
+                  R"(<Robot name="robot1" host="localhost" port="6665" timeout="30"/>)");
+        const QStringList run{QStringLiteral("run"), QStringLiteral("-c"), folder + QStringLiteral("avoid.cfg"), QStringLiteral("-b"), xml,
+                              QStringLiteral("-v"), folder + QStringLiteral("avoid.var")};
+        // No --time: the robot's timeout (shorter than the world's quit_time 900) is the run.
+        const Result thirty = bebal(run);
+        QCOMPARE(thirty.exitCode, 0);
+        QVERIFY2(thirty.out.startsWith(QStringLiteral("simulated 30.0 s in ")), qPrintable(thirty.out));
+        QVERIFY2(thirty.out.contains(QStringLiteral(" wall (")) && thirty.out.contains(QStringLiteral("), 300 step(s)\n")), qPrintable(thirty.out));
+        QVERIFY2(!thirty.err.contains(QStringLiteral("note:")), qPrintable(thirty.err));
+        // --time cuts it short, and says so in one line.
+        const Result ten = bebal(run + QStringList{QStringLiteral("--time"), QStringLiteral("10")});
+        QCOMPARE(ten.exitCode, 0);
+        QVERIFY2(ten.out.startsWith(QStringLiteral("simulated 10.0 s in ")), qPrintable(ten.out));
+        QCOMPARE(ten.err, QStringLiteral("note: robot1's timeout is 30 s but the run stops at 10 s (--time)\n"));
+        // So does the world's quit_time, when it comes before the timeout.
+        replaceIn(xml, R"(timeout="30")", R"(timeout="300")");
+        replaceIn(folder + QStringLiteral("avoid.world"), "quit_time 900", "quit_time 20");
+        const Result quit = bebal(run);
+        QCOMPARE(quit.exitCode, 0);
+        QVERIFY2(quit.out.startsWith(QStringLiteral("simulated 20.0 s in ")), qPrintable(quit.out));
+        QCOMPARE(quit.err, QStringLiteral("note: robot1's timeout is 300 s but the run stops at 20 s (quit_time)\n"));
+        // Neither a timeout nor quit_time: 60 s.
+        replaceIn(xml, R"( timeout="300")", "");
+        replaceIn(folder + QStringLiteral("avoid.world"), "quit_time 20", "");
+        const Result plain = bebal(run);
+        QCOMPARE(plain.exitCode, 0);
+        QVERIFY2(plain.out.startsWith(QStringLiteral("simulated 60.0 s in ")), qPrintable(plain.out));
+        QCOMPARE(plain.err, QString());
+    }
+    void runWritesTheMovementLog()
+    {
+        QTemporaryDir dir;
+        copyExample(dir.path(), "avoid");
+        const QString folder = dir.filePath(QStringLiteral("examples/avoid/"));
+        const QString xml = folder + QStringLiteral("avoid.xml");
+        replaceIn(xml, R"(<Robot name="robot1" host="localhost" port="6665"/>)",
+                  R"(<Robot name="robot1" host="localhost" port="6665" log_movement="true" timeout="12.5"/>)");
+        const QString logs = dir.filePath(QStringLiteral("logs/avoid")); // made as needed
+        const QString trail = dir.filePath(QStringLiteral("trail.csv"));
+        const Result r = bebal({QStringLiteral("run"), QStringLiteral("-c"), folder + QStringLiteral("avoid.cfg"), QStringLiteral("-b"), xml,
+                                QStringLiteral("-v"), folder + QStringLiteral("avoid.var"), QStringLiteral("--log-dir"), logs,
+                                QStringLiteral("--trail"), trail});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.out.startsWith(QStringLiteral("simulated 12.5 s in ")), qPrintable(r.out));
+        const QList<QByteArray> rows = readFile(logs + QStringLiteral("/robot1_movement.csv")).split('\n');
+        QCOMPARE(rows.size(), 1 + 125 + 1); // header, one row per step, the last newline
+        QCOMPARE(rows[0], QByteArray("time,robot,x,y,heading,behaviour"));
+        QVERIFY2(rows[1].startsWith("0.100,robot1,"), rows[1].constData());
+        QVERIFY2(rows[125].startsWith("12.500,robot1,"), rows[125].constData());
+        QCOMPARE(rows[126], QByteArray());
+        QVERIFY(QRegularExpression(QStringLiteral("^\\d+\\.\\d{3},robot1,-?\\d+\\.\\d{4},-?\\d+\\.\\d{4},-?\\d+\\.\\d{2},[a-z_]+$"))
+                    .match(QString::fromUtf8(rows[60])).hasMatch());
+        // The same rows as --trail, which logs every robot.
+        QCOMPARE(readFile(trail), readFile(logs + QStringLiteral("/robot1_movement.csv")));
+    }
+    void evolveAndReplayWriteMovementLogs()
+    {
+        QTemporaryDir dir;
+        copyExample(dir.path(), "gripper");
+        const QString folder = dir.filePath(QStringLiteral("examples/gripper/"));
+        replaceIn(folder + QStringLiteral("gripper.xml"), R"(<Robot name="robot1" host="localhost" port="6665"/>)",
+                  R"(<Robot name="robot1" host="localhost" port="6665" log_movement="true"/>)");
+        const QString exp = folder + QStringLiteral("gripper.exp");
+        // LOG_MOVEMENT unset = best: the best individual of every generation.
+        const Result best = bebal({QStringLiteral("evolve"), QStringLiteral("-e"), exp, QStringLiteral("--generations"), QStringLiteral("2")}, folder);
+        QVERIFY2(best.exitCode == 0, qPrintable(best.err + best.out));
+        QVERIFY2(best.out.contains(QStringLiteral("\nmovement logs (LOG_MOVEMENT best) in log/gripper/run_0001/movement\n")), qPrintable(best.out));
+        const QString run = folder + QStringLiteral("log/gripper/run_0001");
+        QCOMPARE(QDir(run + QStringLiteral("/movement")).entryList(QDir::Files, QDir::Name),
+                 (QStringList{QStringLiteral("0001_robot1.csv"), QStringLiteral("0002_robot1.csv")}));
+        // The best of generation 2 (the highest fitness, the lowest individual on a tie), replayed:
+        // its movement log is the one evolve wrote, row for row.
+        const QList<QByteArray> gen = readFile(run + QStringLiteral("/0002.gen")).split('\n');
+        int bestIndividual = -1;
+        double bestFitness = -1;
+        for (qsizetype i = 1; i < gen.size(); ++i) {
+            const QList<QByteArray> cells = gen[i].split(',');
+            if (cells.size() > 2 && cells[2].toDouble() > bestFitness) {
+                bestFitness = cells[2].toDouble();
+                bestIndividual = cells[0].toInt();
+            }
+        }
+        QVERIFY(bestIndividual >= 0);
+        const Result replay = bebal({QStringLiteral("replay"), run, QStringLiteral("--generation"), QStringLiteral("2"), QStringLiteral("--individual"),
+                                     QString::number(bestIndividual)});
+        QVERIFY2(replay.exitCode == 0, qPrintable(replay.err + replay.out));
+        const QString replayed = QStringLiteral("%1/movement/0002_%2_robot1.csv").arg(run).arg(bestIndividual, 3, 10, QLatin1Char('0'));
+        QVERIFY2(replay.out.contains(QStringLiteral("movement log: %1\n").arg(QDir::current().relativeFilePath(replayed))), qPrintable(replay.out));
+        const QByteArray logged = readFile(run + QStringLiteral("/movement/0002_robot1.csv"));
+        QVERIFY(logged.startsWith("time,robot,x,y,heading,behaviour\n0.100,robot1,"));
+        QVERIFY(logged.count('\n') > 10);
+        QCOMPARE(readFile(replayed), logged);
+        // --log-dir puts a replay's logs elsewhere.
+        const QString elsewhere = dir.filePath(QStringLiteral("elsewhere"));
+        const Result moved = bebal({QStringLiteral("replay"), run, QStringLiteral("--generation"), QStringLiteral("1"), QStringLiteral("--individual"),
+                                    QStringLiteral("0"), QStringLiteral("--log-dir"), elsewhere});
+        QVERIFY2(moved.exitCode == 0, qPrintable(moved.err + moved.out));
+        QCOMPARE(QDir(elsewhere).entryList(QDir::Files), QStringList{QStringLiteral("0001_000_robot1.csv")});
+
+        // LOG_MOVEMENT all: every individual of every generation.
+        QFile e(exp);
+        QVERIFY(e.open(QIODevice::Append));
+        e.write("LOG_MOVEMENT        all\n");
+        e.close();
+        const Result all = bebal({QStringLiteral("evolve"), QStringLiteral("-e"), exp, QStringLiteral("--generations"), QStringLiteral("1")}, folder);
+        QVERIFY2(all.exitCode == 0, qPrintable(all.err + all.out));
+        QStringList twelve;
+        for (int i = 0; i < 12; ++i)
+            twelve << QStringLiteral("0001_%1_robot1.csv").arg(i, 3, 10, QLatin1Char('0'));
+        QCOMPARE(QDir(folder + QStringLiteral("log/gripper/run_0002/movement")).entryList(QDir::Files, QDir::Name), twelve);
+        // The replay of individual 0 of generation 1 wrote what LOG_MOVEMENT all wrote for it.
+        QCOMPARE(readFile(elsewhere + QStringLiteral("/0001_000_robot1.csv")),
+                 readFile(folder + QStringLiteral("log/gripper/run_0002/movement/0001_000_robot1.csv")));
+
+        // LOG_MOVEMENT none: nothing; a value it does not know is an error at its position.
+        replaceIn(exp, "LOG_MOVEMENT        all", "LOG_MOVEMENT        none");
+        const Result none = bebal({QStringLiteral("evolve"), QStringLiteral("-e"), exp, QStringLiteral("--generations"), QStringLiteral("1")}, folder);
+        QVERIFY2(none.exitCode == 0, qPrintable(none.err + none.out));
+        QVERIFY(!none.out.contains(QStringLiteral("movement")));
+        QVERIFY(!QFile::exists(folder + QStringLiteral("log/gripper/run_0003/movement")));
+        replaceIn(exp, "LOG_MOVEMENT        none", "LOG_MOVEMENT        every");
+        const Result bad = bebal({QStringLiteral("evolve"), QStringLiteral("-e"), exp}, folder);
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains(QStringLiteral("gripper.exp:24:21: LOG_MOVEMENT must be best, all or none, not 'every'")), qPrintable(bad.err));
+    }
+    void replayAndResumeRefuseARunNumberedFromZero()
+    {
+        QTemporaryDir dir;
+        copyExample(dir.path(), "gripper");
+        const QString exp = dir.filePath(QStringLiteral("examples/gripper/gripper.exp"));
+        const Result first = bebal({QStringLiteral("evolve"), QStringLiteral("-e"), exp, QStringLiteral("--generations"), QStringLiteral("2")});
+        QVERIFY2(first.exitCode == 0, qPrintable(first.err + first.out));
+        // What the 0-based versions wrote: 0000.gen is the first generation.
+        const QString run = dir.filePath(QStringLiteral("examples/gripper/log/gripper/run_0001"));
+        QVERIFY(QFile::copy(run + QStringLiteral("/0001.gen"), run + QStringLiteral("/0000.gen")));
+        const QString refusal = run + QStringLiteral(": this run numbers its generations from 0 (its first is 0000.gen); this bebal numbers "
+                                                     "them from 1, as the thesis does (0001.gen), and cannot resume or replay it: start a new run\n");
+        const Result replay = bebal({QStringLiteral("replay"), run, QStringLiteral("--generation"), QStringLiteral("1"), QStringLiteral("--individual"),
+                                     QStringLiteral("0")});
+        QCOMPARE(replay.exitCode, 2);
+        QCOMPARE(replay.err, QStringLiteral("bebal replay: ") + refusal);
+        QCOMPARE(replay.out, QString());
+        const Result resume = bebal({QStringLiteral("evolve"), QStringLiteral("--resume"), run, QStringLiteral("--generations"), QStringLiteral("3")});
+        QCOMPARE(resume.exitCode, 2);
+        QCOMPARE(resume.err, QStringLiteral("bebal evolve: cannot resume: ") + refusal);
+        QVERIFY(!QFile::exists(run + QStringLiteral("/0003.gen")));
     }
 };
 

@@ -1,6 +1,7 @@
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/evolution.h"
 #include "core/evolve/geneticoperators.h"
+#include "core/evolve/movementrecorder.h"
 #include "core/evolve/runlog.h"
 
 #include "evolvetestutil.h"
@@ -94,7 +95,8 @@ private Q_SLOTS:
         QCOMPARE(outcome(evo->run()), u"finished"_qs);
         const QString dir = evo->runDirectory();
 
-        // results.csv: the exact header, one row per generation, values as the engine saw them.
+        // results.csv: the exact header, one row per generation (numbered from 1, as in the
+        // thesis), values as the engine saw them.
         const QStringList results = readLines(dir + u"/results.csv"_qs);
         QCOMPARE(results.size(), 4);
         QCOMPARE(results[0], u"generation,min_fitness,avg_fitness,max_fitness,time"_qs);
@@ -103,7 +105,8 @@ private Q_SLOTS:
         for (int g = 0; g < 3; ++g) {
             const QStringList cells = results[g + 1].split(u',');
             QCOMPARE(cells.size(), 5);
-            QCOMPARE(cells[0], QString::number(g));
+            QCOMPARE(cells[0], QString::number(g + 1));
+            QCOMPARE(seen[std::size_t(g)].generation, g + 1);
             QCOMPARE(cells[1].toDouble(), seen[std::size_t(g)].minFitness);
             QCOMPARE(cells[2].toDouble(), seen[std::size_t(g)].avgFitness);
             QCOMPARE(cells[3].toDouble(), seen[std::size_t(g)].maxFitness);
@@ -111,20 +114,22 @@ private Q_SLOTS:
             QVERIFY(seen[std::size_t(g)].avgFitness <= seen[std::size_t(g)].maxFitness);
         }
 
-        // 0000.gen: the first individual is the .var's values, its fitness the mean of its trials.
-        const QStringList gen0 = readLines(dir + u"/0000.gen"_qs);
-        QCOMPARE(gen0.size(), 13);
-        QCOMPARE(gen0[0], u"individual,time_ms,fitness,A,B,C"_qs);
-        const QStringList first = gen0[1].split(u',');
+        // 0001.gen is generation 1 (thesis §5.7): its first individual (0) is the .var's values,
+        // its fitness the mean of its trials, seeded as generation 1, individual 0.
+        QCOMPARE(QDir(dir).entryList({u"*.gen"_qs}, QDir::Files, QDir::Name),
+                 (QStringList{u"0001.gen"_qs, u"0002.gen"_qs, u"0003.gen"_qs}));
+        const QStringList gen1 = readLines(dir + u"/0001.gen"_qs);
+        QCOMPARE(gen1.size(), 13);
+        QCOMPARE(gen1[0], u"individual,time_ms,fitness,A,B,C"_qs);
+        const QStringList first = gen1[1].split(u',');
         QCOMPARE(first[0], u"0"_qs);
+        QCOMPARE(gen1[12].section(u',', 0, 0), u"11"_qs);
         QCOMPARE(first.mid(3), (QStringList{u"0"_qs, u"1"_qs, u"-2"_qs}));
         const QuadraticEvaluator q;
         const std::vector<double> genes{0, 1, -2};
-        const double expected = (q.evaluate(genes, trialSeed(42, 0, 0, 0)).fitness +
-                                 q.evaluate(genes, trialSeed(42, 0, 0, 1)).fitness) / 2;
+        const double expected = (q.evaluate(genes, trialSeed(42, 1, 0, 0)).fitness +
+                                 q.evaluate(genes, trialSeed(42, 1, 0, 1)).fitness) / 2;
         QCOMPARE(first[2].toDouble(), expected);
-        QVERIFY(QFile::exists(dir + u"/0002.gen"_qs));
-        QVERIFY(!QFile::exists(dir + u"/0003.gen"_qs));
 
         // best.var: the .var's text with the best genes, comments kept.
         auto best = VarFile::load(dir + u"/best.var"_qs);
@@ -133,29 +138,57 @@ private Q_SLOTS:
         QCOMPARE(*best->value(u"A"_qs), evo->best().genes[0]);
         QCOMPARE(*best->value(u"B"_qs), evo->best().genes[1]);
         QCOMPARE(*best->value(u"C"_qs), evo->best().genes[2]);
+        const BestIndividual& b = evo->best();
         const QStringList bestText = readLines(dir + u"/best.var"_qs);
-        QCOMPARE(bestText[0], u"# start values"_qs);
-        QCOMPARE(bestText[3], u"OTHER 5 # not a gene"_qs);
+        QCOMPARE(bestText[0], u"# best individual of the run: generation %1, individual %2, fitness %3"_qs
+                                  .arg(b.generation)
+                                  .arg(b.individual)
+                                  .arg(VarFile::formatNumber(b.fitness)));
+        QCOMPARE(bestText[1], u"# start values"_qs);
+        QCOMPARE(bestText[4], u"OTHER 5 # not a gene"_qs);
         double bestMax = 0;
-        for (const auto& g : seen)
-            bestMax = std::max(bestMax, g.maxFitness);
-        QCOMPARE(evo->best().fitness, bestMax);
+        int bestGeneration = 0;
+        for (const auto& g : seen) {
+            if (g.maxFitness > bestMax) {
+                bestMax = g.maxFitness;
+                bestGeneration = g.generation;
+            }
+        }
+        QCOMPARE(b.fitness, bestMax);
+        QCOMPARE(b.generation, bestGeneration);
+        QCOMPARE(b.individual, seen[std::size_t(bestGeneration - 1)].bestIndividual);
+        // The best's row in its generation's file is the one the messages name.
+        const QStringList row = readLines(dir + u'/' + RunLog::generationFileName(b.generation))[b.individual + 1].split(u',');
+        QCOMPARE(row[0], QString::number(b.individual));
+        QCOMPARE(row[2].toDouble(), b.fitness);
 
         // run.log: timestamped copies of the log messages.
         const QStringList log = readLines(dir + u"/run.log"_qs);
         QVERIFY(log.size() >= messages.size());
         QVERIFY(log.back().endsWith(messages.back()));
-        QVERIFY(messages.back().startsWith(u"finished after 3 generations; best fitness "_qs));
-        QVERIFY(messages.contains(u"generation 1: min %1, avg %2, max %3, %4 s"_qs
+        QCOMPARE(messages.back(), u"finished after 3 generations; best fitness %1 (generation %2, individual %3)"_qs
+                                      .arg(VarFile::formatNumber(b.fitness))
+                                      .arg(b.generation)
+                                      .arg(b.individual));
+        QCOMPARE(messages.first(), u"evaluating generation 1 on 1 thread"_qs);
+        QVERIFY(log.first().endsWith(u" new run: population 12, 3 generations, 2 trials, seed 42"_qs));
+        QVERIFY(messages.contains(u"new best fitness %1 (generation %2, individual %3); best.var updated"_qs
+                                      .arg(VarFile::formatNumber(b.fitness))
+                                      .arg(b.generation)
+                                      .arg(b.individual)));
+        QVERIFY(messages.contains(u"generation 2: min %1, avg %2, max %3, %4 s"_qs
                                       .arg(VarFile::formatNumber(seen[1].minFitness),
                                            VarFile::formatNumber(seen[1].avgFitness),
                                            VarFile::formatNumber(seen[1].maxFitness),
                                            QString::number(seen[1].timeSeconds, 'f', 3))));
+        QVERIFY(!messages.join(u'\n').contains(u"generation 0"_qs));
 
         // checkpoint.json: the last generation exactly.
         auto cp = Checkpoint::load(dir);
         QVERIFY2(cp, why(cp).constData());
-        QCOMPARE(cp->generation, 2);
+        QCOMPARE(cp->generation, 3);
+        QCOMPARE(evo->lastGeneration(), 3);
+        QCOMPARE(cp->history.front().generation, 1);
         QCOMPARE(cp->population, evo->population());
         QCOMPARE(cp->history, evo->history());
         QCOMPARE(cp->best, evo->best());
@@ -185,6 +218,8 @@ private Q_SLOTS:
         QCOMPARE(readLines(four + u"/best.var"_qs), readLines(one + u"/best.var"_qs));
         QCOMPARE(fitnessColumns(one).size(), 9);
         QCOMPARE(generations(one).size(), 8 * 14); // 8 files: name + header + 12 rows
+        QCOMPARE(generations(one).front(), u"0001.gen"_qs);
+        QCOMPARE(generations(one)[7 * 14], u"0008.gen"_qs);
         // The GA makes progress on this easy landscape.
         const QStringList rows = fitnessColumns(one);
         QVERIFY(rows.last().section(u',', 3).toDouble() > rows[1].section(u',', 3).toDouble());
@@ -221,18 +256,18 @@ private Q_SLOTS:
         QVERIFY(evo);
         evo->setOnIndividual([&](int generation, int individual, const Evaluation& e) {
             std::lock_guard lock(m);
-            if (generation == 0 && individual == 0)
+            if (generation == 1 && individual == 0)
                 reported.push_back(e);
         });
         QCOMPARE(outcome(evo->run()), u"finished"_qs); // the run completes
         const QString dir = evo->runDirectory();
-        // Individual 0 of generation 0 is the .var's values unchanged, so it fails.
-        QCOMPARE(readLines(dir + u"/0000.gen"_qs)[1].section(u',', 2, 2), u"0"_qs);
+        // Individual 0 of generation 1 is the .var's values unchanged, so it fails.
+        QCOMPARE(readLines(dir + u"/0001.gen"_qs)[1].section(u',', 2, 2), u"0"_qs);
         QCOMPARE(reported.size(), std::size_t{1});
         QVERIFY(reported[0].failed);
         QCOMPARE(reported[0].failure, reason);
         QVERIFY(evo->history()[0].failures >= 1);
-        const QString line = u"generation 0, individual 0 failed: %1; its fitness is 0"_qs.arg(reason);
+        const QString line = u"generation 1, individual 0 failed: %1; its fitness is 0"_qs.arg(reason);
         bool found = false;
         for (const QString& l : readLines(dir + u"/run.log"_qs))
             found = found || l.endsWith(line);
@@ -268,23 +303,24 @@ private Q_SLOTS:
         auto evo = Evolution::create(s, quadraticVars(), std::make_shared<QuadraticEvaluator>(300));
         QVERIFY(evo);
         Evolution* e = &*evo;
-        // Stop after generation 2 from the engine thread …
+        // Stop after generation 3 from the engine thread …
         evo->setOnGeneration([e](const GenerationStats& g) {
-            if (g.generation == 2)
+            if (g.generation == 3)
                 e->requestStop();
         });
         QCOMPARE(outcome(evo->run()), u"stopped"_qs);
-        QCOMPARE(evo->lastGeneration(), 2);
+        QCOMPARE(evo->lastGeneration(), 3);
         evo->setOnGeneration({});
-        // … and in the middle of generation 5 from a worker thread: generation 5 is abandoned.
-        std::atomic<int> inGeneration5{0};
-        evo->setOnIndividual([&inGeneration5, e](int generation, int, const Evaluation&) {
-            if (generation == 5 && ++inGeneration5 == 3)
+        // … and in the middle of generation 6 from a worker thread: generation 6 is abandoned.
+        std::atomic<int> inGeneration6{0};
+        evo->setOnIndividual([&inGeneration6, e](int generation, int, const Evaluation&) {
+            if (generation == 6 && ++inGeneration6 == 3)
                 e->requestStop();
         });
         QCOMPARE(outcome(evo->run()), u"stopped"_qs);
-        QCOMPARE(evo->lastGeneration(), 4);
-        QVERIFY(!QFile::exists(evo->runDirectory() + u"/0005.gen"_qs));
+        QCOMPARE(evo->lastGeneration(), 5);
+        QVERIFY(QFile::exists(evo->runDirectory() + u"/0005.gen"_qs));
+        QVERIFY(!QFile::exists(evo->runDirectory() + u"/0006.gen"_qs));
         evo->setOnIndividual({});
         QCOMPARE(outcome(evo->run()), u"finished"_qs);
         QCOMPARE(fitnessColumns(evo->runDirectory()), fitnessColumns(reference));
@@ -316,13 +352,13 @@ private Q_SLOTS:
         QTemporaryDir tmp;
         ExperimentFile s = quadraticSettings(tmp.path());
         const QString reference = runToEnd(s, std::make_shared<QuadraticEvaluator>());
-        // A run of 4 generations, then the debris a kill after writing 0004.gen leaves behind.
+        // A run of 4 generations, then the debris a kill after writing 0005.gen leaves behind.
         s.generations = 4;
         const QString dir = runToEnd(s, std::make_shared<QuadraticEvaluator>());
         QVERIFY(!dir.isEmpty());
         QFile results(dir + u"/results.csv"_qs);
         QVERIFY(results.open(QIODevice::Append));
-        results.write("4,1,2,3,0.5\n5,1,2");
+        results.write("5,1,2,3,0.5\n6,1,2");
         results.close();
         QFile stale(dir + u"/0005.gen"_qs);
         QVERIFY(stale.open(QIODevice::WriteOnly));
@@ -332,8 +368,10 @@ private Q_SLOTS:
         s.threads = 3;
         auto evo = Evolution::resume(dir, s, quadraticVars(), std::make_shared<QuadraticEvaluator>(500));
         QVERIFY2(evo, why(evo).constData());
-        QCOMPARE(evo->lastGeneration(), 3);
+        QCOMPARE(evo->lastGeneration(), 4);
         QCOMPARE(readLines(dir + u"/results.csv"_qs).size(), 5); // cut back to the checkpoint
+        QCOMPARE(readLines(dir + u"/results.csv"_qs).back().section(u',', 0, 0), u"4"_qs);
+        QVERIFY(QFile::exists(dir + u"/0004.gen"_qs));
         QVERIFY(!QFile::exists(dir + u"/0005.gen"_qs));
         QCOMPARE(outcome(evo->run()), u"finished"_qs);
         QCOMPARE(fitnessColumns(dir), fitnessColumns(reference));
@@ -341,7 +379,7 @@ private Q_SLOTS:
         QCOMPARE(readLines(dir + u"/best.var"_qs), readLines(reference + u"/best.var"_qs));
         bool resumed = false;
         for (const QString& l : readLines(dir + u"/run.log"_qs))
-            resumed = resumed || l.endsWith(u"resumed from the checkpoint of generation 3"_qs);
+            resumed = resumed || l.endsWith(u"resumed from the checkpoint of generation 4"_qs);
         QVERIFY(resumed);
     }
     void resumeRefusesAChangedExperiment()
@@ -376,14 +414,62 @@ private Q_SLOTS:
         QVERIFY(damaged.open(QIODevice::ReadOnly));
         QJsonObject root = QJsonDocument::fromJson(damaged.readAll()).object();
         damaged.close();
-        QCOMPARE(root.value(u"generation"_qs).toInt(), 1);
+        QCOMPARE(root.value(u"generation"_qs).toInt(), 2);
+        QCOMPARE(root.value(u"version"_qs).toInt(), 2);
         root.insert(u"generation"_qs, 5);
         QVERIFY(damaged.open(QIODevice::WriteOnly | QIODevice::Truncate));
         damaged.write(QJsonDocument(root).toJson());
         damaged.close();
         auto broken = Evolution::resume(dir, s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
         QVERIFY(!broken);
-        QCOMPARE(broken.error(), dir + u"/checkpoint.json: 'history' does not have 6 entries; the checkpoint is damaged"_qs);
+        QCOMPARE(broken.error(), dir + u"/checkpoint.json: 'history' does not have 5 entries; the checkpoint is damaged"_qs);
+    }
+    void resumeRefusesARunNumberedFromZero()
+    {
+        // A run folder written when generations were numbered from 0 is refused, never read
+        // with every generation shifted by one: by its 0000.gen, or its version 1 checkpoint.
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.generations = 2;
+        const QString dir = runToEnd(s, std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!dir.isEmpty());
+        const QString refusal = dir + u": this run numbers its generations from 0 (its first is 0000.gen); this bebal "
+                                      "numbers them from 1, as the thesis does (0001.gen), and cannot resume or replay it: "
+                                      "start a new run"_qs;
+        QCOMPARE(Checkpoint::oldNumberingMessage(dir), refusal);
+
+        QVERIFY(QFile::copy(dir + u"/0001.gen"_qs, dir + u"/0000.gen"_qs));
+        auto withZero = Evolution::resume(dir, s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!withZero);
+        QCOMPARE(withZero.error(), refusal);
+        QVERIFY(QFile::remove(dir + u"/0000.gen"_qs));
+        QVERIFY(Checkpoint::load(dir));
+
+        QFile file(dir + u"/checkpoint.json"_qs);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QJsonObject root = QJsonDocument::fromJson(file.readAll()).object();
+        file.close();
+        root.insert(u"version"_qs, 1);
+        QVERIFY(file.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        file.write(QJsonDocument(root).toJson());
+        file.close();
+        auto version1 = Evolution::resume(dir, s, quadraticVars(), std::make_shared<QuadraticEvaluator>());
+        QVERIFY(!version1);
+        QCOMPARE(version1.error(), refusal);
+        // Nothing was touched: results.csv still has its two generations.
+        QCOMPARE(readLines(dir + u"/results.csv"_qs).size(), 3);
+    }
+    void movementRecorderNamesItsFiles()
+    {
+        QCOMPARE(MovementRecorder::bestFileName(3, u"robot1"_qs), u"0003_robot1.csv"_qs);
+        QCOMPARE(MovementRecorder::individualFileName(12, 5, 0, u"robot1"_qs), u"0012_005_robot1.csv"_qs);
+        QCOMPARE(MovementRecorder::individualFileName(1, 0, 2, u"position_0"_qs), u"0001_000_t2_position_0.csv"_qs);
+        QCOMPARE(MovementRecorder::folder(u"/x/run_0001"_qs), u"/x/run_0001/movement"_qs);
+        QCOMPARE(MovementRecorder::mode(QString()), MovementRecorder::Mode::Best);
+        QCOMPARE(MovementRecorder::mode(u"all"_qs), MovementRecorder::Mode::All);
+        QCOMPARE(MovementRecorder::mode(u"None"_qs), MovementRecorder::Mode::None);
+        QCOMPARE(RunLog::generationFileName(1), u"0001.gen"_qs);
+        QCOMPARE(RunLog::generationFileName(12345), u"12345.gen"_qs);
     }
     void createChecksTheSettings()
     {

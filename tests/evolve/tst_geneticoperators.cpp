@@ -26,9 +26,14 @@ class TestGeneticOperators : public QObject {
 private Q_SLOTS:
     void seedsAreDerivedFromRandomMix()
     {
-        QCOMPARE(breedingSeed(42, 3), Random::mix(42, 3, 0xB1EED));
-        QCOMPARE(trialSeed(42, 3, 5, 1), Random::mix(42, 3, 5, 1));
+        // Generations are numbered from 1; their 0-based index goes into the mix (the seeds of
+        // the runs made when generations were numbered from 0).
+        QCOMPARE(breedingSeed(42, 3), Random::mix(42, 2, 0xB1EED));
+        QCOMPARE(breedingSeed(42, 1), Random::mix(42, 0, 0xB1EED));
+        QCOMPARE(trialSeed(42, 3, 5, 1), Random::mix(42, 2, 5, 1));
+        QCOMPARE(trialSeed(42, 1, 0, 0), Random::mix(42, 0, 0, 0));
         QVERIFY(trialSeed(42, 3, 5, 1) != trialSeed(42, 3, 5, 0));
+        QVERIFY(trialSeed(42, 3, 5, 1) != trialSeed(42, 2, 5, 1));
     }
     void tournamentWithPOneNeverPicksTheWorse()
     {

@@ -46,7 +46,7 @@ private Q_SLOTS:
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
         auto atKill = Checkpoint::load(runDir);
         QVERIFY2(atKill, why(atKill).constData());
-        QVERIFY2(atKill->generation < kGenerations - 1, "the child finished before it was killed");
+        QVERIFY2(atKill->generation < kGenerations, "the child finished before it was killed");
         qInfo("killed the child after generation %d of %d", atKill->generation, kGenerations);
 
         ExperimentFile settings = quadraticSettings(killedFolder);

@@ -139,15 +139,17 @@ void TestExperimentPanel::populationModelShowsFinishedIndividuals()
     QCOMPARE(model.columnCount(), PopulationModel::FirstGeneColumn + 2);
     QCOMPARE(model.headerData(PopulationModel::FirstGeneColumn + 1, Qt::Horizontal).toString(), QStringLiteral("VAR_B"));
     const Population genomes{{1, 2}, {3, 4}, {5, 6}};
-    model.startGeneration(0, genomes);
+    model.startGeneration(1, genomes); // generations are numbered from 1
     QCOMPARE(model.rowCount(), 0);
     // Individuals arrive in any order; rows stay in individual order.
-    QVERIFY(model.addResult(0, 2, evaluation(7.5, 1.25)));
-    QVERIFY(model.addResult(0, 0, evaluation(3.0, 2.0, true)));
-    QVERIFY(!model.addResult(1, 1, evaluation(1, 1))); // not the announced generation
-    QVERIFY(!model.addResult(0, 3, evaluation(1, 1))); // no such individual
+    QVERIFY(model.addResult(1, 2, evaluation(7.5, 1.25)));
+    QVERIFY(model.addResult(1, 0, evaluation(3.0, 2.0, true)));
+    QVERIFY(!model.addResult(2, 1, evaluation(1, 1))); // not the announced generation
+    QVERIFY(!model.addResult(1, 3, evaluation(1, 1))); // no such individual
     QCOMPARE(model.rowCount(), 2);
-    QCOMPARE(model.generation(), 0);
+    QCOMPARE(model.generation(), 1);
+    QCOMPARE(model.index(1, 0).data(Qt::ToolTipRole).toString(),
+             QStringLiteral("double-click to replay individual 2 of generation 1 in the world view"));
     QCOMPARE(model.index(0, PopulationModel::IndividualColumn).data().toString(), QStringLiteral("0"));
     QCOMPARE(model.index(0, PopulationModel::FitnessColumn).data().toString(), QStringLiteral("failed"));
     QCOMPARE(model.index(0, PopulationModel::FitnessColumn).data(PopulationModel::SortRole).toDouble(), 0.0);
@@ -159,19 +161,19 @@ void TestExperimentPanel::populationModelShowsFinishedIndividuals()
     QCOMPARE(model.rowAt(1)->genes, (Genome{5, 6}));
 
     // A new generation replaces the rows only when its first individual finishes.
-    model.startGeneration(1, {{9, 9}, {8, 8}, {7, 7}});
+    model.startGeneration(2, {{9, 9}, {8, 8}, {7, 7}});
     QCOMPARE(model.rowCount(), 2);
-    QCOMPARE(model.generation(), 0);
-    QVERIFY(model.addResult(1, 1, evaluation(4, 1)));
-    QCOMPARE(model.rowCount(), 1);
     QCOMPARE(model.generation(), 1);
+    QVERIFY(model.addResult(2, 1, evaluation(4, 1)));
+    QCOMPARE(model.rowCount(), 1);
+    QCOMPARE(model.generation(), 2);
     QCOMPARE(model.rowAt(0)->genes, (Genome{8, 8}));
-    QVERIFY(model.addResult(1, 1, evaluation(5, 1))); // reported again: replaced, not added
+    QVERIFY(model.addResult(2, 1, evaluation(5, 1))); // reported again: replaced, not added
     QCOMPARE(model.rowCount(), 1);
     QCOMPARE(model.index(0, PopulationModel::FitnessColumn).data().toString(), QStringLiteral("5"));
     model.clear();
     QCOMPARE(model.rowCount(), 0);
-    QCOMPARE(model.generation(), -1);
+    QCOMPARE(model.generation(), 0);
     QCOMPARE(model.columnCount(), PopulationModel::FirstGeneColumn + 2);
 }
 
@@ -334,26 +336,28 @@ void TestExperimentPanel::panelRunsAShortEvolution()
     const QList<QPointF> mins = chart->points(FitnessChart::Line::Min);
     const QList<QPointF> avgs = chart->points(FitnessChart::Line::Avg);
     const QList<QPointF> maxs = chart->points(FitnessChart::Line::Max);
+    // Generations 1 … 3, as results.csv numbers them, on the chart's x axis.
     for (int g = 0; g < 3; ++g) {
-        QCOMPARE(results[g][0].toInt(), g);
-        QCOMPARE(mins[g], QPointF(g, results[g][1].toDouble()));
-        QCOMPARE(avgs[g], QPointF(g, results[g][2].toDouble()));
-        QCOMPARE(maxs[g], QPointF(g, results[g][3].toDouble()));
+        QCOMPARE(results[g][0].toInt(), g + 1);
+        QCOMPARE(mins[g], QPointF(g + 1, results[g][1].toDouble()));
+        QCOMPARE(avgs[g], QPointF(g + 1, results[g][2].toDouble()));
+        QCOMPARE(maxs[g], QPointF(g + 1, results[g][3].toDouble()));
     }
-    // The genes announced before each generation are the ones the engine logged.
+    // The genes announced before each generation are the ones the engine logged in 0001.gen …
     QCOMPARE(studio.announced.size(), 3);
     for (int g = 0; g < 3; ++g) {
-        QCOMPARE(studio.announced[g].first, g);
-        const QList<QStringList> gen = csvRows(QStringLiteral("%1/%2.gen").arg(runDir).arg(g, 4, 10, QLatin1Char('0')));
+        QCOMPARE(studio.announced[g].first, g + 1);
+        const QList<QStringList> gen = csvRows(QStringLiteral("%1/%2.gen").arg(runDir).arg(g + 1, 4, 10, QLatin1Char('0')));
         QCOMPARE(gen.size(), 12);
         for (int i = 0; i < 12; ++i)
             QCOMPARE(studio.announced[g].second[static_cast<size_t>(i)][0], gen[i][3].toDouble());
     }
     // The table shows the last generation with the logged fitness and genes.
     PopulationModel* model = studio.panel->populationModel();
-    QCOMPARE(model->generation(), 2);
+    QCOMPARE(model->generation(), 3);
     QCOMPARE(model->rowCount(), 12);
-    const QList<QStringList> last = csvRows(runDir + QStringLiteral("/0002.gen"));
+    QCOMPARE(studio.panel->populationTable()->caption(), QStringLiteral("Population of generation 3: 12 individual(s) evaluated"));
+    const QList<QStringList> last = csvRows(runDir + QStringLiteral("/0003.gen"));
     for (int i = 0; i < 12; ++i) {
         QCOMPARE(model->rowAt(i)->individual, i);
         QCOMPARE(model->rowAt(i)->evaluation.fitness, last[i][2].toDouble());
@@ -361,9 +365,15 @@ void TestExperimentPanel::panelRunsAShortEvolution()
     }
     QCOMPARE(studio.panel->progress(), 1.0);
     QCOMPARE(studio.panel->progressText(), QStringLiteral("generation 3/3 · individual 12/12"));
-    QVERIFY2(studio.panel->statusText().startsWith(QStringLiteral("finished after 3 generation(s): best fitness ")),
-             qPrintable(studio.panel->statusText()));
-    QVERIFY(studio.log.contains(QStringLiteral("evolution: generation 2: min %1, avg %2, max %3, %4 s")
+    const BestIndividual& best = studio.panel->best();
+    QVERIFY(best.generation >= 1 && best.generation <= 3);
+    QCOMPARE(studio.panel->statusText(), QStringLiteral("finished after 3 generation(s): best fitness %1 (generation %2, individual %3)")
+                                             .arg(best.fitness, 0, 'g', 6)
+                                             .arg(best.generation)
+                                             .arg(best.individual));
+    QCOMPARE(csvRows(QStringLiteral("%1/%2.gen").arg(runDir).arg(best.generation, 4, 10, QLatin1Char('0')))[best.individual][2].toDouble(),
+             best.fitness);
+    QVERIFY(studio.log.contains(QStringLiteral("evolution: generation 3: min %1, avg %2, max %3, %4 s")
                                     .arg(results[2][1], results[2][2], results[2][3])
                                     .arg(results[2][4].toDouble(), 0, 'f', 3)));
     QVERIFY(studio.button("exportBest")->isEnabled());
@@ -461,8 +471,8 @@ void TestExperimentPanel::stopLeavesACheckpointAndTheGuiResponsive()
     auto checkpoint = Checkpoint::load(runDir);
     QVERIFY2(checkpoint, qPrintable(checkpoint.error()));
     const int points = studio.panel->chart()->pointCount();
-    QCOMPARE(checkpoint->generation, points - 1);
-    QVERIFY(checkpoint->generation < 999);
+    QCOMPARE(checkpoint->generation, points); // generations 1 … points
+    QVERIFY(checkpoint->generation < 1000);
     QCOMPARE(csvRows(runDir + QStringLiteral("/results.csv")).size(), points);
     QCOMPARE(studio.panel->statusText(),
              QStringLiteral("stopped; the checkpoint holds generation %1 (Resume… continues it): best fitness %2 (generation %3, individual %4)")
@@ -472,7 +482,7 @@ void TestExperimentPanel::stopLeavesACheckpointAndTheGuiResponsive()
                  .arg(checkpoint->best.individual));
 
     // Resume for two more generations (GENERATIONS may change on resume).
-    studio.setField("GENERATIONS", checkpoint->generation + 3);
+    studio.setField("GENERATIONS", checkpoint->generation + 2);
     const int announcedBefore = static_cast<int>(studio.announced.size());
     QVERIFY(studio.controller.resume(runDir));
     QCOMPARE(studio.panel->chart()->pointCount(), points); // the history, shown at once
@@ -482,8 +492,8 @@ void TestExperimentPanel::stopLeavesACheckpointAndTheGuiResponsive()
     QCOMPARE(results.size(), points + 2);
     QCOMPARE(studio.panel->chart()->points(FitnessChart::Line::Max).back().y(), results.back()[3].toDouble());
     // The resumed generation's genes were announced as the engine bred them.
-    QCOMPARE(studio.announced[announcedBefore].first, points);
-    const QList<QStringList> gen = csvRows(QStringLiteral("%1/%2.gen").arg(runDir).arg(points, 4, 10, QLatin1Char('0')));
+    QCOMPARE(studio.announced[announcedBefore].first, points + 1);
+    const QList<QStringList> gen = csvRows(QStringLiteral("%1/%2.gen").arg(runDir).arg(points + 1, 4, 10, QLatin1Char('0')));
     QCOMPARE(studio.announced[announcedBefore].second[5][0], gen[5][3].toDouble());
     QVERIFY(studio.panel->statusText().startsWith(QStringLiteral("finished after %1 generation(s)").arg(points + 2)));
 
@@ -501,7 +511,7 @@ void TestExperimentPanel::replayRepeatsTheLoggedTrial()
     Studio studio(folder + QStringLiteral("/gripper.exp"));
     QVERIFY(studio.opened);
     studio.setField("GENERATIONS", 2);
-    QVERIFY(!studio.controller.replay(0, 0, {100.0})); // nothing run yet
+    QVERIFY(!studio.controller.replay(1, 0, {100.0})); // nothing run yet
     QCOMPARE(studio.panel->statusText(), QStringLiteral("nothing to replay: run an evolution first"));
     QVERIFY(studio.controller.start());
     QTRY_COMPARE_WITH_TIMEOUT(studio.finishedCount, 1, 60000);
@@ -514,13 +524,17 @@ void TestExperimentPanel::replayRepeatsTheLoggedTrial()
     QSignalSpy replay(studio.panel, &ExperimentPanel::replayRequested);
     QVERIFY(studio.panel->populationTable()->replayRow(7));
     QCOMPARE(replay.size(), 1);
-    QCOMPARE(studio.panel->statusText(), QStringLiteral("replaying generation 1, individual 7 (trial seed %1) in the world view")
-                                             .arg(trialSeed(1, 1, 7, 0)));
+    // The table shows generation 2, the last of the run: the one the replay names.
+    QCOMPARE(model->generation(), 2);
+    QCOMPARE(studio.panel->statusText(), QStringLiteral("replaying generation 2, individual 7 (trial seed %1) in the world view")
+                                             .arg(trialSeed(1, 2, 7, 0)));
 
     // The live session runs exactly the logged trial: same setup, variables and seed.
-    auto run = studio.controller.host()->replayRun(1, 7, row.genes);
+    auto run = studio.controller.host()->replayRun(2, 7, row.genes);
     QVERIFY(run);
-    QCOMPARE(run->seed, trialSeed(1, 1, 7, 0));
+    QCOMPARE(run->seed, trialSeed(1, 2, 7, 0));
+    QCOMPARE(run->movementFolder, studio.panel->runDirectory() + QStringLiteral("/movement"));
+    QCOMPARE(run->movementFileName(QStringLiteral("robot1")), QStringLiteral("0002_007_robot1.csv"));
     QCOMPARE(run->setup, studio.controller.host()->experiment()->run.setup);
     auto evaluator = TrialEvaluator::create(*studio.controller.host()->experiment());
     QVERIFY(evaluator);
