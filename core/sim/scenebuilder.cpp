@@ -148,7 +148,7 @@ private:
             const Unused& u = m_unused[name];
             const QString where = u.count > 1 ? QStringLiteral(" (on %1 models)").arg(u.count) : QString();
             if (const QString note = noteFor(name); !note.isEmpty()) {
-                Diagnostic d = makeWarning(u.file, u.line, u.column, QStringLiteral("'%1' is accepted and not needed here: %2%3").arg(name, note, where));
+                Diagnostic d = makeWarning(u.file, u.line, u.column, QStringLiteral("'%1' %2: %3%4").arg(name, QLatin1String(SceneBuilder::kAcceptedSetting), note, where));
                 d.severity = Diagnostic::Severity::Note;
                 m_warnings << d;
             } else {

@@ -17,6 +17,10 @@ struct WorldEntity;
 /// values are errors.
 class SceneBuilder {
 public:
+    /// The words every note about an accepted Stage GUI, pacing or threading setting carries
+    /// ("'speedup' is accepted and not needed here: …"), so that tools can sum them up.
+    static constexpr const char* kAcceptedSetting = "is accepted and not needed here";
+
     /// Builds the scene; warnings go to `warnings` if given.
     [[nodiscard]] static std::expected<Scene, Diagnostics> build(const WorldFile& world, Diagnostics* warnings = nullptr);
     /// Loads the world file (with includes) and builds it.

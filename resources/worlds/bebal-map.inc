@@ -4,9 +4,6 @@ define bebal_floorplan model
 (
   color "gray30"
   boundary 0
-  gui_nose 0
-  gui_grid 0
-  gui_move 0
   obstacle_return 1
 )
 

@@ -1,3 +1,5 @@
 bebal_add_test(tst_fitnessexpression SOURCES tst_fitnessexpression.cpp)
 bebal_add_test(tst_devicecheck SOURCES tst_devicecheck.cpp)
 bebal_add_test(tst_construction SOURCES tst_construction.cpp)
+bebal_add_test(tst_runlength SOURCES tst_runlength.cpp)
+bebal_add_test(tst_movementlog SOURCES tst_movementlog.cpp)
