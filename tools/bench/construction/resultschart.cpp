@@ -43,9 +43,10 @@ bool drawFitnessChart(const std::vector<GenerationStats>& history, const QString
         p.setPen(QPen(QColor(225, 225, 225), 1));
     }
     p.setPen(Qt::black);
+    // Generations are numbered from 1, as in the thesis and every log (point g is generation g + 1).
     for (int g = 0; g <= generations; g += std::max(1, generations / 10)) {
         const QPointF at = toPoint(g, 0);
-        p.drawText(QRectF(at.x() - 20, plot.bottom() + 4, 40, 16), Qt::AlignCenter, QString::number(g));
+        p.drawText(QRectF(at.x() - 20, plot.bottom() + 4, 40, 16), Qt::AlignCenter, QString::number(g + 1));
     }
     p.drawRect(plot);
     p.drawText(QRectF(0, height - 30, width, 20), Qt::AlignCenter, QStringLiteral("generation"));
