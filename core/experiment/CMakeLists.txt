@@ -4,6 +4,8 @@ set(BEBAL_EXPERIMENT_SOURCES
   trial.h trial.cpp
   setup.h setup.cpp
   livesession.h livesession.cpp
+  controllertemplate.h controllertemplate.cpp
+  starterexperiment.h starterexperiment.cpp
 )
 add_library(bebal_experiment STATIC ${BEBAL_EXPERIMENT_SOURCES})
 add_library(bebal::experiment ALIAS bebal_experiment)

@@ -1,1 +1,2 @@
 bebal_add_test(tst_fitnessexpression SOURCES tst_fitnessexpression.cpp)
+bebal_add_test(tst_controllertemplate SOURCES tst_controllertemplate.cpp)
