@@ -2,6 +2,7 @@
 
 #include "core/control/program.h"
 #include "core/control/registry.h"
+#include "widgets/controllertexts.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -21,10 +22,16 @@ namespace bebal {
 namespace {
 
 const QString kRecentKey = QStringLiteral("recentFiles");
+const QString kLastExperimentKey = QStringLiteral("lastExperiment"); // folder → the .exp last opened in it
 
 QString fileName(const QString& path)
 {
     return QFileInfo(path).fileName();
+}
+
+Diagnostic note(const QString& file, const QString& message)
+{
+    return Diagnostic{file, 0, 0, message, Diagnostic::Severity::Note};
 }
 
 } // namespace
@@ -79,7 +86,7 @@ bool DocumentController::experimentChanged() const
 
 bool DocumentController::isDirty() const
 {
-    return m_project && (m_modified || !m_undo->isClean() || !m_poses.isEmpty() || documentChanged() || variablesChanged() || experimentChanged());
+    return m_project && (isNew() || m_modified || !m_undo->isClean() || !m_poses.isEmpty() || documentChanged() || variablesChanged() || experimentChanged());
 }
 
 QStringList DocumentController::unsavedParts() const
@@ -88,11 +95,13 @@ QStringList DocumentController::unsavedParts() const
     if (!m_project)
         return parts;
     const ProjectFiles& f = m_project->files;
-    if (documentChanged())
+    if (isNew())
+        parts << tr("a new controller for %1").arg(fileName(f.playerConfig.isEmpty() ? f.world : f.playerConfig));
+    else if (documentChanged())
         parts << tr("behaviours (%1)").arg(fileName(f.behaviours));
-    if (variablesChanged())
+    if (variablesChanged() && !isNew())
         parts << tr("variables (%1)").arg(f.variables.isEmpty() ? tr("new .var file") : fileName(f.variables));
-    if (experimentChanged())
+    if (experimentChanged() && !isNew())
         parts << tr("experiment (%1)").arg(fileName(f.experiment));
     if (!m_poses.isEmpty()) {
         QStringList names;
@@ -111,6 +120,8 @@ QString DocumentController::title() const
     if (!m_project)
         return QString();
     const ProjectFiles& f = m_project->files;
+    if (isNew())
+        return tr("%1 (new controller)").arg(fileName(f.playerConfig.isEmpty() ? f.world : f.playerConfig)) + QStringLiteral("[*]");
     return fileName(f.experiment.isEmpty() ? f.behaviours : f.experiment) + QStringLiteral("[*]");
 }
 
@@ -146,6 +157,16 @@ bool DocumentController::maybeSave()
 {
     if (!isDirty())
         return true;
+    if (m_unsavedPrompt) {
+        switch (m_unsavedPrompt(unsavedParts())) {
+        case Unsaved::Save:
+            return save();
+        case Unsaved::Discard:
+            return true;
+        case Unsaved::Cancel:
+            return false;
+        }
+    }
     QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"), tr("Save the changes to this project?"),
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_dialogParent);
     box.setInformativeText(tr("Not saved yet: %1.").arg(unsavedParts().join(QStringLiteral("; "))));
@@ -167,7 +188,17 @@ bool DocumentController::open(const QString& path)
 
 bool DocumentController::openPath(const QString& path, std::optional<Recovery> preset)
 {
-    auto loaded = m_loader.open(path);
+    const QString opened = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    // A folder of several experiments opens the one last used in it.
+    const QString last = QFileInfo(path).isDir() ? lastExperimentIn(opened) : QString();
+    auto files = m_loader.locate(last.isEmpty() ? path : last);
+    if (!files) {
+        Q_EMIT openFailed(path, files.error());
+        return false;
+    }
+    if (files->isNew())
+        return openNew(*files, opened, std::nullopt);
+    auto loaded = m_loader.load(*files);
     if (!loaded) {
         Q_EMIT openFailed(path, loaded.error());
         return false;
@@ -176,17 +207,96 @@ bool DocumentController::openPath(const QString& path, std::optional<Recovery> p
     if (!maybeSave())
         return false;
     discardRecovery();
-    setProject(std::move(*loaded), QDir::cleanPath(QFileInfo(path).absoluteFilePath()), preset);
+    if (QFileInfo(path).isDir()) {
+        const QStringList experiments = QDir(opened).entryList({QStringLiteral("*.exp")}, QDir::Files, QDir::Name);
+        if (experiments.size() > 1)
+            loaded->notices << note(opened,
+                                        tr("this folder holds %n experiment(s) (%1): %2 is open; double-click another in the Project dock to switch",
+                                           nullptr, int(experiments.size()))
+                                            .arg(experiments.join(QStringLiteral(", ")), fileName(files->experiment)));
+    }
+    setProject(std::move(*loaded), opened, preset);
     return true;
+}
+
+bool DocumentController::openNew(const ProjectFiles& files, const QString& openedPath, std::optional<ControllerChoice> choice)
+{
+    auto draft = m_loader.loadNew(files, choice.value_or(ControllerChoice{}));
+    if (!draft) {
+        Q_EMIT openFailed(openedPath, draft.error());
+        return false;
+    }
+    if (!choice && m_controllerPrompt) {
+        const std::optional<ControllerChoice> picked = m_controllerPrompt(*draft);
+        if (!picked)
+            return false;
+        if (*picked != *draft->starter) {
+            draft = m_loader.loadNew(files, *picked);
+            if (!draft) {
+                Q_EMIT openFailed(openedPath, draft.error());
+                return false;
+            }
+        }
+    }
+    if (!maybeSave())
+        return false;
+    discardRecovery();
+    const ControllerChoice& made = *draft->starter;
+    draft->notices << note(openedPath, tr("a new controller from the template '%1' for %2: save it to write its .xml, .var and .exp")
+                                           .arg(ControllerTexts::title(made.templateId),
+                                                made.robots.isEmpty() ? tr("every robot") : made.robots.join(QStringLiteral(", "))));
+    setProject(std::move(*draft), openedPath);
+    return true;
+}
+
+bool DocumentController::newController(const QString& worldOrConfig, std::optional<ControllerChoice> choice)
+{
+    ProjectFiles files;
+    QString opened;
+    if (!worldOrConfig.isEmpty()) {
+        opened = QDir::cleanPath(QFileInfo(worldOrConfig).absoluteFilePath());
+        if (QFileInfo(opened).suffix().compare(QStringLiteral("cfg"), Qt::CaseInsensitive) == 0)
+            files.playerConfig = opened;
+        else
+            files.world = opened;
+        files.folder = QFileInfo(opened).absolutePath();
+    } else if (m_project) {
+        files.world = m_project->files.world;
+        files.playerConfig = m_project->files.playerConfig;
+        files.folder = m_project->files.folder;
+        opened = files.playerConfig.isEmpty() ? files.world : files.playerConfig;
+    } else {
+        return false;
+    }
+    return openNew(files, opened, std::move(choice));
+}
+
+QString DocumentController::lastExperimentIn(const QString& folder) const
+{
+    if (!m_persistent)
+        return QString();
+    const QString exp = QSettings().value(kLastExperimentKey).toMap().value(folder).toString();
+    return !exp.isEmpty() && QFileInfo(exp).isFile() && QFileInfo(exp).absolutePath() == folder ? exp : QString();
+}
+
+void DocumentController::rememberExperiment()
+{
+    if (!m_persistent || !m_project || m_project->files.experiment.isEmpty())
+        return;
+    QSettings settings;
+    QVariantMap map = settings.value(kLastExperimentKey).toMap();
+    map.insert(QFileInfo(m_project->files.experiment).absolutePath(), m_project->files.experiment);
+    settings.setValue(kLastExperimentKey, map);
 }
 
 void DocumentController::setProject(Project project, const QString& openedPath, std::optional<Recovery> preset)
 {
     m_project = std::move(project);
     m_openedPath = openedPath;
-    m_savedDocument = m_project->run.document;
-    m_savedVariables = m_project->run.variables;
-    m_savedExperiment = m_project->experiment;
+    // A new controller has nothing on disk: everything in it is unsaved.
+    m_savedDocument = isNew() ? BehaviourDocument() : m_project->run.document;
+    m_savedVariables = isNew() ? VarFile() : m_project->run.variables;
+    m_savedExperiment = isNew() ? std::nullopt : m_project->experiment;
     m_poses.clear();
     m_modified = false;
     m_undo->clear();
@@ -195,8 +305,10 @@ void DocumentController::setProject(Project project, const QString& openedPath, 
     m_recoveryOwned = false;
     m_autosavedContent.clear();
     // Before anyone sees the project: a restored set replaces documents, poses and the program.
-    checkRecovery(preset);
+    if (!isNew())
+        checkRecovery(preset);
     addRecent(openedPath);
+    rememberExperiment();
     Q_EMIT projectOpened(*m_project);
     updateDirty();
 }
@@ -207,7 +319,7 @@ bool DocumentController::reload()
         return false;
     if (!maybeSave())
         return false;
-    auto loaded = m_loader.load(m_project->files);
+    auto loaded = isNew() ? m_loader.loadNew(m_project->files, m_project->starter.value_or(ControllerChoice{})) : m_loader.load(m_project->files);
     if (!loaded) {
         Q_EMIT openFailed(m_openedPath, loaded.error());
         return false;
@@ -268,6 +380,14 @@ bool DocumentController::save()
 {
     if (!m_project)
         return true;
+    if (isNew()) {
+        if (!m_savePathPrompt) {
+            Q_EMIT saveFailed(tr("the new controller has no files yet: use Save As… to choose where they go"));
+            return false;
+        }
+        const QString path = m_savePathPrompt(m_project->suggestedExperiment);
+        return !path.isEmpty() && saveAs(path);
+    }
     ProjectFiles& f = m_project->files;
     QStringList written, errors;
     if (documentChanged()) {
@@ -348,6 +468,8 @@ bool DocumentController::saveAs(const QString& path)
     }
     copy.behavioursFile = base + QStringLiteral(".xml");
     copy.varFile = base + QStringLiteral(".var");
+    if (isNew())
+        copy.logFolder = QStringLiteral("log/") + base;
     if (!f.playerConfig.isEmpty() && (copy.world.isEmpty() || !m_project->experiment)) {
         copy.playerConfig = dir.relativeFilePath(f.playerConfig);
         copy.world.clear();
@@ -364,14 +486,20 @@ bool DocumentController::saveAs(const QString& path)
         Q_EMIT saveFailed(errors.join(u'\n'));
         return false;
     }
-    // Everything is on disk: open the copy without asking about the old project.
+    // Everything is on disk: open the copy without asking about the old project (which, if it
+    // was new, now has files).
+    if (isNew()) {
+        m_project->files.behaviours = QDir::cleanPath(xml);
+        m_project->files.variables = QDir::cleanPath(var);
+        m_project->files.experiment = QDir::cleanPath(exp);
+    }
     m_modified = false;
     m_savedDocument = m_project->run.document;
     m_savedVariables = m_project->run.variables;
     m_savedExperiment = m_project->experiment;
     m_undo->setClean();
     Q_EMIT saved(written);
-    if (m_recovery && !m_recoveryKept)
+    if (m_recovery && !m_recoveryKept && !isNew())
         m_recovery->remove(projectKey(f));
     m_recoveryOwned = false;
     return open(exp);
@@ -436,7 +564,8 @@ void DocumentController::setAutosaveInterval(int seconds)
 
 bool DocumentController::autosaveNow()
 {
-    if (!m_recovery || !m_project || m_recoveryKept)
+    // A new controller has no files to be the key of a recovery set: it is saved when asked.
+    if (!m_recovery || !m_project || m_recoveryKept || isNew())
         return false;
     const QString key = projectKey(m_project->files);
     RecoverySet set;
@@ -475,7 +604,7 @@ bool DocumentController::autosaveNow()
 
 void DocumentController::discardRecovery()
 {
-    if (m_recovery && m_project && !m_recoveryKept)
+    if (m_recovery && m_project && !m_recoveryKept && !isNew())
         m_recovery->remove(projectKey(m_project->files));
     m_recoveryOwned = false;
     m_autosavedContent.clear();

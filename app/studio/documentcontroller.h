@@ -28,7 +28,10 @@ class Registry;
 /// recovery (SPEC §11): every autosaveInterval() seconds the modified documents and poses go
 /// to a RecoveryStore; a save, a close or discardRecovery() removes them; opening a project
 /// whose recovery set is newer than its files asks (through an injectable prompt) whether to
-/// restore it. Lives on the GUI thread.
+/// restore it. A world or .cfg opened on its own (or File ▸ New Controller) becomes a new,
+/// unsaved project with a starter controller (isNew()): an injectable prompt picks the template
+/// and robots, saving asks where (another injectable prompt) and writes .xml, .var and .exp.
+/// Lives on the GUI thread.
 class DocumentController : public QObject {
     Q_OBJECT
 public:
@@ -45,6 +48,16 @@ public:
     };
     /// Asks the user about a recovery set; must not block in tests and --screenshot runs.
     using RecoveryPrompt = std::function<Recovery(const RecoverySet& set)>;
+    /// Picks the template and robots of a new controller; `draft` is the world with the default
+    /// one. std::nullopt = cancel (nothing opens).
+    using ControllerPrompt = std::function<std::optional<ControllerChoice>(const Project& draft)>;
+    /// Asks where to save a new project's .exp (the .xml and .var go beside it); `suggested` is
+    /// Project::suggestedExperiment. An empty answer cancels the save.
+    using SavePathPrompt = std::function<QString(const QString& suggested)>;
+    /// What to do with unsaved changes before they would be lost.
+    enum class Unsaved { Save, Discard, Cancel };
+    /// Asks about unsaved changes (`parts` as unsavedParts() lists them).
+    using UnsavedPrompt = std::function<Unsaved(const QStringList& parts)>;
 
     /// `dialogParent` hosts the prompts; `persistent` = read and write QSettings (recent files)
     /// and autosave into RecoveryStore::defaultRoot(), asking about recovery sets in a message
@@ -88,18 +101,34 @@ public:
     /// The project's identity for recovery: its .exp, else its .xml.
     [[nodiscard]] static QString projectKey(const ProjectFiles& files);
 
+    /// The open project is a new controller that has never been saved (ProjectFiles::isNew()).
+    [[nodiscard]] bool isNew() const { return m_project && m_project->files.isNew(); }
+    /// No prompt (the default): new controllers use the default template for every robot.
+    void setControllerPrompt(ControllerPrompt prompt) { m_controllerPrompt = std::move(prompt); }
+    /// No prompt (the default): saving a new project fails with a message.
+    void setSavePathPrompt(SavePathPrompt prompt) { m_savePathPrompt = std::move(prompt); }
+    /// Replaces the message box that asks whether to save changes.
+    void setUnsavedPrompt(UnsavedPrompt prompt) { m_unsavedPrompt = std::move(prompt); }
+
 public Q_SLOTS:
     /// Opens `path` (after maybeSave() when interactive). On failure nothing changes and
     /// openFailed() tells why. Returns true on success.
     bool open(const QString& path);
     /// Opens the current project again from disk (discarding unsaved changes after a prompt).
     bool reload();
+    /// Starts a new, unsaved controller for the world or Player .cfg `worldOrConfig` (empty =
+    /// the open project's), made for `choice`, or for what the controller prompt answers when
+    /// there is no choice (the default template for every robot without a prompt). Asks about
+    /// unsaved changes first. False if cancelled or the world cannot be loaded (openFailed).
+    bool newController(const QString& worldOrConfig = QString(), std::optional<bebal::ControllerChoice> choice = std::nullopt);
     /// Closes the project (after a prompt). Returns false if the user cancelled.
     bool close();
     /// Saves every changed document; returns false (and reports through saveFailed) on failure.
+    /// A new project asks where (the save path prompt) and is saved as there (saveAs()).
     bool save();
     /// Saves the behaviours, variables (and experiment) as `<base>.xml/.var/.exp` at `path`,
-    /// pointing the new .exp at the same world, then opens the copy. Returns false on failure.
+    /// pointing the new .exp at the same world (a new project's LOG_FOLDER becomes
+    /// `log/<base>`), then opens the copy. Returns false on failure.
     bool saveAs(const QString& path);
     /// Records a body moved by hand (LiveSession::bodyMoved): its pose goes into the .world on save.
     void recordMovedBody(bebal::BodyKind kind, int index, const QString& name, double x, double y, double heading);
@@ -140,6 +169,9 @@ Q_SIGNALS:
 
 private:
     bool openPath(const QString& path, std::optional<Recovery> preset);
+    bool openNew(const ProjectFiles& files, const QString& openedPath, std::optional<ControllerChoice> choice);
+    void rememberExperiment();
+    [[nodiscard]] QString lastExperimentIn(const QString& folder) const;
     void setProject(Project project, const QString& openedPath, std::optional<Recovery> preset = std::nullopt);
     void checkRecovery(std::optional<Recovery> preset);
     void restoreRecovery(const RecoverySet& set);
@@ -169,6 +201,9 @@ private:
     QUndoStack* m_undo = nullptr;
     std::optional<RecoveryStore> m_recovery;
     RecoveryPrompt m_recoveryPrompt;
+    ControllerPrompt m_controllerPrompt;
+    SavePathPrompt m_savePathPrompt;
+    UnsavedPrompt m_unsavedPrompt;
     QTimer* m_autosaveTimer = nullptr;
     int m_autosaveSeconds = kDefaultAutosaveSeconds;
     bool m_recoveryKept = false;   ///< the user kept a found set: do not autosave over it

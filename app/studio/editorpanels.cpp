@@ -32,9 +32,14 @@ EditorPanels::EditorPanels(std::shared_ptr<const Registry> registry, DocumentCon
 void EditorPanels::load(const Project& project)
 {
     m_loading = true;
-    // The file's own text, so that diagnostics point at the lines the user wrote.
-    QFile xml(project.files.behaviours);
-    const QString source = xml.open(QIODevice::ReadOnly) ? QString::fromUtf8(xml.readAll()) : QString();
+    // The file's own text, so that diagnostics point at the lines the user wrote (a new
+    // controller has no file: its canonical XML is its text).
+    QString source;
+    if (!project.files.behaviours.isEmpty()) {
+        QFile xml(project.files.behaviours);
+        if (xml.open(QIODevice::ReadOnly))
+            source = QString::fromUtf8(xml.readAll());
+    }
     Validator::Options options;
     options.zonesKnown = true;
     for (const ZoneSpec& z : project.run.setup->scene->zones)

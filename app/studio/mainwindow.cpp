@@ -11,6 +11,9 @@
 #include "widgets/behaviourtreemodel.h"
 #include "widgets/experimentpanel.h"
 #include "widgets/logconsole.h"
+#include "widgets/newcontrollerdialog.h"
+#include "widgets/newexperimentwizard.h"
+#include "widgets/projectdock.h"
 #include "widgets/robotinspector.h"
 #include "widgets/simcontrols.h"
 #include "widgets/variabletable.h"
@@ -65,6 +68,8 @@ MainWindow::MainWindow(std::shared_ptr<const Registry> registry, bool persistent
     createDocks();
     createMenus();
     wire();
+    if (m_interactive)
+        installPrompts();
     if (m_persistent)
         restoreSettings();
     else
@@ -77,6 +82,10 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::createActions()
 {
+    m_newControllerAction = makeAction(this, tr("New &Controller…"), QString(), QKeySequence::New,
+                                       tr("Start a new controller from a template for the open world (or for a world you choose)"));
+    m_newExperimentAction = makeAction(this, tr("New &Experiment…"), QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N),
+                                       tr("Write a new experiment folder for a world: robots, starter controller and GA settings"));
     m_openAction = makeAction(this, tr("&Open…"), QStringLiteral(":/icons/open.svg"), QKeySequence::Open,
                               tr("Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)"));
     m_openFolderAction = makeAction(this, tr("Open &Folder…"), QString(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
@@ -98,7 +107,7 @@ void MainWindow::createActions()
     m_shortcutsAction = makeAction(this, tr("&Keyboard Shortcuts"), QString(), QKeySequence(Qt::Key_F1), tr("List the keyboard shortcuts"));
     m_aboutAction = makeAction(this, tr("&About Bebal Studio"), QString(), QKeySequence(), tr("Version and licence"));
     m_aboutQtAction = makeAction(this, tr("About &Qt"), QString(), QKeySequence(), tr("The Qt version in use"));
-    for (QAction* a : {m_openAction, m_openFolderAction, m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction, m_quitAction,
+    for (QAction* a : {m_newControllerAction, m_newExperimentAction, m_openAction, m_openFolderAction, m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction, m_quitAction,
                        m_undoAction, m_redoAction, m_shortcutsAction})
         addAction(a);
     // Space plays and pauses while the world view has focus (editors keep their spaces).
@@ -123,6 +132,9 @@ void MainWindow::createDocks()
     QDockWidget* behaviours = dock(tr("Behaviours"), QStringLiteral("behavioursDock"), m_editors->behaviourEditor(), Qt::LeftDockWidgetArea);
     QDockWidget* variables = dock(tr("Variables"), QStringLiteral("variablesDock"), m_editors->variableTable(), Qt::LeftDockWidgetArea);
     tabifyDockWidget(behaviours, variables);
+    m_project = new ProjectDock(this);
+    m_projectDock = dock(tr("Project"), QStringLiteral("projectDock"), m_project, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(variables, m_projectDock);
     behaviours->raise();
     m_behavioursDock = behaviours;
     m_variablesDock = variables;
@@ -158,6 +170,8 @@ void MainWindow::createDocks()
 void MainWindow::createMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addActions({m_newControllerAction, m_newExperimentAction});
+    file->addSeparator();
     file->addActions({m_openAction, m_openFolderAction});
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     file->addAction(m_reloadAction);
@@ -233,6 +247,7 @@ void MainWindow::wire()
     connect(m_documents, &DocumentController::projectOpened, m_editors, &EditorPanels::load);
     connect(m_documents, &DocumentController::projectOpened, this, &MainWindow::onProjectOpened);
     connect(m_documents, &DocumentController::projectClosed, this, [this] {
+        m_project->clear();
         m_programUpdater->clear();
         m_simulation->unload();
         m_simControls->setSessionLoaded(false);
@@ -249,11 +264,16 @@ void MainWindow::wire()
             m_log->append(QtInfoMsg, tr("saved %1").arg(f));
         statusBar()->showMessage(files.isEmpty() ? tr("Nothing to save") : tr("Saved %n file(s)", nullptr, int(files.size())), 4000);
     });
-    connect(m_documents, &DocumentController::dirtyChanged, this, &QWidget::setWindowModified);
+    // The title with it: the first change may come before the title names the project.
+    connect(m_documents, &DocumentController::dirtyChanged, this, &MainWindow::updateTitle);
     connect(m_documents, &DocumentController::recentFilesChanged, this, &MainWindow::rebuildRecentMenu);
     connect(m_documents, &DocumentController::notice, m_log, &LogConsole::append);
 
+    connect(m_project, &ProjectDock::openRequested, m_documents, &DocumentController::open);
+
     // Actions.
+    connect(m_newControllerAction, &QAction::triggered, this, &MainWindow::newControllerDialog);
+    connect(m_newExperimentAction, &QAction::triggered, this, &MainWindow::newExperimentWizard);
     connect(m_openAction, &QAction::triggered, this, &MainWindow::openDialog);
     connect(m_openFolderAction, &QAction::triggered, this, &MainWindow::openFolderDialog);
     connect(m_reloadAction, &QAction::triggered, m_documents, &DocumentController::reload);
@@ -289,6 +309,8 @@ void MainWindow::onProjectOpened(const Project& project)
     }, Qt::QueuedConnection);
     for (QAction* a : {m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction})
         a->setEnabled(true);
+    const ProjectFiles& f = project.files;
+    m_project->setProject(f.folder, {f.experiment, f.behaviours, f.variables, f.world, f.playerConfig});
     updateTitle();
     statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(m_documents->openedPath()).fileName()), 4000);
 }
@@ -328,12 +350,59 @@ void MainWindow::saveAsDialog()
 {
     if (!m_documents->hasProject())
         return;
-    const QString start = m_documents->project().files.experiment.isEmpty() ? m_documents->project().files.folder
-                                                                            : m_documents->project().files.experiment;
+    const Project& p = m_documents->project();
+    const QString start = m_documents->isNew() ? p.suggestedExperiment : p.files.experiment.isEmpty() ? p.files.folder : p.files.experiment;
     const QString path = QFileDialog::getSaveFileName(this, tr("Save Project As"), start, tr("Experiments (*.exp)"));
     if (!path.isEmpty()) {
         m_editors->commitPendingEdits();
         m_documents->saveAs(path);
+    }
+}
+
+QString MainWindow::dialogFolder() const
+{
+    return m_documents->hasProject() ? m_documents->project().files.folder : QFileInfo(m_documents->openedPath()).absolutePath();
+}
+
+void MainWindow::installPrompts()
+{
+    m_documents->setControllerPrompt([this](const Project& draft) -> std::optional<ControllerChoice> {
+        const ProjectFiles& f = draft.files;
+        NewControllerDialog dialog(*draft.run.setup->scene, QFileInfo(f.playerConfig.isEmpty() ? f.world : f.playerConfig).fileName(),
+                                   draft.starter.value_or(ControllerChoice{}), this);
+        if (dialog.exec() != QDialog::Accepted)
+            return std::nullopt;
+        return dialog.choice();
+    });
+    m_documents->setSavePathPrompt([this](const QString& suggested) {
+        m_editors->commitPendingEdits();
+        return QFileDialog::getSaveFileName(this, tr("Save the New Controller As"), suggested, tr("Experiments (*.exp)"));
+    });
+}
+
+void MainWindow::newControllerDialog()
+{
+    m_editors->commitPendingEdits();
+    if (m_documents->hasProject()) {
+        m_documents->newController();
+        return;
+    }
+    const QString path = QFileDialog::getOpenFileName(this, tr("New Controller for a World"), dialogFolder(),
+                                                      tr("Stage worlds and Player configs (*.world *.cfg);;All files (*)"));
+    if (!path.isEmpty())
+        m_documents->newController(path);
+}
+
+void MainWindow::newExperimentWizard()
+{
+    NewExperimentWizard wizard(dialogFolder(), m_interactive, this);
+    if (m_documents->hasProject()) {
+        const ProjectFiles& f = m_documents->project().files;
+        wizard.setWorld(f.playerConfig.isEmpty() ? f.world : f.playerConfig);
+    }
+    if (wizard.exec() == QDialog::Accepted && !wizard.experimentPath().isEmpty()) {
+        m_editors->commitPendingEdits();
+        m_documents->open(wizard.experimentPath());
     }
 }
 

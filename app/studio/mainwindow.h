@@ -18,6 +18,7 @@ class ExperimentController;
 class ExperimentPanel;
 class LiveProgramUpdater;
 class LogConsole;
+class ProjectDock;
 class Registry;
 class RobotInspector;
 class SimControls;
@@ -54,6 +55,10 @@ public:
     [[nodiscard]] LiveProgramUpdater* programUpdater() const { return m_programUpdater; }
     [[nodiscard]] ExperimentPanel* experimentPanel() const { return m_experimentPanel; }
     [[nodiscard]] ExperimentController* experiments() const { return m_experiments; }
+    /// The Project dock's content: the open project's folder and its files.
+    [[nodiscard]] ProjectDock* projectDock() const { return m_project; }
+    [[nodiscard]] QAction* newControllerAction() const { return m_newControllerAction; }
+    [[nodiscard]] QAction* newExperimentAction() const { return m_newExperimentAction; }
     /// Raises the Experiment dock and gives it at least kExperimentDockHeight.
     void showExperimentPanel();
 
@@ -81,6 +86,10 @@ private:
     void openDialog();
     void openFolderDialog();
     void saveAsDialog();
+    void newControllerDialog();
+    void newExperimentWizard();
+    void installPrompts();
+    [[nodiscard]] QString dialogFolder() const;
     void showShortcuts();
     void showAbout();
     void updateTitle();
@@ -96,6 +105,8 @@ private:
     QDockWidget* m_experimentDock = nullptr;
     QDockWidget* m_behavioursDock = nullptr;
     QDockWidget* m_variablesDock = nullptr;
+    QDockWidget* m_projectDock = nullptr;
+    ProjectDock* m_project = nullptr;
     WorldView* m_view = nullptr;
     RobotInspector* m_inspector = nullptr;
     LogConsole* m_log = nullptr;
@@ -104,6 +115,8 @@ private:
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
 
+    QAction* m_newControllerAction = nullptr;
+    QAction* m_newExperimentAction = nullptr;
     QAction* m_openAction = nullptr;
     QAction* m_openFolderAction = nullptr;
     QAction* m_reloadAction = nullptr;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/experiment/controllertemplate.h"
 #include "core/experiment/setup.h"
 #include "core/formats/experimentfile.h"
 
@@ -16,6 +17,8 @@ struct ProjectFiles {
     QString world;        ///< .world that is simulated (from the .cfg if there is one)
     QString behaviours;   ///< .xml
     QString variables;    ///< .var (optional)
+    /// A world (or .cfg) opened with a new, unsaved controller: no .xml, .var or .exp yet.
+    [[nodiscard]] bool isNew() const { return behaviours.isEmpty() && (!world.isEmpty() || !playerConfig.isEmpty()); }
     friend bool operator==(const ProjectFiles&, const ProjectFiles&) = default;
 };
 
@@ -28,6 +31,10 @@ struct Project {
     bool evolvable = false;                   ///< the .exp is complete enough for `bebal evolve`
     double intervalReal = 0;                  ///< SIM_INTERVAL_REAL in seconds, 0 = the world's
     quint64 seed = 1;                         ///< the .exp's SEED, else 1
+    /// For a new controller (files.isNew()): the template and robots it was made from, and
+    /// where Save suggests writing its .exp (the world's folder, named after the world).
+    std::optional<ControllerChoice> starter;
+    QString suggestedExperiment;
 };
 
 } // namespace bebal

@@ -2,10 +2,14 @@
 
 #include "core/control/registry.h"
 #include "core/evolve/trialevaluator.h"
+#include "core/experiment/starterexperiment.h"
 #include "core/formats/playerconfig.h"
+#include "core/sim/scenebuilder.h"
 
 #include <QDir>
 #include <QFileInfo>
+#include <QHash>
+#include <algorithm>
 
 namespace bebal {
 
@@ -96,13 +100,13 @@ std::expected<ProjectFiles, Diagnostics> byName(const QString& folder, const QSt
 {
     const QDir dir(folder);
     const QString ext = QFileInfo(opened).suffix().toLower();
-    Diagnostics errors;
+    QHash<QString, QString> several; // kind → "several files" message
     auto find = [&](const QString& extension) -> QString {
         if (ext == extension)
             return clean(opened);
         auto found = pick(dir, extension, base);
         if (!found) {
-            errors << makeError(folder, 0, 0, found.error());
+            several.insert(extension, found.error());
             return QString();
         }
         return *found;
@@ -113,6 +117,10 @@ std::expected<ProjectFiles, Diagnostics> byName(const QString& folder, const QSt
     f.variables = find(QStringLiteral("var"));
     f.playerConfig = find(QStringLiteral("cfg"));
     f.world = find(QStringLiteral("world"));
+    // Several worlds and nothing to choose by: the first in name order (the Project dock lists
+    // the others). Several configs and none chosen: the world is simulated without one.
+    if (several.contains(QStringLiteral("world")) && f.playerConfig.isEmpty())
+        f.world = filesOf(dir, QStringLiteral("world")).value(0);
     if (!f.playerConfig.isEmpty()) {
         const QString cfgWorld = worldOfConfig(f.playerConfig);
         if (ext == QStringLiteral("world") && !sameFile(cfgWorld, f.world))
@@ -120,16 +128,41 @@ std::expected<ProjectFiles, Diagnostics> byName(const QString& folder, const QSt
         else if (!cfgWorld.isEmpty())
             f.world = cfgWorld;
     }
+    const bool hasWorld = !f.world.isEmpty() || !f.playerConfig.isEmpty();
+    if (f.behaviours.isEmpty() && hasWorld && ext != QStringLiteral("var")) {
+        // No behaviours file (or several, and none named like the world or the folder): the
+        // world opens with a new controller.
+        f.variables.clear();
+        return f;
+    }
     const QString where = QDir::toNativeSeparators(f.folder);
+    const QString subject = opened.isEmpty() ? folder : opened;
+    Diagnostics errors;
+    for (const QString& kind : {QStringLiteral("xml"), QStringLiteral("var")})
+        if (several.contains(kind))
+            errors << makeError(folder, 0, 0, several.value(kind));
     if (f.behaviours.isEmpty() && errors.isEmpty())
-        errors << makeError(opened.isEmpty() ? folder : opened, 0, 0,
+        errors << makeError(subject, 0, 0,
                             QStringLiteral("no behaviours file (.xml) in '%1': add one, or open an .exp that names it").arg(where));
-    if (f.world.isEmpty() && f.playerConfig.isEmpty() && errors.isEmpty())
-        errors << makeError(opened.isEmpty() ? folder : opened, 0, 0,
+    if (!hasWorld && errors.isEmpty())
+        errors << makeError(subject, 0, 0,
                             QStringLiteral("no world (.world or Player .cfg) in '%1': add one, or open an .exp that names it").arg(where));
     if (!errors.isEmpty())
         return std::unexpected(errors);
     return f;
+}
+
+/// A base name for a new controller's files in `folder`: `base`, else `base-2`, `base-3` …,
+/// the first for which none of .exp, .xml and .var exists.
+QString freeBaseName(const QDir& folder, const QString& base)
+{
+    for (int i = 1;; ++i) {
+        const QString name = i == 1 ? base : QStringLiteral("%1-%2").arg(base).arg(i);
+        static const QStringList kinds = {QStringLiteral(".exp"), QStringLiteral(".xml"), QStringLiteral(".var")};
+        const bool taken = std::any_of(kinds.begin(), kinds.end(), [&](const QString& ext) { return QFileInfo::exists(folder.filePath(name + ext)); });
+        if (!taken)
+            return name;
+    }
 }
 
 } // namespace
@@ -149,11 +182,12 @@ std::expected<ProjectFiles, Diagnostics> ProjectLoader::locate(const QString& pa
         return std::unexpected(Diagnostics{makeError(path, 0, 0, QStringLiteral("no such file or folder"))});
     if (fi.isDir()) {
         const QDir dir(fi.absoluteFilePath());
-        auto exp = pick(dir, QStringLiteral("exp"), dir.dirName());
-        if (!exp)
-            return std::unexpected(Diagnostics{makeError(path, 0, 0, exp.error())});
-        if (!exp->isEmpty())
-            return fromExperiment(*exp);
+        // Several experiments: the one named after the folder, else the first in name order.
+        const QStringList experiments = filesOf(dir, QStringLiteral("exp"));
+        if (!experiments.isEmpty()) {
+            const QString byFolder = clean(dir.filePath(dir.dirName() + QStringLiteral(".exp")));
+            return fromExperiment(experiments.contains(byFolder) ? byFolder : experiments.first());
+        }
         return byName(dir.absolutePath(), dir.dirName(), QString());
     }
     const QString ext = fi.suffix().toLower();
@@ -172,6 +206,8 @@ std::expected<ProjectFiles, Diagnostics> ProjectLoader::locate(const QString& pa
 
 std::expected<Project, Diagnostics> ProjectLoader::load(const ProjectFiles& files) const
 {
+    if (files.isNew())
+        return loadNew(files, ControllerChoice{});
     Project p;
     p.files = files;
     RunFiles run;
@@ -222,6 +258,60 @@ std::expected<Project, Diagnostics> ProjectLoader::load(const ProjectFiles& file
     }
     if (p.experiment->simIntervalReal)
         p.intervalReal = *p.experiment->simIntervalReal / 1000.0;
+    p.seed = p.experiment->seed;
+    return p;
+}
+
+std::expected<Project, Diagnostics> ProjectLoader::loadNew(const ProjectFiles& given, const ControllerChoice& choice) const
+{
+    ProjectFiles files;
+    files.playerConfig = clean(given.playerConfig);
+    files.world = clean(given.world);
+    std::optional<PlayerConfig> cfg;
+    if (!files.playerConfig.isEmpty()) {
+        auto loaded = PlayerConfig::load(files.playerConfig);
+        if (!loaded)
+            return std::unexpected(loaded.error());
+        cfg = std::move(*loaded);
+        files.world = clean(cfg->worldFile());
+    }
+    if (files.world.isEmpty())
+        return std::unexpected(Diagnostics{makeError(given.folder, 0, 0, QStringLiteral("no world (.world or Player .cfg) to make a controller for"))});
+    const QString source = files.playerConfig.isEmpty() ? files.world : files.playerConfig;
+    files.folder = given.folder.isEmpty() ? QFileInfo(source).absolutePath() : clean(given.folder);
+
+    Project p;
+    p.files = files;
+    p.starter = choice;
+    auto scene = SceneBuilder::load(files.world, &p.run.warnings);
+    if (!scene)
+        return std::unexpected(scene.error());
+    p.run.binding.scene = std::make_shared<const Scene>(std::move(*scene));
+    p.run.binding.playerConfig = cfg;
+    p.run.binding.worldPath = files.world;
+
+    // The names Save suggests: the world's, in its folder, unless those files exist already.
+    const QDir folder(files.folder);
+    const QString base = freeBaseName(folder, QFileInfo(source).completeBaseName());
+    const StarterFiles suggested = StarterExperiment::filesFor(files.folder, base, source);
+    p.suggestedExperiment = suggested.experiment;
+    auto controller = ControllerTemplate::generate(*p.run.binding.scene, choice, cfg ? &*cfg : nullptr, suggested.behaviours, suggested.variables);
+    if (!controller)
+        return std::unexpected(controller.error());
+    auto experiment = StarterExperiment::experiment(*controller, suggested, GaSettings{});
+    if (!experiment)
+        return std::unexpected(experiment.error());
+    auto setup = compileSetup(controller->behaviours, &controller->variables, p.run.binding, m_registry, &p.run.warnings);
+    if (!setup)
+        return std::unexpected(setup.error());
+    p.run.setup = std::move(*setup);
+    if (experiment->maxSimTime)
+        p.run.setup->maxSimTime = *experiment->maxSimTime;
+    p.run.document = std::move(controller->behaviours);
+    p.run.variables = std::move(controller->variables);
+    p.experiment = std::move(*experiment);
+    p.notices = p.run.warnings;
+    p.evolvable = true;
     p.seed = p.experiment->seed;
     return p;
 }

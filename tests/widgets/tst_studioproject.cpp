@@ -69,6 +69,7 @@ private Q_SLOTS:
     void locatesAFolderByName();
     void locatesTheExperimentThatNamesAFile();
     void locateErrors();
+    void aWorldWithoutItsBehavioursIsNew();
     void loadErrorsLeaveNothingLoaded();
     void incompleteExperimentOpensWithWarnings();
     void savesMovedPosesIntoTheWorld();
@@ -205,11 +206,10 @@ void TestStudioProject::locatesTheExperimentThatNamesAFile()
 void TestStudioProject::locateErrors()
 {
     ProjectLoader loader(Registry::createDefault());
+    // Several experiments are no error: the first in name order opens.
     auto several = loader.locate(examples() + QStringLiteral("/construction"));
-    QVERIFY(!several.has_value());
-    QCOMPARE(texts(several.error()),
-             QStringList{examples() + QStringLiteral("/construction: several .exp files in '") + examples()
-                         + QStringLiteral("/construction' (construction-1.exp, construction-2.exp, construction-4.exp): open the one you mean")});
+    QVERIFY(several.has_value());
+    QCOMPARE(several->experiment, examples() + QStringLiteral("/construction/construction-1.exp"));
     auto missing = loader.locate(QStringLiteral("/no/such/place"));
     QCOMPARE(texts(missing.error()), QStringList{QStringLiteral("/no/such/place: no such file or folder")});
     QTemporaryDir dir;
@@ -218,11 +218,49 @@ void TestStudioProject::locateErrors()
     QCOMPARE(texts(wrongKind.error()),
              QStringList{dir.filePath(QStringLiteral("notes.txt"))
                          + QStringLiteral(": cannot open a '.txt' file: open an experiment folder or an .exp, .xml, .var, .world or .cfg file")});
+    // A lone .var is not enough to open anything.
+    writeAll(dir.filePath(QStringLiteral("lonely.var")), QStringLiteral("VAR_X 1\n"));
+    auto noBehaviours = loader.locate(dir.filePath(QStringLiteral("lonely.var")));
+    QCOMPARE(texts(noBehaviours.error()),
+             QStringList{dir.filePath(QStringLiteral("lonely.var")) + QStringLiteral(": no behaviours file (.xml) in '") + dir.path()
+                         + QStringLiteral("': add one, or open an .exp that names it")});
     writeAll(dir.filePath(QStringLiteral("lonely.xml")), QStringLiteral("<bbl/>"));
     auto noWorld = loader.locate(dir.filePath(QStringLiteral("lonely.xml")));
     QCOMPARE(texts(noWorld.error()),
              QStringList{dir.filePath(QStringLiteral("lonely.xml")) + QStringLiteral(": no world (.world or Player .cfg) in '") + dir.path()
                          + QStringLiteral("': add one, or open an .exp that names it")});
+}
+
+void TestStudioProject::aWorldWithoutItsBehavioursIsNew()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("avoid"));
+    ProjectLoader loader(Registry::createDefault());
+    // avoid.xml goes with avoid.world (same name); a second .xml changes nothing.
+    writeAll(folder + QStringLiteral("/other.xml"), QStringLiteral("<bbl/>"));
+    auto paired = loader.locate(folder + QStringLiteral("/avoid.world"));
+    QVERIFY(paired.has_value());
+    QVERIFY(!paired->isNew());
+    QCOMPARE(paired->behaviours, folder + QStringLiteral("/avoid.xml"));
+    // Renamed, two behaviours files and neither named like the world or the folder: a new controller.
+    QVERIFY(QFile::rename(folder + QStringLiteral("/avoid.xml"), folder + QStringLiteral("/mine.xml")));
+    auto files = loader.locate(folder + QStringLiteral("/avoid.world"));
+    QVERIFY(files.has_value());
+    QVERIFY(files->isNew());
+    QCOMPARE(files->world, folder + QStringLiteral("/avoid.world"));
+    QCOMPARE(files->playerConfig, folder + QStringLiteral("/avoid.cfg")); // the config that simulates it
+    QCOMPARE(files->variables, QString());
+    auto project = loader.load(*files);
+    QVERIFY2(project.has_value(), project ? "" : qPrintable(texts(project.error()).join(u'\n')));
+    QCOMPARE(project->starter, std::optional<ControllerChoice>(ControllerChoice{}));
+    QCOMPARE(project->suggestedExperiment, folder + QStringLiteral("/avoid-2.exp")); // avoid.var is taken
+    QCOMPARE(project->run.document.robots.size(), qsizetype(1));
+    QCOMPARE(project->run.document.robots[0].port, QStringLiteral("6665"));
+    QVERIFY(project->evolvable);
+    // Opening the .xml itself still pairs it with the world.
+    auto byXml = loader.locate(folder + QStringLiteral("/mine.xml"));
+    QVERIFY(byXml.has_value());
+    QVERIFY(!byXml->isNew());
 }
 
 void TestStudioProject::loadErrorsLeaveNothingLoaded()
