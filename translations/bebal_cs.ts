@@ -105,6 +105,64 @@
     </message>
 </context>
 <context>
+    <name>ControllerTexts</name>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="12"/>
+        <source>Wander and avoid</source>
+        <translation>Bloudění a vyhýbání se</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="14"/>
+        <source>Empty</source>
+        <translation>Prázdný</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="21"/>
+        <source>One behaviour, drive, that moves with VAR_SPEED and VAR_TURN. Both are 0, so the robots stand still until you change them or add behaviours above it.</source>
+        <translation>Jedno chování, drive, které se pohybuje rychlostí VAR_SPEED a otáčí rychlostí VAR_TURN. Obě jsou 0, takže roboti stojí, dokud je nezměníte nebo nad něj nepřidáte další chování.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="27"/>
+        <source>Drives straight on and turns away from obstacles in front and to either side, seen with the laser.</source>
+        <translation>Jede rovně a uhne před překážkami vpředu a po obou stranách, které vidí laserem.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="29"/>
+        <source>Drives straight on and turns away from obstacles in front and to either side, seen with the sonar ring.</source>
+        <translation>Jede rovně a uhne před překážkami vpředu a po obou stranách, které vidí prstencem sonarů.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="30"/>
+        <source>These robots share no sonar or laser, so they cannot see obstacles: they drive in wide circles and back off turning when their motor stalls.</source>
+        <translation>Tito roboti nemají společný sonar ani laser, takže překážky nevidí: jezdí v širokých kruzích, a když se jim zablokuje motor, couvnou s otočením.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="38"/>
+        <source>sonar</source>
+        <translation>sonar</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="40"/>
+        <source>laser</source>
+        <translation>laser</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="42"/>
+        <source>camera</source>
+        <translation>kamera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="44"/>
+        <source>gripper</source>
+        <translation>chapadlo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="45"/>
+        <source>no sensors</source>
+        <translation>bez senzorů</translation>
+    </message>
+</context>
+<context>
     <name>EditCommandText</name>
     <message>
         <location filename="../widgets/editcommands.cpp" line="22"/>
@@ -288,7 +346,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/projectloader.cpp" line="141"/>
+        <location filename="../app/studio/projectloader.cpp" line="174"/>
         <source>Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)</source>
         <translation>Projekty Bebal (*.exp *.xml *.var *.world *.cfg);;Experimenty (*.exp);;Chování (*.xml);;Proměnné (*.var);;Světy Stage (*.world);;Konfigurace Player (*.cfg);;Všechny soubory (*)</translation>
     </message>
@@ -548,104 +606,138 @@
 <context>
     <name>bebal::DocumentController</name>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="92"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="99"/>
+        <source>a new controller for %1</source>
+        <translation>nový řídicí systém pro %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
         <source>behaviours (%1)</source>
         <translation>chování (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
         <source>variables (%1)</source>
         <translation>proměnné (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
         <source>new .var file</source>
         <translation>nový soubor .var</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="96"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
         <source>experiment (%1)</source>
         <translation>experiment (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="111"/>
         <source>poses of %1 in %2</source>
         <translation>polohy %1 v %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="114"/>
         <source>edits</source>
         <translation>úpravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="124"/>
+        <source>%1 (new controller)</source>
+        <translation>%1 (nový řídicí systém)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
         <source>Unsaved changes</source>
         <translation>Neuložené změny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
         <source>Save the changes to this project?</source>
         <translation>Uložit změny v tomto projektu?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="151"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
         <source>Not saved yet: %1.</source>
         <translation>Dosud neuloženo: %1.</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../app/studio/documentcontroller.cpp" line="224"/>
+        <source>this folder holds %n experiment(s) (%1): %2 is open; double-click another in the Project dock to switch</source>
+        <translation>
+            <numerusform>tato složka obsahuje %n experiment (%1): otevřený je %2; pro přepnutí dvakrát klikněte na jiný v panelu Projekt</numerusform>
+            <numerusform>tato složka obsahuje %n experimenty (%1): otevřený je %2; pro přepnutí dvakrát klikněte na jiný v panelu Projekt</numerusform>
+            <numerusform>tato složka obsahuje %n experimentů (%1): otevřený je %2; pro přepnutí dvakrát klikněte na jiný v panelu Projekt</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="245"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="255"/>
+        <source>a new controller from the template &apos;%1&apos; for %2: save it to write its .xml, .var and .exp</source>
+        <translation>nový řídicí systém ze šablony &apos;%1&apos; pro %2: uložením se zapíší jeho soubory .xml, .var a .exp</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
+        <source>every robot</source>
+        <translation>všechny roboty</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="367"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze přečíst &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="253"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="375"/>
         <source>the poses were not saved: %1</source>
         <translation>polohy nebyly uloženy: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="260"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="382"/>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>nelze zapsat &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="468"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="395"/>
+        <source>the new controller has no files yet: use Save As… to choose where they go</source>
+        <translation>nový řídicí systém zatím nemá soubory: příkazem Uložit jako… vyberte, kam se uloží</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="608"/>
         <source>autosave failed: %1</source>
         <translation>automatické ukládání selhalo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="498"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="638"/>
         <source>Recover Unsaved Changes</source>
         <translation>Obnovit neuložené změny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="499"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="639"/>
         <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
         <translation>Bebal Studio nebylo řádně ukončeno. Obnovit neuložené změny v %1?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="503"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="569"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="571"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="643"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="709"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="711"/>
         <source>behaviours</source>
         <translation>chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="505"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="577"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="579"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="645"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="717"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="719"/>
         <source>variables</source>
         <translation>proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="507"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="585"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="587"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="647"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="725"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="727"/>
         <source>experiment settings</source>
         <translation>nastavení experimentu</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="509"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="612"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="649"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="752"/>
         <source>poses of %n body(s)</source>
         <translation>
             <numerusform>polohy %n tělesa</numerusform>
@@ -654,57 +746,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="510"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="650"/>
         <source>Autosaved %1: %2.</source>
         <translation>Automaticky uloženo %1: %2.</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="512"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="652"/>
         <source>Restore</source>
         <translation>Obnovit</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="513"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
         <source>Discard</source>
         <translation>Zahodit</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="514"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="654"/>
         <source>Not Now</source>
         <translation>Teď ne</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="535"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="675"/>
         <source>discarded the autosaved changes of %1: its files were saved after them</source>
         <translation>automaticky uložené změny %1 byly zahozeny: jeho soubory byly uloženy později</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="545"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="685"/>
         <source>discarded the autosaved changes of %1</source>
         <translation>automaticky uložené změny %1 byly zahozeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="549"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="689"/>
         <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
         <translation>automaticky uložené změny %1 zůstaly v %2; automatické ukládání je pro něj vypnuto, dokud je neobnovíte (otevřete projekt znovu) nebo nezahodíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="564"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="704"/>
         <source>the autosaved %1 could not be read, the saved file is used: %2</source>
         <translation>automatické uložení (%1) nelze přečíst, použije se uložený soubor: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="624"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="764"/>
         <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
         <translation>obnovená chování obsahují chyby: simulace spouští uložená, dokud je neopravíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="628"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="768"/>
         <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
         <translation>obnoveno automatické uložení (%1) projektu %2 (neuloženo: chcete-li změny zachovat, uložte je)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="629"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
         <source>changes</source>
         <translation>změny</translation>
     </message>
@@ -1421,212 +1513,237 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="80"/>
+        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <source>New &amp;Controller…</source>
+        <translation>Nový &amp;řídicí systém…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <source>Start a new controller from a template for the open world (or for a world you choose)</source>
+        <translation>Začít nový řídicí systém ze šablony pro otevřený svět (nebo pro svět, který vyberete)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <source>New &amp;Experiment…</source>
+        <translation>Nový &amp;experiment…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
+        <translation>Vytvořit novou složku experimentu pro svět: roboty, počáteční řídicí systém a nastavení GA</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="89"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="81"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="82"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <location filename="../app/studio/mainwindow.cpp" line="94"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="89"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <location filename="../app/studio/mainwindow.cpp" line="132"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="124"/>
+        <location filename="../app/studio/mainwindow.cpp" line="133"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="136"/>
+        <source>Project</source>
+        <translation>Projekt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="141"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="130"/>
+        <location filename="../app/studio/mainwindow.cpp" line="142"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="131"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="139"/>
+        <location filename="../app/studio/mainwindow.cpp" line="151"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="145"/>
+        <location filename="../app/studio/mainwindow.cpp" line="157"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <location filename="../app/studio/mainwindow.cpp" line="172"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="162"/>
+        <location filename="../app/studio/mainwindow.cpp" line="176"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="170"/>
+        <location filename="../app/studio/mainwindow.cpp" line="184"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="175"/>
+        <location filename="../app/studio/mainwindow.cpp" line="189"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="183"/>
+        <location filename="../app/studio/mainwindow.cpp" line="197"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="189"/>
+        <location filename="../app/studio/mainwindow.cpp" line="203"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="205"/>
+        <location filename="../app/studio/mainwindow.cpp" line="219"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="220"/>
+        <location filename="../app/studio/mainwindow.cpp" line="234"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="245"/>
+        <location filename="../app/studio/mainwindow.cpp" line="260"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="249"/>
+        <location filename="../app/studio/mainwindow.cpp" line="264"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="250"/>
+        <location filename="../app/studio/mainwindow.cpp" line="265"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="250"/>
+        <location filename="../app/studio/mainwindow.cpp" line="265"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -1635,101 +1752,329 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="276"/>
+        <location filename="../app/studio/mainwindow.cpp" line="296"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="293"/>
+        <location filename="../app/studio/mainwindow.cpp" line="315"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="298"/>
+        <location filename="../app/studio/mainwindow.cpp" line="320"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="305"/>
+        <location filename="../app/studio/mainwindow.cpp" line="327"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="305"/>
+        <location filename="../app/studio/mainwindow.cpp" line="327"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="308"/>
+        <location filename="../app/studio/mainwindow.cpp" line="330"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="315"/>
+        <location filename="../app/studio/mainwindow.cpp" line="337"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="322"/>
+        <location filename="../app/studio/mainwindow.cpp" line="344"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="333"/>
+        <location filename="../app/studio/mainwindow.cpp" line="355"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="333"/>
+        <location filename="../app/studio/mainwindow.cpp" line="355"/>
+        <location filename="../app/studio/mainwindow.cpp" line="379"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="353"/>
+        <location filename="../app/studio/mainwindow.cpp" line="379"/>
+        <source>Save the New Controller As</source>
+        <translation>Uložit nový řídicí systém jako</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="390"/>
+        <source>New Controller for a World</source>
+        <translation>Nový řídicí systém pro svět</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="391"/>
+        <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
+        <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="422"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="398"/>
+        <location filename="../app/studio/mainwindow.cpp" line="467"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="398"/>
+        <location filename="../app/studio/mainwindow.cpp" line="467"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="418"/>
+        <location filename="../app/studio/mainwindow.cpp" line="487"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="419"/>
+        <location filename="../app/studio/mainwindow.cpp" line="488"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="426"/>
+        <location filename="../app/studio/mainwindow.cpp" line="495"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="427"/>
+        <location filename="../app/studio/mainwindow.cpp" line="496"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="458"/>
+        <location filename="../app/studio/mainwindow.cpp" line="527"/>
         <source>Evolution Running</source>
         <translation>Evoluce běží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="459"/>
+        <location filename="../app/studio/mainwindow.cpp" line="528"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::NewControllerDialog</name>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="18"/>
+        <source>New Controller</source>
+        <translation>Nový řídicí systém</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="19"/>
+        <source>A new, unsaved controller for the robots of &lt;b&gt;%1&lt;/b&gt;. Pick a starter template; it runs at once, and Save asks where to write its files.</source>
+        <translation>Nový, neuložený řídicí systém pro roboty světa &lt;b&gt;%1&lt;/b&gt;. Vyberte počáteční šablonu; hned se spustí a při uložení se zeptá, kam zapsat jeho soubory.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="27"/>
+        <source>&amp;Template:</source>
+        <translation>Ša&amp;blona:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="29"/>
+        <source>&amp;Robots to control:</source>
+        <translation>&amp;Řízení roboti:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="35"/>
+        <source>&amp;Create</source>
+        <translation>&amp;Vytvořit</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::NewExperimentWizard</name>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="64"/>
+        <location filename="../widgets/newexperimentwizard.cpp" line="337"/>
+        <source>New Experiment</source>
+        <translation>Nový experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="78"/>
+        <source>World</source>
+        <translation>Svět</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="79"/>
+        <source>The Stage world (.world) or Player configuration (.cfg) to experiment in, and where the experiment goes.</source>
+        <translation>Svět Stage (.world) nebo konfigurace Player (.cfg), ve které se experimentuje, a kam se experiment uloží.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="88"/>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Procházet…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="89"/>
+        <source>Br&amp;owse…</source>
+        <translation>Pro&amp;cházet…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="91"/>
+        <source>&amp;World file:</source>
+        <translation>Soubor &amp;světa:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="93"/>
+        <source>&amp;Name:</source>
+        <translation>&amp;Název:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="94"/>
+        <source>&amp;Folder:</source>
+        <translation>S&amp;ložka:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="95"/>
+        <source>The folder gets NAME.exp, NAME.xml and NAME.var; the experiment names the world where it is (its includes and bitmaps stay beside it).</source>
+        <translation>Do složky se zapíší NAME.exp, NAME.xml a NAME.var; experiment odkazuje na svět tam, kde je (jeho vkládané soubory a bitmapy zůstávají u něj).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="102"/>
+        <source>World for the Experiment</source>
+        <translation>Svět pro experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="103"/>
+        <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
+        <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="108"/>
+        <source>Folder for the Experiment</source>
+        <translation>Složka pro experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="135"/>
+        <source>Robots</source>
+        <translation>Roboti</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="136"/>
+        <source>The robots the new controller drives; the others stay where they are.</source>
+        <translation>Roboti, které nový řídicí systém řídí; ostatní zůstanou, kde jsou.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="150"/>
+        <source>Controller</source>
+        <translation>Řídicí systém</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="151"/>
+        <source>The starter controller: it validates and runs at once, and its variables are the genes to evolve.</source>
+        <translation>Počáteční řídicí systém: hned projde kontrolou a běží a jeho proměnné jsou geny k evoluci.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="162"/>
+        <source>Evolution</source>
+        <translation>Evoluce</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="163"/>
+        <source>The genetic algorithm&apos;s main settings, and how long each trial runs.</source>
+        <translation>Hlavní nastavení genetického algoritmu a délka každého pokusu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="181"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="185"/>
+        <source>The rest are the thesis&apos;s: crossover 0.8, mutation 0.5, 2 elites, tournaments of 2. The Experiment dock changes any of them later.</source>
+        <translation>Ostatní jsou podle diplomové práce: křížení 0.8, mutace 0.5, 2 elitní jedinci, turnaje po 2. Kterékoli z nich později změníte v panelu Experiment.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="189"/>
+        <source>&amp;Population:</source>
+        <translation>&amp;Populace:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="190"/>
+        <source>&amp;Generations:</source>
+        <translation>&amp;Generace:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="191"/>
+        <source>&amp;Seed:</source>
+        <translation>&amp;Semínko:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="192"/>
+        <source>Simulated &amp;time per trial:</source>
+        <translation>Simulovaný &amp;čas pokusu:</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/newexperimentwizard.cpp" line="234"/>
+        <location filename="../widgets/newexperimentwizard.cpp" line="287"/>
+        <source>%n robot(s) in a %1 × %2 m world.</source>
+        <translation>
+            <numerusform>%n robot ve světě %1 × %2 m.</numerusform>
+            <numerusform>%n roboti ve světě %1 × %2 m.</numerusform>
+            <numerusform>%n robotů ve světě %1 × %2 m.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="259"/>
+        <location filename="../widgets/newexperimentwizard.cpp" line="265"/>
+        <source>choose a world file</source>
+        <translation>vyberte soubor světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="261"/>
+        <source>loading the world…</source>
+        <translation>načítá se svět…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="267"/>
+        <source>this world has no robots (position models) to control</source>
+        <translation>tento svět nemá roboty (modely position), které by šlo řídit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="271"/>
+        <source>give the experiment a name that can be a file name</source>
+        <translation>dejte experimentu název, který může být názvem souboru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="273"/>
+        <source>choose a folder</source>
+        <translation>vyberte složku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="277"/>
+        <source>%1 exists already: choose another name or folder</source>
+        <translation>%1 už existuje: vyberte jiný název nebo složku</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="293"/>
+        <source>Finish writes %1.exp, .xml and .var into %2 and opens the experiment.</source>
+        <translation>Dokončení zapíše %1.exp, .xml a .var do %2 a otevře experiment.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="335"/>
+        <source>Nothing was written: %1</source>
+        <translation>Nic se nezapsalo: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="337"/>
+        <source>The experiment could not be written.
+
+%1</source>
+        <translation>Experiment se nepodařilo zapsat.
+
+%1</translation>
     </message>
 </context>
 <context>
@@ -1823,6 +2168,52 @@
     </message>
 </context>
 <context>
+    <name>bebal::ProjectDock</name>
+    <message>
+        <location filename="../widgets/projectdock.cpp" line="52"/>
+        <source>No project is open.</source>
+        <translation>Není otevřen žádný projekt.</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ProjectFilesModel</name>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="137"/>
+        <source>Experiments (%1)</source>
+        <translation>Experimenty (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="139"/>
+        <source>Behaviours (%1)</source>
+        <translation>Chování (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="141"/>
+        <source>Variables (%1)</source>
+        <translation>Proměnné (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="143"/>
+        <source>Worlds (%1)</source>
+        <translation>Světy (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="144"/>
+        <source>Player configs (%1)</source>
+        <translation>Konfigurace Player (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="177"/>
+        <source>%1 (open)</source>
+        <translation>%1 (otevřený)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="206"/>
+        <source>File</source>
+        <translation>Soubor</translation>
+    </message>
+</context>
+<context>
     <name>bebal::RecoveryStore</name>
     <message>
         <location filename="../app/studio/recoverystore.cpp" line="26"/>
@@ -1833,6 +2224,14 @@
         <location filename="../app/studio/recoverystore.cpp" line="57"/>
         <source>cannot create the recovery folder &apos;%1&apos;</source>
         <translation>nelze vytvořit složku pro obnovení &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::RobotChecklist</name>
+    <message>
+        <location filename="../widgets/robotchecklist.cpp" line="19"/>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
     </message>
 </context>
 <context>

@@ -105,6 +105,64 @@
     </message>
 </context>
 <context>
+    <name>ControllerTexts</name>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="12"/>
+        <source>Wander and avoid</source>
+        <translation>Blúdenie a vyhýbanie sa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="14"/>
+        <source>Empty</source>
+        <translation>Prázdny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="21"/>
+        <source>One behaviour, drive, that moves with VAR_SPEED and VAR_TURN. Both are 0, so the robots stand still until you change them or add behaviours above it.</source>
+        <translation>Jedno správanie, drive, ktoré sa pohybuje rýchlosťou VAR_SPEED a otáča rýchlosťou VAR_TURN. Obe sú 0, takže roboty stoja, kým ich nezmeníte alebo nad neho nepridáte ďalšie správania.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="27"/>
+        <source>Drives straight on and turns away from obstacles in front and to either side, seen with the laser.</source>
+        <translation>Ide rovno a odbočí od prekážok vpredu a po oboch stranách, ktoré vidí laserom.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="29"/>
+        <source>Drives straight on and turns away from obstacles in front and to either side, seen with the sonar ring.</source>
+        <translation>Ide rovno a odbočí od prekážok vpredu a po oboch stranách, ktoré vidí prstencom sonarov.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="30"/>
+        <source>These robots share no sonar or laser, so they cannot see obstacles: they drive in wide circles and back off turning when their motor stalls.</source>
+        <translation>Tieto roboty nemajú spoločný sonar ani laser, takže prekážky nevidia: jazdia v širokých kruhoch a keď sa im zablokuje motor, cúvnu s otočením.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="38"/>
+        <source>sonar</source>
+        <translation>sonar</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="40"/>
+        <source>laser</source>
+        <translation>laser</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="42"/>
+        <source>camera</source>
+        <translation>kamera</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="44"/>
+        <source>gripper</source>
+        <translation>chápadlo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/controllertexts.cpp" line="45"/>
+        <source>no sensors</source>
+        <translation>bez senzorov</translation>
+    </message>
+</context>
+<context>
     <name>EditCommandText</name>
     <message>
         <location filename="../widgets/editcommands.cpp" line="22"/>
@@ -288,7 +346,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/projectloader.cpp" line="141"/>
+        <location filename="../app/studio/projectloader.cpp" line="174"/>
         <source>Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)</source>
         <translation>Projekty Bebal (*.exp *.xml *.var *.world *.cfg);;Experimenty (*.exp);;Správania (*.xml);;Premenné (*.var);;Svety Stage (*.world);;Konfigurácie Player (*.cfg);;Všetky súbory (*)</translation>
     </message>
@@ -548,104 +606,138 @@
 <context>
     <name>bebal::DocumentController</name>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="92"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="99"/>
+        <source>a new controller for %1</source>
+        <translation>nový riadiaci systém pre %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
         <source>behaviours (%1)</source>
         <translation>správania (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
         <source>variables (%1)</source>
         <translation>premenné (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="94"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
         <source>new .var file</source>
         <translation>nový súbor .var</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="96"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
         <source>experiment (%1)</source>
         <translation>experiment (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="111"/>
         <source>poses of %1 in %2</source>
         <translation>polohy %1 v %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="114"/>
         <source>edits</source>
         <translation>úpravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="124"/>
+        <source>%1 (new controller)</source>
+        <translation>%1 (nový riadiaci systém)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
         <source>Unsaved changes</source>
         <translation>Neuložené zmeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="149"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
         <source>Save the changes to this project?</source>
         <translation>Uložiť zmeny v tomto projekte?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="151"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
         <source>Not saved yet: %1.</source>
         <translation>Zatiaľ neuložené: %1.</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../app/studio/documentcontroller.cpp" line="224"/>
+        <source>this folder holds %n experiment(s) (%1): %2 is open; double-click another in the Project dock to switch</source>
+        <translation>
+            <numerusform>tento priečinok obsahuje %n experiment (%1): otvorený je %2; na prepnutie dvakrát kliknite na iný v paneli Projekt</numerusform>
+            <numerusform>tento priečinok obsahuje %n experimenty (%1): otvorený je %2; na prepnutie dvakrát kliknite na iný v paneli Projekt</numerusform>
+            <numerusform>tento priečinok obsahuje %n experimentov (%1): otvorený je %2; na prepnutie dvakrát kliknite na iný v paneli Projekt</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="245"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="255"/>
+        <source>a new controller from the template &apos;%1&apos; for %2: save it to write its .xml, .var and .exp</source>
+        <translation>nový riadiaci systém zo šablóny &apos;%1&apos; pre %2: uložením sa zapíšu jeho súbory .xml, .var a .exp</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
+        <source>every robot</source>
+        <translation>všetky roboty</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="367"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="253"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="375"/>
         <source>the poses were not saved: %1</source>
         <translation>polohy sa neuložili: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="260"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="382"/>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="468"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="395"/>
+        <source>the new controller has no files yet: use Save As… to choose where they go</source>
+        <translation>nový riadiaci systém zatiaľ nemá súbory: príkazom Uložiť ako… vyberte, kam sa uložia</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="608"/>
         <source>autosave failed: %1</source>
         <translation>automatické ukladanie zlyhalo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="498"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="638"/>
         <source>Recover Unsaved Changes</source>
         <translation>Obnoviť neuložené zmeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="499"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="639"/>
         <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
         <translation>Bebal Studio sa neukončilo správne. Obnoviť neuložené zmeny v %1?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="503"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="569"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="571"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="643"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="709"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="711"/>
         <source>behaviours</source>
         <translation>správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="505"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="577"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="579"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="645"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="717"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="719"/>
         <source>variables</source>
         <translation>premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="507"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="585"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="587"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="647"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="725"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="727"/>
         <source>experiment settings</source>
         <translation>nastavenia experimentu</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="509"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="612"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="649"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="752"/>
         <source>poses of %n body(s)</source>
         <translation>
             <numerusform>polohy %n telesa</numerusform>
@@ -654,57 +746,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="510"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="650"/>
         <source>Autosaved %1: %2.</source>
         <translation>Automaticky uložené %1: %2.</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="512"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="652"/>
         <source>Restore</source>
         <translation>Obnoviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="513"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
         <source>Discard</source>
         <translation>Zahodiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="514"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="654"/>
         <source>Not Now</source>
         <translation>Teraz nie</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="535"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="675"/>
         <source>discarded the autosaved changes of %1: its files were saved after them</source>
         <translation>automaticky uložené zmeny %1 boli zahodené: jeho súbory boli uložené neskôr</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="545"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="685"/>
         <source>discarded the autosaved changes of %1</source>
         <translation>automaticky uložené zmeny %1 boli zahodené</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="549"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="689"/>
         <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
         <translation>automaticky uložené zmeny %1 zostali v %2; automatické ukladanie je preň vypnuté, kým ich neobnovíte (otvorte projekt znova) alebo nezahodíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="564"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="704"/>
         <source>the autosaved %1 could not be read, the saved file is used: %2</source>
         <translation>automaticky uložené %1 sa nepodarilo prečítať, použije sa uložený súbor: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="624"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="764"/>
         <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
         <translation>obnovené správania obsahujú chyby: simulácia spúšťa uložené, kým ich neopravíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="628"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="768"/>
         <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
         <translation>obnovené automaticky uložené %1 projektu %2 (neuložené: ak ich chcete zachovať, uložte ich)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="629"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
         <source>changes</source>
         <translation>zmeny</translation>
     </message>
@@ -1421,212 +1513,237 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="80"/>
+        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <source>New &amp;Controller…</source>
+        <translation>Nový &amp;riadiaci systém…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <source>Start a new controller from a template for the open world (or for a world you choose)</source>
+        <translation>Začať nový riadiaci systém zo šablóny pre otvorený svet (alebo pre svet, ktorý vyberiete)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <source>New &amp;Experiment…</source>
+        <translation>Nový &amp;experiment…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
+        <translation>Vytvoriť nový priečinok experimentu pre svet: roboty, počiatočný riadiaci systém a nastavenia GA</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="89"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="81"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="82"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="83"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="84"/>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <location filename="../app/studio/mainwindow.cpp" line="94"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="89"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <location filename="../app/studio/mainwindow.cpp" line="132"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="124"/>
+        <location filename="../app/studio/mainwindow.cpp" line="133"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="136"/>
+        <source>Project</source>
+        <translation>Projekt</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="141"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="130"/>
+        <location filename="../app/studio/mainwindow.cpp" line="142"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="131"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="139"/>
+        <location filename="../app/studio/mainwindow.cpp" line="151"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="145"/>
+        <location filename="../app/studio/mainwindow.cpp" line="157"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <location filename="../app/studio/mainwindow.cpp" line="172"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="162"/>
+        <location filename="../app/studio/mainwindow.cpp" line="176"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="170"/>
+        <location filename="../app/studio/mainwindow.cpp" line="184"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="175"/>
+        <location filename="../app/studio/mainwindow.cpp" line="189"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="183"/>
+        <location filename="../app/studio/mainwindow.cpp" line="197"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="189"/>
+        <location filename="../app/studio/mainwindow.cpp" line="203"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="205"/>
+        <location filename="../app/studio/mainwindow.cpp" line="219"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="220"/>
+        <location filename="../app/studio/mainwindow.cpp" line="234"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="245"/>
+        <location filename="../app/studio/mainwindow.cpp" line="260"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="249"/>
+        <location filename="../app/studio/mainwindow.cpp" line="264"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="250"/>
+        <location filename="../app/studio/mainwindow.cpp" line="265"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="250"/>
+        <location filename="../app/studio/mainwindow.cpp" line="265"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -1635,101 +1752,329 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="276"/>
+        <location filename="../app/studio/mainwindow.cpp" line="296"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="293"/>
+        <location filename="../app/studio/mainwindow.cpp" line="315"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="298"/>
+        <location filename="../app/studio/mainwindow.cpp" line="320"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="305"/>
+        <location filename="../app/studio/mainwindow.cpp" line="327"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="305"/>
+        <location filename="../app/studio/mainwindow.cpp" line="327"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="308"/>
+        <location filename="../app/studio/mainwindow.cpp" line="330"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="315"/>
+        <location filename="../app/studio/mainwindow.cpp" line="337"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="322"/>
+        <location filename="../app/studio/mainwindow.cpp" line="344"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="333"/>
+        <location filename="../app/studio/mainwindow.cpp" line="355"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="333"/>
+        <location filename="../app/studio/mainwindow.cpp" line="355"/>
+        <location filename="../app/studio/mainwindow.cpp" line="379"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="353"/>
+        <location filename="../app/studio/mainwindow.cpp" line="379"/>
+        <source>Save the New Controller As</source>
+        <translation>Uložiť nový riadiaci systém ako</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="390"/>
+        <source>New Controller for a World</source>
+        <translation>Nový riadiaci systém pre svet</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="391"/>
+        <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
+        <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="422"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="398"/>
+        <location filename="../app/studio/mainwindow.cpp" line="467"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="398"/>
+        <location filename="../app/studio/mainwindow.cpp" line="467"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="418"/>
+        <location filename="../app/studio/mainwindow.cpp" line="487"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="419"/>
+        <location filename="../app/studio/mainwindow.cpp" line="488"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="426"/>
+        <location filename="../app/studio/mainwindow.cpp" line="495"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="427"/>
+        <location filename="../app/studio/mainwindow.cpp" line="496"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="458"/>
+        <location filename="../app/studio/mainwindow.cpp" line="527"/>
         <source>Evolution Running</source>
         <translation>Evolúcia beží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="459"/>
+        <location filename="../app/studio/mainwindow.cpp" line="528"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::NewControllerDialog</name>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="18"/>
+        <source>New Controller</source>
+        <translation>Nový riadiaci systém</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="19"/>
+        <source>A new, unsaved controller for the robots of &lt;b&gt;%1&lt;/b&gt;. Pick a starter template; it runs at once, and Save asks where to write its files.</source>
+        <translation>Nový, neuložený riadiaci systém pre roboty sveta &lt;b&gt;%1&lt;/b&gt;. Vyberte počiatočnú šablónu; hneď sa spustí a pri uložení sa opýta, kam zapísať jeho súbory.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="27"/>
+        <source>&amp;Template:</source>
+        <translation>Ša&amp;blóna:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="29"/>
+        <source>&amp;Robots to control:</source>
+        <translation>&amp;Riadené roboty:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newcontrollerdialog.cpp" line="35"/>
+        <source>&amp;Create</source>
+        <translation>&amp;Vytvoriť</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::NewExperimentWizard</name>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="64"/>
+        <location filename="../widgets/newexperimentwizard.cpp" line="337"/>
+        <source>New Experiment</source>
+        <translation>Nový experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="78"/>
+        <source>World</source>
+        <translation>Svet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="79"/>
+        <source>The Stage world (.world) or Player configuration (.cfg) to experiment in, and where the experiment goes.</source>
+        <translation>Svet Stage (.world) alebo konfigurácia Player (.cfg), v ktorej sa experimentuje, a kam sa experiment uloží.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="88"/>
+        <source>&amp;Browse…</source>
+        <translation>&amp;Prehľadávať…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="89"/>
+        <source>Br&amp;owse…</source>
+        <translation>Pre&amp;hľadávať…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="91"/>
+        <source>&amp;World file:</source>
+        <translation>Súbor &amp;sveta:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="93"/>
+        <source>&amp;Name:</source>
+        <translation>&amp;Názov:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="94"/>
+        <source>&amp;Folder:</source>
+        <translation>P&amp;riečinok:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="95"/>
+        <source>The folder gets NAME.exp, NAME.xml and NAME.var; the experiment names the world where it is (its includes and bitmaps stay beside it).</source>
+        <translation>Do priečinka sa zapíšu NAME.exp, NAME.xml a NAME.var; experiment odkazuje na svet tam, kde je (jeho vložené súbory a bitmapy zostávajú pri ňom).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="102"/>
+        <source>World for the Experiment</source>
+        <translation>Svet pre experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="103"/>
+        <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
+        <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="108"/>
+        <source>Folder for the Experiment</source>
+        <translation>Priečinok pre experiment</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="135"/>
+        <source>Robots</source>
+        <translation>Roboty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="136"/>
+        <source>The robots the new controller drives; the others stay where they are.</source>
+        <translation>Roboty, ktoré nový riadiaci systém riadi; ostatné zostanú, kde sú.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="150"/>
+        <source>Controller</source>
+        <translation>Riadiaci systém</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="151"/>
+        <source>The starter controller: it validates and runs at once, and its variables are the genes to evolve.</source>
+        <translation>Počiatočný riadiaci systém: hneď prejde kontrolou a beží a jeho premenné sú gény na evolúciu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="162"/>
+        <source>Evolution</source>
+        <translation>Evolúcia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="163"/>
+        <source>The genetic algorithm&apos;s main settings, and how long each trial runs.</source>
+        <translation>Hlavné nastavenia genetického algoritmu a dĺžka každého pokusu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="181"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="185"/>
+        <source>The rest are the thesis&apos;s: crossover 0.8, mutation 0.5, 2 elites, tournaments of 2. The Experiment dock changes any of them later.</source>
+        <translation>Ostatné sú podľa diplomovej práce: kríženie 0.8, mutácia 0.5, 2 elitní jedinci, turnaje po 2. Ktorékoľvek z nich neskôr zmeníte v paneli Experiment.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="189"/>
+        <source>&amp;Population:</source>
+        <translation>&amp;Populácia:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="190"/>
+        <source>&amp;Generations:</source>
+        <translation>&amp;Generácie:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="191"/>
+        <source>&amp;Seed:</source>
+        <translation>&amp;Semienko:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="192"/>
+        <source>Simulated &amp;time per trial:</source>
+        <translation>Simulovaný &amp;čas pokusu:</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/newexperimentwizard.cpp" line="234"/>
+        <location filename="../widgets/newexperimentwizard.cpp" line="287"/>
+        <source>%n robot(s) in a %1 × %2 m world.</source>
+        <translation>
+            <numerusform>%n robot vo svete %1 × %2 m.</numerusform>
+            <numerusform>%n roboty vo svete %1 × %2 m.</numerusform>
+            <numerusform>%n robotov vo svete %1 × %2 m.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="259"/>
+        <location filename="../widgets/newexperimentwizard.cpp" line="265"/>
+        <source>choose a world file</source>
+        <translation>vyberte súbor sveta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="261"/>
+        <source>loading the world…</source>
+        <translation>načítava sa svet…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="267"/>
+        <source>this world has no robots (position models) to control</source>
+        <translation>tento svet nemá roboty (modely position), ktoré by sa dali riadiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="271"/>
+        <source>give the experiment a name that can be a file name</source>
+        <translation>dajte experimentu názov, ktorý môže byť názvom súboru</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="273"/>
+        <source>choose a folder</source>
+        <translation>vyberte priečinok</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="277"/>
+        <source>%1 exists already: choose another name or folder</source>
+        <translation>%1 už existuje: vyberte iný názov alebo priečinok</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="293"/>
+        <source>Finish writes %1.exp, .xml and .var into %2 and opens the experiment.</source>
+        <translation>Dokončenie zapíše %1.exp, .xml a .var do %2 a otvorí experiment.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="335"/>
+        <source>Nothing was written: %1</source>
+        <translation>Nič sa nezapísalo: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/newexperimentwizard.cpp" line="337"/>
+        <source>The experiment could not be written.
+
+%1</source>
+        <translation>Experiment sa nepodarilo zapísať.
+
+%1</translation>
     </message>
 </context>
 <context>
@@ -1823,6 +2168,52 @@
     </message>
 </context>
 <context>
+    <name>bebal::ProjectDock</name>
+    <message>
+        <location filename="../widgets/projectdock.cpp" line="52"/>
+        <source>No project is open.</source>
+        <translation>Nie je otvorený žiadny projekt.</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ProjectFilesModel</name>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="137"/>
+        <source>Experiments (%1)</source>
+        <translation>Experimenty (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="139"/>
+        <source>Behaviours (%1)</source>
+        <translation>Správania (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="141"/>
+        <source>Variables (%1)</source>
+        <translation>Premenné (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="143"/>
+        <source>Worlds (%1)</source>
+        <translation>Svety (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="144"/>
+        <source>Player configs (%1)</source>
+        <translation>Konfigurácie Player (%1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="177"/>
+        <source>%1 (open)</source>
+        <translation>%1 (otvorený)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/projectfilesmodel.cpp" line="206"/>
+        <source>File</source>
+        <translation>Súbor</translation>
+    </message>
+</context>
+<context>
     <name>bebal::RecoveryStore</name>
     <message>
         <location filename="../app/studio/recoverystore.cpp" line="26"/>
@@ -1833,6 +2224,14 @@
         <location filename="../app/studio/recoverystore.cpp" line="57"/>
         <source>cannot create the recovery folder &apos;%1&apos;</source>
         <translation>nedá sa vytvoriť priečinok na obnovu &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::RobotChecklist</name>
+    <message>
+        <location filename="../widgets/robotchecklist.cpp" line="19"/>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
     </message>
 </context>
 <context>

@@ -160,8 +160,7 @@ QWizardPage* NewExperimentWizard::makeEvolutionPage()
 {
     auto* page = new QWizardPage;
     page->setTitle(tr("Evolution"));
-    page->setSubTitle(tr("The genetic algorithm's settings; the rest are the thesis's (crossover 0.8, mutation 0.5, 2 elites, "
-                         "tournaments of 2). All of them can be changed later in the Experiment dock."));
+    page->setSubTitle(tr("The genetic algorithm's main settings, and how long each trial runs."));
     const GaSettings defaults;
     m_population = new QSpinBox(page);
     m_population->setObjectName(QStringLiteral("populationBox"));
@@ -183,11 +182,15 @@ QWizardPage* NewExperimentWizard::makeEvolutionPage()
     m_simTime->setValue(defaults.maxSimTime);
     m_outcome = new QLabel(page);
     m_outcome->setWordWrap(true);
+    auto* rest = new QLabel(tr("The rest are the thesis's: crossover 0.8, mutation 0.5, 2 elites, tournaments of 2. "
+                               "The Experiment dock changes any of them later."), page);
+    rest->setWordWrap(true);
     auto* form = new QFormLayout(page);
     form->addRow(tr("&Population:"), m_population);
     form->addRow(tr("&Generations:"), m_generations);
     form->addRow(tr("&Seed:"), m_seed);
     form->addRow(tr("Simulated &time per trial:"), m_simTime);
+    form->addRow(QString(), rest);
     form->addRow(QString(), m_outcome);
     return page;
 }

@@ -96,7 +96,7 @@ QStringList DocumentController::unsavedParts() const
         return parts;
     const ProjectFiles& f = m_project->files;
     if (isNew())
-        parts << tr("a new controller for %1").arg(fileName(f.playerConfig.isEmpty() ? f.world : f.playerConfig));
+        parts << tr("a new controller for %1").arg(newControllerSource());
     else if (documentChanged())
         parts << tr("behaviours (%1)").arg(fileName(f.behaviours));
     if (variablesChanged() && !isNew())
@@ -121,8 +121,18 @@ QString DocumentController::title() const
         return QString();
     const ProjectFiles& f = m_project->files;
     if (isNew())
-        return tr("%1 (new controller)").arg(fileName(f.playerConfig.isEmpty() ? f.world : f.playerConfig)) + QStringLiteral("[*]");
+        return tr("%1 (new controller)").arg(newControllerSource()) + QStringLiteral("[*]");
     return fileName(f.experiment.isEmpty() ? f.behaviours : f.experiment) + QStringLiteral("[*]");
+}
+
+QString DocumentController::newControllerSource() const
+{
+    // What the user opened, if it was the world or the config; else the config, else the world.
+    const ProjectFiles& f = m_project->files;
+    const QString opened = QDir::cleanPath(m_openedPath);
+    if (opened == f.world || opened == f.playerConfig)
+        return fileName(opened);
+    return fileName(f.playerConfig.isEmpty() ? f.world : f.playerConfig);
 }
 
 void DocumentController::updateDirty()
@@ -440,6 +450,7 @@ bool DocumentController::saveAs(const QString& path)
 {
     if (!m_project || path.isEmpty())
         return false;
+    const bool wasNew = isNew();
     const QFileInfo target(path);
     const QDir dir = target.absoluteDir();
     const QString base = target.completeBaseName();
@@ -468,7 +479,7 @@ bool DocumentController::saveAs(const QString& path)
     }
     copy.behavioursFile = base + QStringLiteral(".xml");
     copy.varFile = base + QStringLiteral(".var");
-    if (isNew())
+    if (wasNew)
         copy.logFolder = QStringLiteral("log/") + base;
     if (!f.playerConfig.isEmpty() && (copy.world.isEmpty() || !m_project->experiment)) {
         copy.playerConfig = dir.relativeFilePath(f.playerConfig);
@@ -488,7 +499,7 @@ bool DocumentController::saveAs(const QString& path)
     }
     // Everything is on disk: open the copy without asking about the old project (which, if it
     // was new, now has files).
-    if (isNew()) {
+    if (wasNew) {
         m_project->files.behaviours = QDir::cleanPath(xml);
         m_project->files.variables = QDir::cleanPath(var);
         m_project->files.experiment = QDir::cleanPath(exp);
@@ -499,7 +510,7 @@ bool DocumentController::saveAs(const QString& path)
     m_savedExperiment = m_project->experiment;
     m_undo->setClean();
     Q_EMIT saved(written);
-    if (m_recovery && !m_recoveryKept && !isNew())
+    if (m_recovery && !m_recoveryKept && !wasNew)
         m_recovery->remove(projectKey(f));
     m_recoveryOwned = false;
     return open(exp);

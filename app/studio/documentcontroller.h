@@ -178,6 +178,7 @@ private:
     [[nodiscard]] bool isStale(const RecoverySet& set, const ProjectFiles& files) const;
     [[nodiscard]] Recovery askAboutRecovery(const RecoverySet& set) const;
     void addRecent(const QString& path);
+    [[nodiscard]] QString newControllerSource() const;
     void updateDirty();
     [[nodiscard]] std::optional<QString> writeWorldPoses(QStringList* written);
     [[nodiscard]] bool documentChanged() const;

@@ -367,9 +367,9 @@ QString MainWindow::dialogFolder() const
 void MainWindow::installPrompts()
 {
     m_documents->setControllerPrompt([this](const Project& draft) -> std::optional<ControllerChoice> {
-        const ProjectFiles& f = draft.files;
-        NewControllerDialog dialog(*draft.run.setup->scene, QFileInfo(f.playerConfig.isEmpty() ? f.world : f.playerConfig).fileName(),
-                                   draft.starter.value_or(ControllerChoice{}), this);
+        // The robots are the world's (a .cfg beside it only gives their ports).
+        NewControllerDialog dialog(*draft.run.setup->scene, QFileInfo(draft.files.world).fileName(), draft.starter.value_or(ControllerChoice{}),
+                                   this);
         if (dialog.exec() != QDialog::Accepted)
             return std::nullopt;
         return dialog.choice();

@@ -177,13 +177,20 @@ private Q_SLOTS:
     void projectFilesModelPassesTheTester();
     void lastUsedExperimentOfAFolder();
     void screenshotOfABareWorld();
+
+private:
+    QTemporaryDir m_settings;
 };
 
 void TestStudioOpen::initTestCase()
 {
-    // Persistent controllers (lastUsedExperimentOfAFolder) write settings: not the user's.
+    // Persistent controllers (lastUsedExperimentOfAFolder) write settings: into a folder of
+    // this test's own, not the user's.
+    QVERIFY(m_settings.isValid());
     QStandardPaths::setTestModeEnabled(true);
-    QSettings().clear();
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settings.path());
+    QVERIFY2(QSettings().fileName().startsWith(m_settings.path()), qPrintable(QSettings().fileName()));
 }
 
 void TestStudioOpen::opensABareWorld()
@@ -402,7 +409,7 @@ void TestStudioOpen::controllerPromptPicksTemplateAndRobots()
     });
     QVERIFY(docs.open(QStringLiteral(BEBAL_SOURCE_DIR "/examples/gripper/gripper.exp")));
     QCOMPARE(asked, 2);
-    QCOMPARE(unsaved, QStringList{QStringLiteral("a new controller for laser.cfg")});
+    QCOMPARE(unsaved, QStringList{QStringLiteral("a new controller for laser.world")}); // what was opened
 }
 
 void TestStudioOpen::newControllerDialog()
