@@ -259,6 +259,29 @@ int portFor(const QString& robot, const PlayerConfig* cfg, int fallbackIndex, QS
     return port;
 }
 
+/// The robot as its Player driver offers it: a `.cfg` driver whose `model` is this robot and
+/// that lists what it `provides` limits its range sensors to those interfaces (`sonar`,
+/// `laser`, or `ranger` for either, as in Player 3). Without such a driver, the world's devices.
+RobotSpecScene asProvided(RobotSpecScene robot, const PlayerConfig* cfg)
+{
+    if (!cfg)
+        return robot;
+    for (const PlayerConfig::Driver& d : cfg->drivers()) {
+        if (d.model != robot.name || d.provides.isEmpty())
+            continue;
+        QSet<QString> interfaces;
+        for (const PlayerConfig::Interface& i : d.provides)
+            interfaces.insert(i.interface);
+        const bool ranger = interfaces.contains(QStringLiteral("ranger"));
+        if (!ranger && !interfaces.contains(QStringLiteral("sonar")))
+            robot.sonar.present = false;
+        if (!ranger && !interfaces.contains(QStringLiteral("laser")))
+            robot.laser.present = false;
+        break;
+    }
+    return robot;
+}
+
 } // namespace
 
 QStringList ControllerTemplate::ids()
@@ -324,7 +347,7 @@ std::expected<StarterController, Diagnostics> ControllerTemplate::generate(const
     QList<RobotSpecScene> robots;
     for (const RobotSpecScene& r : scene.robots)
         if (choice.robots.isEmpty() || choice.robots.contains(r.name)) {
-            robots << r;
+            robots << asProvided(r, playerConfig);
             out.robots << r.name;
         }
     const Blueprint blueprint = choice.templateId == kEmpty ? empty(robots) : wanderAvoid(robots);

@@ -38,7 +38,8 @@ struct StarterController {
 /// Starter controllers made from a world's robots and their devices (the studio's File ▸ New
 /// Controller and New Experiment, and a bare .world or .cfg opened on its own). Two templates:
 /// - "wander-avoid": drive straight on and turn away from obstacles in front and to either
-///   side, with the range device every controlled robot has — the laser if they all have one,
+///   side, with the range device every controlled robot has (through a Player .cfg: that its
+///   driver provides, `ranger` counting as either) — the laser if they all have one,
 ///   else the sonar ring (using the transducer groups the ring has), else the motor's stall
 ///   sensor (drive in wide circles, back off turning when blocked);
 /// - "empty": one always-active behaviour that drives with VAR_SPEED and VAR_TURN (both 0: the

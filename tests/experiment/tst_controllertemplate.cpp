@@ -242,6 +242,14 @@ void TestControllerTemplate::portsFromThePlayerConfig()
     QVERIFY(partial.has_value());
     const StarterController p = generate(data("laser.world"), {}, &*partial);
     QCOMPARE(robotTexts(p.behaviours), (QStringList{u"lidar1@localhost:6666"_qs, u"lidar2@localhost:6665"_qs}));
+    // lidar2's driver provides no laser (nor a ranger): the robots share no range sensor, as Player would see them.
+    QCOMPARE(p.sensor, QStringLiteral("motor"));
+    QCOMPARE(c.sensor, QStringLiteral("laser"));
+    auto ranger = PlayerConfig::parse(QStringLiteral("driver( name \"stage\" provides [\"simulation:0\"] worldfile \"laser.world\" )\n"
+                                                     "driver( name \"stage\" provides [\"6665:position2d:0\" \"6665:ranger:0\"] model \"lidar2\" )\n"),
+                                      data("ranger.cfg"));
+    QVERIFY(ranger.has_value());
+    QCOMPARE(generate(data("laser.world"), {}, &*ranger).sensor, QStringLiteral("laser"));
 }
 
 void TestControllerTemplate::chosenRobotsAndErrors()
