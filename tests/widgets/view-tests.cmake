@@ -2,7 +2,7 @@
 bebal_add_test(tst_livesession SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_livesession.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sessionfixture.h)
 bebal_add_test(tst_worldview SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_worldview.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sessionfixture.h
                LIBS bebal::widgets)
-foreach(t tst_studioproject tst_studioscreenshot tst_liveedit tst_studiorecovery tst_studiowindow)
+foreach(t tst_studioproject tst_studioscreenshot tst_liveedit tst_studiorecovery tst_studiowindow tst_studioopen)
   bebal_add_test(${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp LIBS bebal_studio)
   add_dependencies(${t} bebal-studio)
 endforeach()
