@@ -1,5 +1,7 @@
 #include "core/evolve/evaluatorpool.h"
 
+#include <utility>
+
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -104,10 +106,18 @@ void EvaluatorPool::work()
 
         *slot = evaluateSafely(job);
         if (onDone) {
+            // A progress callback must not take a worker down; its result is already stored.
+            QString thrown;
             try {
                 (*onDone)(index, *slot);
+            } catch (const std::exception& e) {
+                thrown = QString::fromLocal8Bit(e.what());
             } catch (...) {
-                // A progress callback must not take a worker down; its result is already stored.
+                thrown = QStringLiteral("an unknown exception");
+            }
+            if (!thrown.isNull()) {
+                const std::lock_guard guard(m_mutex);
+                m_callbackErrors << QStringLiteral("the progress callback of job %1 threw: %2").arg(index).arg(thrown);
             }
         }
 
@@ -136,6 +146,12 @@ Evaluation EvaluatorPool::evaluateSafely(const Job& job) const
     }
     e.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return e;
+}
+
+QStringList EvaluatorPool::takeCallbackErrors()
+{
+    const std::lock_guard guard(m_mutex);
+    return std::exchange(m_callbackErrors, {});
 }
 
 } // namespace bebal

@@ -2,6 +2,8 @@
 
 #include "core/evolve/evaluator.h"
 
+#include <QStringList>
+
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -28,7 +30,8 @@ public:
         std::uint64_t seed = 0;
     };
     /// Called once per finished job with its index and result, on the worker thread that ran it,
-    /// before run() returns; concurrent calls happen. Must not throw (an exception is dropped).
+    /// before run() returns; concurrent calls happen. Should not throw: an exception is caught,
+    /// the job's result stays stored, and the message is kept for takeCallbackErrors().
     using JobDone = std::function<void(std::size_t job, const Evaluation& result)>;
 
     /// Starts `threads` workers (0 = std::thread::hardware_concurrency(), at least 1).
@@ -56,6 +59,9 @@ public:
     /// While paused, workers take no new job (running evaluations go on); run() keeps waiting.
     void setPaused(bool paused);
     [[nodiscard]] bool isPaused() const;
+    /// The messages of exceptions that JobDone callbacks threw since the last call, in the order
+    /// they were caught ("the progress callback of job 3 threw: …"); clears them.
+    [[nodiscard]] QStringList takeCallbackErrors();
 
 private:
     void work();
@@ -78,6 +84,7 @@ private:
     bool m_paused = false;
     bool m_cancelled = false;
     bool m_quit = false;
+    QStringList m_callbackErrors; ///< guarded by m_mutex
 };
 
 } // namespace bebal

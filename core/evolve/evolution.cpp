@@ -344,7 +344,10 @@ std::optional<std::vector<Evaluation>> Evolution::State::evaluate(EvaluatorPool&
                 onIndividual(generation, static_cast<int>(i), combineTrials(trialsOf(i)));
         };
     }
-    if (!workers.run(jobs, results, done))
+    const bool complete = workers.run(jobs, results, done);
+    for (const QString& error : workers.takeCallbackErrors())
+        message(QStringLiteral("generation %1: %2").arg(generation).arg(error));
+    if (!complete)
         return std::nullopt;
     std::vector<Evaluation> combined;
     combined.reserve(n);

@@ -96,6 +96,27 @@ private Q_SLOTS:
         QVERIFY(pool.run(j, results));
         QVERIFY(pool.run({}, {}));
     }
+    void callbackExceptionsAreKeptNotLost()
+    {
+        auto e = std::make_shared<GateEvaluator>();
+        EvaluatorPool pool(e, 2);
+        const std::vector<double> genes{1.0};
+        const auto j = jobs(6, genes);
+        std::vector<Evaluation> results(j.size());
+        QVERIFY(pool.run(j, results, [](std::size_t i, const Evaluation&) {
+            if (i == 2)
+                throw std::runtime_error("chart is gone");
+            if (i == 4)
+                throw 4;
+        }));
+        // Every result is stored, and both throws are reported, by job.
+        QCOMPARE(results[5].fitness, 5.0);
+        QStringList errors = pool.takeCallbackErrors();
+        errors.sort();
+        QCOMPARE(errors, (QStringList{u"the progress callback of job 2 threw: chart is gone"_qs,
+                                     u"the progress callback of job 4 threw: an unknown exception"_qs}));
+        QCOMPARE(pool.takeCallbackErrors(), QStringList());
+    }
     void shuffledCompletionGivesTheSameResults()
     {
         const test::QuadraticEvaluator q(2000);

@@ -68,6 +68,7 @@ private Q_SLOTS:
     void patcherHandlesCrLfAndByteOrderMark();
     void locatesAFolderByName();
     void locatesTheExperimentThatNamesAFile();
+    void opensTheThesisAvoidExample();
     void locateErrors();
     void aWorldWithoutItsBehavioursIsNew();
     void loadErrorsLeaveNothingLoaded();
@@ -183,6 +184,24 @@ void TestStudioProject::locatesAFolderByName()
     QVERIFY(project.has_value());
     QCOMPARE(project->run.setup->scene->robots.size(), qsizetype(1));
     QVERIFY(!project->experiment.has_value());
+}
+
+void TestStudioProject::opensTheThesisAvoidExample()
+{
+    // §4.3.1's world and cfg and §4.9's controller, typed in as printed (tests/data/thesis).
+    ProjectLoader loader(Registry::createDefault());
+    const QString dir = QStringLiteral(BEBAL_TEST_DATA "/thesis");
+    auto files = loader.locate(dir + QStringLiteral("/avoid_example.cfg"));
+    QVERIFY2(files.has_value(), files ? "" : qPrintable(texts(files.error()).join(u'\n')));
+    QCOMPARE(files->playerConfig, dir + QStringLiteral("/avoid_example.cfg"));
+    QCOMPARE(files->behaviours, dir + QStringLiteral("/avoid_example.xml"));
+    QCOMPARE(files->variables, dir + QStringLiteral("/avoid_example.var"));
+    auto project = loader.load(*files);
+    QVERIFY2(project.has_value(), project ? "" : qPrintable(texts(project.error()).join(u'\n')));
+    // The robot on port 6665 is robot1, not the map driver's model that comes first on that port.
+    QCOMPARE(project->run.setup->robotOfController, std::vector<int>{0});
+    QCOMPARE(project->run.setup->scene->robots.front().name, QStringLiteral("robot1"));
+    QCOMPARE(project->run.setup->scene->stageVersion, 2);
 }
 
 void TestStudioProject::locatesTheExperimentThatNamesAFile()
