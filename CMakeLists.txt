@@ -47,6 +47,40 @@ if(BEBAL_BUILD_STUDIO AND EXISTS ${PROJECT_SOURCE_DIR}/widgets/CMakeLists.txt)
 endif()
 add_subdirectory(app)
 
+# Fuzzing (tests/fuzz, tools/fuzz): every core target is built with coverage instrumentation
+# and ASan + UBSan, and the libFuzzer targets link libFuzzer's main. Clang only; a build
+# directory of its own (tools/fuzz uses build-fuzz).
+option(BEBAL_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; see tools/fuzz)" OFF)
+if(BEBAL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BEBAL_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  # libstdc++ 12 offers <expected> only where __cpp_concepts >= 202002; clang 16 implements
+  # what it needs (P0848) yet reports 201907, so tell libstdc++ so. Clang 14 cannot compile it.
+  include(CheckCXXSourceCompiles)
+  set(bebal_expected_check "#include <expected>
+#include <type_traits>
+static_assert(std::is_trivially_destructible_v<std::expected<int, int>>);
+int main() { std::expected<int, int> e = 1; return *e - 1; }")
+  set(CMAKE_REQUIRED_FLAGS "-std=c++2b")
+  check_cxx_source_compiles("${bebal_expected_check}" BEBAL_FUZZ_HAS_EXPECTED)
+  if(NOT BEBAL_FUZZ_HAS_EXPECTED)
+    set(bebal_concepts -U__cpp_concepts -D__cpp_concepts=202002L -Wno-builtin-macro-redefined)
+    list(JOIN bebal_concepts " " CMAKE_REQUIRED_FLAGS)
+    string(PREPEND CMAKE_REQUIRED_FLAGS "-std=c++2b ")
+    check_cxx_source_compiles("${bebal_expected_check}" BEBAL_FUZZ_HAS_EXPECTED_WITH_CONCEPTS)
+    if(NOT BEBAL_FUZZ_HAS_EXPECTED_WITH_CONCEPTS)
+      message(FATAL_ERROR "BEBAL_FUZZ: this clang cannot compile std::expected; use clang 16 or later (tools/install-deps.sh --fuzz)")
+    endif()
+    target_compile_options(bebal_settings INTERFACE ${bebal_concepts})
+  endif()
+  unset(CMAKE_REQUIRED_FLAGS)
+  target_compile_options(bebal_settings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-unknown-warning-option)
+  target_link_options(bebal_settings INTERFACE -fsanitize=address,undefined)
+  add_subdirectory(tests/fuzz)
+endif()
+
 if(BEBAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

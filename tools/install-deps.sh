@@ -3,6 +3,7 @@
 # Idempotent: when everything is present it only checks and returns (about a second).
 #   tools/install-deps.sh          product + test dependencies
 #   tools/install-deps.sh --bench  also the benchmark peer (Enki)
+#   tools/install-deps.sh --fuzz   also clang 16, libFuzzer and llvm-symbolizer for tools/fuzz
 set -euo pipefail
 packages=(
   build-essential cmake
@@ -11,7 +12,12 @@ packages=(
   libbox2d-dev libopencv-dev libmuparser-dev libgl-dev
   xvfb xauth imagemagick fonts-dejavu-core
 )
-if [[ "${1:-}" == "--bench" ]]; then packages+=(libenki-dev); fi
+for arg in "$@"; do
+  case $arg in
+    --bench) packages+=(libenki-dev) ;;
+    --fuzz) packages+=(clang-16 libclang-rt-16-dev llvm) ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
