@@ -15,9 +15,9 @@ void feedPlayerConfig(QByteArrayView input)
     }
     require(!config->worldFile().isEmpty(), "an accepted .cfg names its world file");
     for (const int port : config->ports()) {
-        require(!config->modelForPort(port).isEmpty(), "a listed port has a model");
-        for (const QString& model : config->positionModels(port))
-            require(config->interfacesOf(model).contains(QStringLiteral("position2d")), "a position model provides position2d");
+        const QString model = config->modelForPort(port);
+        require(!model.isEmpty(), "a listed port has a model");
+        require(config->interfacesOf(model).contains(QStringLiteral("position2d")), "a port's model provides position2d");
     }
     for (const PlayerConfig::Driver& d : config->drivers()) {
         for (const PlayerConfig::Interface& i : d.provides) {

@@ -16,10 +16,11 @@ void feedVarFile(QByteArrayView input)
     }
     // SPEC §3: saving reproduces comments, blank lines and order; nothing was edited.
     require(file->toText() == text, "VarFile::toText() of an unedited file is its text");
-    for (const QString& name : file->names()) {
-        const VarFile::Line* line = file->find(name);
-        require(line && line->line >= 1 && line->column >= 1, "a variable has a 1-based position");
-        (void)VarFile::parseNumber(VarFile::formatNumber(line->value));
+    for (const VarFile::Line& line : file->lines()) {
+        if (line.name.isEmpty())
+            continue;
+        require(line.line >= 1 && line.column >= 1, "a variable has a 1-based position");
+        require(VarFile::parseNumber(VarFile::formatNumber(line.value)) == line.value, "a value's shortest text reads back");
     }
     // Editing a value rewrites only that line; the result must read back with the new value.
     if (!file->names().isEmpty()) {
