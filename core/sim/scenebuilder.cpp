@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numbers>
 
 namespace bebal {
@@ -118,6 +119,14 @@ private:
             return fallback;
         }
         return *v;
+    }
+
+    /// num() as a count or a size: a double outside int's range is clamped to it first, since
+    /// casting it is undefined behaviour (`scount 1e100`).
+    int whole(const WorldEntity& e, const QString& name, int index, int fallback)
+    {
+        return static_cast<int>(std::clamp(num(e, name, index, fallback), double(std::numeric_limits<int>::min()),
+                                           double(std::numeric_limits<int>::max())));
     }
 
     /// Records every property of `e` that nothing reads; reported once per property name, at its
@@ -233,15 +242,15 @@ private:
         for (const WorldEntity& child : e.children) {
             if (!isOutline(child))
                 continue;
-            Polygon poly = readPoints(child, QString(), static_cast<int>(num(child, QStringLiteral("points"), 0, 0)), QStringLiteral("block"));
+            Polygon poly = readPoints(child, QString(), whole(child, QStringLiteral("points"), 0, 0), QStringLiteral("block"));
             if (poly.points.size() >= 3)
                 polygons.push_back(std::move(poly));
         }
         if (polygons.empty() && e.has(QStringLiteral("polygons"))) {
-            const int count = static_cast<int>(num(e, QStringLiteral("polygons"), 0, 0));
+            const int count = whole(e, QStringLiteral("polygons"), 0, 0);
             for (int k = 0; k < count && k < 1000; ++k) {
                 const QString prefix = QStringLiteral("polygon[%1].").arg(k);
-                const int n = static_cast<int>(num(e, prefix + QStringLiteral("points"), 0, 0));
+                const int n = whole(e, prefix + QStringLiteral("points"), 0, 0);
                 Polygon poly = readPoints(e, prefix, n, QStringLiteral("polygon[%1]").arg(k));
                 if (poly.points.size() >= 3)
                     polygons.push_back(std::move(poly));
@@ -495,7 +504,7 @@ private:
         r.laser.minRange = std::max(0.0, mn);
         r.laser.maxRange = std::max(r.laser.minRange + 0.01, mx);
         r.laser.fov = std::clamp(num(s, QStringLiteral("fov"), 0, fov), 1.0, 360.0) * kDeg;
-        r.laser.samples = std::clamp(static_cast<int>(num(s, QStringLiteral("samples"), 0, samples)), 2, 4096);
+        r.laser.samples = std::clamp(whole(s, QStringLiteral("samples"), 0, samples), 2, 4096);
         r.laser.noise = std::max(0.0, num(s, QStringLiteral("noise"), 0, 0));
     }
 
@@ -503,7 +512,7 @@ private:
     {
         // Stage 2 sonar array: scount, spose[i] [x y a], sview [min max fov].
         if (ranger.has(QStringLiteral("scount"))) {
-            const int n = static_cast<int>(num(ranger, QStringLiteral("scount"), 0, 0));
+            const int n = whole(ranger, QStringLiteral("scount"), 0, 0);
             r.sonar.present = true;
             r.sonar.minRange = num(ranger, QStringLiteral("sview"), 0, 0);
             r.sonar.maxRange = num(ranger, QStringLiteral("sview"), 1, 5);
@@ -526,7 +535,7 @@ private:
             auto [lp, lh] = pose(s);
             const Vec2 p = toWorld(lp, rangerPos, rangerHeading);
             const double h = rangerHeading + lh;
-            const int samples = static_cast<int>(num(s, QStringLiteral("samples"), 0, 1));
+            const int samples = whole(s, QStringLiteral("samples"), 0, 1);
             if (samples > 1) {
                 readLaser(s, p, h, r, 0, 8, 180, 181);
                 continue;
@@ -591,8 +600,8 @@ private:
                 r.camera.heading = h;
                 r.camera.range = std::max(0.01, num(d, QStringLiteral("range"), 0, num(d, QStringLiteral("range_max"), 0, 8)));
                 r.camera.fov = std::clamp(num(d, QStringLiteral("fov"), 0, 60), 1.0, 360.0) * kDeg;
-                r.camera.width = std::clamp(static_cast<int>(num(d, QStringLiteral("image"), 0, 80)), 2, 4096);
-                r.camera.height = std::clamp(static_cast<int>(num(d, QStringLiteral("image"), 1, 60)), 2, 4096);
+                r.camera.width = std::clamp(whole(d, QStringLiteral("image"), 0, 80), 2, 4096);
+                r.camera.height = std::clamp(whole(d, QStringLiteral("image"), 1, 60), 2, 4096);
                 r.camera.noise = std::max(0.0, num(d, QStringLiteral("noise"), 0, 0));
                 if (const WorldProperty* c = d.property(QStringLiteral("colors")))
                     for (const WorldToken& t : c->values) {

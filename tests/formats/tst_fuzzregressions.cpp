@@ -4,12 +4,17 @@
 // aborts this executable (a crash or bebal::fuzz::require), which fails the test.
 #include "tests/fuzz/fuzztargets.h"
 
+#include "core/formats/behaviourdocument.h"
+#include "core/formats/worldfile.h"
+
 #include <QDir>
 #include <QFile>
 #include <QTest>
 
 #include <functional>
 #include <map>
+
+using namespace bebal;
 
 namespace {
 
@@ -54,6 +59,42 @@ private Q_SLOTS:
             for (const QString& name : dir.entryList(QDir::Files, QDir::Name))
                 QTest::newRow(qPrintable(folder + u'/' + name)) << folder << dir.filePath(name);
         }
+    }
+
+    // The hostile inputs that hit a limit are refused with the limit's message, at the place
+    // where the limit was crossed (the last diagnostic).
+    void limitsAreReported_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("encoding") << u"behaviours/declared-ebcdic.xml"_qs
+                                  << u"1:1: unsupported encoding 'EBCDIC-US' (save the file as UTF-8)"_qs;
+        QTest::newRow("entities") << u"behaviours/entity-expansion.xml"_qs
+                                  << u"14:38: not well-formed XML: entity expands to more characters than the entity expansion limit"_qs;
+        QTest::newRow("utf-8") << u"behaviours/invalid-utf8.xml"_qs << u"1:35: invalid UTF-8 byte sequence (save the file as UTF-8)"_qs;
+        QTest::newRow("xml depth") << u"behaviours/nested-100-levels.xml"_qs << u"1:762: nesting too deep: more than 64 levels of elements"_qs;
+        QTest::newRow("world depth") << u"worldfile/nested-65-levels.world"_qs << u"65:1: blocks nested deeper than 64 levels"_qs;
+        QTest::newRow("world size") << u"worldfile/define-doubling.world"_qs << u"17:28: 'b16' expands to more than 100000 blocks"_qs;
+    }
+
+    void limitsAreReported()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        const QString path = regressionRoot().filePath(file);
+        Diagnostics errors;
+        if (file.endsWith(u".xml"_qs)) {
+            const auto doc = BehaviourDocument::load(path);
+            QVERIFY(!doc);
+            errors = doc.error();
+        } else {
+            const auto world = WorldFile::load(path);
+            QVERIFY(!world);
+            errors = world.error();
+        }
+        QVERIFY(!errors.isEmpty());
+        QCOMPARE(errors.last().file, path);
+        QCOMPARE(QStringLiteral("%1:%2: %3").arg(errors.last().line).arg(errors.last().column).arg(errors.last().message), expected);
     }
 
     void replays()

@@ -1,0 +1,1 @@
+<bbl><Behaviours><Behaviour name="Ã(ÿ"/></Behaviours></bbl>
