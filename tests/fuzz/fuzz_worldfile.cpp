@@ -16,6 +16,21 @@
 
 namespace bebal::fuzz {
 
+namespace {
+
+/// The largest world (in blocks) whose scene the target builds: about 0.3 s under ASan.
+constexpr qsizetype kMaxSceneBlocks = 10000;
+
+qsizetype blockCount(const WorldEntity& e)
+{
+    qsizetype n = 1;
+    for (const WorldEntity& child : e.children)
+        n += blockCount(child);
+    return n;
+}
+
+} // namespace
+
 void feedWorldFile(QByteArrayView input)
 {
     static const QString folder = QStringLiteral(BEBAL_SOURCE_DIR "/tests/data/thesis");
@@ -42,6 +57,11 @@ void feedWorldFile(QByteArrayView input)
     }
     for (const QString& name : world->prototypeNames())
         require(world->prototype(name) != nullptr, "every define has a prototype");
+    // Building a scene costs about 30 µs a block under ASan (7 µs in a release build), linearly:
+    // a short input whose defines double up to near WorldFile::kMaxEntities would spend 2–3 s
+    // here and count as a timeout although nothing is wrong. Larger scenes are not built.
+    if (blockCount(world->root()) > kMaxSceneBlocks)
+        return;
     Diagnostics warnings;
     auto scene = SceneBuilder::build(*world, &warnings);
     if (!scene)
