@@ -1,16 +1,14 @@
 #include "core/evolve/checkpoint.h"
 
 #include "core/formats/experimentfile.h"
-
-#include <QCryptographicHash>
-#include <QFile>
+#include "core/formats/textfile.h"
 #include "core/formats/varfile.h"
 
+#include <QCryptographicHash>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -122,12 +120,8 @@ std::optional<QString> Checkpoint::save(const QString& runDirectory) const
                                                     {u"fitness"_qs, number(best.fitness)},
                                                     {u"genes"_qs, numbers(best.genes)}}}};
     const QString path = runDirectory + u'/' + fileName();
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    const QByteArray bytes = QJsonDocument(root).toJson(QJsonDocument::Indented);
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    if (auto saved = saveBytes(path, QJsonDocument(root).toJson(QJsonDocument::Indented)); !saved)
+        return saved.error();
     return std::nullopt;
 }
 

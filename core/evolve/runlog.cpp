@@ -1,5 +1,6 @@
 #include "core/evolve/runlog.h"
 
+#include "core/formats/textfile.h"
 #include "core/formats/varfile.h"
 
 #include <QDateTime>
@@ -7,7 +8,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
 
 namespace bebal {
 
@@ -15,14 +15,10 @@ namespace {
 
 QString number(double v) { return VarFile::formatNumber(v); }
 
-std::optional<QString> saveText(const QString& path, const QString& text)
+std::optional<QString> save(const QString& path, const QString& text)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    const QByteArray bytes = text.toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    if (auto saved = saveText(path, text); !saved)
+        return saved.error();
     return std::nullopt;
 }
 
@@ -121,7 +117,7 @@ std::optional<QString> RunLog::writeResults(std::span<const GenerationStats> his
     QString text = resultsHeader() + u'\n';
     for (const GenerationStats& s : history)
         text += resultsRow(s) + u'\n';
-    return saveText(path(u"results.csv"_qs), text);
+    return save(path(u"results.csv"_qs), text);
 }
 
 std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, const Population& population,
@@ -139,7 +135,7 @@ std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, con
             text += u',' + number(g);
         text += u'\n';
     }
-    if (auto error = saveText(path(generationFileName(stats.generation)), text))
+    if (auto error = save(path(generationFileName(stats.generation)), text))
         return error;
     return appendText(path(u"results.csv"_qs), resultsRow(stats) + u'\n');
 }
@@ -161,7 +157,7 @@ std::optional<QString> RunLog::writeBest(const VarFile& vars, const BestIndividu
     // The comment goes after a byte order mark, which must stay first, and ends lines as the file does.
     const qsizetype at = text.startsWith(QChar(0xFEFF)) ? 1 : 0;
     text.insert(at, bestComment(best) + (text.contains(u"\r\n"_qs) ? u"\r\n"_qs : u"\n"_qs));
-    return saveText(path(u"best.var"_qs), text);
+    return save(path(u"best.var"_qs), text);
 }
 
 std::optional<QString> RunLog::log(const QString& message) const

@@ -1,6 +1,7 @@
 #include "core/experiment/controllertemplate.h"
 
 #include "core/control/robotio.h"
+#include "core/experiment/setup.h"
 #include "core/formats/nearestname.h"
 #include "core/formats/playerconfig.h"
 
@@ -264,21 +265,8 @@ int portFor(const QString& robot, const PlayerConfig* cfg, int fallbackIndex, QS
 /// `laser`, or `ranger` for either, as in Player 3). Without such a driver, the world's devices.
 RobotSpecScene asProvided(RobotSpecScene robot, const PlayerConfig* cfg)
 {
-    if (!cfg)
-        return robot;
-    for (const PlayerConfig::Driver& d : cfg->drivers()) {
-        if (d.model != robot.name || d.provides.isEmpty())
-            continue;
-        QSet<QString> interfaces;
-        for (const PlayerConfig::Interface& i : d.provides)
-            interfaces.insert(i.interface);
-        const bool ranger = interfaces.contains(QStringLiteral("ranger"));
-        if (!ranger && !interfaces.contains(QStringLiteral("sonar")))
-            robot.sonar.present = false;
-        if (!ranger && !interfaces.contains(QStringLiteral("laser")))
-            robot.laser.present = false;
-        break;
-    }
+    if (cfg)
+        limitToProvided(robot, *cfg, nullptr);
     return robot;
 }
 

@@ -125,28 +125,33 @@ void bindRobots(const BehaviourDocument& document, const RunBinding& binding, Tr
                                     QStringLiteral("robot '%1' is not listed in '%2': it stays uncontrolled").arg(scene.robots[i].name, document.fileName()));
 }
 
+void limitToProvided(RobotSpecScene& r, const PlayerConfig& config, Diagnostics* warnings)
+{
+    // A driver may name the robot by its name or by the name Stage gives it.
+    QStringList provided = config.interfacesOf(r.name);
+    if (r.stageName != r.name)
+        provided << config.interfacesOf(r.stageName);
+    if (provided.isEmpty())
+        return;
+    auto limit = [&](bool& present, const QString& device, const QStringList& interfaces) {
+        if (!present || std::any_of(interfaces.begin(), interfaces.end(), [&](const QString& i) { return provided.contains(i); }))
+            return;
+        present = false;
+        if (warnings)
+            *warnings << makeWarning(r.file, r.line, 0,
+                                     QStringLiteral("robot '%1' has a %2 in the world, but '%3' provides no %4 for it: the %2 is off, as under Player")
+                                         .arg(r.name, device, config.fileName(), interfaces.join(QStringLiteral(" or "))));
+    };
+    limit(r.sonar.present, QStringLiteral("sonar"), {QStringLiteral("sonar"), QStringLiteral("ranger")});
+    limit(r.laser.present, QStringLiteral("laser"), {QStringLiteral("laser"), QStringLiteral("ranger")});
+    limit(r.camera.present, QStringLiteral("camera"), {QStringLiteral("blobfinder")});
+    limit(r.gripper.present, QStringLiteral("gripper"), {QStringLiteral("gripper")});
+}
+
 void applyPlayerConfig(Scene& scene, const PlayerConfig& config, Diagnostics& warnings)
 {
-    for (RobotSpecScene& r : scene.robots) {
-        // A driver may name the robot by its name or by the name Stage gives it.
-        QStringList provided = config.interfacesOf(r.name);
-        if (r.stageName != r.name)
-            provided << config.interfacesOf(r.stageName);
-        if (provided.isEmpty())
-            continue;
-        auto limit = [&](bool& present, const QString& device, const QStringList& interfaces) {
-            if (!present || std::any_of(interfaces.begin(), interfaces.end(), [&](const QString& i) { return provided.contains(i); }))
-                return;
-            present = false;
-            warnings << makeWarning(r.file, r.line, 0,
-                                    QStringLiteral("robot '%1' has a %2 in the world, but '%3' provides no %4 for it: the %2 is off, as under Player")
-                                        .arg(r.name, device, config.fileName(), interfaces.join(QStringLiteral(" or "))));
-        };
-        limit(r.sonar.present, QStringLiteral("sonar"), {QStringLiteral("sonar"), QStringLiteral("ranger")});
-        limit(r.laser.present, QStringLiteral("laser"), {QStringLiteral("laser"), QStringLiteral("ranger")});
-        limit(r.camera.present, QStringLiteral("camera"), {QStringLiteral("blobfinder")});
-        limit(r.gripper.present, QStringLiteral("gripper"), {QStringLiteral("gripper")});
-    }
+    for (RobotSpecScene& r : scene.robots)
+        limitToProvided(r, config, &warnings);
 }
 
 std::expected<std::shared_ptr<TrialSetup>, Diagnostics>

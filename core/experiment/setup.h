@@ -59,11 +59,15 @@ struct LoadedRun {
 void bindRobots(const BehaviourDocument& document, const RunBinding& binding, TrialSetup& setup, Diagnostics& errors,
                 Diagnostics& warnings);
 
-/// Limits each robot's devices to what a Player config provides for its model, as under Player:
-/// a robot whose model some driver names keeps its sonar only with a `sonar` or `ranger`
-/// interface, its laser only with `laser` or `ranger`, its camera only with `blobfinder`, its
-/// gripper only with `gripper`. Robots no driver names keep their devices. Each device turned
-/// off is a warning at the robot, naming the .cfg.
+/// Limits one robot's devices to what a Player config provides for its model, as under Player:
+/// a robot whose model some driver names (by its name or the name Stage gives it) keeps its
+/// sonar only with a `sonar` or `ranger` interface, its laser only with `laser` or `ranger`,
+/// its camera only with `blobfinder`, its gripper only with `gripper`. A robot no driver names
+/// keeps its devices. Each device turned off is a warning at the robot naming the .cfg, added
+/// to `warnings` if given.
+void limitToProvided(RobotSpecScene& robot, const PlayerConfig& config, Diagnostics* warnings);
+
+/// limitToProvided() for every robot of `scene` (the warnings go to `warnings`).
 void applyPlayerConfig(Scene& scene, const PlayerConfig& config, Diagnostics& warnings);
 
 [[nodiscard]] std::expected<std::shared_ptr<TrialSetup>, Diagnostics>

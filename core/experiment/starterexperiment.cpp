@@ -5,7 +5,7 @@
 
 #include <QDir>
 #include <QFileInfo>
-#include <QSaveFile>
+#include "core/formats/textfile.h"
 #include <algorithm>
 #include <optional>
 
@@ -28,17 +28,6 @@ QString line(const QString& key, const QString& value)
 QString relative(const QDir& dir, const QString& path)
 {
     return QDir::fromNativeSeparators(dir.relativeFilePath(path));
-}
-
-std::optional<QString> saveText(const QString& path, const QString& text)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    const QByteArray bytes = text.toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    return std::nullopt;
 }
 
 } // namespace
@@ -135,8 +124,8 @@ std::expected<QStringList, Diagnostics> StarterExperiment::write(const StarterFi
         return std::unexpected(Diagnostics{makeError(folder, 0, 0, QStringLiteral("cannot create the folder"))});
     QStringList written;
     const auto save = [&](const QString& path, const QString& text) {
-        if (auto e = saveText(path, text))
-            errors << makeError(path, 0, 0, *e);
+        if (auto saved = saveText(path, text); !saved)
+            errors << makeError(path, 0, 0, saved.error());
         else
             written << path;
     };

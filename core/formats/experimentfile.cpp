@@ -7,7 +7,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
-#include <QSaveFile>
+#include "core/formats/textfile.h"
 #include <QSet>
 
 #include <algorithm>
@@ -713,12 +713,8 @@ QString ExperimentFile::toText() const
 
 std::optional<QString> ExperimentFile::save(const QString& path) const
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    const QByteArray bytes = toText().toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    if (auto saved = saveText(path, toText()); !saved)
+        return saved.error();
     return std::nullopt;
 }
 

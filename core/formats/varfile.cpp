@@ -3,7 +3,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
-#include <QSaveFile>
+#include "core/formats/textfile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -275,12 +275,8 @@ QString VarFile::toText() const
 
 std::optional<QString> VarFile::save(const QString& path) const
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    const QByteArray bytes = toText().toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    if (auto saved = saveText(path, toText()); !saved)
+        return saved.error();
     return std::nullopt;
 }
 
