@@ -150,8 +150,8 @@ int evolveCommand(const QStringList& args)
         return kExitBadInput;
     }
     auto evolution = resumeDir.isEmpty()
-                         ? Evolution::create(loaded->settings, loaded->run.variables, *evaluator)
-                         : Evolution::resume(resumeDir, loaded->settings, loaded->run.variables, *evaluator);
+                         ? Evolution::create(loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles)
+                         : Evolution::resume(resumeDir, loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles);
     if (!evolution) {
         err(QStringLiteral("bebal evolve: %1").arg(evolution.error()));
         return kExitBadInput;
@@ -241,12 +241,14 @@ int evolveCommand(const QStringList& args)
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
     const double wall = clock.nsecsElapsed() / 1e9;
-    if (!outcome) {
-        err(QStringLiteral("bebal evolve: %1").arg(outcome.error()));
-        return kExitRuntime;
-    }
     const BestIndividual& best = evo.best();
     const QString runDir = QDir::current().relativeFilePath(evo.runDirectory());
+    if (!outcome) {
+        err(QStringLiteral("bebal evolve: %1").arg(outcome.error()));
+        if (Checkpoint::load(evo.runDirectory()))
+            err(QStringLiteral("bebal evolve: once that is dealt with, continue with: bebal evolve --resume %1").arg(runDir));
+        return kExitRuntime;
+    }
     switch (*outcome) {
     case Evolution::Outcome::Stopped:
         if (evo.lastGeneration() < 1)
@@ -263,6 +265,10 @@ int evolveCommand(const QStringList& args)
     QStringList genes;
     for (qsizetype i = 0; i < s.genes.size() && static_cast<size_t>(i) < best.genes.size(); ++i)
         genes << QStringLiteral("%1 = %2").arg(s.genes[i]).arg(best.genes[static_cast<size_t>(i)], 0, 'g', 6);
+    if (best.generation < 1) {
+        out(QStringLiteral("done in %1 wall: every individual failed (see %2/run.log)").arg(duration(wall), runDir));
+        return kExitRuntime;
+    }
     out(QStringLiteral("done in %1 wall: best fitness %2 (generation %3, individual %4)")
             .arg(duration(wall)).arg(best.fitness, 0, 'f', 2).arg(best.generation).arg(best.individual));
     out(QStringLiteral("best genes: %1").arg(genes.join(QStringLiteral(", "))));

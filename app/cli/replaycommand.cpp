@@ -10,6 +10,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <cmath>
 #include <vector>
 
 namespace bebal::cli {
@@ -87,13 +88,23 @@ int replayCommand(const QStringList& args)
     }
     const QStringList lines = QString::fromUtf8(gen.readAll()).split(u'\n', Qt::SkipEmptyParts);
     std::vector<double> genes;
-    double loggedFitness = -1;
-    for (qsizetype l = 1; l < lines.size(); ++l) {
+    // Found or not is its own flag: a logged fitness may be negative, and a failed
+    // individual's is NaN.
+    bool found = false;
+    bool loggedFailed = false;
+    double loggedFitness = 0;
+    for (qsizetype l = 1; l < lines.size() && !found; ++l) {
         const QStringList cells = lines[l].split(u',');
-        if (cells.size() < 3 || cells[0].toInt() != individual)
+        bool isRow = false;
+        if (cells.size() < 3 || cells[0].toInt(&isRow) != individual || !isRow)
             continue;
-        bool ok = false;
-        loggedFitness = cells[2].toDouble(&ok);
+        found = true;
+        bool ok = true;
+        if (cells[2].trimmed().compare(QStringLiteral("nan"), Qt::CaseInsensitive) == 0)
+            loggedFailed = true;
+        else
+            loggedFitness = cells[2].toDouble(&ok);
+        ok = ok && std::isfinite(loggedFitness);
         for (qsizetype c = 3; ok && c < cells.size(); ++c)
             genes.push_back(cells[c].toDouble(&ok));
         if (!ok) {
@@ -101,7 +112,7 @@ int replayCommand(const QStringList& args)
             return kExitBadInput;
         }
     }
-    if (loggedFitness < 0) {
+    if (!found) {
         err(QStringLiteral("%1: no individual %2 (the generation has %3)").arg(genPath).arg(individual).arg(lines.size() - 1));
         return kExitBadInput;
     }
@@ -114,9 +125,16 @@ int replayCommand(const QStringList& args)
     if (const QString seed = checkpoint->settings.value(QStringLiteral("SEED")); !seed.isEmpty())
         loaded->settings.seed = seed.toULongLong();
     // The experiment must be the one the run was made with, or the replay means nothing.
-    const QStringList changed = Checkpoint::differences(checkpoint->settings, Checkpoint::fingerprint(loaded->settings, loaded->run.variables));
+    const auto fingerprint = Checkpoint::fingerprint(loaded->settings, loaded->run.variables, loaded->run.inputFiles);
+    if (!fingerprint) {
+        err(QStringLiteral("bebal replay: %1").arg(fingerprint.error()));
+        return kExitBadInput;
+    }
+    const QStringList changed = Checkpoint::differences(checkpoint->settings, *fingerprint);
     if (!changed.isEmpty()) {
-        err(QStringLiteral("bebal replay: %1 differs from the run's experiment in %2").arg(expPath, changed.join(QStringLiteral(", "))));
+        err(QStringLiteral("bebal replay: %1 differs from the run's experiment in %2: the replay would not be of the run "
+                           "(restore the files as they were when the run started)")
+                .arg(expPath, changed.join(QStringLiteral(", "))));
         return kExitBadInput;
     }
     if (genes.size() != static_cast<size_t>(loaded->settings.genes.size())) {
@@ -155,15 +173,18 @@ int replayCommand(const QStringList& args)
             movementFiles << movement.paths();
         }
         out(QStringLiteral("trial %1: fitness %2, sim time %3 s, blocks dropped %4, distance %5 m, collisions %6")
-                .arg(t).arg(e.fitness, 0, 'g', 10).arg(m.actualRuntime, 0, 'f', 1).arg(m.blocksDropped).arg(m.distance, 0, 'f', 1).arg(m.collisions));
+                .arg(t).arg(e.failed ? QStringLiteral("failed (%1)").arg(e.failure) : QString::number(e.fitness, 'g', 10)).arg(m.actualRuntime, 0, 'f', 1).arg(m.blocksDropped).arg(m.distance, 0, 'f', 1).arg(m.collisions));
         trials.push_back(e);
     }
     for (const QString& file : movementFiles)
         out(QStringLiteral("movement log: %1").arg(QDir::current().relativeFilePath(file)));
     const Evaluation combined = combineTrials(trials);
-    out(QStringLiteral("replayed fitness %1, logged %2: %3").arg(combined.fitness, 0, 'g', 17).arg(loggedFitness, 0, 'g', 17)
-            .arg(combined.fitness == loggedFitness ? QStringLiteral("identical") : QStringLiteral("DIFFERENT")));
-    return combined.fitness == loggedFitness && !combined.failed ? kExitOk : kExitRuntime;
+    const QString replayed = combined.failed ? QStringLiteral("failed (%1)").arg(combined.failure)
+                                             : QString::number(combined.fitness, 'g', 17);
+    const QString logged = loggedFailed ? QStringLiteral("failed") : QString::number(loggedFitness, 'g', 17);
+    const bool same = combined.failed ? loggedFailed : !loggedFailed && combined.fitness == loggedFitness;
+    out(QStringLiteral("replayed fitness %1, logged %2: %3").arg(replayed, logged, same ? QStringLiteral("identical") : QStringLiteral("DIFFERENT")));
+    return same && !combined.failed ? kExitOk : kExitRuntime;
 }
 
 } // namespace bebal::cli

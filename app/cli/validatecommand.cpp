@@ -10,6 +10,8 @@
 #include "core/formats/nearestname.h"
 #include "core/formats/playerconfig.h"
 #include "core/formats/varfile.h"
+#include "core/formats/worldfile.h"
+#include "core/experiment/startposes.h"
 #include "core/sim/scenebuilder.h"
 #include "core/sim/scenesummary.h"
 
@@ -82,11 +84,23 @@ Result checkExp(const QString& path, const std::shared_ptr<const Registry>& regi
     return r;
 }
 
+/// The scene of a world file, with the warnings of bebal run: the builder's and robots that start inside an obstacle.
+std::expected<Scene, Diagnostics> loadWorld(const QString& path, Diagnostics* warnings)
+{
+    auto world = WorldFile::load(path);
+    if (!world)
+        return std::unexpected(world.error());
+    auto scene = SceneBuilder::build(*world, warnings);
+    if (scene)
+        *warnings << checkStartPoses(*scene, &*world);
+    return scene;
+}
+
 Result checkWorld(const QString& path)
 {
     Result r;
     Diagnostics warnings;
-    auto scene = SceneBuilder::load(path, &warnings);
+    auto scene = loadWorld(path, &warnings);
     r.diagnostics = warnings;
     if (!scene) {
         r.diagnostics << scene.error();
@@ -108,7 +122,7 @@ Result checkCfg(const QString& path)
     }
     r.diagnostics = cfg->warnings();
     Diagnostics warnings;
-    auto scene = SceneBuilder::load(cfg->worldFile(), &warnings);
+    auto scene = loadWorld(cfg->worldFile(), &warnings);
     r.diagnostics << warnings;
     if (!scene) {
         r.diagnostics << scene.error();

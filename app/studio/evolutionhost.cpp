@@ -69,7 +69,7 @@ std::optional<QString> EvolutionHost::start(LoadedExperiment experiment)
     if (!evaluator)
         return joined(evaluator.error());
     auto loaded = std::make_unique<LoadedExperiment>(std::move(experiment));
-    auto evolution = Evolution::create(loaded->settings, loaded->run.variables, *evaluator);
+    auto evolution = Evolution::create(loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles);
     if (!evolution)
         return evolution.error();
     launch(std::move(*evolution), std::move(loaded), std::move(*evaluator), {});
@@ -87,7 +87,7 @@ std::optional<QString> EvolutionHost::resume(const QString& runDirectory, Loaded
     if (!evaluator)
         return joined(evaluator.error());
     auto loaded = std::make_unique<LoadedExperiment>(std::move(experiment));
-    auto evolution = Evolution::resume(runDirectory, loaded->settings, loaded->run.variables, *evaluator);
+    auto evolution = Evolution::resume(runDirectory, loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles);
     if (!evolution)
         return evolution.error();
     launch(std::move(*evolution), std::move(loaded), std::move(*evaluator), checkpoint->fitness);

@@ -4,6 +4,7 @@ add_library(bebal_evolve STATIC
   geneticoperators.h geneticoperators.cpp
   generationstats.h
   evaluatorpool.h evaluatorpool.cpp
+  watchedevaluator.h watchedevaluator.cpp
   runlog.h runlog.cpp
   checkpoint.h checkpoint.cpp
   evolution.h evolution.cpp

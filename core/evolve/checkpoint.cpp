@@ -5,7 +5,9 @@
 #include "core/formats/varfile.h"
 
 #include <QCryptographicHash>
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -20,6 +22,9 @@ namespace {
 constexpr int kVersion = 2;
 constexpr int kZeroBasedVersion = 1;
 const auto kFormat = QStringLiteral("bebal-checkpoint");
+const auto kInputFilesKey = QStringLiteral("input files");
+const QStringList kLegacyContentKeys{QStringLiteral("contents of WORLD"), QStringLiteral("contents of PLAYER_CONFIG"),
+                                     QStringLiteral("contents of BEHAVIOURS-FILE")};
 
 QString number(double v) { return VarFile::formatNumber(v); }
 
@@ -106,6 +111,10 @@ std::optional<QString> Checkpoint::save(const QString& runDirectory) const
     QJsonArray historyArray;
     for (const GenerationStats& s : history)
         historyArray.append(statsObject(s));
+    QJsonArray failedArray;
+    for (std::size_t i = 0; i < failed.size(); ++i)
+        if (failed[i])
+            failedArray.append(static_cast<int>(i));
     const QJsonObject root{{u"format"_qs, kFormat},
                            {u"version"_qs, kVersion},
                            {u"experiment"_qs, experiment},
@@ -114,6 +123,7 @@ std::optional<QString> Checkpoint::save(const QString& runDirectory) const
                            {u"generation"_qs, generation},
                            {u"population"_qs, populationArray},
                            {u"fitness"_qs, numbers(fitness)},
+                           {u"failed"_qs, failedArray},
                            {u"history"_qs, historyArray},
                            {u"best"_qs, QJsonObject{{u"generation"_qs, best.generation},
                                                     {u"individual"_qs, best.individual},
@@ -172,6 +182,20 @@ std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
     for (const QJsonValue& g : populationArray)
         c.population.push_back(r.numbers(g, u"population"_qs, genes));
     c.fitness = r.numbers(root.value(u"fitness"_qs), u"fitness"_qs, populationArray.size());
+    // "failed" came with negative fitness: a checkpoint without it has no failed individual
+    // marked (they had fitness 0 then).
+    c.failed.assign(c.fitness.size(), false);
+    if (root.contains(u"failed"_qs)) {
+        if (!root.value(u"failed"_qs).isArray())
+            r.fail(QStringLiteral("'failed' is not a list"));
+        for (const QJsonValue& v : root.value(u"failed"_qs).toArray()) {
+            const int i = r.integer(v, u"failed"_qs);
+            if (r.problem.isEmpty() && (i < 0 || i >= static_cast<int>(c.failed.size())))
+                r.fail(QStringLiteral("'failed' names individual %1, the population has %2").arg(i).arg(c.failed.size()));
+            else if (r.problem.isEmpty())
+                c.failed[static_cast<std::size_t>(i)] = true;
+        }
+    }
 
     const QJsonArray historyArray = root.value(u"history"_qs).toArray();
     if (r.problem.isEmpty() && historyArray.size() != c.generation)
@@ -196,8 +220,11 @@ std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
     c.best.generation = r.integer(bestObject.value(u"generation"_qs), u"best.generation"_qs);
     c.best.individual = r.integer(bestObject.value(u"individual"_qs), u"best.individual"_qs);
     c.best.fitness = r.number(bestObject.value(u"fitness"_qs), u"best.fitness"_qs);
-    c.best.genes = r.numbers(bestObject.value(u"genes"_qs), u"best.genes"_qs, genes);
-    if (r.problem.isEmpty() && (c.best.generation < 1 || c.best.generation > c.generation))
+    // Generation 0 with no genes: every individual so far failed.
+    const bool noBest = r.problem.isEmpty() && c.best.generation == 0 && bestObject.value(u"genes"_qs).toArray().isEmpty();
+    if (!noBest)
+        c.best.genes = r.numbers(bestObject.value(u"genes"_qs), u"best.genes"_qs, genes);
+    if (r.problem.isEmpty() && !noBest && (c.best.generation < 1 || c.best.generation > c.generation))
         r.fail(QStringLiteral("'best.generation' is not one of generations 1 to %1").arg(c.generation));
 
     if (!r.problem.isEmpty())
@@ -205,7 +232,8 @@ std::expected<Checkpoint, QString> Checkpoint::load(const QString& runDirectory)
     return c;
 }
 
-QMap<QString, QString> Checkpoint::fingerprint(const ExperimentFile& s, const VarFile& vars)
+std::expected<QMap<QString, QString>, QString> Checkpoint::fingerprint(const ExperimentFile& s, const VarFile& vars,
+                                                                       const QStringList& inputFiles)
 {
     QStringList ranges;
     for (const GeneRange& r : s.geneRanges)
@@ -236,24 +264,72 @@ QMap<QString, QString> Checkpoint::fingerprint(const ExperimentFile& s, const Va
         if (!s.genes.contains(name))
             f.insert(u"variable "_qs + name, number(*vars.value(name)));
     }
-    // The files' contents, not just their names: an edited controller or world would score the
-    // rest of a resumed run differently. (Files the world includes are not covered.)
+    // The files' contents, not just their names: an edited controller, world, include or
+    // bitmap would score the rest of a resumed run differently. An unreadable file is an error,
+    // never the hash of nothing.
+    QStringList covered;
+    const auto hashOf = [&](const QString& path) -> std::expected<QString, QString> {
+        auto hash = contentHash(path);
+        if (!hash)
+            return std::unexpected(hash.error());
+        covered << QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+        return QString::fromLatin1(hash->toHex());
+    };
     for (const auto& [key, path] : {std::pair{u"WORLD"_qs, s.world}, std::pair{u"PLAYER_CONFIG"_qs, s.playerConfig},
                                     std::pair{u"BEHAVIOURS-FILE"_qs, s.behavioursFile}}) {
         if (path.isEmpty())
             continue;
-        QFile file(s.resolve(path));
-        const QByteArray bytes = file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-        f.insert(u"contents of "_qs + key, QString::fromLatin1(QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex()));
+        auto hash = hashOf(s.resolve(path));
+        if (!hash)
+            return std::unexpected(hash.error());
+        f.insert(u"contents of "_qs + key, *hash);
     }
+    // The .var is covered by its values above (gene values may change: they only seed generation 1).
+    if (!s.varFile.isEmpty())
+        covered << QDir::cleanPath(QFileInfo(s.resolve(s.varFile)).absoluteFilePath());
+    const QDir base(s.directory());
+    QStringList listed;
+    for (const QString& path : inputFiles) {
+        if (covered.contains(QDir::cleanPath(QFileInfo(path).absoluteFilePath())))
+            continue;
+        const QString name = QDir::fromNativeSeparators(base.relativeFilePath(QFileInfo(path).absoluteFilePath()));
+        auto hash = hashOf(path);
+        if (!hash)
+            return std::unexpected(hash.error());
+        f.insert(u"contents of "_qs + name, *hash);
+        listed << name;
+    }
+    f.insert(kInputFilesKey, listed.join(u", "_qs));
     return f;
+}
+
+std::expected<QByteArray, QString> Checkpoint::contentHash(const QString& path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return std::unexpected(QStringLiteral("cannot read '%1': %2").arg(path, file.errorString()));
+    QCryptographicHash hash(QCryptographicHash::Sha256);
+    if (!hash.addData(&file) || file.error() != QFileDevice::NoError)
+        return std::unexpected(QStringLiteral("cannot read '%1': %2").arg(path, file.errorString()));
+    return hash.result();
 }
 
 QStringList Checkpoint::differences(const QMap<QString, QString>& a, const QMap<QString, QString>& b)
 {
-    QStringList keys = a.keys();
+    // A fingerprint from before included files and bitmaps were covered has no list of them:
+    // compare what it has.
+    const auto older = [](const QMap<QString, QString>& x, const QMap<QString, QString>& y) {
+        return !x.contains(kInputFilesKey) && y.contains(kInputFilesKey);
+    };
+    const auto onlyNewer = [&](const QString& key) {
+        return key == kInputFilesKey || (key.startsWith(u"contents of "_qs) && !kLegacyContentKeys.contains(key));
+    };
+    QStringList keys;
+    for (const QString& k : a.keys())
+        if (!(older(b, a) && !b.contains(k) && onlyNewer(k)))
+            keys << k;
     for (const QString& k : b.keys()) {
-        if (!a.contains(k))
+        if (!a.contains(k) && !(older(a, b) && onlyNewer(k)))
             keys << k;
     }
     keys.sort();

@@ -29,9 +29,10 @@ public:
     QStringList geneNames;            ///< GENES, in chromosome order
     int generation = 0;               ///< the last completed generation (1-based, >= 1 once saved)
     Population population;            ///< that generation's genomes
-    std::vector<double> fitness;      ///< their fitness (failed individuals: 0)
+    std::vector<double> fitness;      ///< their fitness (a failed individual: 0, and failed[i] set)
+    std::vector<bool> failed;         ///< per individual: its evaluation failed (selection ranks it last); JSON "failed": [indices]
     std::vector<GenerationStats> history; ///< generations 1 … generation, one each
-    BestIndividual best;              ///< best so far
+    BestIndividual best;              ///< best so far (generation 0, no genes: no individual has succeeded yet)
 
     /// "checkpoint.json".
     [[nodiscard]] static QString fileName();
@@ -47,12 +48,21 @@ public:
     [[nodiscard]] static std::expected<Checkpoint, QString> load(const QString& runDirectory);
 
     /// What a resumed run must share with the original, as canonical key → value text:
-    /// the GA settings except GENERATIONS, TARGET_FITNESS and THREADS (a run may be extended
-    /// or resumed on another machine), the files and expressions, and the values of the
-    /// `.var` variables that are not genes (`variable NAME`). Gene values only seed
-    /// generation 0, which a checkpoint already holds.
-    [[nodiscard]] static QMap<QString, QString> fingerprint(const ExperimentFile& settings, const VarFile& vars);
+    /// the GA settings except GENERATIONS, TARGET_FITNESS, THREADS, TRIAL_WALL_LIMIT and
+    /// LOG_MOVEMENT (a run may be extended or resumed on another machine), the file names and
+    /// expressions, the values of the `.var` variables that are not genes (`variable NAME`;
+    /// gene values only seed generation 1, which a checkpoint already holds), and the SHA-256
+    /// of every file the run reads: `contents of WORLD`, `… of PLAYER_CONFIG`, `… of
+    /// BEHAVIOURS-FILE`, and `contents of PATH` (relative to the .exp's folder) for each other
+    /// file in `inputFiles` (LoadedRun::inputFiles: the world a .cfg names, includes, bitmaps),
+    /// listed under `input files`. An unreadable file is an error ("cannot read 'PATH': …").
+    [[nodiscard]] static std::expected<QMap<QString, QString>, QString>
+    fingerprint(const ExperimentFile& settings, const VarFile& vars, const QStringList& inputFiles = {});
+    /// SHA-256 of a file's bytes; "cannot read 'PATH': REASON" if it cannot be read.
+    [[nodiscard]] static std::expected<QByteArray, QString> contentHash(const QString& path);
     /// Keys whose values differ between two fingerprints (or are in only one), in key order.
+    /// A fingerprint without `input files` (written before includes and bitmaps were covered)
+    /// is compared on the keys it has.
     [[nodiscard]] static QStringList differences(const QMap<QString, QString>& a, const QMap<QString, QString>& b);
 
     friend bool operator==(const Checkpoint&, const Checkpoint&) = default;

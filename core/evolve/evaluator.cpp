@@ -1,7 +1,5 @@
 #include "core/evolve/evaluator.h"
 
-#include "core/formats/varfile.h"
-
 #include <cmath>
 
 namespace bebal {
@@ -17,8 +15,6 @@ QString problemOf(const Evaluation& e)
         return QStringLiteral("fitness is nan");
     if (std::isinf(e.fitness))
         return e.fitness > 0 ? QStringLiteral("fitness is inf") : QStringLiteral("fitness is -inf");
-    if (e.fitness < 0)
-        return QStringLiteral("fitness %1 is negative").arg(VarFile::formatNumber(e.fitness));
     return {};
 }
 

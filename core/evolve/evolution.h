@@ -18,8 +18,9 @@ namespace bebal {
 /// Generations are numbered from 1 (thesis §5.7: `0001.gen` is the first) and individuals
 /// from 0, in every callback, message, file and accessor. Generation g's population is
 /// evaluated (TRIALS trials per individual, each seeded trialSeed(SEED, g, individual, trial),
-/// fitness averaged; a failed, NaN, infinite or negative trial gives the individual fitness 0
-/// and a line in run.log), logged, checkpointed, and bred into generation g + 1 (breed() with
+/// fitness averaged, of any sign; a failed, NaN or infinite trial fails the individual: a line
+/// in run.log, and selection ranks it below every other), logged, checkpointed, and bred into
+/// generation g + 1 (breed() with
 /// a Random seeded breedingSeed(SEED, g + 1)); elite copies are evaluated again with
 /// generation g + 1's seeds, like every individual. Generation 1 is the initial population
 /// from the `.var` values (initialPopulation(), Random seeded breedingSeed(SEED, 1)). The run
@@ -50,15 +51,20 @@ public:
     /// per gene), makes `LOG_FOLDER/run_NNNN/` (LOG_FOLDER resolved against the `.exp`'s
     /// folder; "log" if unset) and the initial population. Errors are messages for the user.
     /// `vars` is the experiment's `.var`: the genes' start values, and best.var's template.
+    /// `inputFiles` are the files the experiment's load read (LoadedRun::inputFiles): they go
+    /// into the checkpoint's fingerprint, and each is checked at every generation's end; one
+    /// that changed on disk is said once in run.log (the run goes on with what it loaded).
     [[nodiscard]] static std::expected<Evolution, QString> create(ExperimentFile settings, VarFile vars,
-                                                                  std::shared_ptr<const Evaluator> evaluator);
+                                                                  std::shared_ptr<const Evaluator> evaluator,
+                                                                  QStringList inputFiles = {});
     /// Continues the run in `runDirectory` from its checkpoint.json. Refused (with the keys
     /// that differ) if the experiment changed in anything but GENERATIONS, TARGET_FITNESS and
     /// THREADS (see Checkpoint::fingerprint()), and for a folder written when generations were
     /// numbered from 0 (see Checkpoint::load()). results.csv is cut back to the checkpoint.
     [[nodiscard]] static std::expected<Evolution, QString> resume(const QString& runDirectory, ExperimentFile settings,
                                                                   VarFile vars,
-                                                                  std::shared_ptr<const Evaluator> evaluator);
+                                                                  std::shared_ptr<const Evaluator> evaluator,
+                                                                  QStringList inputFiles = {});
 
     Evolution(Evolution&& other) noexcept;
     Evolution& operator=(Evolution&& other) noexcept;
@@ -70,7 +76,9 @@ public:
 
     /// Runs generations until the run finishes, reaches the target or is stopped. May be called
     /// again after Stopped to go on (the abandoned generation is bred again identically).
-    /// An error is an I/O failure (disk full …); the last checkpoint is intact.
+    /// An error is an I/O failure (disk full …) or a trial that ran longer than TRIAL_WALL_LIMIT
+    /// of wall time (its thread is abandoned: it keeps the worker pool alive until it returns);
+    /// the message says which generation the files hold, every file whole, ready to resume.
     [[nodiscard]] std::expected<Outcome, QString> run();
     /// Asks run() to return Stopped: evaluations already running finish, the rest of the
     /// generation is abandoned; the checkpoint keeps the last completed generation.

@@ -9,6 +9,9 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <cerrno>
+#include <cstring>
+
 namespace bebal {
 
 namespace {
@@ -22,14 +25,27 @@ std::optional<QString> save(const QString& path, const QString& text)
     return std::nullopt;
 }
 
+/// Appends whole lines: if the disk fills (or a file size limit is hit) part-way, the file is
+/// cut back to where it was, so it never ends in half a line.
 std::optional<QString> appendText(const QString& path, const QString& text)
 {
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Append))
         return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    const qint64 before = f.size();
     const QByteArray bytes = text.toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.flush())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    errno = 0;
+    if (f.write(bytes) != bytes.size() || !f.flush()) {
+        // A write cut short (full disk, size limit) leaves Qt's message at "Unknown error".
+        const int error = errno;
+        QString reason = f.errorString();
+        if (error != 0 && (reason.isEmpty() || reason == u"Unknown error"))
+            reason = QString::fromLocal8Bit(std::strerror(error));
+        f.close();
+        // Shrinking needs no space; a failure here leaves a line the next reader skips.
+        QFile::resize(path, before);
+        return QStringLiteral("cannot write '%1': %2").arg(path, reason);
+    }
     return std::nullopt;
 }
 
@@ -112,16 +128,19 @@ QString RunLog::resultsRow(const GenerationStats& s)
            number(s.maxFitness) + u',' + QString::number(s.timeSeconds, 'f', 6);
 }
 
-std::optional<QString> RunLog::writeResults(std::span<const GenerationStats> history) const
+std::optional<QString> RunLog::writeResults(std::span<const GenerationStats> history)
 {
     QString text = resultsHeader() + u'\n';
     for (const GenerationStats& s : history)
         text += resultsRow(s) + u'\n';
-    return save(path(u"results.csv"_qs), text);
+    if (auto error = save(path(u"results.csv"_qs), text))
+        return error;
+    m_results = std::move(text);
+    return std::nullopt;
 }
 
 std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, const Population& population,
-                                               std::span<const Evaluation> evaluations) const
+                                               std::span<const Evaluation> evaluations)
 {
     Q_ASSERT(population.size() == evaluations.size());
     QString text = QStringLiteral("individual,time_ms,fitness");
@@ -129,15 +148,21 @@ std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, con
         text += u',' + gene;
     text += u'\n';
     for (std::size_t i = 0; i < population.size() && i < evaluations.size(); ++i) {
+        // A failed individual has no fitness: NaN, which CSV readers take for a missing number.
         text += QString::number(i) + u',' + QString::number(evaluations[i].wallMs, 'f', 3) + u',' +
-                number(evaluations[i].fitness);
+                (evaluations[i].failed ? QStringLiteral("NaN") : number(evaluations[i].fitness));
         for (double g : population[i])
             text += u',' + number(g);
         text += u'\n';
     }
     if (auto error = save(path(generationFileName(stats.generation)), text))
         return error;
-    return appendText(path(u"results.csv"_qs), resultsRow(stats) + u'\n');
+    // Rewritten whole (QSaveFile) rather than appended: a full disk leaves the old file, never half a row.
+    const QString results = m_results + resultsRow(stats) + u'\n';
+    if (auto error = save(path(u"results.csv"_qs), results))
+        return error;
+    m_results = results;
+    return std::nullopt;
 }
 
 QString RunLog::bestComment(const BestIndividual& best) const

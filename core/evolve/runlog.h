@@ -48,23 +48,27 @@ public:
     /// Writes `NNNN.gen` (atomically) and appends the generation's results.csv row.
     /// `population[i]` and `evaluations[i]` are individual i (combined over its trials).
     /// Returns an error message if a file cannot be written.
+    /// A failed individual's fitness is written as `NaN`. Both files are replaced whole
+    /// (QSaveFile): a full disk leaves the previous versions, never a half-written row.
     [[nodiscard]] std::optional<QString> writeGeneration(const GenerationStats& stats, const Population& population,
-                                                         std::span<const Evaluation> evaluations) const;
+                                                         std::span<const Evaluation> evaluations);
     /// Writes best.var: `vars` with the genes set to `best.genes` (comments and order kept),
     /// after a first line "# best individual of the run: generation G, individual I, fitness F"
     /// (the numbers `bebal replay` takes).
     [[nodiscard]] std::optional<QString> writeBest(const VarFile& vars, const BestIndividual& best) const;
     /// The first line of best.var (without newline).
     [[nodiscard]] QString bestComment(const BestIndividual& best) const;
-    /// Appends "<ISO local time with ms> <message>" to run.log.
+    /// Appends "<ISO local time with ms> <message>" to run.log; a failed append is cut back, so
+    /// the file holds whole lines only.
     [[nodiscard]] std::optional<QString> log(const QString& message) const;
 
 private:
     RunLog(QString directory, QStringList geneNames);
-    [[nodiscard]] std::optional<QString> writeResults(std::span<const GenerationStats> history) const;
+    [[nodiscard]] std::optional<QString> writeResults(std::span<const GenerationStats> history);
 
     QString m_directory;
     QStringList m_geneNames;
+    QString m_results; ///< results.csv as last written
 };
 
 } // namespace bebal

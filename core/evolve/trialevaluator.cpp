@@ -161,10 +161,76 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
     return evaluate(genes, seed, nullptr);
 }
 
+namespace {
+
+QString seconds(double s) { return QString::number(s, 'f', 1); }
+
+/// "robot 'r1' (behaviour 'hang')" for the controller in its cycle, or "" between cycles.
+QString robotInCycle(const Trial& trial)
+{
+    const int i = trial.controllerInCycle();
+    if (i < 0 || i >= trial.controllerCount())
+        return {};
+    return QStringLiteral("robot '%1'").arg(trial.controller(i).program().robots.value(i).name);
+}
+
+/// "NR_OF_BLOCKS_DROPPED = 0, DISTANCE_TRAVELLED = 3.2": the values an expression read.
+QString valuesRead(const FitnessExpression& f, std::span<const double> values)
+{
+    QStringList parts;
+    const QStringList used = f.usedVariables();
+    const QStringList& names = f.variableNames();
+    for (qsizetype i = 0; i < names.size() && static_cast<std::size_t>(i) < values.size(); ++i)
+        if (used.contains(names[i]))
+            parts << QStringLiteral("%1 = %2").arg(names[i], VarFile::formatNumber(values[static_cast<std::size_t>(i)]));
+    return parts.join(QStringLiteral(", "));
+}
+
+QString nonFinite(double v) { return std::isnan(v) ? QStringLiteral("nan") : v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf"); }
+
+} // namespace
+
+QString TrialEvaluator::activity(std::uint64_t seed) const
+{
+    const std::lock_guard lock(m_runningMutex);
+    const auto it = m_running.find(seed);
+    if (it == m_running.end())
+        return {};
+    const Trial& trial = *it->second;
+    const QString robot = robotInCycle(trial);
+    QStringList custom;
+    for (const CompiledBehaviour& b : m_setup->program->behaviours)
+        if (b.custom)
+            custom << QStringLiteral("'%1'").arg(b.name);
+    const QString at = QStringLiteral("at %1 s of simulated time").arg(seconds(trial.stepStartTime()));
+    if (robot.isEmpty())
+        return QStringLiteral("the trial is between control cycles %1 (in the physics step or the metrics)").arg(at);
+    if (custom.isEmpty())
+        return QStringLiteral("%1 is in its control cycle %2").arg(robot, at);
+    return QStringLiteral("%1 is in its control cycle %2: its custom behaviour %3 did not return").arg(robot, at, custom.join(QStringLiteral(" or ")));
+}
+
 Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metricsOut,
                                     const std::function<void(const Trial&)>& afterStep) const
 {
     Trial trial(m_setup, variablesFor(genes), seed);
+    // Registered so that activity() can say where a trial that does not return is stuck.
+    struct Registration {
+        const TrialEvaluator& e;
+        std::unordered_multimap<std::uint64_t, const Trial*>::iterator at;
+        Registration(const TrialEvaluator& evaluator, std::uint64_t seed, const Trial* trial) : e(evaluator)
+        {
+            const std::lock_guard lock(e.m_runningMutex);
+            at = e.m_running.emplace(seed, trial);
+        }
+        ~Registration()
+        {
+            const std::lock_guard lock(e.m_runningMutex);
+            e.m_running.erase(at);
+        }
+        Registration(const Registration&) = delete;
+        Registration& operator=(const Registration&) = delete;
+    } registration(*this, seed, &trial);
     constexpr size_t metricCount = TrialMetrics::kCount;
     // Each trial has its own expression instances: muparser binds values by pointer.
     std::optional<FitnessExpression> abortExpr;
@@ -183,22 +249,45 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
             fill(m);
             return abortExpr->holds(values);
         };
-    const TrialMetrics m = trial.run(stop, afterStep);
+    Evaluation e;
+    TrialMetrics m;
+    try {
+        m = trial.run(stop, afterStep);
+    } catch (const std::exception& ex) {
+        // A custom behaviour (or a sensor it reads) threw: say which robot and behaviour, and when.
+        const QString robot = robotInCycle(trial);
+        const int i = trial.controllerInCycle();
+        const QString behaviour = robot.isEmpty() ? QString() : trial.controller(i).activeBehaviourName();
+        e.failed = true;
+        e.failure = QStringLiteral("%1%2 at %3 s of simulated time threw: %4")
+                        .arg(robot.isEmpty() ? QStringLiteral("the trial") : robot,
+                             behaviour.isEmpty() ? QString() : QStringLiteral(", behaviour '%1',").arg(behaviour),
+                             seconds(trial.stepStartTime()), QString::fromLocal8Bit(ex.what()));
+        e.simTime = trial.stepStartTime();
+        return e;
+    }
     if (metricsOut)
         *metricsOut = m;
-    Evaluation e;
     e.simTime = m.actualRuntime;
     if (m_fitness) {
         e.fitness = m_fitness(m, trial.variables());
+        if (!std::isfinite(e.fitness)) {
+            e.failed = true;
+            e.failure = QStringLiteral("the fitness function returned %1").arg(nonFinite(e.fitness));
+        }
     } else {
         FitnessExpression f = m_fitnessExpression->clone();
         fill(m);
         e.fitness = f.evaluate(values);
+        if (!std::isfinite(e.fitness)) {
+            e.failed = true;
+            const QString read = valuesRead(f, values);
+            e.failure = QStringLiteral("FITNESS '%1' is %2%3")
+                            .arg(f.expression(), nonFinite(e.fitness), read.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(read));
+        }
     }
-    if (!std::isfinite(e.fitness) || e.fitness < 0) {
-        e.failed = true;
-        e.failure = QStringLiteral("fitness is %1").arg(e.fitness);
-    }
+    if (e.failed)
+        e.fitness = 0;
     return e;
 }
 

@@ -8,11 +8,14 @@
 #include <expected>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <unordered_map>
 
 namespace bebal {
 
 class FitnessExpression;
 class Registry;
+class Trial;
 
 /// C++ alternatives to the FITNESS / ABORT expressions (SPEC §7): both receive the trial's
 /// metrics and the live variable values (Program::variableNames order). Thread-safe required.
@@ -58,6 +61,9 @@ public:
     ~TrialEvaluator() override;
 
     [[nodiscard]] Evaluation evaluate(std::span<const double> genes, std::uint64_t seed) const override;
+    /// The robot whose control cycle the trial with `seed` is in, the simulated time, and the
+    /// custom behaviours its controller may be running (they are what can fail to return).
+    [[nodiscard]] QString activity(std::uint64_t seed) const override;
     /// Runs a trial and returns its metrics too (for `bebal replay`); `afterStep`, if given,
     /// sees the trial after every step (movement logs).
     [[nodiscard]] Evaluation evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metrics,
@@ -76,6 +82,8 @@ private:
     std::unique_ptr<FitnessExpression> m_abortExpression;
     FitnessFunction m_fitness;
     AbortFunction m_abort;
+    mutable std::mutex m_runningMutex;
+    mutable std::unordered_multimap<std::uint64_t, const Trial*> m_running; ///< guarded by m_runningMutex
 };
 
 } // namespace bebal

@@ -6,6 +6,7 @@ set(BEBAL_EXPERIMENT_SOURCES
   movementlog.h movementlog.cpp
   trialmovementlog.h trialmovementlog.cpp
   setup.h setup.cpp
+  startposes.h startposes.cpp
   devicecheck.h devicecheck.cpp
   livesession.h livesession.cpp
   controllertemplate.h controllertemplate.cpp

@@ -42,7 +42,13 @@ std::optional<QString> MovementLog::commit()
         return std::nullopt;
     m_committed = true;
     m_out->flush();
-    if (m_out->status() != QTextStream::Ok || !m_file->commit())
+    // QSaveFile::commit() ignores a failed flush (Qt 6.4): flush and check first.
+    if (m_out->status() != QTextStream::Ok || !m_file->flush()) {
+        const QString reason = m_file->errorString();
+        m_file->cancelWriting();
+        return QStringLiteral("cannot write '%1': %2").arg(m_path, reason);
+    }
+    if (!m_file->commit())
         return QStringLiteral("cannot write '%1': %2").arg(m_path, m_file->errorString());
     return std::nullopt;
 }

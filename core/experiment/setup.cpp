@@ -4,7 +4,9 @@
 #include "core/control/registry.h"
 #include "core/control/validator.h"
 #include "core/experiment/devicecheck.h"
+#include "core/experiment/startposes.h"
 #include "core/formats/nearestname.h"
+#include "core/formats/worldfile.h"
 #include "core/sim/scenebuilder.h"
 
 #include <algorithm>
@@ -27,11 +29,31 @@ std::expected<LoadedRun, Diagnostics> loadRun(const RunFiles& files, std::shared
     if (worldPath.isEmpty())
         return std::unexpected(Diagnostics{makeError(files.behaviours, 0, 0, QStringLiteral("no world: give a .world file or a Player .cfg"))});
 
-    auto scene = SceneBuilder::load(worldPath, &run.warnings);
-    if (!scene)
+    if (!files.playerConfig.isEmpty())
+        run.inputFiles << files.playerConfig;
+    run.inputFiles << worldPath;
+    // Parsed here rather than through SceneBuilder::load() to learn which files it includes.
+    std::expected<Scene, Diagnostics> scene = std::unexpected(Diagnostics{});
+    if (auto world = WorldFile::load(worldPath)) {
+        run.inputFiles << world->includedFiles();
+        scene = SceneBuilder::build(*world, &run.warnings);
+        if (scene)
+            run.warnings << checkStartPoses(*scene, &*world);
+    } else {
+        scene = std::unexpected(world.error());
+    }
+    if (!scene) {
         errors << scene.error();
-    else if (run.binding.playerConfig)
-        applyPlayerConfig(*scene, *run.binding.playerConfig, run.warnings);
+    } else {
+        for (const BitmapSpec& b : scene->bitmaps)
+            if (!run.inputFiles.contains(b.path))
+                run.inputFiles << b.path;
+        if (run.binding.playerConfig)
+            applyPlayerConfig(*scene, *run.binding.playerConfig, run.warnings);
+    }
+    run.inputFiles << files.behaviours;
+    if (!files.variables.isEmpty())
+        run.inputFiles << files.variables;
     if (!files.variables.isEmpty()) {
         auto vars = VarFile::load(files.variables);
         if (!vars)

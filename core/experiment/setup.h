@@ -37,6 +37,9 @@ struct LoadedRun {
     VarFile variables;
     Diagnostics warnings; ///< world, XML and mapping warnings
     RunBinding binding;   ///< the world the document was compiled against (for compileSetup)
+    /// Every file the load read, in this order: the Player .cfg, the world, the files it
+    /// includes, its bitmaps, the behaviours XML, the .var (paths as the loaders resolved them).
+    QStringList inputFiles;
 };
 
 /// Loads and cross-checks everything (SPEC §2, §5): the world, the controller compiled with the

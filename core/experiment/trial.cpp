@@ -80,11 +80,14 @@ bool Trial::step()
         return false;
     const double dt = m_world->interval();
     bool anyRunning = m_controllers.empty();
+    m_stepStart.store(m_world->time(), std::memory_order_relaxed);
     for (size_t i = 0; i < m_controllers.size(); ++i) {
         PriorityController& c = m_controllers[i];
+        m_inCycle.store(static_cast<int>(i), std::memory_order_relaxed);
         c.cycle(m_world->robot(m_setup->robotOfController[i]), m_variables.data(), dt);
         anyRunning = anyRunning || !c.finished();
     }
+    m_inCycle.store(-1, std::memory_order_relaxed);
     m_world->step();
     // Compare with half a step of slack: 900 s at 0.1 s is exactly 9000 steps.
     if (!anyRunning || (m_setup->maxSimTime > 0 && m_world->time() + 0.5 * dt >= m_setup->maxSimTime))

@@ -3,6 +3,7 @@
 #include "core/control/prioritycontroller.h"
 #include "core/sim/scene.h"
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -82,12 +83,21 @@ public:
     /// How many times setProgram() replaced the program.
     [[nodiscard]] int programChanges() const { return m_programChanges; }
 
+    /// The controller whose control cycle is running (0-based, Program robot order), or -1
+    /// between cycles (physics, metrics). Any thread may read it while the trial runs on its
+    /// own: a watchdog names the robot stuck in a custom behaviour that never returns.
+    [[nodiscard]] int controllerInCycle() const { return m_inCycle.load(std::memory_order_relaxed); }
+    /// Simulated time at the start of the current step, s; readable from any thread like controllerInCycle().
+    [[nodiscard]] double stepStartTime() const { return m_stepStart.load(std::memory_order_relaxed); }
+
 private:
     std::shared_ptr<const TrialSetup> m_setup;
     std::vector<double> m_variables;
     std::unique_ptr<World> m_world;
     std::vector<PriorityController> m_controllers;
     bool m_over = false;
+    std::atomic<int> m_inCycle{-1};
+    std::atomic<double> m_stepStart{0};
     std::uint64_t m_seed = 1;
     int m_programChanges = 0;
 };

@@ -707,7 +707,8 @@ std::optional<QString> BehaviourDocument::save(const QString& path) const
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return QStringLiteral("cannot save '%1': %2").arg(path, file.errorString());
-    if (file.write(bytes) != bytes.size()) {
+    // flush() before commit(): commit() ignores a failed flush (Qt 6.4) and keeps a cut-off file.
+    if (file.write(bytes) != bytes.size() || !file.flush()) {
         const QString reason = file.errorString();
         file.cancelWriting();
         return QStringLiteral("cannot save '%1': %2").arg(path, reason);

@@ -427,6 +427,9 @@ bool ExperimentFile::Parser::apply(const QString& key, const QString& value, con
                          [&](double v) { f.maxSimTime = v; });
     if (key == u"TARGET_FITNESS")
         return realField([](double) { return true; }, QString(), [&](double v) { f.targetFitness = v; });
+    if (key == u"TRIAL_WALL_LIMIT")
+        return realField([](double v) { return v >= 0; }, QStringLiteral("at least 0 (seconds of wall-clock time per trial; 0 = no limit)"),
+                         [&](double v) { f.trialWallLimit = v; });
     if (key == kNumElite)
         return count(f.numElite, 0, QStringLiteral("at least 0"));
     if (key == kPopulationSize)
@@ -774,6 +777,7 @@ QStringList ExperimentFile::knownKeys()
         QStringLiteral("WORLD"), QStringLiteral("TOURNAMENT_P"), QStringLiteral("CREEP"), QStringLiteral("TRIALS"),
         QStringLiteral("SEED"), QStringLiteral("THREADS"), QStringLiteral("MAX_SIM_TIME"), QStringLiteral("FITNESS"),
         QStringLiteral("ABORT"), QStringLiteral("LOG_MOVEMENT"), QStringLiteral("TARGET_FITNESS"),
+        QStringLiteral("TRIAL_WALL_LIMIT"),
     };
     return keys;
 }
@@ -805,6 +809,8 @@ QString ExperimentFile::valueText(const QString& key) const
         return maxSimTime ? number(*maxSimTime) : QString();
     if (key == u"TARGET_FITNESS")
         return targetFitness ? number(*targetFitness) : QString();
+    if (key == u"TRIAL_WALL_LIMIT")
+        return trialWallLimit ? number(*trialWallLimit) : QString();
     Q_ASSERT_X(false, "ExperimentFile::valueText", "unknown key");
     return {};
 }
@@ -819,7 +825,8 @@ bool operator==(const ExperimentFile& a, const ExperimentFile& b)
         && a.world == b.world && a.behavioursFile == b.behavioursFile && a.varFile == b.varFile
         && a.logFolder == b.logFolder && a.playerExecutable == b.playerExecutable
         && a.simIntervalReal == b.simIntervalReal && a.simIntervalSim == b.simIntervalSim
-        && a.maxSimTime == b.maxSimTime && a.logMovement == b.logMovement && a.fitness == b.fitness && a.abort == b.abort;
+        && a.maxSimTime == b.maxSimTime && a.logMovement == b.logMovement && a.fitness == b.fitness && a.abort == b.abort
+        && a.trialWallLimit == b.trialWallLimit;
 }
 
 } // namespace bebal

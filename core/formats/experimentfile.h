@@ -52,6 +52,13 @@ public:
     std::optional<int> simIntervalReal; ///< ms, GUI pacing only
     std::optional<int> simIntervalSim;  ///< ms of simulated time per step, overrides the world
     std::optional<double> maxSimTime;   ///< seconds of simulated time per trial
+    /// TRIAL_WALL_LIMIT: seconds of wall-clock time one trial may take before the run is stopped
+    /// (a custom behaviour that never returns); unset = kDefaultTrialWallLimit, 0 = no limit.
+    /// Not part of the experiment's identity: a run may be resumed with another value.
+    std::optional<double> trialWallLimit;
+    static constexpr double kDefaultTrialWallLimit = 600;
+    /// trialWallLimit, or kDefaultTrialWallLimit if unset (0 = no limit).
+    [[nodiscard]] double trialWallLimitSeconds() const { return trialWallLimit.value_or(kDefaultTrialWallLimit); }
     QString logMovement;                ///< LOG_MOVEMENT: "best", "all" or "none" (lower case); empty = best
 
     // expressions (muparser syntax), empty = not set

@@ -4,6 +4,7 @@
 
 #include <QList>
 #include <QString>
+#include <QStringList>
 #include <cstdint>
 #include <vector>
 
@@ -132,6 +133,7 @@ struct Scene {
     double quitTime = 0;        ///< seconds, 0 = none
     std::vector<Segment> walls; ///< every static edge (maps, static models), for ray casting
     std::vector<Polygon> wallPolygons; ///< the same as closed loops, for drawing and Box2D chains
+    QStringList wallOwners; ///< per wallPolygons entry: the name of the model (or map) it comes from
     QList<RobotSpecScene> robots;
     QList<ObjectSpec> objects;
     QList<ZoneSpec> zones;

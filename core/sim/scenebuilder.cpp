@@ -129,6 +129,26 @@ private:
                                            double(std::numeric_limits<int>::max())));
     }
 
+    /// whole() for a count (points, polygons, scount, samples, image): a negative value is an
+    /// error at the value, with what the count means, and reads as 0.
+    int count(const WorldEntity& e, const QString& name, int index, int fallback)
+    {
+        const int n = whole(e, name, index, fallback);
+        if (n >= 0)
+            return n;
+        const WorldProperty* p = e.property(name);
+        const WorldToken* v = p && index < p->values.size() ? &p->values[index] : nullptr;
+        const QString base = name.mid(name.lastIndexOf(u'.') + 1);
+        const QString meaning = base == u"points"   ? QStringLiteral("the number of point[i] entries that follow, e.g. 4")
+                              : base == u"polygons" ? QStringLiteral("the number of polygon[i] groups that follow, e.g. 1")
+                              : base == u"scount"   ? QStringLiteral("the number of spose[i] transducers, e.g. 16")
+                              : base == u"samples"  ? QStringLiteral("the number of beams, e.g. 181")
+                                                    : QStringLiteral("a size in pixels, e.g. [80 60]");
+        m_errors << makeError(v ? v->file : e.file, v ? v->line : e.line, v ? v->column : e.column,
+                              QStringLiteral("'%1' is %2: a count cannot be negative (write %3)").arg(name, v ? v->text : QString::number(n), meaning));
+        return 0;
+    }
+
     /// Records every property of `e` that nothing reads; reported once per property name, at its
     /// first position, by flushUnused().
     void warnUnused(const WorldEntity& e, const QSet<QString>& used)
@@ -242,15 +262,15 @@ private:
         for (const WorldEntity& child : e.children) {
             if (!isOutline(child))
                 continue;
-            Polygon poly = readPoints(child, QString(), whole(child, QStringLiteral("points"), 0, 0), QStringLiteral("block"));
+            Polygon poly = readPoints(child, QString(), count(child, QStringLiteral("points"), 0, 0), QStringLiteral("block"));
             if (poly.points.size() >= 3)
                 polygons.push_back(std::move(poly));
         }
         if (polygons.empty() && e.has(QStringLiteral("polygons"))) {
-            const int count = whole(e, QStringLiteral("polygons"), 0, 0);
-            for (int k = 0; k < count && k < 1000; ++k) {
+            const int polygonCount = count(e, QStringLiteral("polygons"), 0, 0);
+            for (int k = 0; k < polygonCount && k < 1000; ++k) {
                 const QString prefix = QStringLiteral("polygon[%1].").arg(k);
-                const int n = whole(e, prefix + QStringLiteral("points"), 0, 0);
+                const int n = count(e, prefix + QStringLiteral("points"), 0, 0);
                 Polygon poly = readPoints(e, prefix, n, QStringLiteral("polygon[%1]").arg(k));
                 if (poly.points.size() >= 3)
                     polygons.push_back(std::move(poly));
@@ -303,7 +323,7 @@ private:
         return Vec2{origin.x + c * p.x - s * p.y, origin.y + s * p.x + c * p.y};
     }
 
-    void addWalls(const std::vector<Polygon>& local, Vec2 origin, double heading)
+    void addWalls(const std::vector<Polygon>& local, Vec2 origin, double heading, const QString& owner)
     {
         for (const Polygon& poly : local) {
             Polygon world;
@@ -312,6 +332,7 @@ private:
             for (size_t i = 0; i < world.points.size(); ++i)
                 m_scene.walls.push_back(Segment{world.points[i], world.points[(i + 1) % world.points.size()]});
             m_scene.wallPolygons.push_back(std::move(world));
+            m_scene.wallOwners << owner;
         }
     }
 
@@ -433,6 +454,7 @@ private:
                 for (Vec2& v : poly.points)
                     v = turn(v);
                 m_scene.wallPolygons.push_back(std::move(poly));
+                m_scene.wallOwners << name;
             }
         }
         const bool movable = num(e, QStringLiteral("gripper_return"), 0, 0) != 0;
@@ -453,7 +475,7 @@ private:
             o.blob = num(e, QStringLiteral("blob_return"), 0, 1) != 0;
             m_scene.objects << o;
         } else if (!isMap && obstacle && (hasBlocks || e.has(QStringLiteral("size")))) {
-            addWalls(outline(e, sz), pos, heading);
+            addWalls(outline(e, sz), pos, heading, name);
         }
         warnUnused(e, {});
         for (const WorldEntity& child : e.children)
@@ -504,7 +526,7 @@ private:
         r.laser.minRange = std::max(0.0, mn);
         r.laser.maxRange = std::max(r.laser.minRange + 0.01, mx);
         r.laser.fov = std::clamp(num(s, QStringLiteral("fov"), 0, fov), 1.0, 360.0) * kDeg;
-        r.laser.samples = std::clamp(whole(s, QStringLiteral("samples"), 0, samples), 2, 4096);
+        r.laser.samples = std::clamp(count(s, QStringLiteral("samples"), 0, samples), 2, 4096);
         r.laser.noise = std::max(0.0, num(s, QStringLiteral("noise"), 0, 0));
     }
 
@@ -512,7 +534,7 @@ private:
     {
         // Stage 2 sonar array: scount, spose[i] [x y a], sview [min max fov].
         if (ranger.has(QStringLiteral("scount"))) {
-            const int n = whole(ranger, QStringLiteral("scount"), 0, 0);
+            const int n = count(ranger, QStringLiteral("scount"), 0, 0);
             r.sonar.present = true;
             r.sonar.minRange = num(ranger, QStringLiteral("sview"), 0, 0);
             r.sonar.maxRange = num(ranger, QStringLiteral("sview"), 1, 5);
@@ -535,7 +557,7 @@ private:
             auto [lp, lh] = pose(s);
             const Vec2 p = toWorld(lp, rangerPos, rangerHeading);
             const double h = rangerHeading + lh;
-            const int samples = whole(s, QStringLiteral("samples"), 0, 1);
+            const int samples = count(s, QStringLiteral("samples"), 0, 1);
             if (samples > 1) {
                 readLaser(s, p, h, r, 0, 8, 180, 181);
                 continue;
@@ -600,8 +622,8 @@ private:
                 r.camera.heading = h;
                 r.camera.range = std::max(0.01, num(d, QStringLiteral("range"), 0, num(d, QStringLiteral("range_max"), 0, 8)));
                 r.camera.fov = std::clamp(num(d, QStringLiteral("fov"), 0, 60), 1.0, 360.0) * kDeg;
-                r.camera.width = std::clamp(whole(d, QStringLiteral("image"), 0, 80), 2, 4096);
-                r.camera.height = std::clamp(whole(d, QStringLiteral("image"), 1, 60), 2, 4096);
+                r.camera.width = std::clamp(count(d, QStringLiteral("image"), 0, 80), 2, 4096);
+                r.camera.height = std::clamp(count(d, QStringLiteral("image"), 1, 60), 2, 4096);
                 r.camera.noise = std::max(0.0, num(d, QStringLiteral("noise"), 0, 0));
                 if (const WorldProperty* c = d.property(QStringLiteral("colors")))
                     for (const WorldToken& t : c->values) {

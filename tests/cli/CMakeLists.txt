@@ -5,3 +5,8 @@ add_dependencies(tst_cli bebal)
 bebal_add_test(tst_stagecompat SOURCES tst_stagecompat.cpp)
 target_compile_definitions(tst_stagecompat PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
 add_dependencies(tst_stagecompat bebal)
+# Faults through the real binary: a full disk (RLIMIT_FSIZE), robots starting inside obstacles,
+# negative counts, negative fitness and changed files in replay.
+bebal_add_test(tst_clifaults SOURCES tst_clifaults.cpp)
+target_compile_definitions(tst_clifaults PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
+add_dependencies(tst_clifaults bebal)

@@ -8,3 +8,6 @@ target_link_libraries(evolve_child PRIVATE bebal::evolve)
 bebal_add_test(tst_resume SOURCES tst_resume.cpp syntheticevaluator.h evolvetestutil.h)
 target_compile_definitions(tst_resume PRIVATE EVOLVE_CHILD="$<TARGET_FILE:evolve_child>")
 add_dependencies(tst_resume evolve_child)
+# Faults on the real trial path: throwing and hanging custom behaviours, NaN and negative
+# fitness, files changed during a run.
+bebal_add_test(tst_faults SOURCES tst_faults.cpp evolvetestutil.h)

@@ -67,7 +67,10 @@ private Q_SLOTS:
         const Evaluation b = combineTrials(bad);
         QVERIFY(b.failed);
         QCOMPARE(b.fitness, 0.0);
-        QCOMPARE(b.failure, u"trial 1: fitness -1 is negative"_qs);
+        QCOMPARE(b.failure, u"trial 2: fitness is inf"_qs); // a negative fitness is a fitness
+        const Evaluation negative[] = {{10, false, {}, 0, 1}, {-1, false, {}, 0, 1}};
+        QVERIFY(!combineTrials(negative).failed);
+        QCOMPARE(combineTrials(negative).fitness, 4.5);
         QCOMPARE(b.wallMs, 3.0);
         const Evaluation one[] = {{qQNaN(), false, {}, 0, 0}};
         QCOMPARE(combineTrials(one).failure, u"fitness is nan"_qs);
@@ -193,7 +196,7 @@ private Q_SLOTS:
         QCOMPARE(cp->history, evo->history());
         QCOMPARE(cp->best, evo->best());
         QCOMPARE(cp->geneNames, s.genes);
-        QCOMPARE(cp->settings, Checkpoint::fingerprint(s, quadraticVars()));
+        QCOMPARE(cp->settings, *Checkpoint::fingerprint(s, quadraticVars()));
 
         // The next run in the same folder gets the next number; numbering follows the highest.
         QVERIFY(QDir().mkpath(tmp.path() + u"/logs/quadratic/run_0007"_qs));
@@ -236,7 +239,6 @@ private Q_SLOTS:
         QTest::newRow("nan") << 6.0 << 1.0 << u"trial 0: fitness is nan"_qs;
         QTest::newRow("throws") << -6.0 << 1.0 << u"trial 0: evaluation threw: robot left the world"_qs;
         QTest::newRow("failure") << 0.0 << 7.0 << u"trial 0: world file missing"_qs;
-        QTest::newRow("negative") << 0.0 << -7.0 << u"trial 0: fitness -2.5 is negative"_qs;
     }
     void failingIndividualsGetZeroAndAReason()
     {
@@ -262,16 +264,33 @@ private Q_SLOTS:
         QCOMPARE(outcome(evo->run()), u"finished"_qs); // the run completes
         const QString dir = evo->runDirectory();
         // Individual 0 of generation 1 is the .var's values unchanged, so it fails.
-        QCOMPARE(readLines(dir + u"/0001.gen"_qs)[1].section(u',', 2, 2), u"0"_qs);
+        QCOMPARE(readLines(dir + u"/0001.gen"_qs)[1].section(u',', 2, 2), u"NaN"_qs);
         QCOMPARE(reported.size(), std::size_t{1});
         QVERIFY(reported[0].failed);
         QCOMPARE(reported[0].failure, reason);
         QVERIFY(evo->history()[0].failures >= 1);
-        const QString line = u"generation 1, individual 0 failed: %1; its fitness is 0"_qs.arg(reason);
+        const QString line = u"generation 1, individual 0 failed: %1; it ranks below every individual that did not fail"_qs.arg(reason);
         bool found = false;
         for (const QString& l : readLines(dir + u"/run.log"_qs))
             found = found || l.endsWith(line);
         QVERIFY2(found, qPrintable(line));
+    }
+    void negativeFitnessIsAFitness()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.generations = 1;
+        VarFile vars = quadraticVars();
+        vars.setValue(u"A"_qs, 0.0);
+        vars.setValue(u"B"_qs, -7.0);
+        auto evo = Evolution::create(s, vars, std::make_shared<FaultyEvaluator>());
+        QVERIFY(evo);
+        QCOMPARE(outcome(evo->run()), u"finished"_qs);
+        // Individual 0 (the .var's values) scores -2.5 in both trials: logged, not failed.
+        QCOMPARE(readLines(evo->runDirectory() + u"/0001.gen"_qs)[1].section(u',', 2, 2), u"-2.5"_qs);
+        for (const QString& l : readLines(evo->runDirectory() + u"/run.log"_qs))
+            QVERIFY2(!l.contains(u"individual 0 failed"_qs), qPrintable(l));
+        QVERIFY(evo->history()[0].minFitness <= -2.5);
     }
     void stopsAtTheTargetFitness()
     {

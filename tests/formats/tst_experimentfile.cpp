@@ -464,10 +464,11 @@ MUTATION_RATE   x y
     void knownKeys()
     {
         const QStringList keys = ExperimentFile::knownKeys();
-        QCOMPARE(keys.size(), 26);
+        QCOMPARE(keys.size(), 27);
         QCOMPARE(keys.first(), u"CROSSOVER_RATE"_qs);
         QCOMPARE(keys[14], u"PLAYER-EXECUTABLE"_qs);
-        QCOMPARE(keys.last(), u"TARGET_FITNESS"_qs);
+        QCOMPARE(keys[25], u"TARGET_FITNESS"_qs);
+        QCOMPARE(keys.last(), u"TRIAL_WALL_LIMIT"_qs);
         QVERIFY(!keys.contains(u"RULES-FILE"_qs));
     }
 
