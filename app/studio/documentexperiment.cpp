@@ -50,6 +50,9 @@ std::expected<LoadedExperiment, Diagnostics> experimentFromDocuments(const Proje
     e.notices = experiment.notices();
     e.run.document = behaviours;
     e.run.variables = variables;
+    // The files the project's load read (world, includes, bitmaps …): the run's fingerprint
+    // covers them as it does for `bebal evolve`, so either can resume the other's runs.
+    e.run.inputFiles = project.run.inputFiles;
     Validator::Options options;
     options.zonesKnown = true;
     for (const ZoneSpec& z : scene->zones)
