@@ -4,7 +4,9 @@
 #include "core/control/registry.h"
 #include "core/control/validator.h"
 #include "core/experiment/devicecheck.h"
+#include "core/experiment/startposes.h"
 #include "core/formats/nearestname.h"
+#include "core/formats/worldfile.h"
 #include "core/sim/scenebuilder.h"
 
 #include <algorithm>
@@ -27,11 +29,31 @@ std::expected<LoadedRun, Diagnostics> loadRun(const RunFiles& files, std::shared
     if (worldPath.isEmpty())
         return std::unexpected(Diagnostics{makeError(files.behaviours, 0, 0, QStringLiteral("no world: give a .world file or a Player .cfg"))});
 
-    auto scene = SceneBuilder::load(worldPath, &run.warnings);
-    if (!scene)
+    if (!files.playerConfig.isEmpty())
+        run.inputFiles << files.playerConfig;
+    run.inputFiles << worldPath;
+    // Parsed here rather than through SceneBuilder::load() to learn which files it includes.
+    std::expected<Scene, Diagnostics> scene = std::unexpected(Diagnostics{});
+    if (auto world = WorldFile::load(worldPath)) {
+        run.inputFiles << world->includedFiles();
+        scene = SceneBuilder::build(*world, &run.warnings);
+        if (scene)
+            run.warnings << checkStartPoses(*scene, &*world);
+    } else {
+        scene = std::unexpected(world.error());
+    }
+    if (!scene) {
         errors << scene.error();
-    else if (run.binding.playerConfig)
-        applyPlayerConfig(*scene, *run.binding.playerConfig, run.warnings);
+    } else {
+        for (const BitmapSpec& b : scene->bitmaps)
+            if (!run.inputFiles.contains(b.path))
+                run.inputFiles << b.path;
+        if (run.binding.playerConfig)
+            applyPlayerConfig(*scene, *run.binding.playerConfig, run.warnings);
+    }
+    run.inputFiles << files.behaviours;
+    if (!files.variables.isEmpty())
+        run.inputFiles << files.variables;
     if (!files.variables.isEmpty()) {
         auto vars = VarFile::load(files.variables);
         if (!vars)
@@ -125,28 +147,33 @@ void bindRobots(const BehaviourDocument& document, const RunBinding& binding, Tr
                                     QStringLiteral("robot '%1' is not listed in '%2': it stays uncontrolled").arg(scene.robots[i].name, document.fileName()));
 }
 
+void limitToProvided(RobotSpecScene& r, const PlayerConfig& config, Diagnostics* warnings)
+{
+    // A driver may name the robot by its name or by the name Stage gives it.
+    QStringList provided = config.interfacesOf(r.name);
+    if (r.stageName != r.name)
+        provided << config.interfacesOf(r.stageName);
+    if (provided.isEmpty())
+        return;
+    auto limit = [&](bool& present, const QString& device, const QStringList& interfaces) {
+        if (!present || std::any_of(interfaces.begin(), interfaces.end(), [&](const QString& i) { return provided.contains(i); }))
+            return;
+        present = false;
+        if (warnings)
+            *warnings << makeWarning(r.file, r.line, 0,
+                                     QStringLiteral("robot '%1' has a %2 in the world, but '%3' provides no %4 for it: the %2 is off, as under Player")
+                                         .arg(r.name, device, config.fileName(), interfaces.join(QStringLiteral(" or "))));
+    };
+    limit(r.sonar.present, QStringLiteral("sonar"), {QStringLiteral("sonar"), QStringLiteral("ranger")});
+    limit(r.laser.present, QStringLiteral("laser"), {QStringLiteral("laser"), QStringLiteral("ranger")});
+    limit(r.camera.present, QStringLiteral("camera"), {QStringLiteral("blobfinder")});
+    limit(r.gripper.present, QStringLiteral("gripper"), {QStringLiteral("gripper")});
+}
+
 void applyPlayerConfig(Scene& scene, const PlayerConfig& config, Diagnostics& warnings)
 {
-    for (RobotSpecScene& r : scene.robots) {
-        // A driver may name the robot by its name or by the name Stage gives it.
-        QStringList provided = config.interfacesOf(r.name);
-        if (r.stageName != r.name)
-            provided << config.interfacesOf(r.stageName);
-        if (provided.isEmpty())
-            continue;
-        auto limit = [&](bool& present, const QString& device, const QStringList& interfaces) {
-            if (!present || std::any_of(interfaces.begin(), interfaces.end(), [&](const QString& i) { return provided.contains(i); }))
-                return;
-            present = false;
-            warnings << makeWarning(r.file, r.line, 0,
-                                    QStringLiteral("robot '%1' has a %2 in the world, but '%3' provides no %4 for it: the %2 is off, as under Player")
-                                        .arg(r.name, device, config.fileName(), interfaces.join(QStringLiteral(" or "))));
-        };
-        limit(r.sonar.present, QStringLiteral("sonar"), {QStringLiteral("sonar"), QStringLiteral("ranger")});
-        limit(r.laser.present, QStringLiteral("laser"), {QStringLiteral("laser"), QStringLiteral("ranger")});
-        limit(r.camera.present, QStringLiteral("camera"), {QStringLiteral("blobfinder")});
-        limit(r.gripper.present, QStringLiteral("gripper"), {QStringLiteral("gripper")});
-    }
+    for (RobotSpecScene& r : scene.robots)
+        limitToProvided(r, config, &warnings);
 }
 
 std::expected<std::shared_ptr<TrialSetup>, Diagnostics>
