@@ -6,6 +6,8 @@ add_executable(bebal
   runcommand.cpp
   evolvecommand.cpp
   replaycommand.cpp
+  sweepcommand.cpp
+  summarizecommand.cpp
 )
 target_link_libraries(bebal PRIVATE bebal::core)
 set_target_properties(bebal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

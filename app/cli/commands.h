@@ -17,5 +17,9 @@ int runCommand(const QStringList& args);
 int evolveCommand(const QStringList& args);
 /// `bebal replay RUN_DIR --generation G --individual I`.
 int replayCommand(const QStringList& args);
+/// `bebal sweep …`: many runs over seeds and settings (docs/experiments.md, "Sweeps").
+int sweepCommand(const QStringList& args);
+/// `bebal summarize RUN_DIR…|SWEEP_DIR`: mean ± sd across runs, the band chart.
+int summarizeCommand(const QStringList& args);
 
 } // namespace bebal::cli

@@ -17,6 +17,8 @@ commands:
   run              run a controller in the embedded simulator (headless, as fast as possible)
   evolve           evolve an experiment's genes with the genetic algorithm
   replay           re-run one logged individual of an evolution run
+  sweep            run experiments over many seeds and settings, on every core
+  summarize        mean ± sd across runs per setting (thesis Table 6.1), band chart
 
 Run 'bebal <command> --help' for the options of a command.
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
@@ -50,6 +52,10 @@ int main(int argc, char** argv)
         return evolveCommand(args);
     if (command == QStringLiteral("replay"))
         return replayCommand(args);
+    if (command == QStringLiteral("sweep"))
+        return sweepCommand(args);
+    if (command == QStringLiteral("summarize"))
+        return summarizeCommand(args);
     err(QStringLiteral("bebal: unknown command '%1'").arg(command));
     err(QString::fromUtf8(kUsage));
     return kExitBadInput;

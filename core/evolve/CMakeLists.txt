@@ -10,7 +10,12 @@ add_library(bebal_evolve STATIC
   evolution.h evolution.cpp
   trialevaluator.h trialevaluator.cpp
   movementrecorder.h movementrecorder.cpp
+  summary.h summary.cpp
+  summarychart.h summarychart.cpp
+  sweeprunner.h sweeprunner.cpp
 )
 add_library(bebal::evolve ALIAS bebal_evolve)
 find_package(Threads REQUIRED)
 target_link_libraries(bebal_evolve PUBLIC bebal::formats bebal::control bebal::experiment Qt6::Core Threads::Threads)
+# The summary's PNG chart is drawn with OpenCV, so the headless build needs no Qt Gui.
+target_link_libraries(bebal_evolve PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)

@@ -35,6 +35,14 @@ std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPa
     auto exp = ExperimentFile::load(expPath);
     if (!exp)
         return std::unexpected(exp.error());
+    return loadExperiment(std::move(*exp), std::move(registry), options);
+}
+
+std::expected<LoadedExperiment, Diagnostics> loadExperiment(ExperimentFile experiment, std::shared_ptr<const Registry> registry,
+                                                            ExperimentLoadOptions options)
+{
+    const QString expPath = experiment.fileName();
+    const ExperimentFile* exp = &experiment;
     LoadedExperiment e;
     e.settings = *exp;
     e.notices = exp->notices();

@@ -44,6 +44,10 @@ struct ExperimentLoadOptions {
 /// quit_time), else the world's quit_time (applyExperimentTiming()).
 [[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry,
                                                                         ExperimentLoadOptions options = {});
+/// The same for an experiment already parsed (fileName() names it and anchors its paths), e.g.
+/// a sweep's `.exp` with some keys set to other values (settingExperiment()).
+[[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(ExperimentFile experiment, std::shared_ptr<const Registry> registry,
+                                                                        ExperimentLoadOptions options = {});
 
 /// Applies the `.exp`'s SIM_INTERVAL_SIM and the trials' length to `setup` (shared by
 /// loadExperiment() and the studio's experiment built from its open documents): the length is

@@ -10,6 +10,7 @@ set(BEBAL_EXPERIMENT_SOURCES
   devicecheck.h devicecheck.cpp
   livesession.h livesession.cpp
   controllertemplate.h controllertemplate.cpp
+  sweep.h sweep.cpp
   starterexperiment.h starterexperiment.cpp
 )
 add_library(bebal_experiment STATIC ${BEBAL_EXPERIMENT_SOURCES})

@@ -10,3 +10,8 @@ add_dependencies(tst_stagecompat bebal)
 bebal_add_test(tst_clifaults SOURCES tst_clifaults.cpp)
 target_compile_definitions(tst_clifaults PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
 add_dependencies(tst_clifaults bebal)
+# bebal sweep and bebal summarize through the real binary: a sweep equals its runs alone, a
+# killed sweep continues, the summary matches the runs' files, and every bad input's message.
+bebal_add_test(tst_sweep SOURCES tst_sweep.cpp)
+target_compile_definitions(tst_sweep PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
+add_dependencies(tst_sweep bebal)

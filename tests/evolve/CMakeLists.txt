@@ -11,3 +11,5 @@ add_dependencies(tst_resume evolve_child)
 # Faults on the real trial path: throwing and hanging custom behaviours, NaN and negative
 # fitness, files changed during a run.
 bebal_add_test(tst_faults SOURCES tst_faults.cpp evolvetestutil.h)
+# bebal summarize's statistics against a hand computation; sweep specs, seeds and --set.
+bebal_add_test(tst_summary SOURCES tst_summary.cpp)

@@ -1,0 +1,253 @@
+#include "app/cli/commands.h"
+#include "app/cli/console.h"
+#include "core/control/registry.h"
+#include "core/evolve/checkpoint.h"
+#include "core/evolve/sweeprunner.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <mutex>
+#include <thread>
+
+namespace bebal::cli {
+
+namespace {
+
+const char* kHelp = R"(usage: bebal sweep SPEC_FILE [--out DIR] [--jobs N] [--threads N] [--quiet]
+       bebal sweep -e x.exp [-e y.exp …] --seeds 1-30 [--set KEY=V1,V2 …] [--out DIR] [--jobs N] [--threads N]
+       bebal sweep --resume DIR [--jobs N] [--threads N]
+
+Runs an experiment for many seeds and settings: every experiment × every combination of the
+--set values (the first --set varies slowest) × every seed. Each run is a normal run folder,
+DIR/NNNN/run_0001 (NNNN = the run's number), as bebal evolve writes it: the same results as
+bebal evolve -e x.exp --seed S with the values written into the .exp. DIR/sweep.csv has one row
+per run (settings, seed, status, best fitness, first-10/last-10 generation means of min/avg/max);
+DIR/sweep.json the plan. A stopped or killed sweep continues where it stopped (finished runs are
+kept, a run in flight resumes from its checkpoint): run the same command again, or --resume DIR.
+Summarise with bebal summarize DIR. The spec file format: docs/experiments.md, "Sweeps".
+  SPEC_FILE        a sweep file: EXPERIMENT, SEEDS, SET, OUT, JOBS, THREADS lines
+  -e FILE          an experiment (.exp); several allowed
+  --seeds LIST     seeds: 1-30, 1,2,7 or 1-3,10
+  --set KEY=V,…    an .exp key and its values (a comma inside a value: \,); several allowed
+  --out DIR        the sweep folder (default: next to SPEC_FILE, named after it; else ./sweep)
+  --jobs N         runs at once (default: all cores / --threads)
+  --threads N      evaluation threads per run (default 1: one run per core, the faster way)
+  --resume DIR     continue the sweep in DIR
+  --quiet          only the final summary
+exit codes: 0 every run finished, 1 a run failed or the sweep was stopped, 2 bad input or usage)";
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void onSweepInterrupt(int)
+{
+    g_interrupted.store(true);
+}
+
+} // namespace
+
+int sweepCommand(const QStringList& args)
+{
+    QString specPath, resumeDir, outDir;
+    QStringList experiments;
+    std::optional<QList<quint64>> seeds;
+    QList<SweepAxis> axes;
+    std::optional<int> jobs, threads;
+    bool quiet = false;
+    auto usage = [](const QString& message) {
+        err(QStringLiteral("bebal sweep: %1").arg(message));
+        return kExitBadInput;
+    };
+    for (qsizetype i = 0; i < args.size(); ++i) {
+        const QString& a = args[i];
+        auto value = [&]() -> std::optional<QString> {
+            if (i + 1 >= args.size())
+                return std::nullopt;
+            return args[++i];
+        };
+        auto count = [&](int min, std::optional<int>& into) -> bool {
+            auto v = value();
+            bool ok = false;
+            const int n = v ? v->toInt(&ok) : 0;
+            if (!ok || n < min || n > 1024) {
+                err(QStringLiteral("bebal sweep: %1 must be a whole number from %2 to 1024, not '%3'").arg(a).arg(min).arg(v ? shownText(*v) : QString()));
+                return false;
+            }
+            into = n;
+            return true;
+        };
+        if (a == u"--help"_qs || a == u"-h"_qs) {
+            out(QString::fromUtf8(kHelp));
+            return kExitOk;
+        } else if (a == u"-e"_qs || a == u"--seeds"_qs || a == u"--set"_qs || a == u"--out"_qs || a == u"--resume"_qs) {
+            auto v = value();
+            if (!v)
+                return usage(QStringLiteral("option '%1' needs a value (see bebal sweep --help)").arg(a));
+            if (a == u"-e"_qs) {
+                experiments << QDir::cleanPath(QDir::current().absoluteFilePath(*v));
+            } else if (a == u"--seeds"_qs) {
+                if (seeds)
+                    return usage(u"--seeds is given twice: give all seeds in one list, e.g. --seeds 1-10,20"_qs);
+                auto s = parseSeedList(*v);
+                if (!s)
+                    return usage(QStringLiteral("--seeds %1: %2").arg(shownText(*v), s.error()));
+                seeds = *s;
+            } else if (a == u"--set"_qs) {
+                auto axis = parseSetOption(*v);
+                if (!axis)
+                    return usage(QStringLiteral("--set %1: %2").arg(shownText(*v), axis.error()));
+                for (const SweepAxis& other : std::as_const(axes))
+                    if (other.key == axis->key)
+                        return usage(QStringLiteral("--set %1 is given twice: give all its values in one --set %1=V1,V2").arg(axis->key));
+                axes << *axis;
+            } else if (a == u"--out"_qs) {
+                outDir = QDir::cleanPath(QDir::current().absoluteFilePath(*v));
+            } else {
+                resumeDir = QDir::cleanPath(QDir::current().absoluteFilePath(*v));
+            }
+        } else if (a == u"--jobs"_qs) {
+            if (!count(1, jobs))
+                return kExitBadInput;
+        } else if (a == u"--threads"_qs) {
+            if (!count(0, threads))
+                return kExitBadInput;
+        } else if (a == u"--quiet"_qs) {
+            quiet = true;
+        } else if (a.startsWith(u'-')) {
+            return usage(QStringLiteral("unknown option '%1' (see bebal sweep --help)").arg(a));
+        } else if (specPath.isEmpty()) {
+            specPath = a;
+        } else {
+            return usage(QStringLiteral("one spec file only ('%1' and '%2'); several experiments go into it as EXPERIMENT lines, or use -e")
+                             .arg(specPath, a));
+        }
+    }
+
+    // The plan: from sweep.json (--resume), a spec file, or the command line.
+    SweepPlan plan;
+    QString folder;
+    if (!resumeDir.isEmpty()) {
+        if (!specPath.isEmpty() || !experiments.isEmpty() || seeds || !axes.isEmpty() || !outDir.isEmpty())
+            return usage(u"--resume DIR takes the sweep from DIR/sweep.json: give no spec file, -e, --seeds, --set or --out with it"_qs);
+        auto read = SweepRunner::readPlan(resumeDir);
+        if (!read)
+            return usage(QStringLiteral("cannot resume: %1").arg(read.error()));
+        plan = *read;
+        folder = resumeDir;
+    } else {
+        SweepSpec spec;
+        if (!specPath.isEmpty()) {
+            if (!experiments.isEmpty() || seeds || !axes.isEmpty())
+                return usage(u"give the sweep either as a spec file or as -e/--seeds/--set, not both"_qs);
+            auto loaded = SweepSpec::load(specPath);
+            if (!loaded) {
+                printDiagnostics(loaded.error());
+                return kExitBadInput;
+            }
+            spec = *loaded;
+            if (spec.output.isEmpty()) {
+                const QFileInfo info(specPath);
+                spec.output = QDir::cleanPath(info.absoluteDir().filePath(info.completeBaseName()));
+            }
+        } else {
+            if (experiments.isEmpty())
+                return usage(u"need a spec file, or -e experiment.exp and --seeds (see bebal sweep --help)"_qs);
+            if (!seeds)
+                return usage(u"need --seeds, e.g. --seeds 1-30"_qs);
+            spec.experiments = experiments;
+            spec.seeds = *seeds;
+            spec.axes = axes;
+            spec.output = QDir::current().absoluteFilePath(u"sweep"_qs);
+        }
+        if (!outDir.isEmpty())
+            spec.output = outDir;
+        if (!jobs)
+            jobs = spec.jobs;
+        if (!threads)
+            threads = spec.threads;
+        for (const QString& e : std::as_const(spec.experiments))
+            if (spec.experiments.count(e) > 1)
+                return usage(QStringLiteral("'%1' is given twice: each experiment once").arg(QDir::current().relativeFilePath(e)));
+        plan = SweepPlan::expand(spec);
+        folder = spec.output;
+    }
+
+    auto runner = SweepRunner::open(plan, folder, Registry::createDefault());
+    if (!runner) {
+        printDiagnostics(runner.error());
+        return kExitBadInput;
+    }
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // One run per core is faster than threads inside a run (measured: docs/experiments.md).
+    const int perRun = threads.value_or(jobs ? std::max(1, cores / *jobs) : 1);
+    const int atOnce = jobs.value_or(std::max(1, cores / std::max(1, perRun == 0 ? cores : perRun)));
+    const QString where = QDir::current().relativeFilePath(runner->folder());
+    int done = 0;
+    for (const SweepRun& r : plan.runs)
+        done += runner->status(r.index).state == SweepRunStatus::State::Done;
+    const int total = static_cast<int>(plan.runs.size());
+    if (!quiet)
+        out(QStringLiteral("sweep: %1 run(s) (%2 setting(s) × %3 seed(s))%4, %5 at a time × %6 thread(s) each, in %7")
+                .arg(total).arg(plan.settings.size()).arg(total / std::max<qsizetype>(1, plan.settings.size()))
+                .arg(done ? QStringLiteral(", %1 done already").arg(done) : QString())
+                .arg(atOnce).arg(perRun == 0 ? cores : perRun).arg(where));
+
+    std::mutex printing;
+    std::atomic<int> finished{done};
+    QElapsedTimer clock;
+    clock.start();
+    auto onEvent = [&](const SweepRunEvent& e) {
+        std::lock_guard lock(printing);
+        if (e.kind == SweepRunEvent::Kind::Failed) {
+            err(QStringLiteral("bebal sweep: %1").arg(e.message));
+            return;
+        }
+        if (e.kind != SweepRunEvent::Kind::Finished)
+            return;
+        ++finished;
+        if (quiet)
+            return;
+        const SweepRun& r = plan.runs[e.run - 1];
+        auto checkpoint = Checkpoint::load(runner->runFolder(e.run));
+        const QString best = checkpoint && checkpoint->best.generation > 0 ? QString::number(checkpoint->best.fitness, 'f', 2) : u"-"_qs;
+        out(QStringLiteral("[%1/%2] run %3 (%4, seed %5): best fitness %6%7")
+                .arg(finished.load()).arg(total).arg(e.run).arg(plan.settings[r.setting].label()).arg(r.seed).arg(best)
+                .arg(e.message.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(e.message)));
+    };
+    g_interrupted.store(false);
+    std::signal(SIGINT, onSweepInterrupt);
+    std::signal(SIGTERM, onSweepInterrupt);
+    std::atomic<bool> over{false};
+    int failures = 0;
+    std::thread work([&]() {
+        failures = runLocally(*runner, atOnce, perRun, onEvent);
+        over.store(true);
+    });
+    while (!over.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (g_interrupted.load() && !runner->stopRequested())
+            runner->requestStop();
+    }
+    work.join();
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    const double wall = clock.nsecsElapsed() / 1e9;
+    if (failures > 0) {
+        err(QStringLiteral("bebal sweep: %1 of %2 run(s) finished; once that is dealt with, continue with: bebal sweep --resume %3")
+                .arg(finished.load()).arg(total).arg(where));
+        return kExitRuntime;
+    }
+    if (finished.load() < total) {
+        out(QStringLiteral("stopped: %1 of %2 run(s) finished (runs in flight keep their checkpoints); continue with: bebal sweep --resume %3")
+                .arg(finished.load()).arg(total).arg(where));
+        return kExitRuntime;
+    }
+    out(QStringLiteral("sweep done: %1 run(s) in %2 s wall; %3/%4 has one row per run; summarise with: bebal summarize %3")
+            .arg(total).arg(wall, 0, 'f', 1).arg(where, SweepRunner::csvFileName()));
+    return kExitOk;
+}
+
+} // namespace bebal::cli
