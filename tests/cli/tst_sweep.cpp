@@ -119,7 +119,7 @@ class TestSweep : public QObject {
     QTemporaryDir m_dir;
     QString m_gripper;
 
-private slots:
+private Q_SLOTS:
     void initTestCase()
     {
         QVERIFY(m_dir.isValid());

@@ -37,7 +37,7 @@ QString makeRun(const QTemporaryDir& dir, const QString& name, int o)
 
 class TestSummary : public QObject {
     Q_OBJECT
-private slots:
+private Q_SLOTS:
     void tableNumbersAreTheHandComputation()
     {
         QTemporaryDir dir;
