@@ -35,7 +35,7 @@ Summarise with bebal summarize DIR. The spec file format: docs/experiments.md, "
   --set KEY=V,…    an .exp key and its values (a comma inside a value: \,); several allowed
   --out DIR        the sweep folder (default: next to SPEC_FILE, named after it; else ./sweep)
   --jobs N         runs at once (default: all cores / --threads)
-  --threads N      evaluation threads per run (default 1: one run per core, the faster way)
+  --threads N      evaluation threads per run (default 1: one run per core)
   --resume DIR     continue the sweep in DIR
   --quiet          only the final summary
 exit codes: 0 every run finished, 1 a run failed or the sweep was stopped, 2 bad input or usage)";
@@ -181,7 +181,7 @@ int sweepCommand(const QStringList& args)
         return kExitBadInput;
     }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    // One run per core is faster than threads inside a run (measured: docs/experiments.md).
+    // One run per core by default: independent runs never wait for a generation's slowest individual.
     const int perRun = threads.value_or(jobs ? std::max(1, cores / *jobs) : 1);
     const int atOnce = jobs.value_or(std::max(1, cores / std::max(1, perRun == 0 ? cores : perRun)));
     const QString where = QDir::current().relativeFilePath(runner->folder());
