@@ -20,6 +20,7 @@ namespace {
 
 const char* kHelp = R"(usage: bebal run [-c player.cfg | -w file.world] -b behaviours.xml [-v vars.var]
                  [-d [LEVEL]] [--time S] [--seed N] [--trail out.csv] [--log-dir DIR]
+                 [--all-sensors]
 
 Runs the controller in the embedded simulator, headless and as fast as possible.
   -c FILE        Player config: its worldfile is simulated, Robot@port maps to its models
@@ -33,6 +34,9 @@ Runs the controller in the embedded simulator, headless and as fast as possible.
   --trail FILE   write every robot's pose each step: time,robot,x,y,heading,behaviour
   --log-dir DIR  where log_movement="true" robots write <robot>_movement.csv (default .;
                  made if missing)
+  --all-sensors  compute every sensor of every robot every step to its full range, noise
+                 as configured (as Stage and Enki do), not only what the controller reads;
+                 slower; the world key bebal_all_sensors 1 does the same
   -h HOST, -p PORT  accepted for compatibility with the thesis's programs, ignored
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
 
@@ -48,6 +52,7 @@ int runCommand(const QStringList& args)
     std::optional<double> time;
     quint64 seed = 1;
     bool debug = false;
+    bool allSensors = false;
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
         auto value = [&](QString* out) {
@@ -76,6 +81,8 @@ int runCommand(const QStringList& args)
             if (!value(&logDir)) return kExitBadInput;
         } else if (a == QStringLiteral("-h") || a == QStringLiteral("-p")) {
             if (!value(&v)) return kExitBadInput; // Player host/port: nothing to connect to
+        } else if (a == QStringLiteral("--all-sensors")) {
+            allSensors = true;
         } else if (a == QStringLiteral("-d")) {
             debug = true;
             if (i + 1 < args.size() && !args[i + 1].startsWith(u'-'))
@@ -115,6 +122,11 @@ int runCommand(const QStringList& args)
     }
     printDiagnostics(loaded->warnings, true);
     TrialSetup& setup = *loaded->setup;
+    if (allSensors && !setup.scene->allSensors) {
+        auto scene = std::make_shared<Scene>(*setup.scene);
+        scene->allSensors = true;
+        setup.scene = std::move(scene);
+    }
     // The thesis's <Robot timeout> is how long the robot acts: the run lasts that long unless told otherwise.
     const RunLength length = runLength(setup, time, QStringLiteral("--time"), kDefaultRunSeconds);
     setup.maxSimTime = length.seconds;

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
+#include <limits>
 
 namespace bebal {
 
@@ -40,6 +42,7 @@ bool EvaluatorPool::run(std::span<const Job> jobs, std::span<Evaluation> results
         return false;
     if (jobs.empty())
         return true;
+    planOrder(jobs);
     m_jobs = jobs;
     m_results = results;
     m_onDone = onDone ? &onDone : nullptr;
@@ -97,7 +100,7 @@ void EvaluatorPool::work()
         });
         if (m_quit)
             return;
-        const std::size_t index = m_next++;
+        const std::size_t index = m_order[m_next++];
         ++m_running;
         const Job job = m_jobs[index];
         Evaluation* slot = &m_results[index];
@@ -122,6 +125,7 @@ void EvaluatorPool::work()
         }
 
         lock.lock();
+        recordCost(job, slot->wallMs);
         --m_running;
         ++m_done;
         if (m_done == m_jobs.size() || (m_cancelled && m_running == 0))
@@ -146,6 +150,53 @@ Evaluation EvaluatorPool::evaluateSafely(const Job& job) const
     }
     e.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return e;
+}
+
+void EvaluatorPool::planOrder(std::span<const Job> jobs)
+{
+    m_order.resize(jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+        m_order[i] = i;
+    if (m_costs.empty() || m_workers.size() < 2)
+        return;
+    // Per-gene spans of the remembered genomes, so that no gene's units dominate the distance.
+    const std::size_t genes = m_costs.front().genes.size();
+    std::vector<double> lo(genes, std::numeric_limits<double>::infinity()), hi(genes, -std::numeric_limits<double>::infinity());
+    for (const Cost& c : m_costs)
+        for (std::size_t g = 0; g < genes && g < c.genes.size(); ++g) {
+            lo[g] = std::min(lo[g], c.genes[g]);
+            hi[g] = std::max(hi[g], c.genes[g]);
+        }
+    std::vector<double> predicted(jobs.size(), 0.0);
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const Cost& c : m_costs) {
+            if (c.genes.size() != jobs[j].genes.size())
+                continue;
+            double d = 0;
+            for (std::size_t g = 0; g < genes && g < c.genes.size(); ++g) {
+                const double span = hi[g] - lo[g];
+                const double x = span > 0 ? (jobs[j].genes[g] - c.genes[g]) / span : 0.0;
+                d += std::isfinite(x) ? x * x : 1.0;
+            }
+            if (d < best) {
+                best = d;
+                predicted[j] = c.wallMs;
+            }
+        }
+    }
+    std::stable_sort(m_order.begin(), m_order.end(), [&](std::size_t a, std::size_t b) { return predicted[a] > predicted[b]; });
+}
+
+void EvaluatorPool::recordCost(const Job& job, double wallMs)
+{
+    Cost c{std::vector<double>(job.genes.begin(), job.genes.end()), wallMs};
+    if (m_costs.size() < kCostHistory) {
+        m_costs.push_back(std::move(c));
+    } else {
+        m_costs[m_costNext] = std::move(c);
+        m_costNext = (m_costNext + 1) % kCostHistory;
+    }
 }
 
 QStringList EvaluatorPool::takeCallbackErrors()

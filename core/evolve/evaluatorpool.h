@@ -20,6 +20,13 @@ namespace bebal {
 /// parallel on worker threads"). Each job's result goes to its own slot, so the order in which
 /// jobs finish never shows in the results.
 ///
+/// Load balancing: trials differ in cost (an early ABORT ends one in seconds, another runs its
+/// full time), and a batch ends when its slowest worker does. Jobs are therefore started
+/// largest first (longest-processing-time order), each job's cost predicted by the measured
+/// wall time of the nearest genome (per-gene range-normalised distance) among the last
+/// kCostHistory evaluated; idle workers take the next job in that order. Only the order of
+/// starts changes, never a result.
+///
 /// Threads: run(), cancel() and setPaused() may be called from any thread; run() from one
 /// thread at a time. Not copyable or movable (the workers point at it).
 class EvaluatorPool {
@@ -63,8 +70,14 @@ public:
     /// they were caught ("the progress callback of job 3 threw: …"); clears them.
     [[nodiscard]] QStringList takeCallbackErrors();
 
+    /// Genomes whose measured cost predicts the next batches' (most recent first out).
+    static constexpr std::size_t kCostHistory = 512;
+
 private:
     void work();
+    /// Fills m_order: job indices, largest predicted cost first (ties: lower index first).
+    void planOrder(std::span<const Job> jobs);
+    void recordCost(const Job& job, double wallMs);
     Evaluation evaluateSafely(const Job& job) const;
 
     std::shared_ptr<const Evaluator> m_evaluator;
@@ -85,6 +98,13 @@ private:
     bool m_cancelled = false;
     bool m_quit = false;
     QStringList m_callbackErrors; ///< guarded by m_mutex
+    std::vector<std::size_t> m_order; ///< the current batch's start order, guarded by m_mutex
+    struct Cost {
+        std::vector<double> genes;
+        double wallMs = 0;
+    };
+    std::vector<Cost> m_costs;        ///< ring of measured costs, guarded by m_mutex
+    std::size_t m_costNext = 0;
 };
 
 } // namespace bebal

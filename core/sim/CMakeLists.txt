@@ -3,6 +3,7 @@ add_library(bebal_sim STATIC
   geometry.h
   raycaster.h
   raycaster.cpp
+  clearancemap.h clearancemap.cpp
   mapbuilder.h
   mapbuilder.cpp
   colours.h colours.cpp
@@ -18,3 +19,23 @@ add_library(bebal::sim ALIAS bebal_sim)
 target_link_libraries(bebal_sim
   PUBLIC bebal::settings bebal::control box2d::box2d Qt6::Core
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+
+# Box2D's per-phase profiling timers (gettimeofday, ~15 per b2World::Step) are replaced by free
+# ones where that takes effect: the probe steps a real b2World with the replacement linked in and
+# checks its profile reads zero. Elsewhere the replacement is left out (no ODR games) and Box2D
+# steps cost a little more; World::box2dTimersAreFree() and the benchmarks say which it is.
+try_run(BEBAL_BOX2D_TIMER_PROBE_RUN BEBAL_BOX2D_TIMER_PROBE_COMPILES
+        ${CMAKE_CURRENT_BINARY_DIR}/box2d-timer-probe ${CMAKE_CURRENT_SOURCE_DIR}/box2dtimerprobe.cpp
+        CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}"
+        LINK_LIBRARIES box2d::box2d
+        CXX_STANDARD 20
+        COMPILE_OUTPUT_VARIABLE BEBAL_BOX2D_TIMER_PROBE_OUTPUT)
+if(BEBAL_BOX2D_TIMER_PROBE_COMPILES AND BEBAL_BOX2D_TIMER_PROBE_RUN EQUAL 0)
+  message(STATUS "Box2D profiling timers: replaced (probe: b2World::Step's profile reads zero)")
+  target_compile_definitions(bebal_sim PUBLIC BEBAL_BOX2D_TIMERS_REPLACED=1)
+else()
+  message(WARNING "Box2D profiling timers: the replacement does not take effect with this Box2D "
+                  "(probe compiled: ${BEBAL_BOX2D_TIMER_PROBE_COMPILES}, exit: ${BEBAL_BOX2D_TIMER_PROBE_RUN}); "
+                  "left out. Box2D steps keep their gettimeofday calls.")
+  target_compile_definitions(bebal_sim PUBLIC BEBAL_BOX2D_TIMERS_REPLACED=0)
+endif()

@@ -143,6 +143,42 @@ double BodyGrid::distance(int index, Vec2 p) const
     return inside ? 0.0 : best;
 }
 
+double BodyGrid::clearance(Vec2 p, double needed, int ignore, int ignoreAlso) const
+{
+    double best = needed;
+    auto test = [&](int i) {
+        const Body& b = m_bodies[static_cast<size_t>(i)];
+        if (i == ignore || i == ignoreAlso || !b.enabled)
+            return;
+        const double dx = b.centre.x - p.x, dy = b.centre.y - p.y;
+        const double reach = best + b.radius;
+        if (dx * dx + dy * dy < reach * reach)
+            best = std::max(0.0, std::sqrt(dx * dx + dy * dy) - b.radius);
+    };
+    if (m_bodies.size() < static_cast<size_t>(kExhaustiveBelow)) {
+        for (int i = 0; i < static_cast<int>(m_bodies.size()); ++i)
+            test(i);
+        return best;
+    }
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(needed))
+        return 0;
+    for (int i : m_outside)
+        test(i);
+    // Every body a circle of radius `needed` around p can touch is listed in a cell it overlaps
+    // (bodies are listed in every cell their circle's box overlaps).
+    const int c0 = std::max(0, static_cast<int>(std::floor((p.x - needed - m_min.x) / kCell)));
+    const int c1 = std::min(m_cols - 1, static_cast<int>(std::floor((p.x + needed - m_min.x) / kCell)));
+    const int r0 = std::max(0, static_cast<int>(std::floor((p.y - needed - m_min.y) / kCell)));
+    const int r1 = std::min(m_rows - 1, static_cast<int>(std::floor((p.y + needed - m_min.y) / kCell)));
+    for (int r = r0; r <= r1; ++r)
+        for (int c = c0; c <= c1; ++c) {
+            const int cell = r * m_cols + c;
+            for (int k = m_cellStart[static_cast<size_t>(cell)]; k < m_cellStart[static_cast<size_t>(cell + 1)]; ++k)
+                test(m_cellItems[static_cast<size_t>(k)]);
+        }
+    return best;
+}
+
 double BodyGrid::cast(Vec2 o, Vec2 d, double maxRange, int ignore, int* body, const std::vector<char>* filter, int ignoreAlso) const
 {
     // Non-finite rays see nothing (the grid walk would index with them).

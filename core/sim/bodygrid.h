@@ -43,6 +43,10 @@ public:
     [[nodiscard]] double castOne(int index, Vec2 origin, Vec2 dir, double maxRange) const;
     /// Distance from `point` to the nearest point of body `index`'s outline, 0 if inside (m).
     [[nodiscard]] double distance(int index, Vec2 point) const;
+    /// A lower bound (m) on the distance from `point` to every enabled body except `ignore` and
+    /// `ignoreAlso` (their bounding circles), or `needed` if none is nearer than that: bodies
+    /// beyond `needed` need not be looked at, which keeps the grid query small.
+    [[nodiscard]] double clearance(Vec2 point, double needed, int ignore, int ignoreAlso = -1) const;
 
 private:
     struct Body {

@@ -142,6 +142,11 @@ struct Scene {
     /// Stage 2; `laser` models or `scount` sonar rings without `sensor` blocks, Stage 3; else 4.
     /// Unnamed models get the names that version of Stage gives them.
     int stageVersion = 4;
+    /// Every sensor of every robot is computed every step to its full range, noise as
+    /// configured (what Stage and Enki do), instead of only what the controllers read, each only
+    /// as far as asked. Slower; readings and outcomes are otherwise the same kind. Set by the
+    /// world key `bebal_all_sensors 1` (so also for an .exp that names the world) or `bebal run --all-sensors`.
+    bool allSensors = false;
 
     /// Index of the robot called `name` (its `name`, or else the name Stage generates for it,
     /// as Stage 3/4 register both), -1 if absent.

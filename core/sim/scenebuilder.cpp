@@ -35,6 +35,7 @@ const QSet<QString>& simulatedProperties()
         QStringLiteral("max_speed"), QStringLiteral("max_turn"), QStringLiteral("velocity_bounds"), QStringLiteral("acceleration_bounds"),
         QStringLiteral("ranger_return"), QStringLiteral("laser_return"), QStringLiteral("center"), QStringLiteral("scale"),
         QStringLiteral("interval_sim"), QStringLiteral("interval_real"), QStringLiteral("quit_time"), QStringLiteral("drive"),
+        QStringLiteral("bebal_all_sensors"),
     };
     return names;
 }
@@ -179,6 +180,14 @@ private:
         m_scene.intervalSim = std::clamp(intervalSim, 1.0, 1000.0) / 1000.0;
         m_scene.intervalReal = std::max(0.0, num(root, QStringLiteral("interval_real"), 0, intervalSim)) / 1000.0;
         m_scene.quitTime = std::max(0.0, num(root, QStringLiteral("quit_time"), 0, 0));
+        if (const WorldProperty* p = root.property(QStringLiteral("bebal_all_sensors"))) {
+            const double on = num(root, QStringLiteral("bebal_all_sensors"), 0, 0);
+            if (on != 0 && on != 1)
+                m_errors << makeError(p->file, p->line, p->column,
+                                      QStringLiteral("bebal_all_sensors must be 0 (sensors computed when read) or 1 (every sensor every step), got %1")
+                                          .arg(p->values.isEmpty() ? QString() : p->values.first().text));
+            m_scene.allSensors = on == 1;
+        }
         warnUnused(root, {});
     }
 

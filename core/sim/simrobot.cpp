@@ -89,6 +89,53 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
     m_laserLimit.assign(m_laserBeams.size(), -1);
     m_laserRobot.assign(m_laserBeams.size(), 0);
     m_blobs.reserve(64);
+    for (const Beam& b : m_spec.sonar.beams) {
+        m_sonarOffset.push_back(b.origin.length());
+        m_maxReach = std::max(m_maxReach, b.origin.length() + m_spec.sonar.maxRange);
+    }
+    if (!m_laserBeams.empty()) {
+        m_laserOffset = m_spec.laser.origin.length();
+        m_maxReach = std::max(m_maxReach, m_laserOffset + m_spec.laser.maxRange);
+    }
+    readBody();
+    updateReach();
+}
+
+void SimRobot::updateReach()
+{
+    double r = 0;
+    for (const b2Fixture* f = m_body->GetFixtureList(); f; f = f->GetNext()) {
+        if (f->GetType() != b2Shape::e_polygon)
+            continue;
+        const auto* poly = static_cast<const b2PolygonShape*>(f->GetShape());
+        for (int i = 0; i < poly->m_count; ++i)
+            r = std::max(r, static_cast<double>(poly->m_vertices[i].Length()) + poly->m_radius);
+    }
+    m_reach = r;
+}
+
+double SimRobot::clearance(double want)
+{
+    if (m_clearance < 0 || (m_clearanceOpen && want >= m_clearance)) {
+        if (m_clearance < 0)
+            m_wallsClear = m_world.wallClearance(m_position);
+        // Only bodies within what the beam wants (with room for the next beams) matter: a bounded
+        // query keeps the grid search to a few cells. A bound that stopped at `needed` short of the
+        // walls and of the 3 m cap is open: a longer beam asks again, farther.
+        const double needed = std::min({m_wallsClear, 1.25 * want + 1e-3, 3.0});
+        const int held = m_held >= 0 ? m_world.robotCount() + m_held : -1;
+        const double bodies = m_world.bodies().clearance(m_position, needed, m_index, held);
+        m_clearance = std::min(m_wallsClear, bodies);
+        m_clearanceOpen = bodies >= needed && needed < std::min(m_wallsClear, 3.0);
+    }
+    return m_clearance;
+}
+
+void SimRobot::computeAllSensors()
+{
+    (void)sonarRanges();
+    (void)laserRanges();
+    (void)blobs();
 }
 
 Vec2 SimRobot::toWorld(Vec2 p) const
@@ -114,10 +161,22 @@ void SimRobot::invalidate()
     m_sonarFull.clear();
     m_laserFull.clear();
     m_blobsValid = false;
+    m_clearance = -1;
 }
 
-double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double maxRange, double limit, bool* robotHit)
+double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double offset, double maxRange, double limit, bool* robotHit)
 {
+    ++m_readings;
+    const double reach = std::min(limit, maxRange);
+    // A beam that ends closer to the origin than the nearest wall or body hits nothing: the
+    // answer a cast would give, without casting (the margin covers rounding and the ray caster's
+    // 1e-9 m touch tolerance).
+    const double want = offset + reach + 1e-6;
+    if (want < clearance(want)) {
+        if (robotHit)
+            *robotHit = false;
+        return reach;
+    }
     // The heading's sine and cosine are computed once per step; beam directions are rotated, not re-derived.
     const Vec2 origin = toWorld(beam.origin);
     const Vec2 dir{m_cos * localDir.x - m_sin * localDir.y, m_sin * localDir.x + m_cos * localDir.y};
@@ -148,7 +207,7 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
             // SMALLER_THAN test on the same beams asked for, and then finds the beam cached.
             const double reach = std::nextafter(limit + margin, kInf);
             const double castTo = reach >= s.maxRange ? s.maxRange : reach;
-            double d = castBeam(s.beams[k], m_sonarDir[k], s.maxRange, castTo, nullptr);
+            double d = castBeam(s.beams[k], m_sonarDir[k], m_sonarOffset[k], s.maxRange, castTo, nullptr);
             // Decided before noise: a noisy miss must not pass for an exact reading.
             const bool hit = d < castTo;
             if (s.noise > 0)
@@ -174,7 +233,7 @@ double SimRobot::laserBeam(size_t k, double limit)
         const double reach = std::nextafter(limit + 4 * l.noise, kInf); // see sonarMin
         const double castTo = reach >= l.maxRange ? l.maxRange : reach;
         bool robot = false;
-        double d = castBeam(m_laserBeams[k], m_laserDir[k], l.maxRange, castTo, &robot);
+        double d = castBeam(m_laserBeams[k], m_laserDir[k], m_laserOffset, l.maxRange, castTo, &robot);
         const bool hit = d < castTo;
         if (l.noise > 0)
             d = std::clamp(d + l.noise * m_noise.gaussian(), l.minRange, l.maxRange);
@@ -426,7 +485,7 @@ void SimRobot::applyDrive(double dt)
     // about it, so it never slides sideways. Box2D moves the centre of mass, which may lie
     // elsewhere (Stage's `origin` offset, a carried block): its velocity is the one that brings
     // it to where the turned body puts it after dt.
-    const double a = m_body->GetAngle();
+    const double a = m_angle;
     const b2Vec2 lc = m_body->GetLocalCenter();
     const double ca = m_cos, sa = m_sin; // the body's angle, as of the last pose update
     double vx = ca * m_speed, vy = sa * m_speed;
@@ -435,24 +494,119 @@ void SimRobot::applyDrive(double dt)
         vx += ((cb * lc.x - sb * lc.y) - (ca * lc.x - sa * lc.y)) / dt;
         vy += ((sb * lc.x + cb * lc.y) - (sa * lc.x + ca * lc.y)) / dt;
     }
-    m_body->SetLinearVelocity(b2Vec2(static_cast<float>(vx), static_cast<float>(vy)));
-    m_body->SetAngularVelocity(static_cast<float>(m_turn));
+    m_vx = static_cast<float>(vx);
+    m_vy = static_cast<float>(vy);
+    m_w = static_cast<float>(m_turn);
+}
+
+double SimRobot::sweep(float h) const
+{
+    const b2Vec2 lc = m_body->GetLocalCenter();
+    const double lever = m_reach + std::sqrt(static_cast<double>(lc.x) * lc.x + static_cast<double>(lc.y) * lc.y);
+    const double vx = m_vx, vy = m_vy;
+    return h * (std::sqrt(vx * vx + vy * vy) + std::abs(static_cast<double>(m_w)) * lever) * (1 + 1e-6);
+}
+
+bool SimRobot::touching() const
+{
+    for (const b2ContactEdge* e = m_body->GetContactList(); e; e = e->next)
+        if (e->contact->IsTouching())
+            return true;
+    return false;
+}
+
+void SimRobot::prepareBox2D()
+{
+    syncBody();
+    m_body->SetLinearVelocity(b2Vec2(m_vx, m_vy));
+    m_body->SetAngularVelocity(m_w);
+}
+
+void SimRobot::flyFree(float h)
+{
+    // b2Island::Solve for a dynamic body without contacts, forces, gravity or damping (velocity
+    // unchanged), its translation and rotation limits, then b2Body::SynchronizeTransform.
+    b2Vec2 v(m_vx, m_vy);
+    float w = m_w;
+    const b2Vec2 translation = h * v;
+    if (b2Dot(translation, translation) > b2_maxTranslationSquared) {
+        const float ratio = b2_maxTranslation / translation.Length();
+        v *= ratio;
+    }
+    const float rotation = h * w;
+    if (rotation * rotation > b2_maxRotationSquared) {
+        const float ratio = b2_maxRotation / b2Abs(rotation);
+        w *= ratio;
+    }
+    b2Vec2 c(m_cx, m_cy);
+    float a = m_angle;
+    c += h * v;
+    a += h * w;
+    const b2Rot q(a);
+    const b2Vec2 p = c - b2Mul(q, m_body->GetLocalCenter());
+    m_cx = c.x;
+    m_cy = c.y;
+    m_angle = a;
+    m_px = p.x;
+    m_py = p.y;
+    m_qc = q.c;
+    m_qs = q.s;
+    m_stale = true;
+}
+
+void SimRobot::syncBody()
+{
+    if (!m_stale)
+        return;
+    // SetTransform(p, a) recomputes the centre of mass as q·lc + p, which for an off-centre body
+    // (a carried block) may round to a neighbouring float of the centre the free flight holds.
+    // Box2D's next step integrates from that centre, so pick the p (within a few ulps) that
+    // reproduces it exactly: then the run stays bit for bit what Box2D alone would have done.
+    const b2Vec2 lc = m_body->GetLocalCenter();
+    const b2Rot q(m_angle);
+    const float rx = q.c * lc.x - q.s * lc.y, ry = q.s * lc.x + q.c * lc.y;
+    auto solve = [](float rotated, float origin, float centre) {
+        float p = origin;
+        for (int k = 0; k < 8 && rotated + p != centre; ++k)
+            p = std::nextafter(p, rotated + p < centre ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity());
+        return rotated + p == centre ? p : origin;
+    };
+    m_body->SetTransform(b2Vec2(solve(rx, m_px, m_cx), solve(ry, m_py, m_cy)), m_angle);
+    const float px = m_px, py = m_py;
+    readBody();
+    // The robot's pose stays the one Box2D's own transform gives (c - q·lc), not the adjusted p.
+    m_px = px;
+    m_py = py;
+}
+
+void SimRobot::readBody()
+{
+    const b2Transform& xf = m_body->GetTransform();
+    const b2Vec2 c = m_body->GetWorldCenter();
+    m_px = xf.p.x;
+    m_py = xf.p.y;
+    m_qc = xf.q.c;
+    m_qs = xf.q.s;
+    m_cx = c.x;
+    m_cy = c.y;
+    m_angle = m_body->GetAngle();
+    m_stale = false;
 }
 
 void SimRobot::afterStep(double dt)
 {
-    if (std::abs(m_body->GetAngle()) > kWrapAngle) {
+    if (std::abs(m_angle) > kWrapAngle) {
         // Keep the float angle small, or its resolution decays as the robot keeps turning.
+        syncBody();
         m_body->SetTransform(m_body->GetPosition(), static_cast<float>(std::remainder(m_body->GetAngle(), 2 * std::numbers::pi)));
+        readBody();
     }
-    const b2Vec2 p = m_body->GetPosition();
-    m_position = Vec2{p.x, p.y};
-    m_heading = std::remainder(static_cast<double>(m_body->GetAngle()), 2 * std::numbers::pi);
+    m_position = Vec2{m_px, m_py};
+    m_heading = std::remainder(static_cast<double>(m_angle), 2 * std::numbers::pi);
     // Box2D already holds the rotation's cosine and sine (float precision: 1e-7, i.e. under a
     // micrometre at the 8 m laser range), so no trigonometry is needed per robot and step.
-    const b2Rot& q = m_body->GetTransform().q;
-    m_cos = q.c;
-    m_sin = q.s;
+    m_cos = m_qc;
+    m_sin = m_qs;
     const double mx = m_position.x - m_lastPosition.x, my = m_position.y - m_lastPosition.y;
     const double moved = std::sqrt(mx * mx + my * my);
     m_distance += moved;
@@ -472,8 +626,10 @@ void SimRobot::teleport(Vec2 position, double heading)
     m_body->SetLinearVelocity(b2Vec2(0, 0));
     m_body->SetAngularVelocity(0);
     m_body->SetAwake(true);
+    readBody();
     m_speed = 0;
     m_turn = 0;
+    m_vx = m_vy = m_w = 0;
     const b2Vec2 p = m_body->GetPosition();
     m_position = Vec2{p.x, p.y};
     m_heading = std::remainder(static_cast<double>(m_body->GetAngle()), 2 * std::numbers::pi);

@@ -57,21 +57,50 @@ public:
     [[nodiscard]] int held() const { return m_held; }
     [[nodiscard]] double distance() const { return m_distance; }
     [[nodiscard]] int collisions() const { return m_collisions; }
+    /// The Box2D body. While the robot flies free (World::step) its pose may lag behind the
+    /// robot's; World::physics() brings every body up to date first.
     [[nodiscard]] b2Body* body() const { return m_body; }
+    /// Beam readings computed since construction (sonar and laser, each beam once per step at
+    /// most; rays that the clearance test answers without casting count too).
+    [[nodiscard]] std::uint64_t beamReadings() const { return m_readings; }
+    /// Computes every sonar and laser beam to full range and the blobs (all-sensors mode).
+    void computeAllSensors();
     /// Gripper centre in world coordinates.
     [[nodiscard]] Vec2 gripperPoint() const;
     /// World coordinates of a robot-frame point.
     [[nodiscard]] Vec2 toWorld(Vec2 local) const;
 
     // Driven by World.
+    /// Computes this step's body velocities from the commands and the acceleration limits.
     void applyDrive(double dt);
+    /// How far (m) any point of the body (with what it carries) can move in a step of `h` s at
+    /// the velocities applyDrive() set, and the body's reach around its origin (m).
+    [[nodiscard]] double sweep(float h) const;
+    [[nodiscard]] double reach() const { return m_reach; }
+    /// True if Box2D holds a touching contact of this body (it must then step it).
+    [[nodiscard]] bool touching() const;
+    /// Hands the velocities to Box2D (bringing a free-flying body's pose up to date first).
+    void prepareBox2D();
+    /// Moves the body as Box2D moves a body that touches nothing (bit for bit the same
+    /// arithmetic), without Box2D; the Box2D body is updated lazily (syncBody).
+    void flyFree(float h);
+    /// Brings the Box2D body to the robot's pose if it flew free.
+    void syncBody();
+    /// Reads the pose back from Box2D after a Box2D step.
+    void readBody();
     void afterStep(double dt);
+    /// Recomputes reach() from the body's fixtures (after a grasp or a release).
+    void updateReach();
     void setHeld(int object) { m_held = object; }
     void addCollision() { ++m_collisions; }
     void invalidate();
 
 private:
-    double castBeam(const Beam& beam, Vec2 localDir, double maxRange, double limit, bool* robotHit);
+    double castBeam(const Beam& beam, Vec2 localDir, double offset, double maxRange, double limit, bool* robotHit);
+    /// A lower bound (m) on the distance from the robot's origin to walls and other bodies, good
+    /// for deciding whether a beam reaching `want` metres from the origin can hit anything
+    /// (computed when a beam first asks in a step, again only if a longer one asks).
+    double clearance(double want);
     double laserBeam(size_t k, double limit);
     void computeBlobs();
 
@@ -108,6 +137,22 @@ private:
     std::vector<Blob> m_blobs;
     std::vector<std::vector<int>> m_sonarGroups; ///< beams per SonarGroup
     bool m_blobsValid = false;
+    std::vector<double> m_sonarOffset;  ///< per sonar beam: |origin| in the robot frame, m
+    double m_laserOffset = 0;
+    double m_maxReach = 0;              ///< the farthest any beam reaches from the origin, m
+    double m_clearance = -1;            ///< this step's clearance(), -1 = not yet computed
+    double m_wallsClear = 0;            ///< this step's wall part of it
+    bool m_clearanceOpen = false;       ///< the body part stopped short: a longer beam asks again
+    std::uint64_t m_readings = 0;
+
+    // The body's state as Box2D keeps it (floats), mirrored so that a robot can fly free.
+    float m_cx = 0, m_cy = 0;   ///< centre of mass (b2Sweep::c)
+    float m_angle = 0;          ///< b2Sweep::a
+    float m_px = 0, m_py = 0;   ///< origin (b2Transform::p)
+    float m_qc = 1, m_qs = 0;   ///< b2Transform::q
+    float m_vx = 0, m_vy = 0, m_w = 0; ///< this step's velocities
+    bool m_stale = false;       ///< the Box2D body lags behind the mirror
+    double m_reach = 0;         ///< body (and carried object) radius around the origin, m
 
 public:
     /// Puts the body at `position` (metres) facing `heading` (radians), at rest (speeds and

@@ -1,12 +1,12 @@
 #include "core/sim/world.h"
 
+#include "core/sim/clearancemap.h"
 #include "core/sim/raycaster.h"
 #include "core/sim/simrobot.h"
 
 #include <box2d/box2d.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -139,6 +139,7 @@ World::World(const Scene& scene, std::uint64_t seed)
     : m_scene(scene), m_physics(std::make_unique<b2World>(b2Vec2(0, 0)))
 {
     setInterval(scene.intervalSim);
+    m_allSensors = scene.allSensors;
     m_contacts = std::make_unique<ContactCounter>(*this);
     m_physics->SetContactListener(m_contacts.get());
     buildWalls();
@@ -196,6 +197,7 @@ void World::setInterval(double seconds)
 void World::buildWalls()
 {
     m_walls = std::make_unique<RayCaster>(m_scene.walls);
+    m_wallClearance = std::make_unique<ClearanceMap>(m_scene.walls);
     if (m_scene.walls.empty())
         return;
     b2BodyDef def;
@@ -287,25 +289,84 @@ void World::invalidateSensors()
         r->invalidate();
 }
 
+/// Room (m) kept between a free-flying body and anything else: Box2D's contacts act from
+/// 2 b2_polygonRadius (2 cm) apart.
+constexpr double kFreeMargin = 0.05;
+
+bool World::allFree(float h) const
+{
+    for (size_t i = 0; i < m_objects.size(); ++i)
+        if (m_objects[i].heldBy < 0 && m_objectBodies[i]->IsAwake())
+            return false;
+    // A contact Box2D still holds as touching must be ended by Box2D, or the next touch would not
+    // count as a collision.
+    for (const auto& r : m_robots)
+        if (r->touching())
+            return false;
+    double maxSweep = 0;
+    for (const auto& r : m_robots)
+        maxSweep = std::max(maxSweep, r->sweep(h));
+    for (const auto& r : m_robots) {
+        const double needed = r->reach() + r->sweep(h) + kFreeMargin;
+        if (!(m_wallClearance->lowerBound(r->position()) > needed))
+            return false;
+        // Every other body may move by up to maxSweep towards this one.
+        const double room = needed + maxSweep;
+        const int held = r->held() >= 0 ? robotCount() + r->held() : -1;
+        if (!(m_bodies.clearance(r->position(), room + 1e-3, r->index(), held) > room))
+            return false;
+    }
+    return true;
+}
+
 void World::step()
 {
+    const float h = static_cast<float>(m_interval);
     for (auto& r : m_robots)
         r->applyDrive(m_interval);
-    // Robot velocities are set every step, so few solver iterations suffice.
-    m_physics->Step(static_cast<float>(m_interval), 4, 2);
+    const bool free = m_freeFlight && allFree(h);
+    if (free) {
+        for (auto& r : m_robots)
+            r->flyFree(h);
+    } else {
+        for (auto& r : m_robots)
+            r->prepareBox2D();
+        // Robot velocities are set every step, so few solver iterations suffice.
+        m_physics->Step(h, 4, 2);
+        ++m_box2dSteps;
+        for (auto& r : m_robots)
+            r->readBody();
+    }
     m_time += m_interval;
     ++m_steps;
     for (auto& r : m_robots)
         r->afterStep(m_interval);
-    for (size_t i = 0; i < m_objects.size(); ++i) {
-        if (m_objects[i].heldBy >= 0)
-            continue;
-        const b2Body* b = m_objectBodies[i];
-        m_objects[i].position = Vec2{b->GetPosition().x, b->GetPosition().y};
-        m_objects[i].heading = b->GetAngle();
+    if (!free) {
+        for (size_t i = 0; i < m_objects.size(); ++i) {
+            if (m_objects[i].heldBy >= 0)
+                continue;
+            const b2Body* b = m_objectBodies[i];
+            m_objects[i].position = Vec2{b->GetPosition().x, b->GetPosition().y};
+            m_objects[i].heading = b->GetAngle();
+        }
     }
     updateHeld();
     refreshBodies();
+    if (m_allSensors)
+        for (auto& r : m_robots)
+            r->computeAllSensors();
+}
+
+b2World& World::physics()
+{
+    for (auto& r : m_robots)
+        r->syncBody();
+    return *m_physics;
+}
+
+double World::wallClearance(Vec2 p) const
+{
+    return m_wallClearance->lowerBound(p);
 }
 
 void World::updateHeld()
@@ -370,7 +431,10 @@ bool World::tryGrasp(int robot)
     fixture.shape = &shape;
     fixture.density = kObjectDensity;
     fixture.friction = kObjectFriction;
+    r.syncBody();
     m_heldFixture[static_cast<size_t>(robot)] = r.body()->CreateFixture(&fixture);
+    r.readBody(); // the centre of mass moved
+    r.updateReach();
     r.setHeld(best);
     updateHeld();
     refreshBodies();
@@ -386,8 +450,11 @@ void World::release(int robot)
         return;
     const auto k = static_cast<size_t>(held);
     if (b2Fixture*& f = m_heldFixture[static_cast<size_t>(robot)]) {
+        r.syncBody();
         r.body()->DestroyFixture(f);
         f = nullptr;
+        r.readBody(); // the centre of mass moved
+        r.updateReach();
     }
     ObjectState& o = m_objects[k];
     b2Body* body = m_objectBodies[k];
@@ -512,20 +579,24 @@ bool World::moveObject(int index, Vec2 position, double heading)
 
 bool World::box2dTimersAreFree()
 {
-    // A real b2Timer reports the time since its construction; the replacement always 0.
-    const b2Timer timer;
-    const auto start = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(2)) {
+    // Honest only if it looks where the timers run: inside the library's b2World::Step. A busy
+    // step (200 overlapping boxes, far over a microsecond) shows real timers in its profile.
+    b2World world(b2Vec2(0, 0));
+    b2PolygonShape box;
+    box.SetAsBox(0.5f, 0.5f);
+    for (int i = 0; i < 200; ++i) {
+        b2BodyDef def;
+        def.type = b2_dynamicBody;
+        def.position.Set(0.01f * static_cast<float>(i % 10), 0.01f * static_cast<float>(i / 10));
+        world.CreateBody(&def)->CreateFixture(&box, 1.0f);
     }
-    return timer.GetMilliseconds() == 0.0f;
+    world.Step(0.1f, 8, 3);
+    const b2Profile& p = world.GetProfile();
+    return p.step == 0.0f && p.collide == 0.0f && p.solve == 0.0f && p.broadphase == 0.0f;
 }
 
 } // namespace bebal
 
-// Box2D 2.4.1 times every phase of b2World::Step with gettimeofday() to fill b2Profile, which
-// this simulator never reads; with one robot that was a third of a simulation step. These
-// definitions take precedence over the library's (ELF symbol interposition: the executable's
-// definition wins), which makes the timers free. b2World::GetProfile() then reports zeros.
-b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
-void b2Timer::Reset() {}
-float b2Timer::GetMilliseconds() const { return 0.0f; }
+#if BEBAL_BOX2D_TIMERS_REPLACED
+#include "core/sim/box2dtimerreplacement.h"
+#endif

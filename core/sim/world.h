@@ -12,6 +12,7 @@ class b2Fixture;
 
 namespace bebal {
 
+class ClearanceMap;
 class RayCaster;
 class SimRobot;
 
@@ -51,10 +52,24 @@ public:
     [[nodiscard]] qint64 steps() const { return m_steps; }
     [[nodiscard]] const Scene& scene() const { return m_scene; }
 
-    /// True when Box2D's per-phase profiling timers cost nothing (world.cpp replaces them; the
-    /// replacement only takes effect where the executable's definitions win over the shared
-    /// library's). Tests assert it, and benchmarks print it, so it cannot stop working unseen.
+    /// Free flight (on by default): in a step where no robot is near anything (nothing within
+    /// its reach plus what it and its neighbours can move in the step, plus 5 cm), no robot
+    /// touches anything in Box2D and every block is at rest, the robots move exactly as Box2D
+    /// moves a body that touches nothing, without stepping Box2D. Off: Box2D steps every step.
+    void setFreeFlight(bool on) { m_freeFlight = on; }
+    [[nodiscard]] bool freeFlight() const { return m_freeFlight; }
+    /// Steps in which Box2D was stepped (the others flew free).
+    [[nodiscard]] qint64 box2dSteps() const { return m_box2dSteps; }
+    /// All-sensors mode (Scene::allSensors): every sensor of every robot computed every step.
+    void setAllSensors(bool on) { m_allSensors = on; }
+    [[nodiscard]] bool allSensors() const { return m_allSensors; }
+    /// True when Box2D's per-phase profiling timers cost nothing: steps a throwaway b2World and
+    /// reads its profile (the library's own calls, where the replacement must take effect).
     [[nodiscard]] static bool box2dTimersAreFree();
+    /// True when the build put the timer replacement in (its configure-time probe succeeded).
+    [[nodiscard]] static constexpr bool box2dTimersReplaced() { return BEBAL_BOX2D_TIMERS_REPLACED != 0; }
+    /// A lower bound (m) on the distance from `p` to the walls.
+    [[nodiscard]] double wallClearance(Vec2 p) const;
 
     [[nodiscard]] int robotCount() const { return static_cast<int>(m_robots.size()); }
     [[nodiscard]] SimRobot& robot(int index) { return *m_robots[static_cast<size_t>(index)]; }
@@ -93,7 +108,8 @@ public:
     bool tryGrasp(int robot);
     /// Puts down what the robot holds, where it is (in front of the robot).
     void release(int robot);
-    b2World& physics() { return *m_physics; }
+    /// The Box2D world, every body brought up to date.
+    b2World& physics();
     [[nodiscard]] std::uint64_t stamp() const { return static_cast<std::uint64_t>(m_steps); }
 
 private:
@@ -103,6 +119,8 @@ private:
     void refreshBodies();
     void updateHeld();
     void invalidateSensors();
+    /// True if this step may fly free (see setFreeFlight).
+    [[nodiscard]] bool allFree(float h) const;
     /// True if a contact beginning between `robot` and `object` is the robot touching the block
     /// it has just put down, which is not a collision.
     [[nodiscard]] bool justReleased(int robot, int object) const;
@@ -110,6 +128,7 @@ private:
     Scene m_scene;
     std::unique_ptr<b2World> m_physics;
     std::unique_ptr<RayCaster> m_walls;
+    std::unique_ptr<ClearanceMap> m_wallClearance;
     std::unique_ptr<class ContactCounter> m_contacts;
     std::vector<std::unique_ptr<SimRobot>> m_robots;
     std::vector<Polygon> m_robotShapes;  ///< per robot: physical outline, robot frame
@@ -132,6 +151,9 @@ private:
     double m_time = 0;
     double m_interval = 0.1;
     qint64 m_steps = 0;
+    qint64 m_box2dSteps = 0;
+    bool m_freeFlight = true;
+    bool m_allSensors = false;
 
 public:
     // Moving bodies by hand (the studio's drag and drop, LiveSession::moveBody).

@@ -501,6 +501,22 @@ bebal_block( pose [ 3 3 0 0 ] )
         QVERIFY2(m[1].startsWith(u"t.world:2:17: "_qs), qPrintable(m[1]));
     }
 
+    void allSensorsKey()
+    {
+        Diagnostics warnings;
+        auto off = buildText(u"model( size [ 1 1 ] )\n"_qs, &warnings);
+        QVERIFY(off.has_value());
+        QVERIFY(!off->allSensors);
+        auto on = buildText(u"bebal_all_sensors 1\nmodel( size [ 1 1 ] )\n"_qs, &warnings);
+        QVERIFY(on.has_value());
+        QVERIFY(on->allSensors);
+        QVERIFY(warnings.isEmpty());
+        auto bad = buildText(u"\n  bebal_all_sensors 2\n"_qs);
+        QVERIFY(!bad.has_value());
+        QCOMPARE(messages(bad.error()),
+                 (QStringList{u"t.world:2:3: bebal_all_sensors must be 0 (sensors computed when read) or 1 (every sensor every step), got 2"_qs}));
+    }
+
     void stage43WorldDrives()
     {
         // A sonar/laser avoid-and-wander controller drives robot1 of the Stage-4.3-style world.

@@ -6,6 +6,7 @@
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/varfile.h"
 #include "core/sim/bodygrid.h"
+#include "core/sim/clearancemap.h"
 #include "core/sim/mapbuilder.h"
 #include "core/sim/scenebuilder.h"
 #include "core/sim/simrobot.h"
@@ -368,9 +369,11 @@ class TestWorld : public QObject {
 private Q_SLOTS:
     void box2dTimersAreFree()
     {
-        // world.cpp replaces b2Timer so that b2World::Step does not call gettimeofday per phase;
-        // if the linker ever lets the library's own definitions win, this fails.
-        QVERIFY(World::box2dTimersAreFree());
+        // The build puts the b2Timer replacement in only where its configure probe saw it take
+        // effect; at run time the library this test loaded must agree (e.g. not a -Bsymbolic build).
+        QCOMPARE(World::box2dTimersAreFree(), World::box2dTimersReplaced());
+        if (!World::box2dTimersReplaced())
+            qWarning("Box2D's profiling timers are active in this build (the replacement does not take effect here)");
     }
 
     // ---- sensor ground truth ------------------------------------------------------------
@@ -1072,6 +1075,163 @@ private Q_SLOTS:
             }
         }
         QVERIFY(hits > 2000);
+    }
+
+    void clearanceMapIsALowerBound()
+    {
+        // Random walls, random points: the bound never exceeds the true distance, and is within
+        // two cells' diagonal of it (so a map that always said 0 would fail too).
+        Random random(7);
+        std::vector<Segment> walls;
+        for (int i = 0; i < 40; ++i) {
+            const Vec2 a{random.uniform(-10, 10), random.uniform(-10, 10)};
+            walls.push_back(Segment{a, a + Vec2{random.uniform(-3, 3), random.uniform(-3, 3)}});
+        }
+        walls.push_back(Segment{{5, 5}, {5, 5}}); // a point
+        walls.push_back(Segment{{kInf, 0}, {1, 1}}); // never hit, ignored
+        const ClearanceMap map(walls);
+        int tight = 0;
+        for (int i = 0; i < 20000; ++i) {
+            const Vec2 p{random.uniform(-16, 16), random.uniform(-16, 16)};
+            double truth = kInf;
+            for (size_t k = 0; k + 1 < walls.size(); ++k)
+                truth = std::min(truth, pointSegment(p, walls[k].a, walls[k].b));
+            const double bound = map.lowerBound(p);
+            QVERIFY2(bound <= truth, qPrintable(QStringLiteral("%1: bound %2 > distance %3").arg(describe(p)).arg(bound).arg(truth)));
+            // Chessboard rings: at worst 1/sqrt(2) of the distance (diagonally), less two cells.
+            // (Outside the grid, 3 m beyond the walls' box, the box distance is used instead.)
+            QVERIFY2(bound >= 3.0 || bound >= truth / std::sqrt(2.0) - 2 * map.cellSize() - 1e-9,
+                     qPrintable(QStringLiteral("%1: bound %2, distance %3").arg(describe(p)).arg(bound).arg(truth)));
+            tight += bound > truth - 0.2;
+        }
+        QVERIFY(tight > 15000);
+        QCOMPARE(map.lowerBound({std::nan(""), 0}), 0.0);
+        QCOMPARE(ClearanceMap({}).lowerBound({0, 0}), kInf);
+        // Far outside the grid: the distance to the walls' bounding box.
+        const ClearanceMap one({Segment{{0, 0}, {1, 0}}});
+        QVERIFY(std::abs(one.lowerBound({0.5, 100}) - 100) < 1e-9);
+        QVERIFY(one.lowerBound({0.5, 0.0}) == 0.0);
+    }
+
+    void bodyGridClearanceIsALowerBound_data()
+    {
+        QTest::addColumn<int>("count");
+        QTest::newRow("exhaustive") << 10;
+        QTest::newRow("grid") << 60;
+    }
+    void bodyGridClearanceIsALowerBound()
+    {
+        QFETCH(int, count);
+        Random random(11);
+        BodyGrid grid;
+        grid.setBounds({-10, -10}, {10, 10});
+        grid.begin(count);
+        for (int i = 0; i < count; ++i) {
+            const Polygon p = rectangle({random.uniform(0.05, 0.4), random.uniform(0.05, 0.4)}, {random.uniform(-11, 11), random.uniform(-11, 11)});
+            grid.set(i, p.points.data(), 4, i % 7 != 3);
+        }
+        grid.end();
+        for (int q = 0; q < 5000; ++q) {
+            const Vec2 p{random.uniform(-12, 12), random.uniform(-12, 12)};
+            const double needed = random.uniform(0.1, 3);
+            double truth = kInf;
+            for (int i = 1; i < count; ++i)
+                if (grid.enabled(i))
+                    truth = std::min(truth, grid.distance(i, p));
+            const double c = grid.clearance(p, needed, 0);
+            QVERIFY(c <= needed);
+            QVERIFY2(c <= truth, qPrintable(QStringLiteral("%1: clearance %2 > distance %3").arg(describe(p)).arg(c).arg(truth)));
+            if (truth > needed + 0.6) // beyond every bounding circle's slack
+                QCOMPARE(c, needed);
+        }
+    }
+
+    void freeFlightMatchesBox2D()
+    {
+        // Free flight moves a robot exactly as Box2D does (bit for bit, for a body centred on its
+        // origin), and hands it back to Box2D near walls: the same trails, the same collisions.
+        Scene scene = arena(6);
+        addWallBox(scene, {1, 1}, {0.2, 0.2});
+        scene.robots << pioneer(u"r1"_qs, {-1, -1}, 0.4) << pioneer(u"r2"_qs, {1.5, -1.5}, 2.0);
+        World flying(scene, 3), stepped(scene, 3);
+        stepped.setFreeFlight(false);
+        QVERIFY(flying.freeFlight());
+        for (int step = 0; step < 4000; ++step) {
+            for (World* w : {&flying, &stepped})
+                for (int i = 0; i < 2; ++i) {
+                    // Circles and straight runs; back off after touching something.
+                    const int phase = (step / (60 + 13 * i)) % 5;
+                    const bool stuck = w->robot(i).motorStalled();
+                    w->robot(i).setMotion(stuck || phase == 4 ? -0.4 : 0.6, phase == 1 ? 40 : phase == 2 ? -50 : phase == 3 ? 0 : 20);
+                }
+            flying.step();
+            stepped.step();
+            for (int i = 0; i < 2; ++i) {
+                QCOMPARE(flying.robot(i).position().x, stepped.robot(i).position().x);
+                QCOMPARE(flying.robot(i).position().y, stepped.robot(i).position().y);
+                QCOMPARE(flying.robot(i).heading(), stepped.robot(i).heading());
+            }
+        }
+        for (int i = 0; i < 2; ++i) {
+            QVERIFY(stepped.robot(i).collisions() > 0);
+            QCOMPARE(flying.robot(i).collisions(), stepped.robot(i).collisions());
+        }
+        QCOMPARE(stepped.box2dSteps(), 4000);
+        QVERIFY2(flying.box2dSteps() < 3000, qPrintable(QString::number(flying.box2dSteps())));
+        QVERIFY(flying.box2dSteps() > 100); // it did meet the walls
+        // The Box2D bodies are brought up to date when asked for.
+        b2World& physics = flying.physics();
+        for (b2Body* b = physics.GetBodyList(); b; b = b->GetNext())
+            if (b == flying.robot(0).body())
+                QCOMPARE(static_cast<double>(b->GetPosition().x), flying.robot(0).position().x);
+    }
+
+    void freeFlightKeepsTrialsFaithful()
+    {
+        // The soak trial (pushed and carried blocks, grasps, drops, noise) with and without free
+        // flight: bit for bit the same, carried blocks (an off-centre centre of mass) included.
+        auto program = compile(soakBehaviours(), soakVars(), 2);
+        QVERIFY(program);
+        auto setup = makeSetup(soakScene(0.02), program, 0);
+        const std::vector<double> vars{0.6, -0.3, 50, 0.8, 0.5, 1.5, 10, 2, 0.5, 2};
+        Trial flying(setup, vars, 5), stepped(setup, vars, 5);
+        stepped.world().setFreeFlight(false);
+        int grasps = 0;
+        for (int i = 0; i < 3000; ++i) {
+            const int held = flying.world().blocksHeld();
+            flying.step();
+            stepped.step();
+            grasps += flying.world().blocksHeld() > held;
+            for (int r = 0; r < 2; ++r) {
+                QCOMPARE(flying.world().robot(r).position().x, stepped.world().robot(r).position().x);
+                QCOMPARE(flying.world().robot(r).position().y, stepped.world().robot(r).position().y);
+                QCOMPARE(flying.world().robot(r).heading(), stepped.world().robot(r).heading());
+            }
+            for (int o = 0; o < flying.world().objectCount(); ++o)
+                QCOMPARE(flying.world().object(o).position.x, stepped.world().object(o).position.x);
+        }
+        QVERIFY(grasps > 0);
+        QCOMPARE(flying.metrics().collisions, stepped.metrics().collisions);
+        QCOMPARE(flying.metrics().blocksDropped, stepped.metrics().blocksDropped);
+        QVERIFY2(flying.world().box2dSteps() < stepped.world().box2dSteps(), qPrintable(QString::number(flying.world().box2dSteps())));
+    }
+
+    void allSensorsComputesEveryBeam()
+    {
+        Scene scene = arena(3);
+        scene.robots << pioneer(u"r1"_qs, {0, 0}, 0);
+        scene.allSensors = true;
+        World world(scene, 1);
+        QVERIFY(world.allSensors());
+        const std::uint64_t before = world.robot(0).beamReadings();
+        world.step();
+        // Every sonar beam and every laser beam, once per step, without anyone asking.
+        const auto expected = static_cast<std::uint64_t>(world.robot(0).spec().sonar.beams.size() + 181);
+        QCOMPARE(world.robot(0).beamReadings() - before, expected);
+        world.step();
+        QCOMPARE(world.robot(0).beamReadings() - before, 2 * expected);
+        // And the readings are the full-range ones.
+        QVERIFY(std::abs(world.robot(0).laserRanges()[90] - (3 - 0.05)) < 1e-6);
     }
 
     void bodyGridAcceptsClockwiseOutlines()

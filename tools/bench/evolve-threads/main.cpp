@@ -1,9 +1,16 @@
-// Evolution speed-up from worker threads: runs the same CPU-bound synthetic experiment with
-// THREADS 1 and 2 and prints the wall times, the ratio and whether the results agree.
+// Evolution speed-up from worker threads, THREADS 1 vs 2, with the wall times, the ratio and
+// whether the results agree:
+//  1. a CPU-bound synthetic experiment (every evaluation costs the same);
+//  2. the thesis's construction experiment with 4 robots, its real trials (ABORT when all 10
+//     blocks are built in, so trial lengths differ widely): the pool's largest-first ordering
+//     is what keeps the second thread busy to the end of each generation.
 // Usage: bench_evolve_threads [work-per-trial (default 100000)] [generations (default 6)]
+//                             [construction generations (default 12; 0 = skip)]
 
 #include "core/control/random.h"
+#include "core/control/registry.h"
 #include "core/evolve/evolution.h"
+#include "core/evolve/trialevaluator.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -74,6 +81,44 @@ Result runWith(int threads, int work, int generations, const QString& folder)
     return r;
 }
 
+/// The construction experiment (4 robots) for `generations` generations on `threads` threads.
+Result runConstruction(int threads, int generations, const QString& folder)
+{
+    const QString exp = QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-4.exp");
+    auto loaded = loadExperiment(exp, Registry::createDefault());
+    if (!loaded) {
+        for (const Diagnostic& d : loaded.error())
+            std::fprintf(stderr, "%s\n", qPrintable(d.toString()));
+        std::exit(1);
+    }
+    loaded->settings.logFolder = folder;
+    loaded->settings.threads = threads;
+    loaded->settings.generations = generations;
+    auto evaluator = TrialEvaluator::create(*loaded);
+    if (!evaluator) {
+        std::fprintf(stderr, "cannot evaluate %s\n", qPrintable(exp));
+        std::exit(1);
+    }
+    auto evo = Evolution::create(loaded->settings, loaded->run.variables, *evaluator);
+    if (!evo) {
+        std::fprintf(stderr, "%s\n", qPrintable(evo.error()));
+        std::exit(1);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    if (!evo->run()) {
+        std::fprintf(stderr, "run failed\n");
+        std::exit(1);
+    }
+    Result r;
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    QFile f(evo->runDirectory() + QStringLiteral("/results.csv"));
+    if (f.open(QIODevice::ReadOnly)) {
+        for (const QByteArray& line : f.readAll().split('\n'))
+            r.fitness += line.left(line.lastIndexOf(',')) + '\n';
+    }
+    return r;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -91,5 +136,18 @@ int main(int argc, char** argv)
     std::printf("  2 threads: %8.3f s  (%.3f ms per evaluation)\n", two.seconds, 1000 * two.seconds / jobs);
     std::printf("  speed-up : %8.2fx\n", one.seconds / two.seconds);
     std::printf("  results identical: %s\n", one.fitness == two.fitness ? "yes" : "NO");
-    return one.fitness == two.fitness ? 0 : 1;
+    bool same = one.fitness == two.fitness;
+
+    const int constructionGenerations = args.size() > 3 ? args[3].toInt() : 12;
+    if (constructionGenerations > 0) {
+        const Result c1 = runConstruction(1, constructionGenerations, tmp.path());
+        const Result c2 = runConstruction(2, constructionGenerations, tmp.path());
+        std::printf("construction, 4 robots (real trials, early aborts): %d generations x 12 individuals\n", constructionGenerations);
+        std::printf("  1 thread : %8.3f s\n", c1.seconds);
+        std::printf("  2 threads: %8.3f s\n", c2.seconds);
+        std::printf("  speed-up : %8.2fx (goal >= 1.9x)\n", c1.seconds / c2.seconds);
+        std::printf("  results identical: %s\n", c1.fitness == c2.fitness && !c1.fitness.isEmpty() ? "yes" : "NO");
+        same = same && c1.fitness == c2.fitness && !c1.fitness.isEmpty();
+    }
+    return same ? 0 : 1;
 }

@@ -2,10 +2,14 @@
 // behaviours XML run through a Trial) side by side with Enki (e-pucks with 8 IR sensors and a
 // Braitenberg controller), in the same 24 × 24 m walled arena with 100 ms steps.
 //
-//   bench_sim_throughput [--robots 1,10,100,1000] [--scale F] [--only bebal|enki]
+//   bench_sim_throughput [--robots 1,10,100,1000] [--scale F] [--only bebal|enki] [--mode lazy|all|both]
 //
 // --scale multiplies the step counts (max(200, 2e6 / N) at 1); --only runs one simulator (for a
-// profiler). Prints robot-steps per second and the ratio; the goal is bebal/enki ≥ 2 at every N.
+// profiler); --mode picks Bebal's sensor mode: lazy (what users get: only the beams a condition
+// reads, each only as far as asked) and/or all (--all-sensors: every beam of every robot to full
+// range every step, with noise, as Enki computes its IR sensors). Prints robot-steps per second
+// and the ratios against Enki measured in the same run; the goals are lazy/enki ≥ 2 and
+// all/enki ≥ 1 at every N.
 
 #include "core/control/program.h"
 #include "core/control/random.h"
@@ -57,6 +61,7 @@ constexpr double kHalfLength = 0.22;   ///< Pioneer-like body 0.44 × 0.38 m
 constexpr double kHalfWidth = 0.19;
 constexpr double kSonarMaxRange = 2.0; ///< m: the e-puck IR idea at Pioneer scale
 constexpr double kThreshold = 0.5;     ///< m, the controller's avoid distance
+constexpr double kAllSensorsNoise = 0.01; ///< m, sonar noise (sigma) in all-sensors mode, as Enki has IR noise
 constexpr std::uint64_t kSeed = 2009;
 
 /// The 8 front transducers: the Pioneer 2DX front ring (x, y in m, angle in degrees).
@@ -163,9 +168,10 @@ std::vector<Pose> jitteredGrid(int n, std::uint64_t seed)
 }
 
 /// The arena and the robots as a Scene, built directly (no world file).
-std::shared_ptr<const Scene> makeScene(const std::vector<Pose>& poses)
+std::shared_ptr<const Scene> makeScene(const std::vector<Pose>& poses, bool allSensors)
 {
     auto scene = std::make_shared<Scene>();
+    scene->allSensors = allSensors;
     scene->fileName = QStringLiteral("bench_sim_throughput");
     scene->size = Vec2{bench::kArenaSide, bench::kArenaSide};
     scene->intervalSim = bench::kStep;
@@ -190,7 +196,7 @@ std::shared_ptr<const Scene> makeScene(const std::vector<Pose>& poses)
         r.sonar.present = true;
         r.sonar.minRange = 0;
         r.sonar.maxRange = kSonarMaxRange;
-        r.sonar.noise = 0;
+        r.sonar.noise = allSensors ? kAllSensorsNoise : 0;
         for (const Transducer& t : kFrontRing) {
             r.sonar.beams.push_back(Beam{Vec2{t.x, t.y}, t.angle * kDeg});
             r.sonar.groups.push_back(sonarGroupOf(t.angle));
@@ -219,10 +225,10 @@ std::shared_ptr<const Program> compileController()
 }
 
 /// One timed Bebal run: a Trial (every controller cycles, then the world steps) for `steps` steps.
-RunResult runBebal(const std::shared_ptr<const Program>& program, const std::vector<Pose>& poses, int steps)
+RunResult runBebal(const std::shared_ptr<const Program>& program, const std::vector<Pose>& poses, int steps, bool allSensors)
 {
     auto setup = std::make_shared<TrialSetup>();
-    setup->scene = makeScene(poses);
+    setup->scene = makeScene(poses, allSensors);
     setup->program = program;
     for (int i = 0; i < static_cast<int>(poses.size()); ++i)
         setup->robotOfController.push_back(i);
@@ -240,6 +246,9 @@ RunResult runBebal(const std::shared_ptr<const Program>& program, const std::vec
     result.seconds = std::chrono::duration<double>(stop - start).count();
     result.robotSteps = static_cast<std::int64_t>(poses.size()) * steps;
     result.beams = g_beams - beamsBefore;
+    for (int i = 0; i < trial.world().robotCount(); ++i)
+        result.readings += trial.world().robot(i).beamReadings();
+    result.box2dSteps = trial.world().box2dSteps();
     const TrialMetrics m = trial.metrics();
     result.distancePerRobot = poses.empty() ? 0 : m.distance / static_cast<double>(poses.size());
     const double h = bench::kArenaSide / 2;
@@ -255,14 +264,17 @@ struct Options {
     double scale = 1.0;
     bool bebal = true;
     bool enki = true;
+    bool lazy = true;
+    bool all = true;
 };
 
 void usage(FILE* out)
 {
-    std::fprintf(out, "usage: bench_sim_throughput [--robots 1,10,100,1000] [--scale F] [--only bebal|enki]\n"
+    std::fprintf(out, "usage: bench_sim_throughput [--robots 1,10,100,1000] [--scale F] [--only bebal|enki] [--mode lazy|all|both]\n"
                       "  --robots  robot counts to run, comma-separated (each 1 to 2000)\n"
                       "  --scale   multiplies the steps per count, max(200, 2e6 / N) at 1 (> 0)\n"
-                      "  --only    run one simulator only (e.g. under a profiler)\n");
+                      "  --only    run one simulator only (e.g. under a profiler)\n"
+                      "  --mode    Bebal's sensors: lazy, all (every beam, full range, noise) or both (default)\n");
 }
 
 std::optional<Options> parse(int argc, char** argv)
@@ -305,6 +317,14 @@ std::optional<Options> parse(int argc, char** argv)
             }
             o.bebal = which == "bebal";
             o.enki = which == "enki";
+        } else if (arg == "--mode" && hasValue) {
+            const std::string which = argv[++i];
+            if (which != "lazy" && which != "all" && which != "both") {
+                std::fprintf(stderr, "bench_sim_throughput: unknown sensor mode '%s' for --mode (use 'lazy', 'all' or 'both')\n", which.c_str());
+                return std::nullopt;
+            }
+            o.lazy = which != "all";
+            o.all = which != "lazy";
         } else {
             std::fprintf(stderr, "bench_sim_throughput: unknown or incomplete option '%s'\n", arg.c_str());
             usage(stderr);
@@ -327,66 +347,68 @@ int main(int argc, char** argv)
     if (!program)
         return 1;
 
-    std::printf("simulator throughput: 24 x 24 m walled arena, 100 ms steps, robots on a jittered grid\n");
-    std::printf("%6s %8s %16s %16s %11s %8s %8s %14s %13s %10s\n", "N", "steps", "bebal r-steps/s", "enki r-steps/s", "bebal/enki",
-                "bebal s", "enki s", "bebal m/robot", "enki m/robot", "beams/r-s");
+    std::printf("simulator throughput: 24 x 24 m walled arena, 100 ms steps, robots on a jittered grid\n"
+                "  lazy = Bebal as users get it; all = --all-sensors (every beam of every robot, full 2 m range, 1 cm noise, every step)\n");
+    std::printf("%6s %8s %14s %14s %9s %14s %9s %9s %9s %9s %9s %8s\n", "N", "steps", "enki r-st/s", "lazy r-st/s", "lazy/enki",
+                "all r-st/s", "all/enki", "lazy b/rs", "lazy r/rs", "all b/rs", "all r/rs", "box2d %");
     struct Row {
         int n;
-        double ratio;
+        double lazy;
+        double all;
     };
     std::vector<Row> rows;
     bool sane = true;
-    std::uint64_t beams = 0;
-    std::int64_t bebalRobotSteps = 0;
+    auto perStep = [](std::uint64_t count, const RunResult& r) {
+        return r.robotSteps > 0 ? static_cast<double>(count) / static_cast<double>(r.robotSteps) : 0.0;
+    };
     for (int n : options->robots) {
         const int steps = std::max(1, static_cast<int>(std::lround(options->scale * std::max(200.0, 2e6 / n))));
         const std::vector<Pose> poses = jitteredGrid(n, Random::mix(kSeed, static_cast<std::uint64_t>(n)));
-        RunResult b, e;
-        if (options->bebal)
-            b = runBebal(program, poses, steps);
+        RunResult lazy, all, e;
+        const bool runLazy = options->bebal && options->lazy, runAll = options->bebal && options->all;
+        if (runLazy)
+            lazy = runBebal(program, poses, steps, false);
+        if (runAll)
+            all = runBebal(program, poses, steps, true);
         if (options->enki)
             e = bench::runEnki(poses, steps, kSeed);
-        const double rb = rate(b), re = rate(e);
-        const double ratio = options->bebal && options->enki && re > 0 ? rb / re : 0;
-        char beamText[32] = "-";
-        if (options->bebal && b.beams > 0)
-            std::snprintf(beamText, sizeof beamText, "%.2f", static_cast<double>(b.beams) / static_cast<double>(b.robotSteps));
-        else if (options->bebal)
-            std::snprintf(beamText, sizeof beamText, "n/c");
-        std::printf("%6d %8d %16.0f %16.0f %11.2f %8.2f %8.2f %14.2f %13.2f %10s\n", n, steps, rb, re, ratio, b.seconds, e.seconds,
-                    b.distancePerRobot, e.distancePerRobot, beamText);
+        const double re = rate(e);
+        const double lazyRatio = runLazy && re > 0 ? rate(lazy) / re : 0;
+        const double allRatio = runAll && re > 0 ? rate(all) / re : 0;
+        const RunResult& box = runLazy ? lazy : all;
+        std::printf("%6d %8d %14.0f %14.0f %9.2f %14.0f %9.2f %9.2f %9.2f %9.2f %9.2f %8.1f\n", n, steps, re, rate(lazy), lazyRatio, rate(all),
+                    allRatio, perStep(lazy.readings, lazy), perStep(lazy.beams, lazy), perStep(all.readings, all), perStep(all.beams, all),
+                    steps > 0 ? 100.0 * static_cast<double>(box.box2dSteps) / steps : 0.0);
         std::fflush(stdout);
-        beams += b.beams;
-        bebalRobotSteps += b.robotSteps;
-        rows.push_back(Row{n, ratio});
+        rows.push_back(Row{n, lazyRatio, allRatio});
         // Sanity: every robot stays in the arena and moves (at least 1 cm per simulated second).
         const double minDistance = 0.01 * steps * bench::kStep;
-        if (options->bebal && (!b.allInside || b.distancePerRobot < minDistance)) {
-            std::printf("  sanity: bebal robots %s\n", b.allInside ? "barely moved" : "left the arena");
-            sane = false;
-        }
-        if (options->enki && (!e.allInside || e.distancePerRobot < minDistance)) {
-            std::printf("  sanity: enki robots %s\n", e.allInside ? "barely moved" : "left the arena");
-            sane = false;
-        }
+        auto check = [&](const char* who, const RunResult& r) {
+            if (!r.allInside || r.distancePerRobot < minDistance) {
+                std::printf("  sanity: %s robots %s\n", who, r.allInside ? "barely moved" : "left the arena");
+                sane = false;
+            }
+        };
+        if (runLazy)
+            check("bebal (lazy)", lazy);
+        if (runAll)
+            check("bebal (all sensors)", all);
+        if (options->enki)
+            check("enki", e);
     }
-
+    std::printf("  b/rs = beam readings computed per robot-step (of 8 transducers); r/rs = rays actually cast per robot-step\n"
+                "  (counted by wrapping RayCaster::cast; a beam that ends nearer than the nearest wall or body is answered\n"
+                "  without a ray); box2d %% = steps in which Box2D ran (the others flew free: nothing near any robot).\n");
     std::printf("\nwhat each side computes per step:\n"
                 "  bebal: Trial::step = 4-behaviour priority controller per robot (avoid_left NW<0.5, avoid_right NE<0.5,\n"
-                "         avoid_front FRONT<0.5, wander FRONT>0.5), then Box2D step of N 0.44x0.38 m boxes + 4 wall edges,\n"
-                "         then the body grid rebuild. Sensors are lazy: only the transducer groups that an evaluated\n"
-                "         condition reads are cast, each only as far as its threshold (+ noise margin), of 8 transducers\n"
-                "         (Pioneer front ring +-90..+-10 deg, 0-2 m, no noise). r-steps/s = robots x steps / wall second;\n"
-                "         m/robot = distance travelled per robot; beams/r-s = sonar beams cast per robot-step.\n");
-    if (options->bebal) {
+                "         avoid_front FRONT<0.5, wander FRONT>0.5), then the physics of N 0.44x0.38 m boxes + 4 wall edges\n"
+                "         (Box2D, or free flight when nothing is near any robot), then the body grid rebuild. Lazy sensors:\n"
+                "         only the transducer groups that an evaluated condition reads, each only as far as its threshold,\n"
+                "         of 8 transducers (Pioneer front ring +-90..+-10 deg, 0-2 m, no noise). All sensors: all 8 to 2 m\n"
+                "         with 1 cm Gaussian noise, every robot, every step. r-st/s = robots x steps / wall second.\n");
+    if (options->bebal)
         std::printf("         Box2D's profiling timers: %s\n", bebal::World::box2dTimersAreFree()
-                        ? "free (replaced in core/sim/world.cpp)" : "ACTIVE: the replacement did not take effect, figures are slower");
-        if (beams > 0 && bebalRobotSteps > 0)
-            std::printf("         measured: %.2f beams cast per robot-step (of 8 transducers; counted by wrapping RayCaster::cast)\n",
-                        static_cast<double>(beams) / static_cast<double>(bebalRobotSteps));
-        else
-            std::printf("         beams cast were not counted (the linker did not wrap RayCaster::cast)\n");
-    }
+                        ? "free (replaced in core/sim/world.cpp)" : "ACTIVE (Box2D's own gettimeofday timers)");
     std::printf("  enki:  Braitenberg controller reads all 8 IR sensors and sets the wheel speeds, then World::step(0.1):\n"
                 "         every IR sensor (3 rays, 12 cm) is computed every step against the walls and the robots in range,\n"
                 "         found (like collisions) by testing every pair of objects, so its cost grows with N squared;\n"
@@ -394,15 +416,22 @@ int main(int argc, char** argv)
                 "         (Enki::World(2400, 2400): Enki measures in cm), so they meet each other far less than the Pioneers.\n");
 
     if (options->bebal && options->enki) {
-        QStringList met, missed;
-        for (const Row& r : rows)
-            (r.ratio >= 2.0 ? met : missed) << QString::number(r.n);
-        std::printf("\ngoal: bebal/enki >= 2 at every N: %s", missed.isEmpty() ? "met" : "not met");
-        if (!met.isEmpty())
-            std::printf("; met at N = %s", qPrintable(met.join(QStringLiteral(", "))));
-        if (!missed.isEmpty())
-            std::printf("; missed at N = %s", qPrintable(missed.join(QStringLiteral(", "))));
+        auto goal = [&](const char* name, double Row::*ratio, double target) {
+            QStringList met, missed;
+            for (const Row& r : rows)
+                (r.*ratio >= target ? met : missed) << QString::number(r.n);
+            std::printf("goal: %s >= %g at every N: %s", name, target, missed.isEmpty() ? "met" : "not met");
+            if (!met.isEmpty())
+                std::printf("; met at N = %s", qPrintable(met.join(QStringLiteral(", "))));
+            if (!missed.isEmpty())
+                std::printf("; missed at N = %s", qPrintable(missed.join(QStringLiteral(", "))));
+            std::printf("\n");
+        };
         std::printf("\n");
+        if (options->lazy)
+            goal("lazy/enki", &Row::lazy, 2.0);
+        if (options->all)
+            goal("all/enki", &Row::all, 1.0);
     }
     std::printf("sanity: %s\n", sane ? "every robot stayed inside the arena and moved" : "FAILED (see above)");
     return sane ? 0 : 1;
