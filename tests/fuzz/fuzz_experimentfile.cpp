@@ -5,6 +5,8 @@
 #include "core/formats/experimentfile.h"
 #include "core/formats/varfile.h"
 
+#include <limits>
+
 namespace bebal::fuzz {
 
 void feedExperimentFile(QByteArrayView input)
@@ -25,9 +27,12 @@ void feedExperimentFile(QByteArrayView input)
     (void)exp->resolve(exp->behavioursFile);
     static const VarFile vars = *VarFile::parse(QStringLiteral("VAR_A 1\nVAR_B 2\n"), QStringLiteral("fuzz.var"));
     (void)exp->checkGenes(vars);
-    // A changed value is rewritten in place and reads back.
+    // A changed value is rewritten in place and reads back. A larger population keeps every
+    // constraint that involves it (NUM_ELITE < POPULATION_SIZE, TOURNAMENT_SIZE <= it) true.
+    if (exp->populationSize == std::numeric_limits<int>::max())
+        return;
     ExperimentFile changed = *exp;
-    changed.populationSize = exp->populationSize == 7 ? 8 : 7;
+    changed.populationSize = exp->populationSize + 1;
     auto again = ExperimentFile::parse(changed.toText(), QStringLiteral("fuzz.exp"));
     require(again.has_value() && again->populationSize == changed.populationSize, "a changed .exp reads back");
 }
