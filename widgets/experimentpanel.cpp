@@ -1,5 +1,7 @@
 #include "widgets/experimentpanel.h"
 
+#include "core/formats/textfile.h"
+
 #include "widgets/experimentsettingsform.h"
 #include "widgets/fitnesschart.h"
 #include "widgets/populationmodel.h"
@@ -13,7 +15,6 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QVBoxLayout>
@@ -274,9 +275,8 @@ std::optional<QString> ExperimentPanel::exportResultsCsv(const QString& path) co
     if (!in.open(QIODevice::ReadOnly))
         return tr("cannot read '%1': %2").arg(from, in.errorString());
     const QByteArray bytes = in.readAll();
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
-        return tr("cannot write '%1': %2").arg(path, out.errorString());
+    if (auto saved = saveBytes(path, bytes); !saved)
+        return saved.error();
     return std::nullopt;
 }
 

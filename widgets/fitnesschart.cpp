@@ -1,5 +1,7 @@
 #include "widgets/fitnesschart.h"
 
+#include "core/formats/textfile.h"
+
 #include <QBuffer>
 #include <QChart>
 #include <QFileInfo>
@@ -8,7 +10,6 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 #include <QValueAxis>
 #include <algorithm>
@@ -31,11 +32,8 @@ QLineSeries* makeSeries(const QString& name, const QColor& colour, qreal width)
 
 std::optional<QString> writeAtomically(const QString& path, const QByteArray& bytes)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return FitnessChart::tr("cannot write '%1': %2").arg(path, f.errorString());
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return FitnessChart::tr("cannot write '%1': %2").arg(path, f.errorString());
+    if (auto saved = saveBytes(path, bytes); !saved)
+        return saved.error();
     return std::nullopt;
 }
 

@@ -2,7 +2,10 @@
 
 #include "core/control/program.h"
 #include "core/control/registry.h"
+#include "core/formats/textfile.h"
 #include "widgets/controllertexts.h"
+
+#include "core/formats/textfile.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -11,7 +14,6 @@
 #include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSettings>
 #include <QTimer>
 #include <QUndoStack>
@@ -377,9 +379,8 @@ std::optional<QString> DocumentController::writeWorldPoses(QStringList* written)
     for (const Diagnostic& d : patched->warnings)
         Q_EMIT notice(QtWarningMsg, d.toString());
     if (patched->text != text) {
-        QSaveFile out(path);
-        if (!out.open(QIODevice::WriteOnly) || out.write(patched->text.toUtf8()) < 0 || !out.commit())
-            return tr("cannot write '%1': %2").arg(path, out.errorString());
+        if (auto saved = saveText(path, patched->text); !saved)
+            return saved.error();
         *written << path;
     }
     m_poses.clear();

@@ -1,12 +1,13 @@
 #include "app/studio/recoverystore.h"
 
+#include "core/formats/textfile.h"
+
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 #include <QStandardPaths>
 #include <algorithm>
 
@@ -21,9 +22,8 @@ const QString kExperimentFile = QStringLiteral("experiment.exp");
 
 std::optional<QString> writeFile(const QString& path, const QByteArray& bytes)
 {
-    QSaveFile out(path);
-    if (!out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
-        return RecoveryStore::tr("cannot write '%1': %2").arg(path, out.errorString());
+    if (auto saved = saveBytes(path, bytes); !saved)
+        return saved.error();
     return std::nullopt;
 }
 
