@@ -1,5 +1,6 @@
 #include "app/studio/evolutionhost.h"
 
+#include "core/control/threadhandoff.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/geneticoperators.h"
 #include "core/evolve/movementrecorder.h"
@@ -57,6 +58,7 @@ EvolutionHost::~EvolutionHost()
     if (m_thread) {
         m_evolution->requestStop();
         m_thread->wait();
+        tsanAcquire(&m_result);
         delete m_thread;
     }
 }
@@ -156,6 +158,8 @@ void EvolutionHost::launch(Evolution evolution, std::unique_ptr<LoadedExperiment
     m_thread = QThread::create([this] {
         beNice();
         m_result = m_evolution->run();
+        // QThread::wait() synchronises through a QMutex that ThreadSanitizer cannot see.
+        tsanRelease(&m_result);
     });
     m_thread->setObjectName(QStringLiteral("evolution"));
     connect(m_thread, &QThread::finished, this, &EvolutionHost::threadDone);
@@ -206,10 +210,10 @@ void EvolutionHost::post(Event event)
         return;
     m_flushPosted = true;
     // Coalesce: the GUI thread starts the flush timer once per batch.
-    QMetaObject::invokeMethod(this, [this] {
+    postTo(this, [this] {
         if (!m_flushTimer.isActive())
             m_flushTimer.start();
-    }, Qt::QueuedConnection);
+    });
 }
 
 void EvolutionHost::flush()
@@ -236,6 +240,7 @@ void EvolutionHost::threadDone()
 {
     // run() has returned: everything it posted is queued, and joining is immediate.
     m_thread->wait();
+    tsanAcquire(&m_result);
     delete m_thread;
     m_thread = nullptr;
     m_flushTimer.stop();

@@ -4,6 +4,7 @@
 #include "app/studio/documentexperiment.h"
 #include "app/studio/evolutionhost.h"
 #include "app/studio/simulationhost.h"
+#include "core/control/threadhandoff.h"
 #include "core/formats/behaviourdocument.h"
 #include "widgets/experimentpanel.h"
 #include "widgets/experimentsettingsform.h"
@@ -218,10 +219,10 @@ bool ExperimentController::replay(int generation, int individual, const Genome& 
         return false;
     }
     LiveSession* session = m_simulation->session();
-    QMetaObject::invokeMethod(session, [session, r = *run] {
+    postTo(session, [session, r = *run] {
         session->load(r);
         session->play();
-    }, Qt::QueuedConnection);
+    });
     const QString text = tr("replaying generation %1, individual %2 (trial seed %3) in the world view")
                              .arg(generation)
                              .arg(individual)

@@ -2,6 +2,7 @@
 
 #include "app/studio/project.h"
 #include "core/control/program.h"
+#include "core/control/threadhandoff.h"
 #include "core/experiment/livesession.h"
 #include "widgets/behaviourtreemodel.h"
 
@@ -88,7 +89,7 @@ void LiveProgramUpdater::update()
     m_runningKey = key;
     std::shared_ptr<const TrialSetup> setup = std::move(*compiled);
     m_lastSent = setup;
-    QMetaObject::invokeMethod(m_session, [session = m_session, setup] { session->setProgram(setup); }, Qt::QueuedConnection);
+    postTo(m_session, [session = m_session, setup] { session->setProgram(setup); });
     Q_EMIT statusMessage(wasStale ? tr("The behaviours are valid again: the simulation runs them")
                                   : tr("The simulation runs the edited behaviours"));
     Q_EMIT programSent(xml);

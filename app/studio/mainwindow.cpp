@@ -7,6 +7,7 @@
 #include "app/studio/liveprogramupdater.h"
 #include "app/studio/simulationhost.h"
 #include "core/control/program.h"
+#include "core/control/threadhandoff.h"
 #include "widgets/behavioureditor.h"
 #include "widgets/behaviourtreemodel.h"
 #include "widgets/experimentpanel.h"
@@ -302,11 +303,11 @@ void MainWindow::onProjectOpened(const Project& project)
     const int first = controlled.empty() ? -1 : controlled.front();
     m_view->setSelectedRobot(first);
     m_inspector->setRobot(first);
-    QMetaObject::invokeMethod(m_simulation->session(), [s = m_simulation->session(), first, rays = m_view->raysVisible(), speed = m_simControls->speed()] {
+    postTo(m_simulation->session(), [s = m_simulation->session(), first, rays = m_view->raysVisible(), speed = m_simControls->speed()] {
         s->setRaysEnabled(rays);
         s->setSpeed(speed);
         s->selectRobot(first);
-    }, Qt::QueuedConnection);
+    });
     for (QAction* a : {m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction})
         a->setEnabled(true);
     const ProjectFiles& f = project.files;

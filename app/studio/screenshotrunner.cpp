@@ -4,6 +4,7 @@
 #include "app/studio/experimentcontroller.h"
 #include "app/studio/mainwindow.h"
 #include "app/studio/simulationhost.h"
+#include "core/control/threadhandoff.h"
 #include "widgets/experimentpanel.h"
 #include "widgets/simcontrols.h"
 #include "widgets/worldview.h"
@@ -51,7 +52,7 @@ void ScreenshotRunner::simulate()
     connect(m_window->worldView(), &WorldView::framePainted, this, &ScreenshotRunner::onFramePainted);
     m_window->simControls()->setSpeed(0); // shows "max" and tells the session
     const double seconds = m_simSeconds;
-    QMetaObject::invokeMethod(session, [session, seconds] { session->playUntil(seconds); }, Qt::QueuedConnection);
+    postTo(session, [session, seconds] { session->playUntil(seconds); });
 }
 
 void ScreenshotRunner::onSnapshot(const Snapshot& snapshot)

@@ -2,6 +2,7 @@
 
 #include "app/studio/project.h"
 #include "core/control/program.h"
+#include "core/control/threadhandoff.h"
 
 #include <QThread>
 
@@ -11,14 +12,13 @@ SimulationHost::SimulationHost(QObject* parent) : QObject(parent), m_thread(new 
 {
     m_thread->setObjectName(QStringLiteral("simulation"));
     m_session->moveToThread(m_thread);
-    connect(m_thread, &QThread::finished, m_session, &QObject::deleteLater);
-    m_thread->start();
+    startThread(*m_thread);
 }
 
 SimulationHost::~SimulationHost()
 {
-    m_thread->quit();
-    m_thread->wait();
+    // The session is destroyed on its thread (writing its movement logs), then the thread ends.
+    stopThread(*m_thread, m_session);
 }
 
 void SimulationHost::load(const Project& project)
@@ -28,7 +28,7 @@ void SimulationHost::load(const Project& project)
     run.variables = project.run.setup->program->variableValues;
     run.seed = project.seed;
     run.intervalReal = project.intervalReal;
-    QMetaObject::invokeMethod(m_session, [session = m_session, run] { session->load(run); }, Qt::QueuedConnection);
+    postTo(m_session, [session = m_session, run] { session->load(run); });
 }
 
 void SimulationHost::unload()

@@ -9,6 +9,7 @@ add_library(bebal_control STATIC
   builtins.h builtins.cpp
   approachblock.h approachblock.cpp
   prioritycontroller.h prioritycontroller.cpp
+  threadhandoff.h threadhandoff.cpp
 )
 add_library(bebal::control ALIAS bebal_control)
 target_link_libraries(bebal_control PUBLIC bebal::formats Qt6::Core)

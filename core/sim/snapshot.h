@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/control/robotio.h"
+#include "core/control/threadhandoff.h"
 #include "core/sim/scene.h"
 
 #include <QMetaType>
@@ -69,6 +70,8 @@ struct SensorReadings {
 /// touches the world. The geometry that never changes (walls, zones, shapes, colours) is
 /// shared, immutable, through `scene`.
 struct Snapshot {
+    /// ThreadSanitizer: a Snapshot travels from the session's thread in queued signals.
+    [[no_unique_address]] CopyAcquire<Snapshot> copyAcquire;
     std::shared_ptr<const Scene> scene; ///< immutable; shapes, colours, walls, zones (poses there are the start poses)
     quint64 loadId = 0;    ///< changes when another run is loaded: the view fits itself to the new world
     quint64 epoch = 0;     ///< changes on load and reset: trails restart
@@ -86,6 +89,7 @@ struct Snapshot {
     std::vector<RobotFrame> robots;   ///< scene order
     std::vector<ObjectFrame> objects; ///< scene order
     std::optional<SensorReadings> selected; ///< readings of the selected robot, if one is selected
+    [[no_unique_address]] CopyRelease<Snapshot> copyRelease; ///< the last member (see copyAcquire)
 
     /// Fills the poses, gripper states and objects from `world` (and the rays of every robot if
     /// `rays`, and `selected` for robot `selectedRobot` if it is ≥ 0). Behaviour names,

@@ -3,4 +3,6 @@ bebal_add_test(tst_devicecheck SOURCES tst_devicecheck.cpp)
 bebal_add_test(tst_construction SOURCES tst_construction.cpp)
 bebal_add_test(tst_runlength SOURCES tst_runlength.cpp)
 bebal_add_test(tst_movementlog SOURCES tst_movementlog.cpp)
+# The live session on its own QThread (core code: also built in the headless and tsan presets).
+bebal_add_test(tst_livesession SOURCES tst_livesession.cpp sessionfixture.h)
 bebal_add_test(tst_controllertemplate SOURCES tst_controllertemplate.cpp)

@@ -5,7 +5,7 @@
 #include "core/experiment/trial.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
-#include "tests/widgets/sessionfixture.h"
+#include "tests/experiment/sessionfixture.h"
 #include "widgets/behaviouredits.h"
 #include "widgets/behaviourtreemodel.h"
 

@@ -1,6 +1,6 @@
 // World view, robot inspector, log console and simulation toolbar (widgets/view-sources.cmake).
 #include "core/evolve/trialevaluator.h"
-#include "tests/widgets/sessionfixture.h"
+#include "tests/experiment/sessionfixture.h"
 #include "widgets/logconsole.h"
 #include "widgets/robotinspector.h"
 #include "widgets/simcontrols.h"

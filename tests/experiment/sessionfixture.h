@@ -5,6 +5,7 @@
 
 #include "core/control/program.h"
 #include "core/control/registry.h"
+#include "core/control/threadhandoff.h"
 #include "core/experiment/livesession.h"
 #include "core/experiment/setup.h"
 
@@ -56,25 +57,20 @@ public:
     {
         session = new LiveSession;
         session->moveToThread(&thread);
-        QObject::connect(&thread, &QThread::finished, session, &QObject::deleteLater);
         QObject::connect(session, &LiveSession::snapshotReady, this, [this](const Snapshot& s) { snapshots.push_back(s); });
         QObject::connect(session, &LiveSession::message, this, [this](QtMsgType l, const QString& t) { messages.append({l, t}); });
         QObject::connect(session, &LiveSession::bodyMoved, this, [this](BodyKind k, int i, const QString& n, double x, double y, double h) {
             moved.append({k, i, n, x, y, h});
         });
         QObject::connect(session, &LiveSession::trialOver, this, [this](double t) { overAt.append(t); });
-        thread.start();
+        startThread(thread);
     }
-    ~SessionFixture() override
-    {
-        thread.quit();
-        thread.wait();
-    }
+    ~SessionFixture() override { stopThread(thread, session); }
 
     /// Runs `f` on the session's thread (queued, like every caller of the studio).
     void call(std::function<void(LiveSession&)> f)
     {
-        QMetaObject::invokeMethod(session, [s = session, f = std::move(f)] { f(*s); }, Qt::QueuedConnection);
+        postTo(session, [s = session, f = std::move(f)] { f(*s); });
     }
     void load(const LoadedRun& run, quint64 seed = 1)
     {

@@ -3,7 +3,7 @@
 #include "core/experiment/trial.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
-#include "tests/widgets/sessionfixture.h"
+#include "tests/experiment/sessionfixture.h"
 
 #include <QElapsedTimer>
 #include <QFile>
