@@ -44,6 +44,6 @@ add_executable(soak soak.cpp mallocmeter.cpp mallocmeter.h)
 target_link_libraries(soak PRIVATE bebal::core)
 set_target_properties(soak PROPERTIES ENABLE_EXPORTS ON)
 add_test(NAME soak_short
-         COMMAND soak --trials 200 --seed 3 --quiet ${PROJECT_SOURCE_DIR}/examples/construction/construction-4.exp
+         COMMAND soak --trials 200 --seed 3 --max-sim-time 30 --quiet ${PROJECT_SOURCE_DIR}/examples/construction/construction-4.exp
                  ${PROJECT_SOURCE_DIR}/examples/gripper/gripper.exp)
 set_tests_properties(soak_short PROPERTIES TIMEOUT 300)

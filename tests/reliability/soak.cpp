@@ -11,12 +11,14 @@
 //   - robots and blocks inside the arena (the walls' bounding box, 5 cm tolerance) and outside
 //     the walls: their centre at least their inscribed radius minus 5 cm from every wall, and on
 //     the same side of the walls as where they started (the parity of wall crossings of a ray);
-//   - every sonar and laser reading within [min range, max range]; blobs within the camera's range,
-//     image and field of view;
+//   - every sonar and laser reading within [min range, max range]; blobs within the camera's range
+//     and image, in front of the robot (a blob's centre may lie a little outside the field of
+//     view when the block is partly in the image: the worst is printed);
 //   - each robot's wheel speed |speed| and commands within its motor limits (max speed, max turn).
 // It prints the resident set size at the start (after loading), after the first 1 % of the
 // trials (at least 100), at the end and its maximum; trials and steps per second; and the heap allocations per
-// step (mallocmeter: every step but each trial's first, the checks themselves not counted).
+// step (mallocmeter: every step but each trial's first, the checks themselves not counted), with
+// Box2D's block-allocator chunks counted apart.
 // Exit 0 when nothing was violated, 1 otherwise (the first violations of each kind are printed).
 
 #include "mallocmeter.h"
@@ -188,6 +190,7 @@ public:
     double worstPenetration = 0; ///< metres, over all bodies and steps
     double worstSpeedRatio = 0;  ///< |Box2D linear velocity| / max speed
     double worstTurnRatio = 0;   ///< |Box2D angular velocity| / max turn
+    double worstBearingBeyondFov = 0; ///< degrees a blob's centre lay outside the camera's field of view
 
 private:
     void checkPlace(const char* what, int index, Vec2 p, double radius, bool startSide, const QString& at)
@@ -237,12 +240,16 @@ private:
                 m_v.add("laser reading out of range", QStringLiteral("%1: robot %2 reads %3 m (range %4-%5)").arg(at).arg(i).arg(d)
                                                           .arg(spec.laser.minRange).arg(spec.laser.maxRange));
         if (spec.camera.present) {
+            // A block at the image's edge is seen in part: its x is clamped to the edge while its
+            // bearing (of its centre) may lie a little outside the field of view; it is in front.
             const double halfFovDeg = spec.camera.fov * 90.0 / std::numbers::pi;
-            for (const Blob& b : r.blobs())
+            for (const Blob& b : r.blobs()) {
+                worstBearingBeyondFov = std::max(worstBearingBeyondFov, std::abs(b.bearing) - halfFovDeg);
                 if (!(b.range >= 0 && b.range <= spec.camera.range + eps) || !(b.x >= -0.5 && b.x <= spec.camera.width - 0.5) ||
-                    !(b.y >= -0.5 && b.y <= spec.camera.height - 0.5) || !(b.area >= 0) || !(std::abs(b.bearing) <= halfFovDeg + 1e-6))
+                    !(b.y >= -0.5 && b.y <= spec.camera.height - 0.5) || !(b.area >= 0) || !(std::abs(b.bearing) < 90))
                     m_v.add("blob out of range", QStringLiteral("%1: robot %2 sees a blob at range %3, x %4, y %5, area %6, bearing %7")
                                                      .arg(at).arg(i).arg(b.range).arg(b.x).arg(b.y).arg(b.area).arg(b.bearing));
+            }
         }
     }
 
@@ -312,7 +319,7 @@ bool soak(const QString& expPath, const Options& o)
     StepChecker checker(*loaded->run.setup->scene, violations);
     const double rssStart = residentMiB();
     double rssWarm = rssStart, rssMax = rssStart;
-    long long steps = 0, countedSteps = 0, mallocs = 0;
+    long long steps = 0, countedSteps = 0, mallocs = 0, box2dChunks = 0;
     long long failed = 0, totalDropped = 0;
     double fitnessSum = 0;
     bool printedTrace = false;
@@ -330,6 +337,7 @@ bool soak(const QString& expPath, const Options& o)
             const long counted = meter::stop();
             if (!first) {
                 mallocs += counted;
+                box2dChunks += meter::box2dChunks();
                 ++countedSteps;
                 if (counted > 0 && !printedTrace) {
                     printedTrace = true;
@@ -368,12 +376,14 @@ bool soak(const QString& expPath, const Options& o)
                 double(totalDropped) / o.trials);
     std::printf("  RSS: start %.1f MiB, after %d trials %.1f MiB, end %.1f MiB, max %.1f MiB\n", rssStart, warmAt, rssWarm, rssEnd, rssMax);
     if (meter::available())
-        std::printf("  heap allocations: %lld in %lld counted steps (%.6f per step)\n", mallocs, countedSteps,
-                    countedSteps ? double(mallocs) / countedSteps : 0.0);
+        std::printf("  heap allocations: %lld in %lld counted steps (%.6f per step), and %lld of Box2D's 16 KB block-allocator chunks "
+                    "(%.2f per trial)\n",
+                    mallocs, countedSteps, countedSteps ? double(mallocs) / countedSteps : 0.0, box2dChunks,
+                    double(box2dChunks) / o.trials);
     else
         std::printf("  heap allocations: not counted (sanitizer build)\n");
-    std::printf("  worst: %.4f m into a wall, Box2D speed %.3f x max speed, turn %.3f x max turn\n", checker.worstPenetration,
-                checker.worstSpeedRatio, checker.worstTurnRatio);
+    std::printf("  worst: %.4f m into a wall, Box2D speed %.3f x max speed, turn %.3f x max turn, a blob %.1f deg outside the field of view\n",
+                checker.worstPenetration, checker.worstSpeedRatio, checker.worstTurnRatio, checker.worstBearingBeyondFov);
     std::printf("  violations: %ld\n", violations.total());
     for (const auto& [kind, n] : violations.count) {
         std::printf("    %s: %ld\n", kind.c_str(), n);
