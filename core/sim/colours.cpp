@@ -73,6 +73,47 @@ std::optional<std::uint32_t> colourFromName(const QString& name)
     return std::nullopt;
 }
 
+bool isRandomColourName(const QString& name)
+{
+    QString key = name.toLower();
+    key.remove(u' ');
+    return key == QLatin1String("random");
+}
+
+std::uint32_t randomColour(const QString& modelName)
+{
+    std::uint64_t h = 0xcbf29ce484222325ULL;
+    for (const char byte : modelName.toUtf8()) {
+        h ^= static_cast<unsigned char>(byte);
+        h *= 0x100000001b3ULL;
+    }
+    // FNV's low bits mix poorly for short names that differ in their last character ("r1",
+    // "r2"): a final avalanche (splitmix64's) spreads every input bit over the whole word.
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebULL;
+    h ^= h >> 31;
+    // HSV → RGB in integers: hue in 0 … 1535 (six sextants of 256), s and v in 0 … 255.
+    const auto hue = static_cast<std::uint32_t>(h % 1536);
+    const auto sat = static_cast<std::uint32_t>(153 + (h >> 16) % 90);  // 60 … 95 %
+    const auto val = static_cast<std::uint32_t>(179 + (h >> 32) % 64);  // 70 … 95 %
+    const std::uint32_t f = hue % 256;
+    const std::uint32_t p = val * (255 - sat) / 255;
+    const std::uint32_t q = val * (255 - sat * f / 255) / 255;
+    const std::uint32_t t = val * (255 - sat * (255 - f) / 255) / 255;
+    std::uint32_t r = 0, g = 0, b = 0;
+    switch (hue / 256) {
+    case 0: r = val; g = t; b = p; break;
+    case 1: r = q; g = val; b = p; break;
+    case 2: r = p; g = val; b = t; break;
+    case 3: r = p; g = q; b = val; break;
+    case 4: r = t; g = p; b = val; break;
+    default: r = val; g = p; b = q; break;
+    }
+    return (r << 16) | (g << 8) | b;
+}
+
 QStringList colourNames()
 {
     QStringList names;

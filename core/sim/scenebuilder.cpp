@@ -198,7 +198,8 @@ private:
         return Vec2{num(e, QStringLiteral("size"), 0, fallback.x), num(e, QStringLiteral("size"), 1, fallback.y)};
     }
 
-    std::uint32_t colour(const WorldEntity& e, std::uint32_t fallback)
+    /// The colour of model `e` called `name` (which `color "random"` is seeded by).
+    std::uint32_t colour(const WorldEntity& e, std::uint32_t fallback, const QString& name)
     {
         if (const WorldProperty* p = e.property(QStringLiteral("color_rgba")); p && p->values.size() >= 3) {
             auto c = [&](int i) { return static_cast<std::uint32_t>(std::clamp(num(e, QStringLiteral("color_rgba"), i, 0), 0.0, 1.0) * 255.0 + 0.5); };
@@ -210,6 +211,8 @@ private:
         const WorldToken& value = p->values.front();
         if (auto rgb = colourFromName(value.text))
             return *rgb;
+        if (isRandomColourName(value.text))
+            return randomColour(name);
         warn(value.file, value.line, value.column, QStringLiteral("unknown colour '%1'%2: using grey").arg(value.text, didYouMean(value.text, colourNames())));
         return 0xBEBEBE;
     }
@@ -394,7 +397,7 @@ private:
             z.position = pos;
             z.heading = heading;
             z.size = size(e, Vec2{1, 1});
-            z.colour = colour(e, 0xFFFF00);
+            z.colour = colour(e, 0xFFFF00, z.name);
             m_scene.zones << z;
             return;
         }
@@ -448,7 +451,7 @@ private:
                 pts.insert(pts.end(), poly.points.begin(), poly.points.end());
             o.shape = Polygon{convexHull(pts)};
             o.radius = radiusOf(o.shape);
-            o.colour = colour(e, 0x00FF00);
+            o.colour = colour(e, 0x00FF00, name);
             o.movable = true;
             o.blob = num(e, QStringLiteral("blob_return"), 0, 1) != 0;
             m_scene.objects << o;
@@ -607,6 +610,9 @@ private:
                     for (const WorldToken& t : c->values) {
                         if (auto rgb = colourFromName(t.text))
                             r.camera.colours.push_back(*rgb);
+                        else if (isRandomColourName(t.text))
+                            warn(t.file, t.line, t.column, QStringLiteral("a camera channel needs a named colour: \"random\" gives "
+                                                                          "each model its own colour, so it would match none: ignored"));
                         else
                             warn(t.file, t.line, t.column, QStringLiteral("unknown colour '%1'%2").arg(t.text, didYouMean(t.text, colourNames())));
                     }
@@ -617,7 +623,7 @@ private:
                 r.gripper.origin = p;
                 r.gripper.reach = std::max(0.05, gsz.x);
                 r.gripper.width = std::max(0.05, gsz.y);
-                r.gripper.colour = colour(d, 0xFF0000);
+                r.gripper.colour = colour(d, 0xFF0000, name);
             } else if (base == QStringLiteral("model") || base == QStringLiteral("position") || base == QStringLiteral("ptz")) {
                 // Containers: their devices belong to the robot (a ptz does not pan here).
                 if (base == QStringLiteral("ptz"))
@@ -649,7 +655,7 @@ private:
             pts.insert(pts.end(), poly.points.begin(), poly.points.end());
         r.shape = Polygon{convexHull(pts)};
         r.radius = radiusOf(r.shape);
-        r.colour = colour(e, 0xFF0000);
+        r.colour = colour(e, 0xFF0000, name);
         // Stage 4 velocity_bounds [xmin xmax ymin ymax zmin zmax amin amax] (amax in deg/s).
         r.maxSpeed = std::clamp(num(e, QStringLiteral("max_speed"), 0, num(e, QStringLiteral("velocity_bounds"), 1, 1.0)), 0.01, 10.0);
         r.maxTurn = std::clamp(num(e, QStringLiteral("max_turn"), 0, num(e, QStringLiteral("velocity_bounds"), 7, 100.0)), 1.0, 1000.0) * kDeg;

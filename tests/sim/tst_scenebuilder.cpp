@@ -13,6 +13,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -327,6 +328,59 @@ position( name "r" ranger( s( pose [ 0.1 0 0 %1 ] ) ) )
         auto rgba = buildText(u"model( size [ 1 1 ] gripper_return 1 color_rgba [ 1 0.5 0 1 ] )"_qs);
         QVERIFY(rgba.has_value());
         QCOMPARE(rgba->objects[0].colour, 0xFF8000u);
+    }
+
+    void randomColourIsPerModelAndDeterministic()
+    {
+        // Stage's color "random": each model its own colour, seeded by its name (any case).
+        Diagnostics warnings;
+        auto scene = buildText(u"define bot position ( size [ 0.1 0.1 0.1 ] color \"random\" )\n"
+                               "bot ( name \"r0\" pose [ 0 0 0 0 ] )\nbot ( name \"r1\" pose [ 1 0 0 0 ] )\n"
+                               "bot ( pose [ 2 0 0 0 ] )\nbot ( name \"r0b\" pose [ 3 0 0 0 ] color \"Random\" )\n"
+                               "zone ( name \"z\" pose [ 5 5 0 0 ] color \"RANDOM\" )\n"
+                               "model ( name \"box\" size [ 0.2 0.2 ] gripper_return 1 pose [ 0 5 0 0 ] color \"random\" )\n"_qs,
+                               &warnings);
+        QVERIFY(scene.has_value());
+        QCOMPARE(joinedWarnings(warnings), QString());
+        QCOMPARE(scene->robots.size(), 4);
+        // Values of the documented hash (FNV-1a 64 of the UTF-8 name, splitmix64 finaliser, HSV).
+        QCOMPARE(scene->robots[0].colour, 0x65BC2Bu);
+        QCOMPARE(scene->robots[1].colour, 0xDE4AC1u);
+        QCOMPARE(scene->robots[2].name, QString(u"position:2"_qs));
+        QCOMPARE(scene->robots[2].colour, randomColour(u"position:2"_qs));
+        QCOMPARE(scene->robots[3].colour, randomColour(u"r0b"_qs));
+        QCOMPARE(scene->zones[0].colour, randomColour(u"z"_qs));
+        QCOMPARE(scene->objects[0].colour, randomColour(u"box"_qs));
+        QCOMPARE(randomColour(u"robot1"_qs), 0x49D7B7u);
+        QCOMPARE(randomColour(u"position:0"_qs), 0x81C90Au);
+        // Built again: the same colours.
+        auto again = buildText(u"define bot position ( color \"random\" )\nbot ( name \"r0\" )\n"_qs);
+        QVERIFY(again.has_value());
+        QCOMPARE(again->robots[0].colour, 0x65BC2Bu);
+        QVERIFY(isRandomColourName(u" Ran dom"_qs));
+        QVERIFY(!isRandomColourName(u"randomly"_qs));
+        QCOMPARE(colourFromName(u"random"_qs), std::nullopt);
+        // A swarm of 1000 gets 1000 different colours, none grey (saturation >= 60 %) or dark.
+        QSet<std::uint32_t> seen;
+        for (int i = 0; i < 1000; ++i) {
+            const std::uint32_t c = randomColour(QStringLiteral("r%1").arg(i));
+            const int r = int(c >> 16), g = int((c >> 8) & 0xFF), b = int(c & 0xFF);
+            const int hi = std::max({r, g, b}), lo = std::min({r, g, b});
+            QVERIFY2(hi >= 179 && hi <= 242, qPrintable(QString::number(c, 16)));
+            QVERIFY2(hi - lo >= hi * 59 / 100, qPrintable(QString::number(c, 16)));
+            seen.insert(c);
+        }
+        QCOMPARE(seen.size(), 1000);
+    }
+
+    void randomColourInACameraIsRefused()
+    {
+        Diagnostics warnings;
+        auto scene = buildText(u"position ( name \"r\" blobfinder ( colors [ \"red\" \"random\" ] ) )\n"_qs, &warnings);
+        QVERIFY(scene.has_value());
+        QCOMPARE(joinedWarnings(warnings), QString(u"t.world:1:49: warning: a camera channel needs a named colour: \"random\" gives each "
+                                                   "model its own colour, so it would match none: ignored"_qs));
+        QCOMPARE(scene->robots[0].camera.colours, std::vector<std::uint32_t>{0xFF0000});
     }
 
     void blockPolygonsScaledToSize()
