@@ -2,6 +2,7 @@
 
 #include "core/sim/geometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -27,7 +28,11 @@ public:
         } else {
             m_points[m_start] = p;
             m_start = (m_start + 1) % m_points.size();
+            // The dropped points may have been the extremes: shrink the box once per lap.
+            if (m_start == 0)
+                recomputeBounds();
         }
+        include(p);
     }
     /// Ends the current line: the next point starts a new one (nothing if the buffer is empty).
     void pushBreak()
@@ -40,6 +45,10 @@ public:
     /// Entry `i`, 0 = oldest; test it with isBreak().
     [[nodiscard]] Vec2 at(std::size_t i) const { return m_points[(m_start + i) % m_points.size()]; }
     [[nodiscard]] static bool isBreak(Vec2 p) { return std::isnan(p.x); }
+    /// A box (metres: min x, min y, max x, max y) holding every stored point, perhaps larger;
+    /// empty (min > max) when there are none. For skipping trails far off screen.
+    [[nodiscard]] Vec2 boundsMin() const { return m_min; }
+    [[nodiscard]] Vec2 boundsMax() const { return m_max; }
     /// Points stored, breaks not counted.
     [[nodiscard]] int pointCount() const
     {
@@ -50,7 +59,25 @@ public:
     }
 
 private:
+    void include(Vec2 p)
+    {
+        if (isBreak(p))
+            return;
+        m_min = Vec2{std::min(m_min.x, p.x), std::min(m_min.y, p.y)};
+        m_max = Vec2{std::max(m_max.x, p.x), std::max(m_max.y, p.y)};
+    }
+    void recomputeBounds()
+    {
+        m_min = Vec2{kHuge, kHuge};
+        m_max = Vec2{-kHuge, -kHuge};
+        for (std::size_t i = 0; i < m_count; ++i)
+            include(at(i));
+    }
+
+    static constexpr double kHuge = std::numeric_limits<double>::max();
     std::vector<Vec2> m_points;
+    Vec2 m_min{kHuge, kHuge};
+    Vec2 m_max{-kHuge, -kHuge};
     std::size_t m_start = 0;
     std::size_t m_count = 0;
 };

@@ -1,6 +1,7 @@
 # The watching half of the studio: world view, robot inspector, log console, simulation toolbar.
 set(BEBAL_WIDGETS_VIEW_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/trailbuffer.h
+  ${CMAKE_CURRENT_LIST_DIR}/viewdetail.h ${CMAKE_CURRENT_LIST_DIR}/viewdetail.cpp
   ${CMAKE_CURRENT_LIST_DIR}/worldpainter.h ${CMAKE_CURRENT_LIST_DIR}/worldpainter.cpp
   ${CMAKE_CURRENT_LIST_DIR}/worldview.h ${CMAKE_CURRENT_LIST_DIR}/worldview.cpp
   ${CMAKE_CURRENT_LIST_DIR}/robotinspector.h ${CMAKE_CURRENT_LIST_DIR}/robotinspector.cpp

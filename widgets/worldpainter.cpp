@@ -78,6 +78,8 @@ void WorldPainter::paint(QPainter& p, const Snapshot& snapshot, const std::vecto
     m_snapshot = &snapshot;
     m_view = view;
     m_moved = moved;
+    m_labelled.clear();
+    m_inViewCount = 0;
     const Scene* scene = snapshot.scene.get();
     if (!scene || snapshot.robots.size() != static_cast<size_t>(scene->robots.size())
         || snapshot.objects.size() != static_cast<size_t>(scene->objects.size())) {
@@ -99,6 +101,7 @@ void WorldPainter::paint(QPainter& p, const Snapshot& snapshot, const std::vecto
     }
     p.drawPixmap(0, 0, m_static);
 
+    chooseDetail();
     p.setRenderHint(QPainter::Antialiasing, true);
     if (view.trails)
         paintTrails(p, trails);
@@ -136,6 +139,45 @@ QPointF WorldPainter::screen(Vec2 v) const
 {
     return {m_view.size.width() / 2.0 + (v.x - m_view.centre.x()) * m_view.scale,
             m_view.size.height() / 2.0 - (v.y - m_view.centre.y()) * m_view.scale};
+}
+
+bool WorldPainter::featured(size_t robot) const
+{
+    const int r = static_cast<int>(robot);
+    return r == m_view.selected || r == m_view.hovered;
+}
+
+void WorldPainter::chooseDetail()
+{
+    const Scene& scene = *m_snapshot->scene;
+    const size_t n = m_snapshot->robots.size();
+    m_inView.assign(n, 0);
+    m_inViewCount = 0;
+    double radii = 0;
+    const QRectF area(QPointF(0, 0), QSizeF(m_view.size));
+    for (size_t r = 0; r < n; ++r) {
+        const double radius = scene.robots[static_cast<qsizetype>(r)].radius;
+        radii += radius;
+        // A robot counts as on screen if any of it (and its heading line) may be.
+        const double reach = std::max(radius * m_view.scale, ViewDetail::kMinBodyPixels) + 2;
+        const QPointF at = screen(positionOf(BodyKind::Robot, static_cast<int>(r)));
+        if (area.adjusted(-reach, -reach, reach, reach).contains(at)) {
+            m_inView[r] = 1;
+            ++m_inViewCount;
+        }
+    }
+    const double robotPixels = n > 0 ? 2 * radii / double(n) * m_view.scale : 0;
+    m_detail = ViewDetail::choose(m_inViewCount, robotPixels);
+}
+
+double WorldPainter::labelWidth(const QString& text, const QFontMetricsF& metrics)
+{
+    const auto it = m_labelWidths.constFind(text);
+    if (it != m_labelWidths.constEnd())
+        return *it;
+    const double w = metrics.horizontalAdvance(text);
+    m_labelWidths.insert(text, w);
+    return w;
 }
 
 void WorldPainter::paintEmpty(QPainter& p)
@@ -240,9 +282,23 @@ void WorldPainter::paintTrails(QPainter& p, const std::vector<TrailBuffer>& trai
 {
     QPolygonF run;
     run.reserve(static_cast<qsizetype>(TrailBuffer::kCapacity) + 1);
+    const int bands = std::max(1, m_detail.fadeBands);
+    const double step2 = m_detail.trailStep * m_detail.trailStep;
+    p.setRenderHint(QPainter::Antialiasing, m_detail.smoothTrails);
+    // The world rectangle on screen, a little larger: trails wholly outside it are skipped.
+    const double margin = 4 / m_view.scale;
+    const Vec2 lo{m_view.centre.x() - m_view.size.width() / 2.0 / m_view.scale - margin,
+                  m_view.centre.y() - m_view.size.height() / 2.0 / m_view.scale - margin};
+    const Vec2 hi{m_view.centre.x() + m_view.size.width() / 2.0 / m_view.scale + margin,
+                  m_view.centre.y() + m_view.size.height() / 2.0 / m_view.scale + margin};
     for (size_t r = 0; r < trails.size() && r < m_snapshot->robots.size(); ++r) {
         const TrailBuffer& t = trails[r];
         if (t.size() < 2)
+            continue;
+        const Vec2 robot = positionOf(BodyKind::Robot, static_cast<int>(r));
+        const Vec2 bmin{std::min(t.boundsMin().x, robot.x), std::min(t.boundsMin().y, robot.y)};
+        const Vec2 bmax{std::max(t.boundsMax().x, robot.x), std::max(t.boundsMax().y, robot.y)};
+        if (bmax.x < lo.x || bmin.x > hi.x || bmax.y < lo.y || bmin.y > hi.y)
             continue;
         const QColor base = colourOf(m_snapshot->scene->robots[static_cast<qsizetype>(r)].colour);
         int band = -1;
@@ -250,7 +306,7 @@ void WorldPainter::paintTrails(QPainter& p, const std::vector<TrailBuffer>& trai
         auto flush = [&] {
             if (run.size() >= 2) {
                 QColor c = base;
-                c.setAlpha(35 + 190 * (band + 1) / kFadeBands);
+                c.setAlpha(35 + 190 * (band + 1) / bands);
                 // A one-pixel cosmetic pen takes the raster engine's fast line path (wider
                 // pens go through the general stroker, several times slower for long trails).
                 p.setPen(cosmetic(c, 1));
@@ -264,7 +320,7 @@ void WorldPainter::paintTrails(QPainter& p, const std::vector<TrailBuffer>& trai
                 run.clear();
                 continue;
             }
-            const int b = static_cast<int>(i * kFadeBands / t.size());
+            const int b = static_cast<int>(i * static_cast<size_t>(bands) / t.size());
             if (b != band) {
                 flush();
                 const QPointF last = run.isEmpty() ? QPointF() : run.back();
@@ -274,13 +330,22 @@ void WorldPainter::paintTrails(QPainter& p, const std::vector<TrailBuffer>& trai
                     run << last; // keep the line continuous across bands
                 band = b;
             }
-            run << screen(v);
+            const QPointF at = screen(v);
+            // Points closer on screen than a pixel or two add nothing to the line but cost: a
+            // swarm seen whole has hundreds of thousands of them.
+            if (!run.isEmpty()) {
+                const QPointF d = at - run.back();
+                if (d.x() * d.x() + d.y() * d.y() < step2)
+                    continue;
+            }
+            run << at;
         }
         // Join the newest point to the robot itself.
         if (!run.isEmpty())
-            run << screen(positionOf(BodyKind::Robot, static_cast<int>(r)));
+            run << screen(robot);
         flush();
     }
+    p.setRenderHint(QPainter::Antialiasing, true);
 }
 
 void WorldPainter::paintRays(QPainter& p)
@@ -288,6 +353,9 @@ void WorldPainter::paintRays(QPainter& p)
     const Scene& scene = *m_snapshot->scene;
     QVector<QLineF> sonar;
     for (size_t r = 0; r < m_snapshot->robots.size(); ++r) {
+        // In a crowd only the featured robots' rays: thousands of short rays are a blur.
+        if (!featured(r) && (!m_detail.allRays || !m_inView[r]))
+            continue;
         const RobotFrame& f = m_snapshot->robots[r];
         const RobotSpecScene& spec = scene.robots[static_cast<qsizetype>(r)];
         const double c = std::cos(f.heading), s = std::sin(f.heading);
@@ -338,7 +406,15 @@ void WorldPainter::paintObjects(QPainter& p, bool held)
 void WorldPainter::paintRobots(QPainter& p)
 {
     const Scene& scene = *m_snapshot->scene;
+    const double minRadius = ViewDetail::kMinBodyPixels / 2 / m_view.scale; // metres
+    struct Dot {
+        QPointF at;
+        QColor colour;
+    };
+    std::vector<Dot> dots;
     for (size_t r = 0; r < m_snapshot->robots.size(); ++r) {
+        if (!m_inView[r])
+            continue;
         const RobotFrame& f = m_snapshot->robots[r];
         const RobotSpecScene& spec = scene.robots[static_cast<qsizetype>(r)];
         const QColor c = colourOf(spec.colour);
@@ -349,8 +425,15 @@ void WorldPainter::paintRobots(QPainter& p)
             halo.setAlpha(60);
             p.setPen(cosmetic(kSelection, 2));
             p.setBrush(halo);
-            const double rad = spec.radius + 0.1;
+            // At least a few pixels around the body, so a tiny robot's selection shows.
+            const double rad = std::max(spec.radius + 0.1, spec.radius + 5 / m_view.scale);
             p.drawEllipse(QPointF(pos.x, pos.y), rad, rad);
+        }
+        if (spec.radius < minRadius && !spec.gripper.present) {
+            // Too small to show its shape: a dot of the robot's colour, large enough to see
+            // (drawn after the loop, in screen pixels).
+            dots.push_back({screen(pos), c});
+            continue;
         }
         p.save();
         p.translate(pos.x, pos.y);
@@ -388,6 +471,21 @@ void WorldPainter::paintRobots(QPainter& p)
         p.drawLine(QPointF(0, 0), QPointF(front * 0.9, 0));
         p.restore();
     }
+    if (dots.empty())
+        return;
+    // Aliased squares with the corners cut: a thousand antialiased ellipses cost milliseconds.
+    const QTransform world = p.transform();
+    p.resetTransform();
+    p.setRenderHint(QPainter::Antialiasing, false);
+    p.setPen(Qt::NoPen);
+    const double d = ViewDetail::kMinBodyPixels;
+    for (const Dot& dot : dots) {
+        const QPointF tl(std::round(dot.at.x() - d / 2), std::round(dot.at.y() - d / 2));
+        p.fillRect(QRectF(tl + QPointF(1, 0), QSizeF(d - 2, d)), dot.colour);
+        p.fillRect(QRectF(tl + QPointF(0, 1), QSizeF(d, d - 2)), dot.colour);
+    }
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setTransform(world);
 }
 
 void WorldPainter::paintLabels(QPainter& p)
@@ -395,25 +493,66 @@ void WorldPainter::paintLabels(QPainter& p)
     const Scene& scene = *m_snapshot->scene;
     QFont f = m_view.font;
     f.setPointSizeF(f.pointSizeF() * 0.9);
+    if (f != m_labelFont) {
+        m_labelFont = f;
+        m_labelWidths.clear();
+    }
     p.setFont(f);
     const QFontMetricsF fm(f);
-    for (size_t r = 0; r < m_snapshot->robots.size(); ++r) {
+    const size_t n = m_snapshot->robots.size();
+    auto textOf = [&](size_t r) {
         const RobotFrame& rf = m_snapshot->robots[r];
-        const RobotSpecScene& spec = scene.robots[static_cast<qsizetype>(r)];
-        const QString text = rf.controlled ? (rf.behaviour.isEmpty() ? tr("(idle)") : rf.behaviour) : tr("%1 (uncontrolled)").arg(spec.name);
-        const Vec2 pos = positionOf(BodyKind::Robot, static_cast<int>(r));
+        return rf.controlled ? (rf.behaviour.isEmpty() ? tr("(idle)") : rf.behaviour)
+                             : tr("%1 (uncontrolled)").arg(scene.robots[static_cast<qsizetype>(r)].name);
+    };
+    // Candidates, most important first: the selected robot, the hovered one, then the others on
+    // screen in scene order (so a label stays with its robot from frame to frame).
+    std::vector<int> order;
+    int always = 0;
+    for (int r : {m_view.selected, m_view.hovered})
+        if (r >= 0 && static_cast<size_t>(r) < n && (order.empty() || order.front() != r)) {
+            order.push_back(r);
+            ++always;
+        }
+    if (m_detail.allLabels || m_detail.crowdLabels)
+        for (size_t r = 0; r < n; ++r)
+            if (m_inView[r] && !featured(r))
+                order.push_back(static_cast<int>(r));
+    std::vector<QRectF> boxes(n);
+    std::vector<QString> texts(n);
+    const double th = fm.height() + 4;
+    for (int r : order) {
+        const auto k = static_cast<size_t>(r);
+        texts[k] = textOf(k);
+        const Vec2 pos = positionOf(BodyKind::Robot, r);
         const QPointF at = screen(pos);
-        const double tw = fm.horizontalAdvance(text) + 10, th = fm.height() + 4;
-        QRectF box(at.x() - tw / 2, at.y() - spec.radius * m_view.scale - th - 6, tw, th);
+        const double tw = labelWidth(texts[k], fm) + 10;
+        const double lift = std::max(scene.robots[r].radius * m_view.scale, ViewDetail::kMinBodyPixels / 2);
+        QRectF box(at.x() - tw / 2, at.y() - lift - th - 6, tw, th);
         // Keep labels of robots at the border inside the view.
         box.moveLeft(std::clamp(box.left(), 2.0, std::max(2.0, m_view.size.width() - tw - 2)));
         box.moveTop(std::clamp(box.top(), 2.0, std::max(2.0, m_view.size.height() - th - 2)));
-        const bool selected = static_cast<int>(r) == m_view.selected;
+        boxes[k] = box;
+    }
+    std::vector<int> shown;
+    if (m_detail.allLabels) {
+        shown = order;
+    } else {
+        // Thinned out: no label over another, a fifth of the view at most.
+        const int maxLabels = static_cast<int>(std::clamp(double(m_view.size.width()) * m_view.size.height() / 4000.0, 8.0, 400.0));
+        shown = placeLabels(boxes, order, always, QSizeF(m_view.size), ViewDetail::kMaxLabelCover, maxLabels);
+    }
+    m_labelled = std::move(shown);
+    // Painted in reverse so the most important label lies on top.
+    for (auto it = m_labelled.rbegin(); it != m_labelled.rend(); ++it) {
+        const auto k = static_cast<size_t>(*it);
+        const RobotFrame& rf = m_snapshot->robots[k];
+        const bool selected = *it == m_view.selected;
         p.setPen(selected ? QPen(kSelection, 1.2) : QPen(QColor(0, 0, 0, 70), 1));
         p.setBrush(QColor(255, 255, 255, 225));
-        p.drawRoundedRect(box, 4, 4);
+        p.drawRoundedRect(boxes[k], 4, 4);
         p.setPen(rf.controlled ? QColor(32, 32, 32) : QColor(120, 120, 120));
-        p.drawText(box, Qt::AlignCenter, text);
+        p.drawText(boxes[k], Qt::AlignCenter, texts[k]);
     }
 }
 

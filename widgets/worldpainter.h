@@ -2,9 +2,11 @@
 
 #include "core/sim/snapshot.h"
 #include "widgets/trailbuffer.h"
+#include "widgets/viewdetail.h"
 
 #include <QCoreApplication>
 #include <QFont>
+#include <QHash>
 #include <QPainterPath>
 #include <QPixmap>
 #include <QPointF>
@@ -12,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+class QFontMetricsF;
 class QPainter;
 
 namespace bebal {
@@ -20,7 +23,9 @@ namespace bebal {
 /// walls, trails fading with age, sonar and laser rays, blocks, robots with heading line,
 /// gripper paddles and carried block, a label with each robot's active behaviour, a scale bar.
 /// The static part (floor, grid, zones, walls) is cached as a pixmap while the scene and the
-/// view stay the same. GUI thread only.
+/// view stay the same. Robots off screen are skipped; in a crowd (ViewDetail) labels are thinned
+/// out so they never overlap, rays are drawn for the selected and hovered robot only, and
+/// robots too small to see are drawn as dots. GUI thread only.
 class WorldPainter {
     Q_DECLARE_TR_FUNCTIONS(bebal::WorldPainter)
 public:
@@ -30,6 +35,7 @@ public:
         double scale = 40;   ///< pixels per metre
         QPointF centre;      ///< world point (metres) at the centre
         int selected = -1;   ///< highlighted robot
+        int hovered = -1;    ///< robot under the cursor (gets its label and rays in a crowd too)
         bool trails = true;
         bool rays = true;
         QFont font;
@@ -46,6 +52,13 @@ public:
     void paint(QPainter& painter, const Snapshot& snapshot, const std::vector<TrailBuffer>& trails, const View& view,
                const std::optional<Moved>& moved);
 
+    /// The level of detail the last paint() used and how many robots it found on screen (for
+    /// tests and benchmarks).
+    [[nodiscard]] const ViewDetail& detail() const { return m_detail; }
+    [[nodiscard]] int robotsInView() const { return m_inViewCount; }
+    /// Robots (scene indices) whose label the last paint() showed, most important first.
+    [[nodiscard]] const std::vector<int>& labelled() const { return m_labelled; }
+
 private:
     [[nodiscard]] Vec2 positionOf(BodyKind kind, int index) const;
     [[nodiscard]] double headingOf(BodyKind kind, int index) const;
@@ -59,11 +72,22 @@ private:
     void paintLabels(QPainter& p);
     void paintScaleBar(QPainter& p);
     void rebuildWallPath();
+    /// Finds the robots on screen and chooses m_detail.
+    void chooseDetail();
+    /// True for the selected and the hovered robot: they always get their label and rays.
+    [[nodiscard]] bool featured(size_t robot) const;
+    [[nodiscard]] double labelWidth(const QString& text, const QFontMetricsF& metrics);
 
     // The frame being painted.
     const Snapshot* m_snapshot = nullptr;
     View m_view;
     std::optional<Moved> m_moved;
+    ViewDetail m_detail;
+    std::vector<char> m_inView; ///< per robot: on screen this frame
+    int m_inViewCount = 0;
+    std::vector<int> m_labelled;
+    QHash<QString, double> m_labelWidths; ///< text → pixels, for m_labelFont
+    QFont m_labelFont;
 
     // Cached static layer (floor, grid, zones, walls) and the wall outline.
     QPixmap m_static;

@@ -1,5 +1,7 @@
 #include "widgets/worldview.h"
 
+#include "widgets/viewdetail.h"
+
 #include <QAction>
 #include <QFile>
 #include <QIcon>
@@ -132,7 +134,14 @@ void WorldView::setSnapshot(const Snapshot& snapshot)
         m_loadId = snapshot.loadId;
         if (m_selected >= static_cast<int>(m_snapshot.robots.size()))
             m_selected = -1;
-        fitToWorld();
+        if (m_hovered >= static_cast<int>(m_snapshot.robots.size()))
+            m_hovered = -1;
+        // A new world opens whole; the same world loaded again (after saving an edit) keeps
+        // the zoom and position the user chose.
+        const QString file = m_snapshot.scene ? m_snapshot.scene->fileName : QString();
+        if (m_fitted || file != m_worldFile || file.isEmpty())
+            fitToWorld();
+        m_worldFile = file;
     }
     if (m_follow)
         followSelected();
@@ -229,18 +238,9 @@ void WorldView::fitToWorld()
         update();
         return;
     }
-    const ViewSpec& v = scene->view;
-    const double w = width(), h = height();
-    if (v.scale > 0 && v.size.x > 0 && v.size.y > 0) {
-        // Show what the world file's window shows, in however many pixels the view has.
-        m_scale = v.scale * std::min(w / v.size.x, h / v.size.y);
-        m_centre = QPointF(v.centre.x, v.centre.y);
-    } else {
-        const double sx = std::max(scene->size.x, 1.0), sy = std::max(scene->size.y, 1.0);
-        m_scale = 0.95 * std::min(w / sx, h / sy);
-        m_centre = QPointF(0, 0);
-    }
-    m_scale = std::clamp(m_scale, kMinScale, kMaxScale);
+    const FittedView fitted = fitView(*scene, QSizeF(size()));
+    m_scale = std::clamp(fitted.scale, kMinScale, kMaxScale);
+    m_centre = fitted.centre;
     if (m_follow)
         followSelected();
     m_fitted = !m_follow;
@@ -290,6 +290,7 @@ void WorldView::paintFrame(QPainter& painter, QSize size)
     view.scale = m_scale;
     view.centre = m_centre;
     view.selected = m_selected;
+    view.hovered = m_hovered;
     view.trails = m_trails;
     view.rays = m_rays;
     view.font = font();
@@ -308,18 +309,36 @@ WorldView::Hit WorldView::hitTest(QPointF screen) const
         return {};
     const Vec2 w = toWorld(screen);
     const double slop = 4 / m_scale; // a few pixels of tolerance for small bodies
+    // Small bodies are hit within a few pixels of their (drawn) centre.
+    const double minReach = ViewDetail::kMinBodyPixels / 2 / m_scale;
     auto inside = [&](const Polygon& shape, double radius, Vec2 pos, double heading) {
-        const double c = std::cos(heading), s = std::sin(heading);
         const double dx = w.x - pos.x, dy = w.y - pos.y;
+        const double reach = std::max(radius, minReach) + slop;
+        if (dx * dx + dy * dy > reach * reach)
+            return false; // outside the bounding circle: most bodies of a swarm
+        const double c = std::cos(heading), s = std::sin(heading);
         const QPointF local(c * dx + s * dy, -s * dx + c * dy);
         if (shape.points.size() >= 3 && polygonOf(shape).containsPoint(local, Qt::OddEvenFill))
             return true;
-        return std::hypot(dx, dy) <= std::min(radius, 0.12) + slop;
+        return std::hypot(dx, dy) <= std::max(std::min(radius, 0.12), minReach) + slop;
     };
     const Scene& scene = *m_snapshot.scene;
-    for (int r = static_cast<int>(m_snapshot.robots.size()) - 1; r >= 0; --r)
-        if (inside(scene.robots[r].shape, scene.robots[r].radius, posePosition(BodyKind::Robot, r), poseHeading(BodyKind::Robot, r)))
-            return {BodyKind::Robot, r};
+    // Of the robots in reach, the one nearest the cursor (in a swarm seen whole, several are
+    // within a few pixels); on a tie, the one painted on top.
+    int nearest = -1;
+    double nearestDistance = 0;
+    for (int r = static_cast<int>(m_snapshot.robots.size()) - 1; r >= 0; --r) {
+        const Vec2 pos = posePosition(BodyKind::Robot, r);
+        if (!inside(scene.robots[r].shape, scene.robots[r].radius, pos, poseHeading(BodyKind::Robot, r)))
+            continue;
+        const double d = (pos - w).lengthSquared();
+        if (nearest < 0 || d < nearestDistance) {
+            nearest = r;
+            nearestDistance = d;
+        }
+    }
+    if (nearest >= 0)
+        return {BodyKind::Robot, nearest};
     for (int o = static_cast<int>(m_snapshot.objects.size()) - 1; o >= 0; --o) {
         if (m_snapshot.objects[static_cast<size_t>(o)].heldBy >= 0)
             continue;
@@ -397,6 +416,11 @@ void WorldView::mouseMoveEvent(QMouseEvent* event)
         if (!(event->buttons() & Qt::LeftButton)) {
             const Hit hit = hitTest(pos);
             setCursor(hit.index >= 0 && !m_snapshot.running ? Qt::OpenHandCursor : (hit.index >= 0 ? Qt::PointingHandCursor : Qt::ArrowCursor));
+            const int hovered = hit.index >= 0 && hit.kind == BodyKind::Robot ? hit.index : -1;
+            if (hovered != m_hovered) {
+                m_hovered = hovered;
+                update();
+            }
         }
         break;
     }
@@ -426,6 +450,10 @@ void WorldView::wheelEvent(QWheelEvent* event)
 void WorldView::leaveEvent(QEvent* event)
 {
     QWidget::leaveEvent(event);
+    if (m_hovered >= 0) {
+        m_hovered = -1;
+        update();
+    }
     if (m_drag == Drag::None)
         unsetCursor();
 }

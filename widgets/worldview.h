@@ -18,6 +18,9 @@ namespace bebal {
 /// touches a world. Zoom with the wheel (around the cursor), pan by dragging empty space,
 /// click a robot to select it, drag a robot or block while paused to move it (Shift+drag
 /// turns it). Its actions (trails T, rays R, follow F, zoom) work when the view has focus.
+/// A new world opens fitted (fitView()); a reload of the same world file keeps the zoom and
+/// position the user chose. In a crowd, labels and rays follow WorldPainter's level of
+/// detail; the selected robot and the one under the cursor always show theirs.
 class WorldView : public QWidget {
     Q_OBJECT
 public:
@@ -35,6 +38,10 @@ public:
     [[nodiscard]] bool raysVisible() const { return m_rays; }
     [[nodiscard]] bool following() const { return m_follow; }
     [[nodiscard]] int selectedRobot() const { return m_selected; }
+    /// The robot under the cursor, -1 = none.
+    [[nodiscard]] int hoveredRobot() const { return m_hovered; }
+    /// The painter (its level of detail and label count after the last paint), for tests and benchmarks.
+    [[nodiscard]] const WorldPainter& painter() const { return m_painter; }
     /// Pixels per metre.
     [[nodiscard]] double scale() const { return m_scale; }
     /// World point (metres) at the centre of the view.
@@ -74,7 +81,8 @@ public Q_SLOTS:
     void setSelectedRobot(int index);
     void zoomIn();
     void zoomOut();
-    /// The initial view of the world file (`window` block), fitted to the widget's size.
+    /// The whole world: the world file's `window` view if it shows all of it, else the arena
+    /// and every robot fitted to the widget's size (fitView()).
     void fitToWorld();
     /// Forgets every trail point.
     void clearTrails();
@@ -130,6 +138,8 @@ private:
     bool m_rays = true;
     bool m_follow = false;
     int m_selected = -1;
+    int m_hovered = -1;
+    QString m_worldFile;   ///< world file of the last load: reloading it keeps the user's view
 
     // Mouse interaction.
     Drag m_drag = Drag::None;

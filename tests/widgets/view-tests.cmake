@@ -1,5 +1,6 @@
 # Tests of the watching half of the studio (widgets/view-sources.cmake, app/studio).
 bebal_add_test(tst_livesession SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_livesession.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sessionfixture.h)
+bebal_add_test(tst_viewdetail SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_viewdetail.cpp LIBS bebal::widgets)
 bebal_add_test(tst_worldview SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_worldview.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sessionfixture.h
                LIBS bebal::widgets)
 foreach(t tst_studioproject tst_studioscreenshot tst_liveedit tst_studiorecovery tst_studiowindow tst_studioopen)
