@@ -226,6 +226,8 @@ void MainWindow::wire()
     connect(m_simControls, &SimControls::speedChanged, session, &LiveSession::setSpeed);
     connect(m_view, &WorldView::moveRequested, session, &LiveSession::moveBody);
     connect(m_view, &WorldView::raysVisibleChanged, session, &LiveSession::setRaysEnabled);
+    // Painted frames pace the session's frames: a busy view never queues stale snapshots.
+    connect(m_view, &WorldView::framePainted, session, &LiveSession::framePainted);
     connect(m_view, &WorldView::robotSelected, session, &LiveSession::selectRobot);
     connect(m_view, &WorldView::robotSelected, m_inspector, &RobotInspector::setRobot);
     connect(m_inspector, &RobotInspector::robotChosen, session, &LiveSession::selectRobot);

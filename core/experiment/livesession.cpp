@@ -482,9 +482,18 @@ void LiveSession::tick()
         }
     }
     const qint64 now = m_clock.nsecsElapsed();
-    if (!m_running || m_lastEmitNs < 0 || double(now - m_lastEmitNs) >= double(kNsPerSecond) / kMaxFramesPerSecond)
+    const bool due = m_lastEmitNs < 0 || double(now - m_lastEmitNs) >= double(kNsPerSecond) / kMaxFramesPerSecond;
+    // The view has not painted the last frame yet: a newer one would only wait in its queue.
+    const bool viewBehind = m_paintAcks && m_paintedSequence < m_sequence && now - m_lastEmitNs < qint64(kMaxUnpaintedMs) * 1'000'000;
+    if (!m_running || (due && !viewBehind))
         emitSnapshot();
     schedule();
+}
+
+void LiveSession::framePainted(quint64 sequence)
+{
+    m_paintAcks = true;
+    m_paintedSequence = std::max(m_paintedSequence, sequence);
 }
 
 void LiveSession::schedule()

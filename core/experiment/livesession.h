@@ -53,6 +53,9 @@ public:
     /// Scheduling niceness the session gives its own thread on first load() (Linux), so the
     /// GUI thread wins when the two share a core.
     static constexpr int kNiceness = 5;
+    /// Once a view acknowledges frames (framePainted()), a new frame waits while the previous
+    /// one is unpainted, but at most this long (a hidden view paints nothing), milliseconds.
+    static constexpr int kMaxUnpaintedMs = 250;
 
     explicit LiveSession(QObject* parent = nullptr);
     ~LiveSession() override;
@@ -101,6 +104,12 @@ public Q_SLOTS:
     /// does not have is refused with a message. Pass it with a queued call
     /// (QMetaObject::invokeMethod): shared_ptr is not a registered metatype.
     void setProgram(std::shared_ptr<const bebal::TrialSetup> compiled);
+    /// A view painted the snapshot with this sequence number (connect WorldView::framePainted).
+    /// From the first call on, while playing, the session sends a new frame only once the view
+    /// has painted the last one (or kMaxUnpaintedMs passed), so a view slower than the frame
+    /// rate never has a queue of stale snapshots to work through and the stepping is not slowed
+    /// by copying frames nobody will see.
+    void framePainted(quint64 sequence);
 
 Q_SIGNALS:
     /// A frame for the view; at most kMaxFramesPerSecond while playing.
@@ -156,6 +165,8 @@ private:
     qint64 m_paceStartNs = 0;             ///< wall time the pacing counts from
     qint64 m_paceSteps = 0;               ///< steps done since m_paceStartNs
     qint64 m_lastEmitNs = -1;
+    bool m_paintAcks = false;             ///< a view acknowledges painted frames
+    quint64 m_paintedSequence = 0;        ///< the newest frame a view painted
     qint64 m_rateStartNs = 0;             ///< measuring window for the real-time factor
     double m_rateStartTime = 0;
     qint64 m_rateStartSteps = 0;

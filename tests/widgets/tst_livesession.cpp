@@ -67,6 +67,7 @@ private Q_SLOTS:
     void selectedRobotCarriesReadings();
     void raysAreSentOnlyWhenEnabled();
     void snapshotsAreThrottledAtFullSpeed();
+    void framesWaitForTheViewToPaintThem();
     void trialOverPausesAndPlayRestarts();
     void exceptionInABehaviourPausesWithAMessage();
 };
@@ -356,6 +357,37 @@ void TestLiveSession::snapshotsAreThrottledAtFullSpeed()
     QVERIFY2(frames <= seconds * LiveSession::kMaxFramesPerSecond * 1.2 + 5, qPrintable(QString::number(frames)));
     QVERIFY(frames >= 2);
     QVERIFY(f.last().time > 10); // far faster than the ~1 s of real time
+}
+
+void TestLiveSession::framesWaitForTheViewToPaintThem()
+{
+    // A view that acknowledged one frame and then paints nothing (hidden, or busy): the session
+    // sends a frame only every kMaxUnpaintedMs, and keeps stepping at full speed meanwhile.
+    SessionFixture f;
+    f.load(endlessAvoid());
+    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
+    f.call([](LiveSession& s) { s.framePainted(0); });
+    const size_t before = f.snapshots.size();
+    QElapsedTimer wall;
+    wall.start();
+    f.call([](LiveSession& s) {
+        s.setSpeed(0);
+        s.play();
+    });
+    QTest::qWait(1000);
+    f.call([](LiveSession& s) { s.pause(); });
+    QTRY_VERIFY_WITH_TIMEOUT(!f.last().running, kWait);
+    const double seconds = double(wall.elapsed()) / 1000.0;
+    const auto frames = double(f.snapshots.size() - before);
+    qInfo("%.0f snapshots in %.2f s without paints, %.0f s simulated", frames, seconds, f.last().time);
+    // play() and pause() send one each; in between at most one per kMaxUnpaintedMs.
+    QVERIFY2(frames <= seconds * 1000.0 / LiveSession::kMaxUnpaintedMs + 3, qPrintable(QString::number(frames)));
+    QVERIFY(f.last().time > 10);
+    // User actions are never held back: three steps, three frames.
+    const size_t paused = f.snapshots.size();
+    for (int i = 0; i < 3; ++i)
+        f.call([](LiveSession& s) { s.stepOnce(); });
+    QTRY_COMPARE_WITH_TIMEOUT(f.snapshots.size(), paused + 3, kWait);
 }
 
 void TestLiveSession::trialOverPausesAndPlayRestarts()
