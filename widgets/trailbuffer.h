@@ -45,6 +45,17 @@ public:
     /// Entry `i`, 0 = oldest; test it with isBreak().
     [[nodiscard]] Vec2 at(std::size_t i) const { return m_points[(m_start + i) % m_points.size()]; }
     [[nodiscard]] static bool isBreak(Vec2 p) { return std::isnan(p.x); }
+    /// Calls `f(i, point)` for every entry, oldest first (i = 0 … size() - 1), without the
+    /// per-entry index arithmetic of at().
+    template <class F>
+    void forEach(F&& f) const
+    {
+        const std::size_t first = std::min(m_count, m_points.size() - std::min(m_start, m_points.size()));
+        for (std::size_t i = 0; i < first; ++i)
+            f(i, m_points[m_start + i]);
+        for (std::size_t i = first; i < m_count; ++i)
+            f(i, m_points[i - first]);
+    }
     /// A box (metres: min x, min y, max x, max y) holding every stored point, perhaps larger;
     /// empty (min > max) when there are none. For skipping trails far off screen.
     [[nodiscard]] Vec2 boundsMin() const { return m_min; }

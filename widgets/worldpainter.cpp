@@ -283,7 +283,8 @@ void WorldPainter::paintTrails(QPainter& p, const std::vector<TrailBuffer>& trai
     QPolygonF run;
     run.reserve(static_cast<qsizetype>(TrailBuffer::kCapacity) + 1);
     const int bands = std::max(1, m_detail.fadeBands);
-    const double step2 = m_detail.trailStep * m_detail.trailStep;
+    const double worldStep = m_detail.trailStep / m_view.scale;
+    const double worldStep2 = worldStep * worldStep;
     p.setRenderHint(QPainter::Antialiasing, m_detail.smoothTrails);
     // The world rectangle on screen, a little larger: trails wholly outside it are skipped.
     const double margin = 4 / m_view.scale;
@@ -301,7 +302,7 @@ void WorldPainter::paintTrails(QPainter& p, const std::vector<TrailBuffer>& trai
         if (bmax.x < lo.x || bmin.x > hi.x || bmax.y < lo.y || bmin.y > hi.y)
             continue;
         const QColor base = colourOf(m_snapshot->scene->robots[static_cast<qsizetype>(r)].colour);
-        int band = -1;
+        int band = 0;
         run.clear();
         auto flush = [&] {
             if (run.size() >= 2) {
@@ -313,33 +314,40 @@ void WorldPainter::paintTrails(QPainter& p, const std::vector<TrailBuffer>& trai
                 p.drawPolyline(run);
             }
         };
-        for (size_t i = 0; i < t.size(); ++i) {
-            const Vec2 v = t.at(i);
+        // Band b starts at entry ceil(b * size / bands): no division per point.
+        const size_t n = t.size();
+        size_t nextBand = (n + static_cast<size_t>(bands) - 1) / static_cast<size_t>(bands);
+        bool gap = true;   // the next point starts a new line
+        Vec2 last{0, 0};   // the last point drawn (world)
+        t.forEach([&](size_t i, Vec2 v) {
             if (TrailBuffer::isBreak(v)) {
                 flush();
                 run.clear();
-                continue;
+                gap = true;
+                return;
             }
-            const int b = static_cast<int>(i * static_cast<size_t>(bands) / t.size());
-            if (b != band) {
+            if (i >= nextBand) {
                 flush();
-                const QPointF last = run.isEmpty() ? QPointF() : run.back();
-                const bool join = !run.isEmpty();
                 run.clear();
-                if (join)
-                    run << last; // keep the line continuous across bands
-                band = b;
+                if (!gap)
+                    run << screen(last); // keep the line continuous across bands
+                while (i >= nextBand) {
+                    ++band;
+                    nextBand = ((static_cast<size_t>(band) + 1) * n + static_cast<size_t>(bands) - 1) / static_cast<size_t>(bands);
+                }
             }
-            const QPointF at = screen(v);
             // Points closer on screen than a pixel or two add nothing to the line but cost: a
-            // swarm seen whole has hundreds of thousands of them.
-            if (!run.isEmpty()) {
-                const QPointF d = at - run.back();
-                if (d.x() * d.x() + d.y() * d.y() < step2)
-                    continue;
+            // swarm seen whole has hundreds of thousands of them (compared in world units, so
+            // only the points drawn are transformed).
+            if (!gap) {
+                const double dx = v.x - last.x, dy = v.y - last.y;
+                if (dx * dx + dy * dy < worldStep2)
+                    return;
             }
-            run << at;
-        }
+            gap = false;
+            last = v;
+            run << screen(v);
+        });
         // Join the newest point to the robot itself.
         if (!run.isEmpty())
             run << screen(robot);
