@@ -27,13 +27,18 @@ std::optional<QString> save(const QString& path, const QString& text)
 
 /// Appends whole lines: if the disk fills (or a file size limit is hit) part-way, the file is
 /// cut back to where it was, so it never ends in half a line.
+/// A line torn by a kill (the process died inside write()) is ended first, so the new text
+/// starts on a line of its own and readers skip only the torn one.
 std::optional<QString> appendText(const QString& path, const QString& text)
 {
+    bool tornLine = false;
+    if (QFile last(path); last.open(QIODevice::ReadOnly) && last.size() > 0 && last.seek(last.size() - 1))
+        tornLine = last.read(1) != "\n";
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Append))
         return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
     const qint64 before = f.size();
-    const QByteArray bytes = text.toUtf8();
+    const QByteArray bytes = (tornLine ? QByteArray("\n") : QByteArray()) + text.toUtf8();
     errno = 0;
     if (f.write(bytes) != bytes.size() || !f.flush()) {
         // A write cut short (full disk, size limit) leaves Qt's message at "Unknown error".
@@ -58,6 +63,15 @@ const QRegularExpression& runFolderPattern()
 const QRegularExpression& generationFilePattern()
 {
     static const QRegularExpression re(QStringLiteral("^(\\d{4,9})\\.gen$"));
+    return re;
+}
+
+/// QSaveFile's temporary ("NAME.XXXXXX" beside NAME), left behind when the process is killed
+/// between linking it and renaming it into place: the real file is whole, the temporary is junk.
+const QRegularExpression& saveLeftoverPattern()
+{
+    static const QRegularExpression re(
+        QStringLiteral("^(checkpoint\\.json|results\\.csv|best\\.var|\\d{4,9}\\.gen)\\.[A-Za-z0-9]{6}$"));
     return re;
 }
 
@@ -108,6 +122,10 @@ std::expected<RunLog, QString> RunLog::reopen(const QString& runDirectory, const
     for (const QString& name : dir.entryList({u"*.gen"_qs}, QDir::Files)) {
         const auto m = generationFilePattern().match(name);
         if (m.hasMatch() && m.captured(1).toInt() > last && !dir.remove(name))
+            return std::unexpected(QStringLiteral("cannot remove '%1'").arg(dir.filePath(name)));
+    }
+    for (const QString& name : dir.entryList(QDir::Files | QDir::Hidden)) {
+        if (saveLeftoverPattern().match(name).hasMatch() && !dir.remove(name))
             return std::unexpected(QStringLiteral("cannot remove '%1'").arg(dir.filePath(name)));
     }
     return log;

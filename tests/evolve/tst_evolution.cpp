@@ -382,6 +382,16 @@ private Q_SLOTS:
         QFile stale(dir + u"/0005.gen"_qs);
         QVERIFY(stale.open(QIODevice::WriteOnly));
         stale.close();
+        // QSaveFile's temporary, left when a kill falls between its link and rename, and a run.log
+        // line torn by the kill.
+        QFile leftover(dir + u"/checkpoint.json.aB3xYz"_qs);
+        QVERIFY(leftover.open(QIODevice::WriteOnly));
+        leftover.write("{\"format\": \"bebal-chec");
+        leftover.close();
+        QFile runLog(dir + u"/run.log"_qs);
+        QVERIFY(runLog.open(QIODevice::Append));
+        runLog.write("2026-01-01T00:00:00.000 torn by a ki");
+        runLog.close();
         // GENERATIONS may grow: the run goes on to 8 as if it had been asked for 8 from the start.
         s.generations = 8;
         s.threads = 3;
@@ -392,14 +402,17 @@ private Q_SLOTS:
         QCOMPARE(readLines(dir + u"/results.csv"_qs).back().section(u',', 0, 0), u"4"_qs);
         QVERIFY(QFile::exists(dir + u"/0004.gen"_qs));
         QVERIFY(!QFile::exists(dir + u"/0005.gen"_qs));
+        QVERIFY(!QFile::exists(leftover.fileName()));
         QCOMPARE(outcome(evo->run()), u"finished"_qs);
         QCOMPARE(fitnessColumns(dir), fitnessColumns(reference));
         QCOMPARE(generations(dir), generations(reference));
         QCOMPARE(readLines(dir + u"/best.var"_qs), readLines(reference + u"/best.var"_qs));
         bool resumed = false;
-        for (const QString& l : readLines(dir + u"/run.log"_qs))
+        const QStringList logLines = readLines(dir + u"/run.log"_qs);
+        for (const QString& l : logLines)
             resumed = resumed || l.endsWith(u"resumed from the checkpoint of generation 4"_qs);
         QVERIFY(resumed);
+        QVERIFY(logLines.contains(u"2026-01-01T00:00:00.000 torn by a ki"_qs)); // the next line starts anew
     }
     void resumeRefusesAChangedExperiment()
     {
