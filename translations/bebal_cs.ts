@@ -273,72 +273,73 @@
 <context>
     <name>ItemText</name>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="42"/>
+        <location filename="../widgets/itemtext.cpp" line="55"/>
         <source>not %1</source>
         <translation>ne %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <location filename="../widgets/itemtext.cpp" line="75"/>
         <source>custom procedure</source>
         <translation>vlastní procedura</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <location filename="../widgets/itemtext.cpp" line="75"/>
         <source>procedure</source>
         <translation>procedura</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <location filename="../widgets/itemtext.cpp" line="81"/>
         <source>custom, priority %1</source>
         <translation>vlastní, priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <location filename="../widgets/itemtext.cpp" line="81"/>
         <source>priority %1</source>
         <translation>priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <location filename="../widgets/itemtext.cpp" line="84"/>
         <source>negated condition</source>
         <translation>negovaná podmínka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <location filename="../widgets/itemtext.cpp" line="84"/>
         <source>condition</source>
         <translation>podmínka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="73"/>
+        <location filename="../widgets/itemtext.cpp" line="86"/>
         <source>call</source>
         <translation>volání</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="79"/>
+        <location filename="../widgets/itemtext.cpp" line="92"/>
         <source>constraint %1</source>
         <translation>omezení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="80"/>
+        <location filename="../widgets/itemtext.cpp" line="93"/>
         <source>argument %1</source>
         <translation>argument %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="93"/>
+        <location filename="../widgets/itemtext.cpp" line="106"/>
         <source>fires when all its conditions hold and no behaviour above it fires</source>
         <translation>spustí se, když platí všechny jeho podmínky a nespustí se žádné chování nad ním</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="94"/>
+        <location filename="../widgets/itemtext.cpp" line="107"/>
         <source>a procedure: runs its calls when another behaviour calls it</source>
         <translation>procedura: provede svá volání, když ji zavolá jiné chování</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="102"/>
+        <location filename="../widgets/itemtext.cpp" line="115"/>
         <source>runs the behaviour &apos;%1&apos; of this document</source>
         <translation>spustí chování &apos;%1&apos; tohoto dokumentu</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="111"/>
+        <location filename="../widgets/itemtext.cpp" line="44"/>
+        <location filename="../widgets/itemtext.cpp" line="124"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -588,17 +589,17 @@
 <context>
     <name>bebal::BehaviourTreeModel</name>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="620"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="642"/>
         <source>warning: %1</source>
         <translation>varování: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="677"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="699"/>
         <source>Element</source>
         <translation>Prvek</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="679"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="701"/>
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
@@ -606,62 +607,62 @@
 <context>
     <name>bebal::DocumentController</name>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="99"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
         <source>a new controller for %1</source>
         <translation>nový řídicí systém pro %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
         <source>behaviours (%1)</source>
         <translation>chování (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
         <source>variables (%1)</source>
         <translation>proměnné (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
         <source>new .var file</source>
         <translation>nový soubor .var</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="107"/>
         <source>experiment (%1)</source>
         <translation>experiment (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="111"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="113"/>
         <source>poses of %1 in %2</source>
         <translation>polohy %1 v %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="114"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="116"/>
         <source>edits</source>
         <translation>úpravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="124"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="126"/>
         <source>%1 (new controller)</source>
         <translation>%1 (nový řídicí systém)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
         <source>Unsaved changes</source>
         <translation>Neuložené změny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
         <source>Save the changes to this project?</source>
         <translation>Uložit změny v tomto projektu?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="184"/>
         <source>Not saved yet: %1.</source>
         <translation>Dosud neuloženo: %1.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="224"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="226"/>
         <source>this folder holds %n experiment(s) (%1): %2 is open; double-click another in the Project dock to switch</source>
         <translation>
             <numerusform>tato složka obsahuje %n experiment (%1): otevřený je %2; pro přepnutí dvakrát klikněte na jiný v panelu Projekt</numerusform>
@@ -670,74 +671,69 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="255"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
         <source>a new controller from the template &apos;%1&apos; for %2: save it to write its .xml, .var and .exp</source>
         <translation>nový řídicí systém ze šablony &apos;%1&apos; pro %2: uložením se zapíší jeho soubory .xml, .var a .exp</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="259"/>
         <source>every robot</source>
         <translation>všechny roboty</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="367"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="369"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze přečíst &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="375"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="377"/>
         <source>the poses were not saved: %1</source>
         <translation>polohy nebyly uloženy: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="382"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="395"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="396"/>
         <source>the new controller has no files yet: use Save As… to choose where they go</source>
         <translation>nový řídicí systém zatím nemá soubory: příkazem Uložit jako… vyberte, kam se uloží</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="608"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="609"/>
         <source>autosave failed: %1</source>
         <translation>automatické ukládání selhalo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="638"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="639"/>
         <source>Recover Unsaved Changes</source>
         <translation>Obnovit neuložené změny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="639"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="640"/>
         <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
         <translation>Bebal Studio nebylo řádně ukončeno. Obnovit neuložené změny v %1?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="643"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="709"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="711"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="644"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="710"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="712"/>
         <source>behaviours</source>
         <translation>chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="645"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="717"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="719"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="646"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="718"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="720"/>
         <source>variables</source>
         <translation>proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="647"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="725"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="727"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="648"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="726"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="728"/>
         <source>experiment settings</source>
         <translation>nastavení experimentu</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="649"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="752"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="650"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="753"/>
         <source>poses of %n body(s)</source>
         <translation>
             <numerusform>polohy %n tělesa</numerusform>
@@ -746,57 +742,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="650"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="651"/>
         <source>Autosaved %1: %2.</source>
         <translation>Automaticky uloženo %1: %2.</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="652"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
         <source>Restore</source>
         <translation>Obnovit</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="654"/>
         <source>Discard</source>
         <translation>Zahodit</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="654"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="655"/>
         <source>Not Now</source>
         <translation>Teď ne</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="675"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="676"/>
         <source>discarded the autosaved changes of %1: its files were saved after them</source>
         <translation>automaticky uložené změny %1 byly zahozeny: jeho soubory byly uloženy později</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="685"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="686"/>
         <source>discarded the autosaved changes of %1</source>
         <translation>automaticky uložené změny %1 byly zahozeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="689"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="690"/>
         <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
         <translation>automaticky uložené změny %1 zůstaly v %2; automatické ukládání je pro něj vypnuto, dokud je neobnovíte (otevřete projekt znovu) nebo nezahodíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="704"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="705"/>
         <source>the autosaved %1 could not be read, the saved file is used: %2</source>
         <translation>automatické uložení (%1) nelze přečíst, použije se uložený soubor: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="764"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="765"/>
         <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
         <translation>obnovená chování obsahují chyby: simulace spouští uložená, dokud je neopravíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="768"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
         <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
         <translation>obnoveno automatické uložení (%1) projektu %2 (neuloženo: chcete-li změny zachovat, uložte je)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="770"/>
         <source>changes</source>
         <translation>změny</translation>
     </message>
@@ -804,23 +800,23 @@
 <context>
     <name>bebal::EvolutionHost</name>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="65"/>
-        <location filename="../app/studio/evolutionhost.cpp" line="80"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="69"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="84"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evoluce už běží: nejprve ji zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="83"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="87"/>
         <source>cannot resume &apos;%1&apos;: %2</source>
         <translation>v &apos;%1&apos; nelze pokračovat: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="121"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="123"/>
         <source>movement logs (LOG_MOVEMENT %1) go to %2</source>
         <translation>záznamy pohybu (LOG_MOVEMENT %1) se ukládají do %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="127"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="129"/>
         <source>movement log of generation %1 failed: %2</source>
         <translation>záznam pohybu generace %1 selhal: %2</translation>
     </message>
@@ -828,116 +824,116 @@
 <context>
     <name>bebal::ExperimentController</name>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="70"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="71"/>
         <source>evolution: %1</source>
         <translation>evoluce: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="112"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="113"/>
         <source>open an experiment (.exp) to evolve</source>
         <translation>k evoluci otevřete experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="129"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="130"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evoluce už běží: nejprve ji zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="133"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="134"/>
         <source>fix the experiment settings first: %1</source>
         <translation>nejprve opravte nastavení experimentu: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="139"/>
         <source>Evolve Unsaved Changes?</source>
         <translation>Vyvíjet s neuloženými změnami?</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="139"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
         <source>The project has unsaved changes (%1).</source>
         <translation>Projekt má neuložené změny (%1).</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="141"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="142"/>
         <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
         <translation>Běh použije dokumenty tak, jak jsou v editorech. Jeho záznam a kontrolní bod odkazují na soubor experimentu na disku, proto jej nejprve uložte, abyste mohli v běhu později pokračovat.</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="144"/>
         <source>Save and Evolve</source>
         <translation>Uložit a vyvíjet</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="144"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="145"/>
         <source>Evolve Without Saving</source>
         <translation>Vyvíjet bez uložení</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="170"/>
         <source>cannot evolve:
 %1</source>
         <translation>evoluci nelze spustit:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="177"/>
         <source>cannot evolve: %1</source>
         <translation>evoluci nelze spustit: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="179"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="180"/>
         <source>evolving into %1</source>
         <translation>evoluce do %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="189"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="190"/>
         <source>cannot resume:
 %1</source>
         <translation>v běhu nelze pokračovat:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="198"/>
         <source>resuming %1</source>
         <translation>pokračování běhu %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="205"/>
         <source>Evolution paused (running trials finish first)</source>
         <translation>Evoluce pozastavena (běžící pokusy se nejprve dokončí)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="205"/>
         <source>Evolution continues</source>
         <translation>Evoluce pokračuje</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="210"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="211"/>
         <source>Stopping the evolution after the running trials…</source>
         <translation>Evoluce se zastaví po běžících pokusech…</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="217"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="218"/>
         <source>nothing to replay: run an evolution first</source>
         <translation>není co přehrát: nejprve spusťte evoluci</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="225"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="226"/>
         <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
         <translation>přehrává se generace %1, jedinec %2 (semínko pokusu %3) v zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="240"/>
         <source>best fitness %1 (generation %2, individual %3)</source>
         <translation>nejlepší fitness %1 (generace %2, jedinec %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="245"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="246"/>
         <source>the evolution failed: %1; the last checkpoint is intact</source>
         <translation>evoluce selhala: %1; poslední kontrolní bod je neporušený</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/experimentcontroller.cpp" line="249"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="250"/>
         <source>finished after %n generation(s): %1</source>
         <translation>
             <numerusform>dokončeno po %n generaci: %1</numerusform>
@@ -946,17 +942,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="252"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="253"/>
         <source>target fitness reached in generation %1: %2</source>
         <translation>cílová fitness dosažena v generaci %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="255"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
         <source>stopped before the first generation was completed (no checkpoint yet)</source>
         <translation>zastaveno před dokončením první generace (zatím bez kontrolního bodu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="257"/>
         <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
         <translation>zastaveno; kontrolní bod obsahuje generaci %1 (tlačítko Pokračovat… v ní pokračuje): %2</translation>
     </message>
@@ -964,161 +960,156 @@
 <context>
     <name>bebal::ExperimentPanel</name>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="29"/>
+        <location filename="../widgets/experimentpanel.cpp" line="30"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="32"/>
+        <location filename="../widgets/experimentpanel.cpp" line="33"/>
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="33"/>
+        <location filename="../widgets/experimentpanel.cpp" line="34"/>
         <source>%1 h %2 min</source>
         <translation>%1 h %2 min</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="49"/>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
         <source>Start</source>
         <translation>Spustit</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="49"/>
-        <location filename="../widgets/experimentpanel.cpp" line="244"/>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <location filename="../widgets/experimentpanel.cpp" line="245"/>
         <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
         <translation>Vyvíjet geny experimentu: nový běh v LOG_FOLDER/run_NNNN</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="50"/>
-        <location filename="../widgets/experimentpanel.cpp" line="250"/>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="251"/>
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
         <source>Pause the evolution after the running trials (again to continue)</source>
         <translation>Pozastavit evoluci po běžících pokusech (opětovným stisknutím pokračovat)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
         <source>Stop</source>
         <translation>Zastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
         <source>Stop after the running trials; the checkpoint keeps the last completed generation</source>
         <translation>Zastavit po běžících pokusech; kontrolní bod uchová poslední dokončenou generaci</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
         <source>Resume…</source>
         <translation>Pokračovat…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
         <source>Continue a stopped or killed run from its folder&apos;s checkpoint</source>
         <translation>Pokračovat v zastaveném nebo přerušeném běhu od kontrolního bodu v jeho složce</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Export Best .var…</source>
         <translation>Exportovat nejlepší .var…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Save the variables with the best individual&apos;s genes</source>
         <translation>Uložit proměnné s geny nejlepšího jedince</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Export Results CSV…</source>
         <translation>Exportovat výsledky CSV…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Save a copy of the run&apos;s results.csv</source>
         <translation>Uložit kopii souboru results.csv běhu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Export Chart…</source>
         <translation>Exportovat graf…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Save the fitness chart as a PNG image or an SVG drawing</source>
         <translation>Uložit graf fitness jako obrázek PNG nebo kresbu SVG</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="151"/>
+        <location filename="../widgets/experimentpanel.cpp" line="152"/>
         <source>Evolving into %1</source>
         <translation>Evoluce do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="152"/>
+        <location filename="../widgets/experimentpanel.cpp" line="153"/>
         <source>Resumed %1 after generation %2</source>
         <translation>Pokračování běhu %1 po generaci %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="217"/>
+        <location filename="../widgets/experimentpanel.cpp" line="218"/>
         <source>no run yet</source>
         <translation>zatím žádný běh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="223"/>
+        <location filename="../widgets/experimentpanel.cpp" line="224"/>
         <source>generation %1/%2 · individual %3/%4</source>
         <translation>generace %1/%2 · jedinec %3/%4</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="230"/>
+        <location filename="../widgets/experimentpanel.cpp" line="231"/>
         <source> · ETA %1</source>
         <translation> · zbývá %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="232"/>
+        <location filename="../widgets/experimentpanel.cpp" line="233"/>
         <source> · paused</source>
         <translation> · pozastaveno</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="234"/>
+        <location filename="../widgets/experimentpanel.cpp" line="235"/>
         <source> · stopping</source>
         <translation> · zastavuje se</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="245"/>
+        <location filename="../widgets/experimentpanel.cpp" line="246"/>
         <source>Open an experiment (.exp) to evolve</source>
         <translation>K evoluci otevřete experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="246"/>
+        <location filename="../widgets/experimentpanel.cpp" line="247"/>
         <source>Fix the settings first: %1</source>
         <translation>Nejprve opravte nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="250"/>
+        <location filename="../widgets/experimentpanel.cpp" line="251"/>
         <source>Continue</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="261"/>
+        <location filename="../widgets/experimentpanel.cpp" line="262"/>
         <source>no generation has been evaluated yet: start a run first</source>
         <translation>zatím nebyla vyhodnocena žádná generace: nejprve spusťte běh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="271"/>
+        <location filename="../widgets/experimentpanel.cpp" line="272"/>
         <source>there is no run yet: start one first</source>
         <translation>zatím neexistuje žádný běh: nejprve nějaký spusťte</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="275"/>
+        <location filename="../widgets/experimentpanel.cpp" line="276"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze přečíst &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/experimentpanel.cpp" line="279"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="301"/>
@@ -1393,53 +1384,47 @@
 <context>
     <name>bebal::FitnessChart</name>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="36"/>
-        <location filename="../widgets/fitnesschart.cpp" line="38"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/fitnesschart.cpp" line="60"/>
+        <location filename="../widgets/fitnesschart.cpp" line="58"/>
         <source>Fitness per generation</source>
         <translation>Fitness podle generací</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="65"/>
+        <location filename="../widgets/fitnesschart.cpp" line="63"/>
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="66"/>
+        <location filename="../widgets/fitnesschart.cpp" line="64"/>
         <source>avg</source>
         <translation>průměr</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="67"/>
+        <location filename="../widgets/fitnesschart.cpp" line="65"/>
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="69"/>
+        <location filename="../widgets/fitnesschart.cpp" line="67"/>
         <source>generation</source>
         <translation>generace</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="72"/>
+        <location filename="../widgets/fitnesschart.cpp" line="70"/>
         <source>fitness</source>
         <translation>fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="196"/>
+        <location filename="../widgets/fitnesschart.cpp" line="195"/>
         <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
         <translation>graf nelze zakódovat jako PNG pro &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="211"/>
+        <location filename="../widgets/fitnesschart.cpp" line="210"/>
         <source>Minimum, average and maximum fitness per generation (Bebal Studio)</source>
         <translation>Minimální, průměrná a maximální fitness podle generací (Bebal Studio)</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="215"/>
+        <location filename="../widgets/fitnesschart.cpp" line="214"/>
         <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
         <translation>graf nelze vykreslit jako SVG pro &apos;%1&apos;</translation>
     </message>
@@ -1447,32 +1432,32 @@
 <context>
     <name>bebal::LiveProgramUpdater</name>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="56"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="57"/>
         <source>the behaviours have errors: the simulation keeps running the last valid behaviours</source>
         <translation>chování obsahují chyby: simulace dál spouští poslední platná chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="57"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="58"/>
         <source>the behaviours have errors (%1): the simulation keeps running the last valid behaviours</source>
         <translation>chování obsahují chyby (%1): simulace dál spouští poslední platná chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="58"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="59"/>
         <source>The behaviours have errors: the simulation keeps running the last valid ones</source>
         <translation>Chování obsahují chyby: simulace dál spouští poslední platná</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="85"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="86"/>
         <source>The behaviours are valid again</source>
         <translation>Chování jsou opět platná</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="92"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="93"/>
         <source>The behaviours are valid again: the simulation runs them</source>
         <translation>Chování jsou opět platná: simulace je spouští</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="93"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="94"/>
         <source>The simulation runs the edited behaviours</source>
         <translation>Simulace spouští upravená chování</translation>
     </message>
@@ -1523,237 +1508,237 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <location filename="../app/studio/mainwindow.cpp" line="86"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;řídicí systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <location filename="../app/studio/mainwindow.cpp" line="87"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začít nový řídicí systém ze šablony pro otevřený svět (nebo pro svět, který vyberete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="89"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvořit novou složku experimentu pro svět: roboty, počáteční řídicí systém a nastavení GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="89"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="94"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="94"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="96"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="97"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="102"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="132"/>
+        <location filename="../app/studio/mainwindow.cpp" line="133"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="133"/>
+        <location filename="../app/studio/mainwindow.cpp" line="134"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="136"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="141"/>
+        <location filename="../app/studio/mainwindow.cpp" line="142"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="142"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="143"/>
+        <location filename="../app/studio/mainwindow.cpp" line="144"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="151"/>
+        <location filename="../app/studio/mainwindow.cpp" line="152"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="157"/>
+        <location filename="../app/studio/mainwindow.cpp" line="158"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="172"/>
+        <location filename="../app/studio/mainwindow.cpp" line="173"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="176"/>
+        <location filename="../app/studio/mainwindow.cpp" line="177"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="184"/>
+        <location filename="../app/studio/mainwindow.cpp" line="185"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="189"/>
+        <location filename="../app/studio/mainwindow.cpp" line="190"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="197"/>
+        <location filename="../app/studio/mainwindow.cpp" line="198"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="203"/>
+        <location filename="../app/studio/mainwindow.cpp" line="204"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="219"/>
+        <location filename="../app/studio/mainwindow.cpp" line="220"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <location filename="../app/studio/mainwindow.cpp" line="237"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="260"/>
+        <location filename="../app/studio/mainwindow.cpp" line="263"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="264"/>
+        <location filename="../app/studio/mainwindow.cpp" line="267"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="265"/>
+        <location filename="../app/studio/mainwindow.cpp" line="268"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="265"/>
+        <location filename="../app/studio/mainwindow.cpp" line="268"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -1762,115 +1747,115 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="296"/>
+        <location filename="../app/studio/mainwindow.cpp" line="299"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="315"/>
+        <location filename="../app/studio/mainwindow.cpp" line="318"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="320"/>
+        <location filename="../app/studio/mainwindow.cpp" line="323"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="327"/>
+        <location filename="../app/studio/mainwindow.cpp" line="330"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="327"/>
+        <location filename="../app/studio/mainwindow.cpp" line="330"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="330"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="337"/>
+        <location filename="../app/studio/mainwindow.cpp" line="340"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="344"/>
+        <location filename="../app/studio/mainwindow.cpp" line="347"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="355"/>
+        <location filename="../app/studio/mainwindow.cpp" line="358"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="355"/>
-        <location filename="../app/studio/mainwindow.cpp" line="379"/>
+        <location filename="../app/studio/mainwindow.cpp" line="358"/>
+        <location filename="../app/studio/mainwindow.cpp" line="382"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="379"/>
+        <location filename="../app/studio/mainwindow.cpp" line="382"/>
         <source>Save the New Controller As</source>
         <translation>Uložit nový řídicí systém jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="390"/>
+        <location filename="../app/studio/mainwindow.cpp" line="393"/>
         <source>New Controller for a World</source>
         <translation>Nový řídicí systém pro svět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="391"/>
+        <location filename="../app/studio/mainwindow.cpp" line="394"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="422"/>
+        <location filename="../app/studio/mainwindow.cpp" line="425"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="467"/>
+        <location filename="../app/studio/mainwindow.cpp" line="470"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="467"/>
+        <location filename="../app/studio/mainwindow.cpp" line="470"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="487"/>
+        <location filename="../app/studio/mainwindow.cpp" line="490"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="488"/>
+        <location filename="../app/studio/mainwindow.cpp" line="491"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="495"/>
+        <location filename="../app/studio/mainwindow.cpp" line="498"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="496"/>
+        <location filename="../app/studio/mainwindow.cpp" line="499"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="527"/>
+        <location filename="../app/studio/mainwindow.cpp" line="530"/>
         <source>Evolution Running</source>
         <translation>Evoluce běží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="528"/>
+        <location filename="../app/studio/mainwindow.cpp" line="531"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
     </message>
@@ -2226,11 +2211,6 @@
 <context>
     <name>bebal::RecoveryStore</name>
     <message>
-        <location filename="../app/studio/recoverystore.cpp" line="26"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nelze zapsat &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
         <location filename="../app/studio/recoverystore.cpp" line="57"/>
         <source>cannot create the recovery folder &apos;%1&apos;</source>
         <translation>nelze vytvořit složku pro obnovení &apos;%1&apos;</translation>
@@ -2477,27 +2457,27 @@
 <context>
     <name>bebal::ScreenshotRunner</name>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="23"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="24"/>
         <source>the simulation did not reach %1 s within %2 s of wall time</source>
         <translation>simulace nedosáhla %1 s během %2 s reálného času</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="37"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="38"/>
         <source>the evolution failed: %1</source>
         <translation>evoluce selhala: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="42"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="43"/>
         <source>cannot evolve for the screenshot: %1</source>
         <translation>evoluci pro snímek obrazovky nelze spustit: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="84"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="85"/>
         <source>cannot write the screenshot &apos;%1&apos;</source>
         <translation>snímek obrazovky &apos;%1&apos; nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="87"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="88"/>
         <source>screenshot of %1 s written to %2 (%3 x %4)</source>
         <translation>snímek obrazovky v čase %1 s zapsán do %2 (%3 x %4)</translation>
     </message>
@@ -2711,29 +2691,29 @@
 <context>
     <name>bebal::WorldPainter</name>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="149"/>
+        <location filename="../widgets/worldpainter.cpp" line="191"/>
         <source>No world loaded
 Open an experiment folder, .exp, .xml, .world or .cfg file (Ctrl+O)</source>
         <translation>Není načten žádný svět
 Otevřete složku experimentu nebo soubor .exp, .xml, .world či .cfg (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <location filename="../widgets/worldpainter.cpp" line="513"/>
         <source>(idle)</source>
         <translation>(nečinný)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <location filename="../widgets/worldpainter.cpp" line="514"/>
         <source>%1 (uncontrolled)</source>
         <translation>%1 (neřízený)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <location filename="../widgets/worldpainter.cpp" line="586"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <location filename="../widgets/worldpainter.cpp" line="586"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
@@ -2741,67 +2721,67 @@ Otevřete složku experimentu nebo soubor .exp, .xml, .world či .cfg (Ctrl+O)</
 <context>
     <name>bebal::WorldView</name>
     <message>
-        <location filename="../widgets/worldview.cpp" line="45"/>
+        <location filename="../widgets/worldview.cpp" line="47"/>
         <source>World view</source>
         <translation>Zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="61"/>
+        <location filename="../widgets/worldview.cpp" line="63"/>
         <source>&amp;Trails</source>
         <translation>&amp;Stopy</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="61"/>
+        <location filename="../widgets/worldview.cpp" line="63"/>
         <source>Show the robots&apos; trails</source>
         <translation>Zobrazit stopy robotů</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="65"/>
+        <location filename="../widgets/worldview.cpp" line="67"/>
         <source>Sensor &amp;rays</source>
         <translation>&amp;Paprsky senzorů</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="65"/>
+        <location filename="../widgets/worldview.cpp" line="67"/>
         <source>Show sonar and laser rays</source>
         <translation>Zobrazit paprsky sonaru a laseru</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="69"/>
+        <location filename="../widgets/worldview.cpp" line="71"/>
         <source>&amp;Follow robot</source>
         <translation>S&amp;ledovat robota</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="69"/>
+        <location filename="../widgets/worldview.cpp" line="71"/>
         <source>Keep the selected robot in the centre</source>
         <translation>Udržovat vybraného robota uprostřed</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="72"/>
+        <location filename="../widgets/worldview.cpp" line="74"/>
         <source>Zoom &amp;in</source>
         <translation>Př&amp;iblížit</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="72"/>
+        <location filename="../widgets/worldview.cpp" line="74"/>
         <source>Zoom in</source>
         <translation>Přiblížit</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="75"/>
+        <location filename="../widgets/worldview.cpp" line="77"/>
         <source>Zoom &amp;out</source>
         <translation>&amp;Oddálit</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="75"/>
+        <location filename="../widgets/worldview.cpp" line="77"/>
         <source>Zoom out</source>
         <translation>Oddálit</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="78"/>
+        <location filename="../widgets/worldview.cpp" line="80"/>
         <source>&amp;Whole world</source>
         <translation>&amp;Celý svět</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="78"/>
+        <location filename="../widgets/worldview.cpp" line="80"/>
         <source>Show the world file&apos;s initial view</source>
         <translation>Zobrazit počáteční pohled ze souboru světa</translation>
     </message>

@@ -273,72 +273,73 @@
 <context>
     <name>ItemText</name>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="42"/>
+        <location filename="../widgets/itemtext.cpp" line="55"/>
         <source>not %1</source>
         <translation>nie %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <location filename="../widgets/itemtext.cpp" line="75"/>
         <source>custom procedure</source>
         <translation>vlastná procedúra</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="62"/>
+        <location filename="../widgets/itemtext.cpp" line="75"/>
         <source>procedure</source>
         <translation>procedúra</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <location filename="../widgets/itemtext.cpp" line="81"/>
         <source>custom, priority %1</source>
         <translation>vlastné, priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="68"/>
+        <location filename="../widgets/itemtext.cpp" line="81"/>
         <source>priority %1</source>
         <translation>priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <location filename="../widgets/itemtext.cpp" line="84"/>
         <source>negated condition</source>
         <translation>negovaná podmienka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="71"/>
+        <location filename="../widgets/itemtext.cpp" line="84"/>
         <source>condition</source>
         <translation>podmienka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="73"/>
+        <location filename="../widgets/itemtext.cpp" line="86"/>
         <source>call</source>
         <translation>volanie</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="79"/>
+        <location filename="../widgets/itemtext.cpp" line="92"/>
         <source>constraint %1</source>
         <translation>obmedzenie %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="80"/>
+        <location filename="../widgets/itemtext.cpp" line="93"/>
         <source>argument %1</source>
         <translation>argument %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="93"/>
+        <location filename="../widgets/itemtext.cpp" line="106"/>
         <source>fires when all its conditions hold and no behaviour above it fires</source>
         <translation>spustí sa, keď platia všetky jeho podmienky a nespustí sa žiadne správanie nad ním</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="94"/>
+        <location filename="../widgets/itemtext.cpp" line="107"/>
         <source>a procedure: runs its calls when another behaviour calls it</source>
         <translation>procedúra: vykoná svoje volania, keď ju zavolá iné správanie</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="102"/>
+        <location filename="../widgets/itemtext.cpp" line="115"/>
         <source>runs the behaviour &apos;%1&apos; of this document</source>
         <translation>spustí správanie &apos;%1&apos; tohto dokumentu</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="111"/>
+        <location filename="../widgets/itemtext.cpp" line="44"/>
+        <location filename="../widgets/itemtext.cpp" line="124"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -588,17 +589,17 @@
 <context>
     <name>bebal::BehaviourTreeModel</name>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="620"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="642"/>
         <source>warning: %1</source>
         <translation>varovanie: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="677"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="699"/>
         <source>Element</source>
         <translation>Prvok</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="679"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="701"/>
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
@@ -606,62 +607,62 @@
 <context>
     <name>bebal::DocumentController</name>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="99"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
         <source>a new controller for %1</source>
         <translation>nový riadiaci systém pre %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
         <source>behaviours (%1)</source>
         <translation>správania (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
         <source>variables (%1)</source>
         <translation>premenné (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
         <source>new .var file</source>
         <translation>nový súbor .var</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="107"/>
         <source>experiment (%1)</source>
         <translation>experiment (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="111"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="113"/>
         <source>poses of %1 in %2</source>
         <translation>polohy %1 v %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="114"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="116"/>
         <source>edits</source>
         <translation>úpravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="124"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="126"/>
         <source>%1 (new controller)</source>
         <translation>%1 (nový riadiaci systém)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
         <source>Unsaved changes</source>
         <translation>Neuložené zmeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="180"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
         <source>Save the changes to this project?</source>
         <translation>Uložiť zmeny v tomto projekte?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="184"/>
         <source>Not saved yet: %1.</source>
         <translation>Zatiaľ neuložené: %1.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="224"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="226"/>
         <source>this folder holds %n experiment(s) (%1): %2 is open; double-click another in the Project dock to switch</source>
         <translation>
             <numerusform>tento priečinok obsahuje %n experiment (%1): otvorený je %2; na prepnutie dvakrát kliknite na iný v paneli Projekt</numerusform>
@@ -670,74 +671,69 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="255"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
         <source>a new controller from the template &apos;%1&apos; for %2: save it to write its .xml, .var and .exp</source>
         <translation>nový riadiaci systém zo šablóny &apos;%1&apos; pre %2: uložením sa zapíšu jeho súbory .xml, .var a .exp</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="259"/>
         <source>every robot</source>
         <translation>všetky roboty</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="367"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="369"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="375"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="377"/>
         <source>the poses were not saved: %1</source>
         <translation>polohy sa neuložili: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="382"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="395"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="396"/>
         <source>the new controller has no files yet: use Save As… to choose where they go</source>
         <translation>nový riadiaci systém zatiaľ nemá súbory: príkazom Uložiť ako… vyberte, kam sa uložia</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="608"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="609"/>
         <source>autosave failed: %1</source>
         <translation>automatické ukladanie zlyhalo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="638"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="639"/>
         <source>Recover Unsaved Changes</source>
         <translation>Obnoviť neuložené zmeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="639"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="640"/>
         <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
         <translation>Bebal Studio sa neukončilo správne. Obnoviť neuložené zmeny v %1?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="643"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="709"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="711"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="644"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="710"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="712"/>
         <source>behaviours</source>
         <translation>správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="645"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="717"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="719"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="646"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="718"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="720"/>
         <source>variables</source>
         <translation>premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="647"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="725"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="727"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="648"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="726"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="728"/>
         <source>experiment settings</source>
         <translation>nastavenia experimentu</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="649"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="752"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="650"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="753"/>
         <source>poses of %n body(s)</source>
         <translation>
             <numerusform>polohy %n telesa</numerusform>
@@ -746,57 +742,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="650"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="651"/>
         <source>Autosaved %1: %2.</source>
         <translation>Automaticky uložené %1: %2.</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="652"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
         <source>Restore</source>
         <translation>Obnoviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="654"/>
         <source>Discard</source>
         <translation>Zahodiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="654"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="655"/>
         <source>Not Now</source>
         <translation>Teraz nie</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="675"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="676"/>
         <source>discarded the autosaved changes of %1: its files were saved after them</source>
         <translation>automaticky uložené zmeny %1 boli zahodené: jeho súbory boli uložené neskôr</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="685"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="686"/>
         <source>discarded the autosaved changes of %1</source>
         <translation>automaticky uložené zmeny %1 boli zahodené</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="689"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="690"/>
         <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
         <translation>automaticky uložené zmeny %1 zostali v %2; automatické ukladanie je preň vypnuté, kým ich neobnovíte (otvorte projekt znova) alebo nezahodíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="704"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="705"/>
         <source>the autosaved %1 could not be read, the saved file is used: %2</source>
         <translation>automaticky uložené %1 sa nepodarilo prečítať, použije sa uložený súbor: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="764"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="765"/>
         <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
         <translation>obnovené správania obsahujú chyby: simulácia spúšťa uložené, kým ich neopravíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="768"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
         <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
         <translation>obnovené automaticky uložené %1 projektu %2 (neuložené: ak ich chcete zachovať, uložte ich)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="770"/>
         <source>changes</source>
         <translation>zmeny</translation>
     </message>
@@ -804,23 +800,23 @@
 <context>
     <name>bebal::EvolutionHost</name>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="65"/>
-        <location filename="../app/studio/evolutionhost.cpp" line="80"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="69"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="84"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evolúcia už beží: najprv ju zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="83"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="87"/>
         <source>cannot resume &apos;%1&apos;: %2</source>
         <translation>v &apos;%1&apos; sa nedá pokračovať: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="121"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="123"/>
         <source>movement logs (LOG_MOVEMENT %1) go to %2</source>
         <translation>záznamy pohybu (LOG_MOVEMENT %1) sa ukladajú do %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="127"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="129"/>
         <source>movement log of generation %1 failed: %2</source>
         <translation>záznam pohybu generácie %1 zlyhal: %2</translation>
     </message>
@@ -828,116 +824,116 @@
 <context>
     <name>bebal::ExperimentController</name>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="70"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="71"/>
         <source>evolution: %1</source>
         <translation>evolúcia: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="112"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="113"/>
         <source>open an experiment (.exp) to evolve</source>
         <translation>na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="129"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="130"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evolúcia už beží: najprv ju zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="133"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="134"/>
         <source>fix the experiment settings first: %1</source>
         <translation>najprv opravte nastavenia experimentu: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="138"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="139"/>
         <source>Evolve Unsaved Changes?</source>
         <translation>Vyvíjať s neuloženými zmenami?</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="139"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
         <source>The project has unsaved changes (%1).</source>
         <translation>Projekt má neuložené zmeny (%1).</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="141"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="142"/>
         <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
         <translation>Beh použije dokumenty tak, ako sú v editoroch. Jeho záznam a kontrolný bod odkazujú na súbor experimentu na disku, preto ho najprv uložte, aby ste mohli v behu neskôr pokračovať.</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="144"/>
         <source>Save and Evolve</source>
         <translation>Uložiť a vyvíjať</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="144"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="145"/>
         <source>Evolve Without Saving</source>
         <translation>Vyvíjať bez uloženia</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="170"/>
         <source>cannot evolve:
 %1</source>
         <translation>evolúcia sa nedá spustiť:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="176"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="177"/>
         <source>cannot evolve: %1</source>
         <translation>evolúcia sa nedá spustiť: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="179"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="180"/>
         <source>evolving into %1</source>
         <translation>evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="189"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="190"/>
         <source>cannot resume:
 %1</source>
         <translation>v behu sa nedá pokračovať:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="198"/>
         <source>resuming %1</source>
         <translation>pokračovanie behu %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="205"/>
         <source>Evolution paused (running trials finish first)</source>
         <translation>Evolúcia pozastavená (bežiace pokusy sa najprv dokončia)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="205"/>
         <source>Evolution continues</source>
         <translation>Evolúcia pokračuje</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="210"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="211"/>
         <source>Stopping the evolution after the running trials…</source>
         <translation>Evolúcia sa zastaví po bežiacich pokusoch…</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="217"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="218"/>
         <source>nothing to replay: run an evolution first</source>
         <translation>nie je čo prehrať: najprv spustite evolúciu</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="225"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="226"/>
         <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
         <translation>prehráva sa generácia %1, jedinec %2 (semienko pokusu %3) v zobrazení sveta</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="239"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="240"/>
         <source>best fitness %1 (generation %2, individual %3)</source>
         <translation>najlepšia fitness %1 (generácia %2, jedinec %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="245"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="246"/>
         <source>the evolution failed: %1; the last checkpoint is intact</source>
         <translation>evolúcia zlyhala: %1; posledný kontrolný bod je neporušený</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/experimentcontroller.cpp" line="249"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="250"/>
         <source>finished after %n generation(s): %1</source>
         <translation>
             <numerusform>dokončené po %n generácii: %1</numerusform>
@@ -946,17 +942,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="252"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="253"/>
         <source>target fitness reached in generation %1: %2</source>
         <translation>cieľová fitness dosiahnutá v generácii %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="255"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
         <source>stopped before the first generation was completed (no checkpoint yet)</source>
         <translation>zastavené pred dokončením prvej generácie (zatiaľ bez kontrolného bodu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="257"/>
         <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
         <translation>zastavené; kontrolný bod obsahuje generáciu %1 (tlačidlo Pokračovať… v nej pokračuje): %2</translation>
     </message>
@@ -964,161 +960,156 @@
 <context>
     <name>bebal::ExperimentPanel</name>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="29"/>
+        <location filename="../widgets/experimentpanel.cpp" line="30"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="32"/>
+        <location filename="../widgets/experimentpanel.cpp" line="33"/>
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="33"/>
+        <location filename="../widgets/experimentpanel.cpp" line="34"/>
         <source>%1 h %2 min</source>
         <translation>%1 h %2 min</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="49"/>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
         <source>Start</source>
         <translation>Spustiť</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="49"/>
-        <location filename="../widgets/experimentpanel.cpp" line="244"/>
+        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <location filename="../widgets/experimentpanel.cpp" line="245"/>
         <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
         <translation>Vyvíjať gény experimentu: nový beh v LOG_FOLDER/run_NNNN</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="50"/>
-        <location filename="../widgets/experimentpanel.cpp" line="250"/>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="251"/>
         <source>Pause</source>
         <translation>Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
         <source>Pause the evolution after the running trials (again to continue)</source>
         <translation>Pozastaviť evolúciu po bežiacich pokusoch (opätovným stlačením pokračovať)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
         <source>Stop</source>
         <translation>Zastaviť</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
         <source>Stop after the running trials; the checkpoint keeps the last completed generation</source>
         <translation>Zastaviť po bežiacich pokusoch; kontrolný bod uchová poslednú dokončenú generáciu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
         <source>Resume…</source>
         <translation>Pokračovať…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
         <source>Continue a stopped or killed run from its folder&apos;s checkpoint</source>
         <translation>Pokračovať v zastavenom alebo prerušenom behu od kontrolného bodu v jeho priečinku</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Export Best .var…</source>
         <translation>Exportovať najlepší .var…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Save the variables with the best individual&apos;s genes</source>
         <translation>Uložiť premenné s génmi najlepšieho jedinca</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Export Results CSV…</source>
         <translation>Exportovať výsledky CSV…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Save a copy of the run&apos;s results.csv</source>
         <translation>Uložiť kópiu súboru results.csv behu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Export Chart…</source>
         <translation>Exportovať graf…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Save the fitness chart as a PNG image or an SVG drawing</source>
         <translation>Uložiť graf fitness ako obrázok PNG alebo kresbu SVG</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="151"/>
+        <location filename="../widgets/experimentpanel.cpp" line="152"/>
         <source>Evolving into %1</source>
         <translation>Evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="152"/>
+        <location filename="../widgets/experimentpanel.cpp" line="153"/>
         <source>Resumed %1 after generation %2</source>
         <translation>Pokračovanie behu %1 po generácii %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="217"/>
+        <location filename="../widgets/experimentpanel.cpp" line="218"/>
         <source>no run yet</source>
         <translation>zatiaľ žiadny beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="223"/>
+        <location filename="../widgets/experimentpanel.cpp" line="224"/>
         <source>generation %1/%2 · individual %3/%4</source>
         <translation>generácia %1/%2 · jedinec %3/%4</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="230"/>
+        <location filename="../widgets/experimentpanel.cpp" line="231"/>
         <source> · ETA %1</source>
         <translation> · zostáva %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="232"/>
+        <location filename="../widgets/experimentpanel.cpp" line="233"/>
         <source> · paused</source>
         <translation> · pozastavené</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="234"/>
+        <location filename="../widgets/experimentpanel.cpp" line="235"/>
         <source> · stopping</source>
         <translation> · zastavuje sa</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="245"/>
+        <location filename="../widgets/experimentpanel.cpp" line="246"/>
         <source>Open an experiment (.exp) to evolve</source>
         <translation>Na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="246"/>
+        <location filename="../widgets/experimentpanel.cpp" line="247"/>
         <source>Fix the settings first: %1</source>
         <translation>Najprv opravte nastavenia: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="250"/>
+        <location filename="../widgets/experimentpanel.cpp" line="251"/>
         <source>Continue</source>
         <translation>Pokračovať</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="261"/>
+        <location filename="../widgets/experimentpanel.cpp" line="262"/>
         <source>no generation has been evaluated yet: start a run first</source>
         <translation>zatiaľ nebola vyhodnotená žiadna generácia: najprv spustite beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="271"/>
+        <location filename="../widgets/experimentpanel.cpp" line="272"/>
         <source>there is no run yet: start one first</source>
         <translation>zatiaľ neexistuje žiadny beh: najprv nejaký spustite</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="275"/>
+        <location filename="../widgets/experimentpanel.cpp" line="276"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/experimentpanel.cpp" line="279"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="301"/>
@@ -1393,53 +1384,47 @@
 <context>
     <name>bebal::FitnessChart</name>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="36"/>
-        <location filename="../widgets/fitnesschart.cpp" line="38"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/fitnesschart.cpp" line="60"/>
+        <location filename="../widgets/fitnesschart.cpp" line="58"/>
         <source>Fitness per generation</source>
         <translation>Fitness podľa generácií</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="65"/>
+        <location filename="../widgets/fitnesschart.cpp" line="63"/>
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="66"/>
+        <location filename="../widgets/fitnesschart.cpp" line="64"/>
         <source>avg</source>
         <translation>priemer</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="67"/>
+        <location filename="../widgets/fitnesschart.cpp" line="65"/>
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="69"/>
+        <location filename="../widgets/fitnesschart.cpp" line="67"/>
         <source>generation</source>
         <translation>generácia</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="72"/>
+        <location filename="../widgets/fitnesschart.cpp" line="70"/>
         <source>fitness</source>
         <translation>fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="196"/>
+        <location filename="../widgets/fitnesschart.cpp" line="195"/>
         <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
         <translation>graf sa nedá zakódovať ako PNG pre &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="211"/>
+        <location filename="../widgets/fitnesschart.cpp" line="210"/>
         <source>Minimum, average and maximum fitness per generation (Bebal Studio)</source>
         <translation>Minimálna, priemerná a maximálna fitness podľa generácií (Bebal Studio)</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="215"/>
+        <location filename="../widgets/fitnesschart.cpp" line="214"/>
         <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
         <translation>graf sa nedá vykresliť ako SVG pre &apos;%1&apos;</translation>
     </message>
@@ -1447,32 +1432,32 @@
 <context>
     <name>bebal::LiveProgramUpdater</name>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="56"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="57"/>
         <source>the behaviours have errors: the simulation keeps running the last valid behaviours</source>
         <translation>správania obsahujú chyby: simulácia ďalej spúšťa posledné platné správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="57"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="58"/>
         <source>the behaviours have errors (%1): the simulation keeps running the last valid behaviours</source>
         <translation>správania obsahujú chyby (%1): simulácia ďalej spúšťa posledné platné správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="58"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="59"/>
         <source>The behaviours have errors: the simulation keeps running the last valid ones</source>
         <translation>Správania obsahujú chyby: simulácia ďalej spúšťa posledné platné</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="85"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="86"/>
         <source>The behaviours are valid again</source>
         <translation>Správania sú opäť platné</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="92"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="93"/>
         <source>The behaviours are valid again: the simulation runs them</source>
         <translation>Správania sú opäť platné: simulácia ich spúšťa</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="93"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="94"/>
         <source>The simulation runs the edited behaviours</source>
         <translation>Simulácia spúšťa upravené správania</translation>
     </message>
@@ -1523,237 +1508,237 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="85"/>
+        <location filename="../app/studio/mainwindow.cpp" line="86"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;riadiaci systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <location filename="../app/studio/mainwindow.cpp" line="87"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začať nový riadiaci systém zo šablóny pre otvorený svet (alebo pre svet, ktorý vyberiete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <location filename="../app/studio/mainwindow.cpp" line="88"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="89"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvoriť nový priečinok experimentu pre svet: roboty, počiatočný riadiaci systém a nastavenia GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="89"/>
+        <location filename="../app/studio/mainwindow.cpp" line="90"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="94"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="94"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="96"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="97"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="102"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="132"/>
+        <location filename="../app/studio/mainwindow.cpp" line="133"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="133"/>
+        <location filename="../app/studio/mainwindow.cpp" line="134"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="136"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="141"/>
+        <location filename="../app/studio/mainwindow.cpp" line="142"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="142"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="143"/>
+        <location filename="../app/studio/mainwindow.cpp" line="144"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="151"/>
+        <location filename="../app/studio/mainwindow.cpp" line="152"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="157"/>
+        <location filename="../app/studio/mainwindow.cpp" line="158"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="172"/>
+        <location filename="../app/studio/mainwindow.cpp" line="173"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="176"/>
+        <location filename="../app/studio/mainwindow.cpp" line="177"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="184"/>
+        <location filename="../app/studio/mainwindow.cpp" line="185"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="189"/>
+        <location filename="../app/studio/mainwindow.cpp" line="190"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="197"/>
+        <location filename="../app/studio/mainwindow.cpp" line="198"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="203"/>
+        <location filename="../app/studio/mainwindow.cpp" line="204"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="219"/>
+        <location filename="../app/studio/mainwindow.cpp" line="220"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <location filename="../app/studio/mainwindow.cpp" line="237"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="260"/>
+        <location filename="../app/studio/mainwindow.cpp" line="263"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="264"/>
+        <location filename="../app/studio/mainwindow.cpp" line="267"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="265"/>
+        <location filename="../app/studio/mainwindow.cpp" line="268"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="265"/>
+        <location filename="../app/studio/mainwindow.cpp" line="268"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -1762,115 +1747,115 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="296"/>
+        <location filename="../app/studio/mainwindow.cpp" line="299"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="315"/>
+        <location filename="../app/studio/mainwindow.cpp" line="318"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="320"/>
+        <location filename="../app/studio/mainwindow.cpp" line="323"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="327"/>
+        <location filename="../app/studio/mainwindow.cpp" line="330"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="327"/>
+        <location filename="../app/studio/mainwindow.cpp" line="330"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="330"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="337"/>
+        <location filename="../app/studio/mainwindow.cpp" line="340"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="344"/>
+        <location filename="../app/studio/mainwindow.cpp" line="347"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="355"/>
+        <location filename="../app/studio/mainwindow.cpp" line="358"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="355"/>
-        <location filename="../app/studio/mainwindow.cpp" line="379"/>
+        <location filename="../app/studio/mainwindow.cpp" line="358"/>
+        <location filename="../app/studio/mainwindow.cpp" line="382"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="379"/>
+        <location filename="../app/studio/mainwindow.cpp" line="382"/>
         <source>Save the New Controller As</source>
         <translation>Uložiť nový riadiaci systém ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="390"/>
+        <location filename="../app/studio/mainwindow.cpp" line="393"/>
         <source>New Controller for a World</source>
         <translation>Nový riadiaci systém pre svet</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="391"/>
+        <location filename="../app/studio/mainwindow.cpp" line="394"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="422"/>
+        <location filename="../app/studio/mainwindow.cpp" line="425"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="467"/>
+        <location filename="../app/studio/mainwindow.cpp" line="470"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="467"/>
+        <location filename="../app/studio/mainwindow.cpp" line="470"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="487"/>
+        <location filename="../app/studio/mainwindow.cpp" line="490"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="488"/>
+        <location filename="../app/studio/mainwindow.cpp" line="491"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="495"/>
+        <location filename="../app/studio/mainwindow.cpp" line="498"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="496"/>
+        <location filename="../app/studio/mainwindow.cpp" line="499"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="527"/>
+        <location filename="../app/studio/mainwindow.cpp" line="530"/>
         <source>Evolution Running</source>
         <translation>Evolúcia beží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="528"/>
+        <location filename="../app/studio/mainwindow.cpp" line="531"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
     </message>
@@ -2226,11 +2211,6 @@
 <context>
     <name>bebal::RecoveryStore</name>
     <message>
-        <location filename="../app/studio/recoverystore.cpp" line="26"/>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>nedá sa zapísať &apos;%1&apos;: %2</translation>
-    </message>
-    <message>
         <location filename="../app/studio/recoverystore.cpp" line="57"/>
         <source>cannot create the recovery folder &apos;%1&apos;</source>
         <translation>nedá sa vytvoriť priečinok na obnovu &apos;%1&apos;</translation>
@@ -2477,27 +2457,27 @@
 <context>
     <name>bebal::ScreenshotRunner</name>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="23"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="24"/>
         <source>the simulation did not reach %1 s within %2 s of wall time</source>
         <translation>simulácia nedosiahla %1 s počas %2 s reálneho času</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="37"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="38"/>
         <source>the evolution failed: %1</source>
         <translation>evolúcia zlyhala: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="42"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="43"/>
         <source>cannot evolve for the screenshot: %1</source>
         <translation>evolúcia pre snímku obrazovky sa nedá spustiť: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="84"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="85"/>
         <source>cannot write the screenshot &apos;%1&apos;</source>
         <translation>snímku obrazovky &apos;%1&apos; sa nedá zapísať</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="87"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="88"/>
         <source>screenshot of %1 s written to %2 (%3 x %4)</source>
         <translation>snímka obrazovky v čase %1 s zapísaná do %2 (%3 x %4)</translation>
     </message>
@@ -2711,29 +2691,29 @@
 <context>
     <name>bebal::WorldPainter</name>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="149"/>
+        <location filename="../widgets/worldpainter.cpp" line="191"/>
         <source>No world loaded
 Open an experiment folder, .exp, .xml, .world or .cfg file (Ctrl+O)</source>
         <translation>Nie je načítaný žiadny svet
 Otvorte priečinok experimentu alebo súbor .exp, .xml, .world či .cfg (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <location filename="../widgets/worldpainter.cpp" line="513"/>
         <source>(idle)</source>
         <translation>(nečinný)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="403"/>
+        <location filename="../widgets/worldpainter.cpp" line="514"/>
         <source>%1 (uncontrolled)</source>
         <translation>%1 (neriadený)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <location filename="../widgets/worldpainter.cpp" line="586"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="439"/>
+        <location filename="../widgets/worldpainter.cpp" line="586"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
@@ -2741,67 +2721,67 @@ Otvorte priečinok experimentu alebo súbor .exp, .xml, .world či .cfg (Ctrl+O)
 <context>
     <name>bebal::WorldView</name>
     <message>
-        <location filename="../widgets/worldview.cpp" line="45"/>
+        <location filename="../widgets/worldview.cpp" line="47"/>
         <source>World view</source>
         <translation>Zobrazenie sveta</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="61"/>
+        <location filename="../widgets/worldview.cpp" line="63"/>
         <source>&amp;Trails</source>
         <translation>&amp;Stopy</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="61"/>
+        <location filename="../widgets/worldview.cpp" line="63"/>
         <source>Show the robots&apos; trails</source>
         <translation>Zobraziť stopy robotov</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="65"/>
+        <location filename="../widgets/worldview.cpp" line="67"/>
         <source>Sensor &amp;rays</source>
         <translation>&amp;Lúče senzorov</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="65"/>
+        <location filename="../widgets/worldview.cpp" line="67"/>
         <source>Show sonar and laser rays</source>
         <translation>Zobraziť lúče sonaru a lasera</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="69"/>
+        <location filename="../widgets/worldview.cpp" line="71"/>
         <source>&amp;Follow robot</source>
         <translation>Sledovať &amp;robota</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="69"/>
+        <location filename="../widgets/worldview.cpp" line="71"/>
         <source>Keep the selected robot in the centre</source>
         <translation>Udržiavať vybraného robota v strede</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="72"/>
+        <location filename="../widgets/worldview.cpp" line="74"/>
         <source>Zoom &amp;in</source>
         <translation>Pr&amp;iblížiť</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="72"/>
+        <location filename="../widgets/worldview.cpp" line="74"/>
         <source>Zoom in</source>
         <translation>Priblížiť</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="75"/>
+        <location filename="../widgets/worldview.cpp" line="77"/>
         <source>Zoom &amp;out</source>
         <translation>&amp;Oddialiť</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="75"/>
+        <location filename="../widgets/worldview.cpp" line="77"/>
         <source>Zoom out</source>
         <translation>Oddialiť</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="78"/>
+        <location filename="../widgets/worldview.cpp" line="80"/>
         <source>&amp;Whole world</source>
         <translation>&amp;Celý svet</translation>
     </message>
     <message>
-        <location filename="../widgets/worldview.cpp" line="78"/>
+        <location filename="../widgets/worldview.cpp" line="80"/>
         <source>Show the world file&apos;s initial view</source>
         <translation>Zobraziť počiatočný pohľad zo súboru sveta</translation>
     </message>

@@ -83,6 +83,7 @@ inline Checkpoint saveCheckpoint(int version)
     c.population = savePopulation(version);
     for (int i = 0; i < kSaveIndividuals; ++i)
         c.fitness.push_back(saveValue(version, i, 3) * 10);
+    c.failed.assign(c.fitness.size(), false); // as Checkpoint::load() reads it back
     c.history = saveHistory(version);
     for (int g = kSaveHistory + 1; g <= c.generation; ++g)
         c.history.push_back(saveStats(version, g));

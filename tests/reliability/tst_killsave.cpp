@@ -164,8 +164,9 @@ private Q_SLOTS:
 
     void runLogReaderSurvivesATornLine()
     {
-        // A kill in the middle of an append leaves a line without its end; the next session's
-        // first line is glued to it. The reader takes neither half for a message of its own.
+        // A kill in the middle of an append leaves a line without its end. The next session's
+        // first message starts on a line of its own (RunLog::log ends the torn line first), so
+        // the reader finds no glued line, and the torn one is no message it knows.
         QTemporaryDir tmp;
         QFile f(tmp.path() + u"/run.log"_qs);
         QVERIFY(f.open(QIODevice::WriteOnly));
@@ -179,7 +180,8 @@ private Q_SLOTS:
         QVERIFY(!log->log(u"resumed from the checkpoint of generation 1"_qs));
         QVERIFY(!log->log(u"generation 2: min 1, avg 2, max 3, 0.001 s"_qs));
         const RunLogSessions read = RunLogSessions::read(tmp.path() + u"/run.log"_qs);
-        QCOMPARE(read.tornLines, 1);
+        QVERIFY(readBytes(tmp.path() + u"/run.log"_qs).contains("generation 2: mi\n2026-"));
+        QCOMPARE(read.tornLines, 0);
         QCOMPARE(read.sessions.size(), std::size_t(2));
         QCOMPARE(read.sessions[0].completed, std::vector<int>{1});
         QCOMPARE(read.sessions[1].resumedFrom, 1);
