@@ -63,9 +63,11 @@ int saveRun(const QString& runDir)
     const std::vector<Evaluation> evaluations[2] = {saveEvaluations(0), saveEvaluations(1)};
     const Checkpoint checkpoints[2] = {saveCheckpoint(0), saveCheckpoint(1)};
     auto once = [&](int v) {
-        auto reopened = RunLog::reopen(runDir, saveGeneNames(), history[v]); // rewrites results.csv
+        // As a resumed run does: reopen (rewrites results.csv from the history), then that log
+        // writes the next generation (results.csv is rewritten whole, its rows kept in the RunLog).
+        auto reopened = RunLog::reopen(runDir, saveGeneNames(), history[v]);
         return check(reopened ? std::nullopt : std::optional<QString>(reopened.error())) &&
-               check(log->writeGeneration(saveStats(v, kSaveGeneration), population[v], evaluations[v])) &&
+               check(reopened->writeGeneration(saveStats(v, kSaveGeneration), population[v], evaluations[v])) &&
                check(log->writeBest(*vars, saveBest(v))) && check(checkpoints[v].save(runDir)) &&
                check(log->log(QStringLiteral("version %1 saved; a line long enough to be worth cutting: %2").arg(v).arg(QString(200, u'x'))));
     };
