@@ -6,6 +6,7 @@
 add_executable(check_kill_resume killresume.cpp runfolder.h)
 target_link_libraries(check_kill_resume PRIVATE bebal::core)
 add_dependencies(check_kill_resume bebal)
+add_dependencies(bebal_tests check_kill_resume) # the sanitizer builds build only bebal_tests
 add_test(NAME kill_resume_cli
          COMMAND check_kill_resume --source ${PROJECT_SOURCE_DIR} --bebal $<TARGET_FILE:bebal> --runs 5 --generations 20 --seed 5)
 set_tests_properties(kill_resume_cli PROPERTIES TIMEOUT 300)
@@ -14,6 +15,7 @@ if(BEBAL_BUILD_STUDIO)
   # The studio as a user drives it: Start, then after a kill Resume… (tools/check-kill-resume --studio).
   add_executable(studio_evolve_child studio_evolve_child.cpp)
   target_link_libraries(studio_evolve_child PRIVATE bebal_studio)
+  add_dependencies(bebal_tests studio_evolve_child)
   add_test(NAME kill_resume_studio
            COMMAND check_kill_resume --source ${PROJECT_SOURCE_DIR} --bebal $<TARGET_FILE:bebal>
                    --studio $<TARGET_FILE:studio_evolve_child> --runs 3 --generations 20 --seed 6)
@@ -43,6 +45,7 @@ set_target_properties(tst_stepmallocs PROPERTIES ENABLE_EXPORTS ON) # names in t
 add_executable(soak soak.cpp mallocmeter.cpp mallocmeter.h)
 target_link_libraries(soak PRIVATE bebal::core)
 set_target_properties(soak PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(bebal_tests soak)
 add_test(NAME soak_short
          COMMAND soak --trials 200 --seed 3 --max-sim-time 30 --quiet ${PROJECT_SOURCE_DIR}/examples/construction/construction-4.exp
                  ${PROJECT_SOURCE_DIR}/examples/gripper/gripper.exp)
