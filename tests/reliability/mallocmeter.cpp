@@ -31,10 +31,10 @@ struct Trace {
 };
 
 thread_local bool t_counting = false;
-thread_local bool t_inside = false; // the hook itself is running (backtrace() may allocate)
+[[maybe_unused]] thread_local bool t_inside = false; // the hook itself is running (backtrace() may allocate)
 thread_local long t_count = 0;
 thread_local long t_box2dChunks = 0;
-thread_local Trace t_traces[kTraces];
+[[maybe_unused]] thread_local Trace t_traces[kTraces];
 thread_local int t_traced = 0;
 
 #ifndef BEBAL_MALLOCMETER_OFF
