@@ -336,11 +336,10 @@ void TestLiveSession::raysAreSentOnlyWhenEnabled()
     }
 }
 
-void TestLiveSession::snapshotsAreThrottledAtFullSpeed()
+/// Plays at full speed for one second of wall time, then pauses: the snapshots sent meanwhile
+/// and the wall seconds it took.
+void playFlatOutForASecond(SessionFixture& f, double& frames, double& seconds)
 {
-    SessionFixture f;
-    f.load(endlessAvoid());
-    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
     const size_t before = f.snapshots.size();
     QElapsedTimer wall;
     wall.start();
@@ -351,8 +350,19 @@ void TestLiveSession::snapshotsAreThrottledAtFullSpeed()
     QTest::qWait(1000);
     f.call([](LiveSession& s) { s.pause(); });
     QTRY_VERIFY_WITH_TIMEOUT(!f.last().running, kWait);
-    const double seconds = double(wall.elapsed()) / 1000.0;
-    const auto frames = double(f.snapshots.size() - before);
+    seconds = double(wall.elapsed()) / 1000.0;
+    frames = double(f.snapshots.size() - before);
+}
+
+void TestLiveSession::snapshotsAreThrottledAtFullSpeed()
+{
+    SessionFixture f;
+    f.load(endlessAvoid());
+    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
+    double frames = 0, seconds = 0;
+    playFlatOutForASecond(f, frames, seconds);
+    if (QTest::currentTestFailed())
+        return;
     qInfo("%.0f snapshots in %.2f s while simulating %.0f s", frames, seconds, f.last().time);
     QVERIFY2(frames <= seconds * LiveSession::kMaxFramesPerSecond * 1.2 + 5, qPrintable(QString::number(frames)));
     QVERIFY(frames >= 2);
@@ -367,18 +377,10 @@ void TestLiveSession::framesWaitForTheViewToPaintThem()
     f.load(endlessAvoid());
     QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
     f.call([](LiveSession& s) { s.framePainted(0); });
-    const size_t before = f.snapshots.size();
-    QElapsedTimer wall;
-    wall.start();
-    f.call([](LiveSession& s) {
-        s.setSpeed(0);
-        s.play();
-    });
-    QTest::qWait(1000);
-    f.call([](LiveSession& s) { s.pause(); });
-    QTRY_VERIFY_WITH_TIMEOUT(!f.last().running, kWait);
-    const double seconds = double(wall.elapsed()) / 1000.0;
-    const auto frames = double(f.snapshots.size() - before);
+    double frames = 0, seconds = 0;
+    playFlatOutForASecond(f, frames, seconds);
+    if (QTest::currentTestFailed())
+        return;
     qInfo("%.0f snapshots in %.2f s without paints, %.0f s simulated", frames, seconds, f.last().time);
     // play() and pause() send one each; in between at most one per kMaxUnpaintedMs.
     QVERIFY2(frames <= seconds * 1000.0 / LiveSession::kMaxUnpaintedMs + 3, qPrintable(QString::number(frames)));
