@@ -1,5 +1,6 @@
 #include "core/evolve/runlog.h"
 
+#include "core/formats/textfile.h"
 #include "core/formats/varfile.h"
 
 #include <QDateTime>
@@ -7,7 +8,9 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
+
+#include <cerrno>
+#include <cstring>
 
 namespace bebal {
 
@@ -15,25 +18,39 @@ namespace {
 
 QString number(double v) { return VarFile::formatNumber(v); }
 
-std::optional<QString> saveText(const QString& path, const QString& text)
+std::optional<QString> save(const QString& path, const QString& text)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    const QByteArray bytes = text.toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.commit())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    if (auto saved = saveText(path, text); !saved)
+        return saved.error();
     return std::nullopt;
 }
 
+/// Appends whole lines: if the disk fills (or a file size limit is hit) part-way, the file is
+/// cut back to where it was, so it never ends in half a line.
+/// A line torn by a kill (the process died inside write()) is ended first, so the new text
+/// starts on a line of its own and readers skip only the torn one.
 std::optional<QString> appendText(const QString& path, const QString& text)
 {
+    bool tornLine = false;
+    if (QFile last(path); last.open(QIODevice::ReadOnly) && last.size() > 0 && last.seek(last.size() - 1))
+        tornLine = last.read(1) != "\n";
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Append))
         return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
-    const QByteArray bytes = text.toUtf8();
-    if (f.write(bytes) != bytes.size() || !f.flush())
-        return QStringLiteral("cannot write '%1': %2").arg(path, f.errorString());
+    const qint64 before = f.size();
+    const QByteArray bytes = (tornLine ? QByteArray("\n") : QByteArray()) + text.toUtf8();
+    errno = 0;
+    if (f.write(bytes) != bytes.size() || !f.flush()) {
+        // A write cut short (full disk, size limit) leaves Qt's message at "Unknown error".
+        const int error = errno;
+        QString reason = f.errorString();
+        if (error != 0 && (reason.isEmpty() || reason == u"Unknown error"))
+            reason = QString::fromLocal8Bit(std::strerror(error));
+        f.close();
+        // Shrinking needs no space; a failure here leaves a line the next reader skips.
+        QFile::resize(path, before);
+        return QStringLiteral("cannot write '%1': %2").arg(path, reason);
+    }
     return std::nullopt;
 }
 
@@ -46,6 +63,15 @@ const QRegularExpression& runFolderPattern()
 const QRegularExpression& generationFilePattern()
 {
     static const QRegularExpression re(QStringLiteral("^(\\d{4,9})\\.gen$"));
+    return re;
+}
+
+/// QSaveFile's temporary ("NAME.XXXXXX" beside NAME), left behind when the process is killed
+/// between linking it and renaming it into place: the real file is whole, the temporary is junk.
+const QRegularExpression& saveLeftoverPattern()
+{
+    static const QRegularExpression re(
+        QStringLiteral("^(checkpoint\\.json|results\\.csv|best\\.var|\\d{4,9}\\.gen)\\.[A-Za-z0-9]{6}$"));
     return re;
 }
 
@@ -98,6 +124,10 @@ std::expected<RunLog, QString> RunLog::reopen(const QString& runDirectory, const
         if (m.hasMatch() && m.captured(1).toInt() > last && !dir.remove(name))
             return std::unexpected(QStringLiteral("cannot remove '%1'").arg(dir.filePath(name)));
     }
+    for (const QString& name : dir.entryList(QDir::Files | QDir::Hidden)) {
+        if (saveLeftoverPattern().match(name).hasMatch() && !dir.remove(name))
+            return std::unexpected(QStringLiteral("cannot remove '%1'").arg(dir.filePath(name)));
+    }
     return log;
 }
 
@@ -116,16 +146,19 @@ QString RunLog::resultsRow(const GenerationStats& s)
            number(s.maxFitness) + u',' + QString::number(s.timeSeconds, 'f', 6);
 }
 
-std::optional<QString> RunLog::writeResults(std::span<const GenerationStats> history) const
+std::optional<QString> RunLog::writeResults(std::span<const GenerationStats> history)
 {
     QString text = resultsHeader() + u'\n';
     for (const GenerationStats& s : history)
         text += resultsRow(s) + u'\n';
-    return saveText(path(u"results.csv"_qs), text);
+    if (auto error = save(path(u"results.csv"_qs), text))
+        return error;
+    m_results = std::move(text);
+    return std::nullopt;
 }
 
 std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, const Population& population,
-                                               std::span<const Evaluation> evaluations) const
+                                               std::span<const Evaluation> evaluations)
 {
     Q_ASSERT(population.size() == evaluations.size());
     QString text = QStringLiteral("individual,time_ms,fitness");
@@ -133,15 +166,21 @@ std::optional<QString> RunLog::writeGeneration(const GenerationStats& stats, con
         text += u',' + gene;
     text += u'\n';
     for (std::size_t i = 0; i < population.size() && i < evaluations.size(); ++i) {
+        // A failed individual has no fitness: NaN, which CSV readers take for a missing number.
         text += QString::number(i) + u',' + QString::number(evaluations[i].wallMs, 'f', 3) + u',' +
-                number(evaluations[i].fitness);
+                (evaluations[i].failed ? QStringLiteral("NaN") : number(evaluations[i].fitness));
         for (double g : population[i])
             text += u',' + number(g);
         text += u'\n';
     }
-    if (auto error = saveText(path(generationFileName(stats.generation)), text))
+    if (auto error = save(path(generationFileName(stats.generation)), text))
         return error;
-    return appendText(path(u"results.csv"_qs), resultsRow(stats) + u'\n');
+    // Rewritten whole (QSaveFile) rather than appended: a full disk leaves the old file, never half a row.
+    const QString results = m_results + resultsRow(stats) + u'\n';
+    if (auto error = save(path(u"results.csv"_qs), results))
+        return error;
+    m_results = results;
+    return std::nullopt;
 }
 
 QString RunLog::bestComment(const BestIndividual& best) const
@@ -161,7 +200,7 @@ std::optional<QString> RunLog::writeBest(const VarFile& vars, const BestIndividu
     // The comment goes after a byte order mark, which must stay first, and ends lines as the file does.
     const qsizetype at = text.startsWith(QChar(0xFEFF)) ? 1 : 0;
     text.insert(at, bestComment(best) + (text.contains(u"\r\n"_qs) ? u"\r\n"_qs : u"\n"_qs));
-    return saveText(path(u"best.var"_qs), text);
+    return save(path(u"best.var"_qs), text);
 }
 
 std::optional<QString> RunLog::log(const QString& message) const

@@ -67,7 +67,10 @@ private Q_SLOTS:
         const Evaluation b = combineTrials(bad);
         QVERIFY(b.failed);
         QCOMPARE(b.fitness, 0.0);
-        QCOMPARE(b.failure, u"trial 1: fitness -1 is negative"_qs);
+        QCOMPARE(b.failure, u"trial 2: fitness is inf"_qs); // a negative fitness is a fitness
+        const Evaluation negative[] = {{10, false, {}, 0, 1}, {-1, false, {}, 0, 1}};
+        QVERIFY(!combineTrials(negative).failed);
+        QCOMPARE(combineTrials(negative).fitness, 4.5);
         QCOMPARE(b.wallMs, 3.0);
         const Evaluation one[] = {{qQNaN(), false, {}, 0, 0}};
         QCOMPARE(combineTrials(one).failure, u"fitness is nan"_qs);
@@ -193,7 +196,7 @@ private Q_SLOTS:
         QCOMPARE(cp->history, evo->history());
         QCOMPARE(cp->best, evo->best());
         QCOMPARE(cp->geneNames, s.genes);
-        QCOMPARE(cp->settings, Checkpoint::fingerprint(s, quadraticVars()));
+        QCOMPARE(cp->settings, *Checkpoint::fingerprint(s, quadraticVars()));
 
         // The next run in the same folder gets the next number; numbering follows the highest.
         QVERIFY(QDir().mkpath(tmp.path() + u"/logs/quadratic/run_0007"_qs));
@@ -236,7 +239,6 @@ private Q_SLOTS:
         QTest::newRow("nan") << 6.0 << 1.0 << u"trial 0: fitness is nan"_qs;
         QTest::newRow("throws") << -6.0 << 1.0 << u"trial 0: evaluation threw: robot left the world"_qs;
         QTest::newRow("failure") << 0.0 << 7.0 << u"trial 0: world file missing"_qs;
-        QTest::newRow("negative") << 0.0 << -7.0 << u"trial 0: fitness -2.5 is negative"_qs;
     }
     void failingIndividualsGetZeroAndAReason()
     {
@@ -262,16 +264,33 @@ private Q_SLOTS:
         QCOMPARE(outcome(evo->run()), u"finished"_qs); // the run completes
         const QString dir = evo->runDirectory();
         // Individual 0 of generation 1 is the .var's values unchanged, so it fails.
-        QCOMPARE(readLines(dir + u"/0001.gen"_qs)[1].section(u',', 2, 2), u"0"_qs);
+        QCOMPARE(readLines(dir + u"/0001.gen"_qs)[1].section(u',', 2, 2), u"NaN"_qs);
         QCOMPARE(reported.size(), std::size_t{1});
         QVERIFY(reported[0].failed);
         QCOMPARE(reported[0].failure, reason);
         QVERIFY(evo->history()[0].failures >= 1);
-        const QString line = u"generation 1, individual 0 failed: %1; its fitness is 0"_qs.arg(reason);
+        const QString line = u"generation 1, individual 0 failed: %1; it ranks below every individual that did not fail"_qs.arg(reason);
         bool found = false;
         for (const QString& l : readLines(dir + u"/run.log"_qs))
             found = found || l.endsWith(line);
         QVERIFY2(found, qPrintable(line));
+    }
+    void negativeFitnessIsAFitness()
+    {
+        QTemporaryDir tmp;
+        ExperimentFile s = quadraticSettings(tmp.path());
+        s.generations = 1;
+        VarFile vars = quadraticVars();
+        vars.setValue(u"A"_qs, 0.0);
+        vars.setValue(u"B"_qs, -7.0);
+        auto evo = Evolution::create(s, vars, std::make_shared<FaultyEvaluator>());
+        QVERIFY(evo);
+        QCOMPARE(outcome(evo->run()), u"finished"_qs);
+        // Individual 0 (the .var's values) scores -2.5 in both trials: logged, not failed.
+        QCOMPARE(readLines(evo->runDirectory() + u"/0001.gen"_qs)[1].section(u',', 2, 2), u"-2.5"_qs);
+        for (const QString& l : readLines(evo->runDirectory() + u"/run.log"_qs))
+            QVERIFY2(!l.contains(u"individual 0 failed"_qs), qPrintable(l));
+        QVERIFY(evo->history()[0].minFitness <= -2.5);
     }
     void stopsAtTheTargetFitness()
     {
@@ -363,6 +382,16 @@ private Q_SLOTS:
         QFile stale(dir + u"/0005.gen"_qs);
         QVERIFY(stale.open(QIODevice::WriteOnly));
         stale.close();
+        // QSaveFile's temporary, left when a kill falls between its link and rename, and a run.log
+        // line torn by the kill.
+        QFile leftover(dir + u"/checkpoint.json.aB3xYz"_qs);
+        QVERIFY(leftover.open(QIODevice::WriteOnly));
+        leftover.write("{\"format\": \"bebal-chec");
+        leftover.close();
+        QFile runLog(dir + u"/run.log"_qs);
+        QVERIFY(runLog.open(QIODevice::Append));
+        runLog.write("2026-01-01T00:00:00.000 torn by a ki");
+        runLog.close();
         // GENERATIONS may grow: the run goes on to 8 as if it had been asked for 8 from the start.
         s.generations = 8;
         s.threads = 3;
@@ -373,14 +402,17 @@ private Q_SLOTS:
         QCOMPARE(readLines(dir + u"/results.csv"_qs).back().section(u',', 0, 0), u"4"_qs);
         QVERIFY(QFile::exists(dir + u"/0004.gen"_qs));
         QVERIFY(!QFile::exists(dir + u"/0005.gen"_qs));
+        QVERIFY(!QFile::exists(leftover.fileName()));
         QCOMPARE(outcome(evo->run()), u"finished"_qs);
         QCOMPARE(fitnessColumns(dir), fitnessColumns(reference));
         QCOMPARE(generations(dir), generations(reference));
         QCOMPARE(readLines(dir + u"/best.var"_qs), readLines(reference + u"/best.var"_qs));
         bool resumed = false;
-        for (const QString& l : readLines(dir + u"/run.log"_qs))
+        const QStringList logLines = readLines(dir + u"/run.log"_qs);
+        for (const QString& l : logLines)
             resumed = resumed || l.endsWith(u"resumed from the checkpoint of generation 4"_qs);
         QVERIFY(resumed);
+        QVERIFY(logLines.contains(u"2026-01-01T00:00:00.000 torn by a ki"_qs)); // the next line starts anew
     }
     void resumeRefusesAChangedExperiment()
     {
