@@ -35,6 +35,7 @@ const QSet<QString>& simulatedProperties()
         QStringLiteral("max_speed"), QStringLiteral("max_turn"), QStringLiteral("velocity_bounds"), QStringLiteral("acceleration_bounds"),
         QStringLiteral("ranger_return"), QStringLiteral("laser_return"), QStringLiteral("center"), QStringLiteral("scale"),
         QStringLiteral("interval_sim"), QStringLiteral("interval_real"), QStringLiteral("quit_time"), QStringLiteral("drive"),
+        QStringLiteral("bebal_all_sensors"),
     };
     return names;
 }
@@ -199,6 +200,14 @@ private:
         m_scene.intervalSim = std::clamp(intervalSim, 1.0, 1000.0) / 1000.0;
         m_scene.intervalReal = std::max(0.0, num(root, QStringLiteral("interval_real"), 0, intervalSim)) / 1000.0;
         m_scene.quitTime = std::max(0.0, num(root, QStringLiteral("quit_time"), 0, 0));
+        if (const WorldProperty* p = root.property(QStringLiteral("bebal_all_sensors"))) {
+            const double on = num(root, QStringLiteral("bebal_all_sensors"), 0, 0);
+            if (on != 0 && on != 1)
+                m_errors << makeError(p->file, p->line, p->column,
+                                      QStringLiteral("bebal_all_sensors must be 0 (sensors computed when read) or 1 (every sensor every step), got %1")
+                                          .arg(p->values.isEmpty() ? QString() : p->values.first().text));
+            m_scene.allSensors = on == 1;
+        }
         warnUnused(root, {});
     }
 
@@ -218,7 +227,8 @@ private:
         return Vec2{num(e, QStringLiteral("size"), 0, fallback.x), num(e, QStringLiteral("size"), 1, fallback.y)};
     }
 
-    std::uint32_t colour(const WorldEntity& e, std::uint32_t fallback)
+    /// The colour of model `e` called `name` (which `color "random"` is seeded by).
+    std::uint32_t colour(const WorldEntity& e, std::uint32_t fallback, const QString& name)
     {
         if (const WorldProperty* p = e.property(QStringLiteral("color_rgba")); p && p->values.size() >= 3) {
             auto c = [&](int i) { return static_cast<std::uint32_t>(std::clamp(num(e, QStringLiteral("color_rgba"), i, 0), 0.0, 1.0) * 255.0 + 0.5); };
@@ -230,6 +240,8 @@ private:
         const WorldToken& value = p->values.front();
         if (auto rgb = colourFromName(value.text))
             return *rgb;
+        if (isRandomColourName(value.text))
+            return randomColour(name);
         warn(value.file, value.line, value.column, QStringLiteral("unknown colour '%1'%2: using grey").arg(value.text, didYouMean(value.text, colourNames())));
         return 0xBEBEBE;
     }
@@ -415,7 +427,7 @@ private:
             z.position = pos;
             z.heading = heading;
             z.size = size(e, Vec2{1, 1});
-            z.colour = colour(e, 0xFFFF00);
+            z.colour = colour(e, 0xFFFF00, z.name);
             m_scene.zones << z;
             return;
         }
@@ -470,7 +482,7 @@ private:
                 pts.insert(pts.end(), poly.points.begin(), poly.points.end());
             o.shape = Polygon{convexHull(pts)};
             o.radius = radiusOf(o.shape);
-            o.colour = colour(e, 0x00FF00);
+            o.colour = colour(e, 0x00FF00, name);
             o.movable = true;
             o.blob = num(e, QStringLiteral("blob_return"), 0, 1) != 0;
             m_scene.objects << o;
@@ -629,6 +641,9 @@ private:
                     for (const WorldToken& t : c->values) {
                         if (auto rgb = colourFromName(t.text))
                             r.camera.colours.push_back(*rgb);
+                        else if (isRandomColourName(t.text))
+                            warn(t.file, t.line, t.column, QStringLiteral("a camera channel needs a named colour: \"random\" gives "
+                                                                          "each model its own colour, so it would match none: ignored"));
                         else
                             warn(t.file, t.line, t.column, QStringLiteral("unknown colour '%1'%2").arg(t.text, didYouMean(t.text, colourNames())));
                     }
@@ -639,7 +654,7 @@ private:
                 r.gripper.origin = p;
                 r.gripper.reach = std::max(0.05, gsz.x);
                 r.gripper.width = std::max(0.05, gsz.y);
-                r.gripper.colour = colour(d, 0xFF0000);
+                r.gripper.colour = colour(d, 0xFF0000, name);
             } else if (base == QStringLiteral("model") || base == QStringLiteral("position") || base == QStringLiteral("ptz")) {
                 // Containers: their devices belong to the robot (a ptz does not pan here).
                 if (base == QStringLiteral("ptz"))
@@ -671,7 +686,7 @@ private:
             pts.insert(pts.end(), poly.points.begin(), poly.points.end());
         r.shape = Polygon{convexHull(pts)};
         r.radius = radiusOf(r.shape);
-        r.colour = colour(e, 0xFF0000);
+        r.colour = colour(e, 0xFF0000, name);
         // Stage 4 velocity_bounds [xmin xmax ymin ymax zmin zmax amin amax] (amax in deg/s).
         r.maxSpeed = std::clamp(num(e, QStringLiteral("max_speed"), 0, num(e, QStringLiteral("velocity_bounds"), 1, 1.0)), 0.01, 10.0);
         r.maxTurn = std::clamp(num(e, QStringLiteral("max_turn"), 0, num(e, QStringLiteral("velocity_bounds"), 7, 100.0)), 1.0, 1000.0) * kDeg;

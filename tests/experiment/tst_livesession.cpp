@@ -3,7 +3,7 @@
 #include "core/experiment/trial.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
-#include "tests/widgets/sessionfixture.h"
+#include "tests/experiment/sessionfixture.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -67,6 +67,7 @@ private Q_SLOTS:
     void selectedRobotCarriesReadings();
     void raysAreSentOnlyWhenEnabled();
     void snapshotsAreThrottledAtFullSpeed();
+    void framesWaitForTheViewToPaintThem();
     void trialOverPausesAndPlayRestarts();
     void exceptionInABehaviourPausesWithAMessage();
 };
@@ -335,11 +336,10 @@ void TestLiveSession::raysAreSentOnlyWhenEnabled()
     }
 }
 
-void TestLiveSession::snapshotsAreThrottledAtFullSpeed()
+/// Plays at full speed for one second of wall time, then pauses: the snapshots sent meanwhile
+/// and the wall seconds it took.
+void playFlatOutForASecond(SessionFixture& f, double& frames, double& seconds)
 {
-    SessionFixture f;
-    f.load(endlessAvoid());
-    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
     const size_t before = f.snapshots.size();
     QElapsedTimer wall;
     wall.start();
@@ -350,12 +350,46 @@ void TestLiveSession::snapshotsAreThrottledAtFullSpeed()
     QTest::qWait(1000);
     f.call([](LiveSession& s) { s.pause(); });
     QTRY_VERIFY_WITH_TIMEOUT(!f.last().running, kWait);
-    const double seconds = double(wall.elapsed()) / 1000.0;
-    const auto frames = double(f.snapshots.size() - before);
+    seconds = double(wall.elapsed()) / 1000.0;
+    frames = double(f.snapshots.size() - before);
+}
+
+void TestLiveSession::snapshotsAreThrottledAtFullSpeed()
+{
+    SessionFixture f;
+    f.load(endlessAvoid());
+    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
+    double frames = 0, seconds = 0;
+    playFlatOutForASecond(f, frames, seconds);
+    if (QTest::currentTestFailed())
+        return;
     qInfo("%.0f snapshots in %.2f s while simulating %.0f s", frames, seconds, f.last().time);
     QVERIFY2(frames <= seconds * LiveSession::kMaxFramesPerSecond * 1.2 + 5, qPrintable(QString::number(frames)));
     QVERIFY(frames >= 2);
     QVERIFY(f.last().time > 10); // far faster than the ~1 s of real time
+}
+
+void TestLiveSession::framesWaitForTheViewToPaintThem()
+{
+    // A view that acknowledged one frame and then paints nothing (hidden, or busy): the session
+    // sends a frame only every kMaxUnpaintedMs, and keeps stepping at full speed meanwhile.
+    SessionFixture f;
+    f.load(endlessAvoid());
+    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
+    f.call([](LiveSession& s) { s.framePainted(0); });
+    double frames = 0, seconds = 0;
+    playFlatOutForASecond(f, frames, seconds);
+    if (QTest::currentTestFailed())
+        return;
+    qInfo("%.0f snapshots in %.2f s without paints, %.0f s simulated", frames, seconds, f.last().time);
+    // play() and pause() send one each; in between at most one per kMaxUnpaintedMs.
+    QVERIFY2(frames <= seconds * 1000.0 / LiveSession::kMaxUnpaintedMs + 3, qPrintable(QString::number(frames)));
+    QVERIFY(f.last().time > 10);
+    // User actions are never held back: three steps, three frames.
+    const size_t paused = f.snapshots.size();
+    for (int i = 0; i < 3; ++i)
+        f.call([](LiveSession& s) { s.stepOnce(); });
+    QTRY_COMPARE_WITH_TIMEOUT(f.snapshots.size(), paused + 3, kWait);
 }
 
 void TestLiveSession::trialOverPausesAndPlayRestarts()
