@@ -10,6 +10,7 @@ add_library(bebal_evolve STATIC
   evolution.h evolution.cpp
   trialevaluator.h trialevaluator.cpp
   movementrecorder.h movementrecorder.cpp
+  statistics.h statistics.cpp
   summary.h summary.cpp
   summarychart.h summarychart.cpp
   sweeprunner.h sweeprunner.cpp

@@ -114,7 +114,7 @@ std::expected<SettingSummary, QString> SettingSummary::of(const QString& label, 
                                        .arg(label, runs.front().folder).arg(runs.front().perGeneration.size()).arg(r.folder)
                                        .arg(r.perGeneration.size()));
     }
-    auto across = [&](auto triple) {
+    auto values = [&](auto triple) {
         std::array<std::vector<double>, 3> v;
         for (const RunFitness& r : runs) {
             const FitnessTriple t = triple(r);
@@ -122,10 +122,20 @@ std::expected<SettingSummary, QString> SettingSummary::of(const QString& label, 
             v[1].push_back(t.avg);
             v[2].push_back(t.max);
         }
+        return v;
+    };
+    auto across = [&](auto triple) {
+        const auto v = values(triple);
         return std::array<MeanSd, 3>{meanSd(v[0]), meanSd(v[1]), meanSd(v[2])};
     };
-    s.first = across([](const RunFitness& r) { return r.firstGenerations(10); });
-    s.last = across([](const RunFitness& r) { return r.lastGenerations(10); });
+    const auto first = values([](const RunFitness& r) { return r.firstGenerations(10); });
+    const auto last = values([](const RunFitness& r) { return r.lastGenerations(10); });
+    for (size_t i = 0; i < 3; ++i) {
+        s.first[i] = meanSd(first[i]);
+        s.last[i] = meanSd(last[i]);
+        s.change[i] = stats::pairedMeanChange(first[i], last[i]);
+        s.test[i] = stats::mannWhitneyU(last[i], first[i]);
+    }
     for (size_t g = 0; g < static_cast<size_t>(s.generations); ++g)
         s.perGeneration.push_back(across([g](const RunFitness& r) { return r.perGeneration[g]; }));
     return s;
@@ -134,20 +144,41 @@ std::expected<SettingSummary, QString> SettingSummary::of(const QString& label, 
 QString summaryTable(const std::vector<SettingSummary>& summaries)
 {
     auto cell = [](const MeanSd& m) { return QStringLiteral("%1 ± %2").arg(m.mean, 0, 'f', 2).arg(m.sd, 0, 'f', 2); };
-    int width = 20;
+    auto signedNumber = [](double v) { return (v >= 0 ? QStringLiteral("+") : QString()) + QString::number(v, 'f', 2); };
+    auto changeCell = [&](const stats::MeanChange& c) {
+        if (std::isnan(c.low))
+            return signedNumber(c.mean) + QStringLiteral(" [one run: no interval]");
+        return QStringLiteral("%1 [%2, %3]").arg(signedNumber(c.mean), signedNumber(c.low), signedNumber(c.high));
+    };
+    auto pCell = [](const stats::MannWhitney& m) {
+        const QString p = m.p >= 0.001 ? QString::number(m.p, 'f', 3) : QString::number(m.p, 'e', 1);
+        return QStringLiteral("%1 (U = %2%3)").arg(p, QString::number(m.u), m.exact ? QStringLiteral(", exact") : QString());
+    };
+    int width = 20, changeWidth = 22;
     for (const SettingSummary& s : summaries)
-        for (int i = 0; i < 3; ++i)
+        for (size_t i = 0; i < 3; ++i) {
             width = std::max({width, static_cast<int>(cell(s.first[i]).size()), static_cast<int>(cell(s.last[i]).size())});
-    QString out = QStringLiteral("Fitness, mean ± sd across runs (thesis Table 6.1 shape: per run the mean over the first and the last 10 generations)\n");
+            changeWidth = std::max(changeWidth, static_cast<int>(changeCell(s.change[i]).size()));
+        }
+    QString out = QStringLiteral("Fitness, mean ± sd across runs (thesis Table 6.1 shape: per run the mean over the first and the last 10 generations)\n"
+                                 "change: last − first, mean over the runs with its 95 % confidence interval (Student's t, paired by run);\n"
+                                 "p: two-sided Mann–Whitney U test of the runs' last-10 against their first-10 values\n");
     for (const SettingSummary& s : summaries) {
         const int window = std::min(10, s.generations);
         out += QStringLiteral("\n%1: %2 run(s), %3 generation(s)\n").arg(s.label).arg(s.runs).arg(s.generations);
-        out += QStringLiteral("       %1  %2\n")
+        out += QStringLiteral("       %1  %2  %3  %4\n")
                    .arg(QStringLiteral("first %1 gen.").arg(window), -width)
-                   .arg(QStringLiteral("last %1 gen.").arg(window), -width);
+                   .arg(QStringLiteral("last %1 gen.").arg(window), -width)
+                   .arg(QStringLiteral("change [95 % CI]"), -changeWidth)
+                   .arg(QStringLiteral("p"));
         const char* names[3] = {"min", "avg", "max"};
-        for (int i = 0; i < 3; ++i)
-            out += QStringLiteral("  %1  %2  %3\n").arg(QString::fromLatin1(names[i]), -3).arg(cell(s.first[i]), -width).arg(cell(s.last[i]), -width);
+        for (size_t i = 0; i < 3; ++i)
+            out += QStringLiteral("  %1  %2  %3  %4  %5\n")
+                       .arg(QString::fromLatin1(names[i]), -3)
+                       .arg(cell(s.first[i]), -width)
+                       .arg(cell(s.last[i]), -width)
+                       .arg(changeCell(s.change[i]), -changeWidth)
+                       .arg(pCell(s.test[i]));
     }
     return out;
 }

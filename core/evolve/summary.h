@@ -1,5 +1,7 @@
 #pragma once
 
+#include "core/evolve/statistics.h"
+
 #include <QString>
 #include <QStringList>
 #include <array>
@@ -47,6 +49,11 @@ struct SettingSummary {
     int generations = 0;
     std::array<MeanSd, 3> first{}; ///< min, avg, max over the first 10 generations
     std::array<MeanSd, 3> last{};  ///< … the last 10
+    /// Per row (min, avg, max): the mean change from the first to the last 10 generations over
+    /// the runs, with its 95 % confidence interval (paired: each run's own change) …
+    std::array<stats::MeanChange, 3> change{};
+    /// … and the Mann–Whitney U test of the runs' last-10 values against their first-10 values.
+    std::array<stats::MannWhitney, 3> test{};
     std::vector<std::array<MeanSd, 3>> perGeneration; ///< min, avg, max per generation
 
     /// Refused (a message with a hint) if the runs have different numbers of generations:
@@ -55,7 +62,8 @@ struct SettingSummary {
 };
 
 /// The table bebal summarize prints: per setting three rows (min, avg, max), columns
-/// "first 10 gen." and "last 10 gen.", each "mean ± sd", plus the number of runs.
+/// "first 10 gen." and "last 10 gen.", each "mean ± sd", then the change with its 95 %
+/// confidence interval and the Mann–Whitney p-value, plus the number of runs.
 [[nodiscard]] QString summaryTable(const std::vector<SettingSummary>& summaries);
 
 } // namespace bebal

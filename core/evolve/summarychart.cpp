@@ -1,5 +1,6 @@
 #include "core/evolve/summarychart.h"
 
+#include "core/evolve/statistics.h"
 #include "core/formats/textfile.h"
 
 #include <opencv2/imgcodecs.hpp>
@@ -46,17 +47,38 @@ QString number(double v)
     return QString::number(std::abs(v) < 1e-9 ? 0.0 : v, 'g', 6);
 }
 
+/// The least-squares line through series `i`'s (0 min, 1 avg, 2 max) mean per generation.
+stats::LinearFit trendOf(const SettingSummary& s, int i)
+{
+    std::vector<double> generations, means;
+    for (size_t g = 0; g < s.perGeneration.size(); ++g) {
+        generations.push_back(static_cast<double>(g) + 1);
+        means.push_back(s.perGeneration[g][static_cast<size_t>(i)].mean);
+    }
+    return stats::linearFit(generations, means);
+}
+
 void draw(Canvas& canvas, const std::vector<SettingSummary>& summaries)
 {
     double lo = 0, hi = 1;
     bool first = true;
-    for (const SettingSummary& s : summaries)
+    auto include = [&](double v) {
+        lo = first ? v : std::min(lo, v);
+        hi = first ? v : std::max(hi, v);
+        first = false;
+    };
+    for (const SettingSummary& s : summaries) {
         for (const auto& g : s.perGeneration)
             for (const MeanSd& m : g) {
-                lo = first ? m.mean - m.sd : std::min(lo, m.mean - m.sd);
-                hi = first ? m.mean + m.sd : std::max(hi, m.mean + m.sd);
-                first = false;
+                include(m.mean - m.sd);
+                include(m.mean + m.sd);
             }
+        if (s.perGeneration.size() >= 2) // the trend lines' ends stay on the chart
+            for (int i = 0; i < 3; ++i) {
+                include(trendOf(s, i).at(1));
+                include(trendOf(s, i).at(static_cast<double>(s.perGeneration.size())));
+            }
+    }
     if (hi - lo < 1e-9) {
         lo -= 1;
         hi += 1;
@@ -66,6 +88,7 @@ void draw(Canvas& canvas, const std::vector<SettingSummary>& summaries)
     hi = std::ceil(hi / step) * step;
     const Colour axis{0, 0, 0}, grid{225, 225, 225};
     const Colour series[3] = {{150, 150, 150}, {0, 0, 0}, {80, 80, 80}};
+    const Colour trend{40, 90, 200};
     const char* names[3] = {"min", "avg", "max"};
     for (size_t p = 0; p < summaries.size(); ++p) {
         const SettingSummary& s = summaries[p];
@@ -100,10 +123,19 @@ void draw(Canvas& canvas, const std::vector<SettingSummary>& summaries)
             }
             canvas.band(outline, series[i], 0.18);
             canvas.polyline(mean, series[i], i == 1 ? 2 : 1.5, i != 1);
+            // The thesis's linear trend of the mean, over all generations.
+            if (s.perGeneration.size() >= 2) {
+                const stats::LinearFit fit = trendOf(s, i);
+                const double g0 = 1, g1 = static_cast<double>(s.perGeneration.size());
+                canvas.polyline({{x(g0), y(fit.at(g0))}, {x(g1), y(fit.at(g1))}}, trend, 1, false);
+            }
             const double lx = right - 170 + i * 58, ly = top + 4;
             canvas.polyline({{lx, ly}, {lx + 20, ly}}, series[i], i == 1 ? 2 : 1.5, i != 1);
             canvas.text(lx + 24, ly + 4, QString::fromLatin1(names[i]), 11, -1);
         }
+        const double tx = right - 290, ty = top + 4;
+        canvas.polyline({{tx, ty}, {tx + 20, ty}}, trend, 1, false);
+        canvas.text(tx + 24, ty + 4, QStringLiteral("linear trend"), 11, -1);
     }
 }
 

@@ -13,3 +13,5 @@ add_dependencies(tst_resume evolve_child)
 bebal_add_test(tst_faults SOURCES tst_faults.cpp evolvetestutil.h)
 # bebal summarize's statistics against a hand computation; sweep specs, seeds and --set.
 bebal_add_test(tst_summary SOURCES tst_summary.cpp)
+# Confidence intervals and the Mann–Whitney U test against closed forms and tables.
+bebal_add_test(tst_statistics SOURCES tst_statistics.cpp)

@@ -64,6 +64,21 @@ private Q_SLOTS:
             QCOMPARE(s->last[i].mean, last[i][0]);
             QCOMPARE(s->last[i].sd, last[i][1]);
         }
+        // Each run's change is the same (min +2, avg +4, max +6): no spread, so the interval is
+        // the change itself. Mann–Whitney, min: last {7.5, 9.5, 11.5} vs first {5.5, 7.5, 9.5}:
+        // 6 pairs greater and two ties, U = 7 (avg and max are the same shape, scaled); the ties
+        // mean the normal approximation.
+        const double change[3] = {2, 4, 6};
+        for (int i = 0; i < 3; ++i) {
+            QCOMPARE(s->change[i].n, 3);
+            QCOMPARE(s->change[i].mean, change[i]);
+            QCOMPARE(s->change[i].low, change[i]);
+            QCOMPARE(s->change[i].high, change[i]);
+        }
+        for (int i = 0; i < 3; ++i) {
+            QCOMPARE(s->test[i].u, 7.0);
+            QVERIFY(!s->test[i].exact);
+        }
         QCOMPARE(s->perGeneration.size(), size_t(12));
         QCOMPARE(s->perGeneration[11][0].mean, 14.0);
         QCOMPARE(s->perGeneration[11][0].sd, 2.0);
@@ -73,6 +88,8 @@ private Q_SLOTS:
         QVERIFY2(table.contains(QStringLiteral("x: 3 run(s), 12 generation(s)")), qPrintable(table));
         QVERIFY2(table.contains(QStringLiteral("  min  7.50 ± 2.00")), qPrintable(table));
         QVERIFY2(table.contains(QStringLiteral("28.50 ± 6.00")), qPrintable(table));
+        QVERIFY2(table.contains(QStringLiteral("+2.00 [+2.00, +2.00]")), qPrintable(table));
+        QVERIFY2(table.contains(QStringLiteral("(U = 7)")), qPrintable(table));
 
         // The charts are written whole: a PNG (its signature) and an SVG with one band per series.
         QVERIFY(!writeBandChartPng({*s, *s}, dir.filePath(QStringLiteral("c.png"))));
@@ -82,7 +99,11 @@ private Q_SLOTS:
         QCOMPARE(png.read(8), QByteArray("\x89PNG\r\n\x1a\n"));
         QFile svg(dir.filePath(QStringLiteral("c.svg")));
         QVERIFY(svg.open(QIODevice::ReadOnly));
-        QCOMPARE(svg.readAll().count("<polygon"), 3);
+        const QByteArray svgText = svg.readAll();
+        QCOMPARE(svgText.count("<polygon"), 3);
+        // A linear trend per series (and its legend), in its own colour.
+        QCOMPARE(svgText.count("stroke=\"rgb(40,90,200)\""), 4);
+        QVERIFY(svgText.contains("linear trend"));
         QVERIFY(writeBandChartSvg({*s}, dir.filePath(QStringLiteral("no/such/folder/c.svg"))).has_value());
     }
     void oneRunHasNoSpread()
