@@ -1,3 +1,5 @@
+#include "clitestsupport.h"
+
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -5,36 +7,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+using namespace clitest;
+
 namespace {
-
-struct Result {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Result bebal(const QStringList& args, const QString& workDir = {})
-{
-    QProcess p;
-    if (!workDir.isEmpty())
-        p.setWorkingDirectory(workDir);
-    p.start(QStringLiteral(BEBAL_CLI), args);
-    if (!p.waitForFinished(300000))
-        return {};
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
-QString source(const char* relative)
-{
-    return QStringLiteral(BEBAL_SOURCE_DIR "/") + QLatin1String(relative);
-}
-
-void write(const QString& path, const QByteArray& text)
-{
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(text);
-}
 
 /// Copies an example folder and the resources its worlds include into `dir`.
 void copyExample(const QString& dir, const char* example)

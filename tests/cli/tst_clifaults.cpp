@@ -3,6 +3,7 @@
 // replay (issue 12, items 3 and 6).
 
 #include "core/evolve/checkpoint.h"
+#include "clitestsupport.h"
 
 #include <QDir>
 #include <QFile>
@@ -17,32 +18,21 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
+using clitest::Result;
+using clitest::source;
 
 /// Runs the CLI; `fileSizeLimit` > 0 runs it under RLIMIT_FSIZE with SIGXFSZ ignored, so that a
 /// write past the limit fails with EFBIG as on a full disk.
 Result runBebal(const QStringList& args, const QString& workDir = {}, rlim_t fileSizeLimit = 0)
 {
-    QProcess p;
-    if (!workDir.isEmpty())
-        p.setWorkingDirectory(workDir);
-    if (fileSizeLimit > 0)
-        p.setChildProcessModifier([fileSizeLimit] {
-            std::signal(SIGXFSZ, SIG_IGN);
-            const rlimit limit{fileSizeLimit, fileSizeLimit};
-            setrlimit(RLIMIT_FSIZE, &limit);
-        });
-    p.start(QStringLiteral(BEBAL_CLI), args);
-    if (!p.waitForFinished(300000))
-        return {};
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+    if (fileSizeLimit == 0)
+        return clitest::bebal(args, workDir);
+    return clitest::bebal(args, workDir, [fileSizeLimit] {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{fileSizeLimit, fileSizeLimit};
+        setrlimit(RLIMIT_FSIZE, &limit);
+    });
 }
-
-QString source(const char* relative) { return QStringLiteral(BEBAL_SOURCE_DIR "/") + QLatin1String(relative); }
 
 void write(const QString& path, const QByteArray& text)
 {

@@ -1,6 +1,8 @@
 // Bring your own files: the thesis's §4.3.1 world and Player config typed in verbatim, Stage-style
 // swarms addressed by the names Stage gives them, `bebal validate` on every format, and
 // `validate` and `evolve` agreeing on every experiment in the tests and examples.
+#include "clitestsupport.h"
+
 #include <QDir>
 #include <QDirIterator>
 #include <QFile>
@@ -11,28 +13,11 @@
 
 namespace {
 
-struct Result {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
+using clitest::Result;
+using clitest::write;
 
-Result bebal(const QStringList& args, const QString& workDir = QStringLiteral(BEBAL_SOURCE_DIR))
-{
-    QProcess p;
-    p.setWorkingDirectory(workDir);
-    p.start(QStringLiteral(BEBAL_CLI), args);
-    if (!p.waitForFinished(300000))
-        return {};
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
-void write(const QString& path, const QByteArray& text)
-{
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(text);
-}
+/// bebal, run in the source tree unless told otherwise (the tests name files relative to it).
+Result bebal(const QStringList& args, const QString& workDir = QStringLiteral(BEBAL_SOURCE_DIR)) { return clitest::bebal(args, workDir); }
 
 /// The lines of `text` that are errors: neither warnings nor notes.
 QStringList errorLines(const QString& text)

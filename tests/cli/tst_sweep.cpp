@@ -1,4 +1,6 @@
 // bebal sweep and bebal summarize through the real binary on the gripper example (tiny runs).
+#include "clitestsupport.h"
+
 #include <QDir>
 #include <QFile>
 #include <QProcess>
@@ -8,36 +10,9 @@
 #include <QThread>
 #include <cmath>
 
+using namespace clitest;
+
 namespace {
-
-struct Result {
-    int exitCode = -1;
-    QString out;
-    QString err;
-};
-
-Result bebal(const QStringList& args, const QString& workDir = {})
-{
-    QProcess p;
-    if (!workDir.isEmpty())
-        p.setWorkingDirectory(workDir);
-    p.start(QStringLiteral(BEBAL_CLI), args);
-    if (!p.waitForFinished(300000))
-        return {};
-    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
-}
-
-QString source(const char* relative)
-{
-    return QStringLiteral(BEBAL_SOURCE_DIR "/") + QLatin1String(relative);
-}
-
-void write(const QString& path, const QByteArray& text)
-{
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly));
-    f.write(text);
-}
 
 QByteArray readFile(const QString& path)
 {

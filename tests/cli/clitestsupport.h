@@ -1,0 +1,47 @@
+#pragma once
+// What the scenario tests share: running the real `bebal` binary (BEBAL_CLI, set by CMake) and
+// reaching files in the source tree (BEBAL_SOURCE_DIR).
+
+#include <QFile>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+#include <QTest>
+
+#include <functional>
+
+namespace clitest {
+
+struct Result {
+    int exitCode = -1; ///< -1: it did not finish within five minutes (or did not start)
+    QString out;
+    QString err;
+};
+
+/// Runs `bebal args…` in `workDir` (the test's own directory if empty) and waits for it.
+/// `childSetup`, if given, runs in the child before exec (e.g. to set a resource limit).
+inline Result bebal(const QStringList& args, const QString& workDir = {}, const std::function<void()>& childSetup = {})
+{
+    QProcess p;
+    if (!workDir.isEmpty())
+        p.setWorkingDirectory(workDir);
+    if (childSetup)
+        p.setChildProcessModifier(childSetup);
+    p.start(QStringLiteral(BEBAL_CLI), args);
+    if (!p.waitForFinished(300000))
+        return {};
+    return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()), QString::fromUtf8(p.readAllStandardError())};
+}
+
+/// A path in the source tree, e.g. source("examples/gripper/gripper.exp").
+inline QString source(const char* relative) { return QStringLiteral(BEBAL_SOURCE_DIR "/") + QLatin1String(relative); }
+
+/// Writes `text` to `path` (a test failure if it cannot).
+inline void write(const QString& path, const QByteArray& text)
+{
+    QFile f(path);
+    QVERIFY2(f.open(QIODevice::WriteOnly), qPrintable(path));
+    f.write(text);
+}
+
+} // namespace clitest
