@@ -66,7 +66,7 @@ void Snapshot::capture(World& world, bool rays, int selectedRobot)
     objects.resize(static_cast<size_t>(world.objectCount()));
     for (int i = 0; i < world.objectCount(); ++i) {
         const ObjectState& o = world.object(i);
-        objects[static_cast<size_t>(i)] = ObjectFrame{o.position, o.heading, o.heldBy, o.heldBy < 0 && o.droppedInZone};
+        objects[static_cast<size_t>(i)] = ObjectFrame{o.position, o.heading, o.heldBy, world.delivered(i)};
     }
 
     selected.reset();

@@ -37,7 +37,7 @@ struct ObjectFrame {
     Vec2 position;         ///< metres
     double heading = 0;    ///< radians
     int heldBy = -1;       ///< robot index, -1 = free
-    bool delivered = false;///< last released inside a zone (counts for NR_OF_BLOCKS_DROPPED)
+    bool delivered = false;///< counts for NR_OF_BLOCKS_DROPPED (World::delivered)
 };
 
 /// Full sensor readings of one robot, for the inspector. Readings are exact (noise-free) ray

@@ -240,7 +240,7 @@ void World::buildObjects()
         fixture.friction = kObjectFriction;
         body->CreateFixture(&fixture);
         m_objectBodies.push_back(body);
-        m_objects.push_back(ObjectState{o.position, o.heading, -1, false});
+        m_objects.push_back(ObjectState{o.position, o.heading, -1, false, inAnyZone(o.position)});
     }
     m_heldOffset.assign(m_objects.size(), Vec2{0, 0});
     m_heldAngle.assign(m_objects.size(), 0);
@@ -465,7 +465,7 @@ void World::release(int robot)
     o.position = Vec2{body->GetPosition().x, body->GetPosition().y};
     o.heading = body->GetAngle();
     o.heldBy = -1;
-    o.droppedInZone = inAnyZone(o.position);
+    o.droppedInZone = !o.startedInZone && inAnyZone(o.position);
     m_releasedBy[k] = robot;
     m_releasedAt[k] = m_steps;
     r.setHeld(-1);
@@ -529,9 +529,21 @@ bool World::inAnyZone(Vec2 p) const
     return false;
 }
 
+bool World::delivered(int index) const
+{
+    if (index < 0 || index >= objectCount())
+        return false;
+    const ObjectState& o = m_objects[static_cast<size_t>(index)];
+    // droppedInZone is never set for a block that started in a zone (see release()).
+    return o.heldBy < 0 && o.droppedInZone && inAnyZone(o.position);
+}
+
 int World::blocksDropped() const
 {
-    return static_cast<int>(std::count_if(m_objects.begin(), m_objects.end(), [](const ObjectState& o) { return o.heldBy < 0 && o.droppedInZone; }));
+    int n = 0;
+    for (int i = 0; i < objectCount(); ++i)
+        n += delivered(i) ? 1 : 0;
+    return n;
 }
 
 int World::blocksHeld() const

@@ -28,7 +28,8 @@ struct ObjectState {
     Vec2 position;
     double heading = 0;
     int heldBy = -1;              ///< robot index holding it, -1 = free
-    bool droppedInZone = false;   ///< its last release was inside a zone (counts as delivered)
+    bool droppedInZone = false;   ///< its last release was inside a zone
+    bool startedInZone = false;   ///< it began the trial inside a zone (a seed block: never delivered)
 };
 
 /// The simulated world of one trial: Box2D bodies for robots and blocks, static walls, a fast
@@ -91,7 +92,10 @@ public:
     /// True if `p` is inside any zone.
     [[nodiscard]] bool inAnyZone(Vec2 p) const;
 
-    /// Blocks whose last release was inside a zone and that are not held (NR_OF_BLOCKS_DROPPED).
+    /// True if object `index` counts as delivered: a robot released it inside a zone, no robot
+    /// holds it, it still lies in a zone (its centre), and it did not start inside one.
+    [[nodiscard]] bool delivered(int index) const;
+    /// The objects that count as delivered (NR_OF_BLOCKS_DROPPED).
     [[nodiscard]] int blocksDropped() const;
     /// Blocks currently held by a robot.
     [[nodiscard]] int blocksHeld() const;

@@ -8,6 +8,7 @@
 #include "core/sim/bodygrid.h"
 #include "core/sim/clearancemap.h"
 #include "core/sim/mapbuilder.h"
+#include "core/sim/snapshot.h"
 #include "core/sim/scenebuilder.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
@@ -701,17 +702,26 @@ private Q_SLOTS:
         ZoneSpec zone;
         zone.name = u"site"_qs;
         zone.position = {2, 0};
-        zone.size = {1, 1};
+        zone.size = {1, 1}; // x 1.5 … 2.5
         scene.zones << zone;
-        scene.robots << pioneer(u"r1"_qs, {1.65, 0}, 0);
-        scene.objects << block(u"b"_qs, {2.0, 0});
+        scene.robots << pioneer(u"r1"_qs, {0.65, 0}, 0);
+        scene.objects << block(u"b"_qs, {1.0, 0}); // outside the zone
         World world(scene, 1);
         SimRobot& r = world.robot(0);
         QCOMPARE(world.blocksDropped(), 0);
+        QCOMPARE(world.object(0).startedInZone, false);
         r.setGripper(false);
         QCOMPARE(r.held(), 0);
+        // Carry it into the zone and put it down there: delivered.
+        r.setMotion(0.3, 0);
+        for (int i = 0; i < 200 && world.object(0).position.x < 2.0; ++i)
+            world.step();
+        r.setMotion(0, 0);
+        QVERIFY2(world.inZone(0, world.object(0).position), qPrintable(describe(world.object(0).position)));
+        QCOMPARE(world.blocksDropped(), 0); // held: not yet
         r.setGripper(true);
         QCOMPARE(world.blocksDropped(), 1);
+        QCOMPARE(world.delivered(0), true);
         QCOMPARE(world.object(0).droppedInZone, true);
         r.setGripper(false); // picked up again: no longer delivered
         QCOMPARE(r.held(), 0);
@@ -725,6 +735,62 @@ private Q_SLOTS:
         QCOMPARE(world.blocksDropped(), 0);
         QCOMPARE(world.object(0).droppedInZone, false);
         QCOMPARE(world.blocksHeld(), 0);
+    }
+
+    void aDeliveredBlockPushedOutOfTheZoneNoLongerCounts()
+    {
+        Scene scene = arena(4);
+        ZoneSpec zone;
+        zone.name = u"site"_qs;
+        zone.position = {2, 0};
+        zone.size = {1, 1}; // x 1.5 … 2.5
+        scene.zones << zone;
+        scene.robots << pioneer(u"r1"_qs, {0.95, 0}, 0);
+        scene.objects << block(u"b"_qs, {1.3, 0});
+        World world(scene, 1);
+        SimRobot& r = world.robot(0);
+        r.setGripper(false);
+        QCOMPARE(r.held(), 0);
+        r.setMotion(0.3, 0);
+        for (int i = 0; i < 200 && world.object(0).position.x < 1.7; ++i)
+            world.step();
+        r.setGripper(true); // released just inside the zone
+        QCOMPARE(world.blocksDropped(), 1);
+        // Drive on: the robot pushes the block out through the zone's far side.
+        r.setMotion(0.4, 0);
+        for (int i = 0; i < 300 && world.inZone(0, world.object(0).position); ++i)
+            world.step();
+        QVERIFY2(!world.inZone(0, world.object(0).position), qPrintable(describe(world.object(0).position)));
+        QCOMPARE(world.object(0).heldBy, -1);
+        QCOMPARE(world.delivered(0), false);
+        QCOMPARE(world.blocksDropped(), 0);
+        Snapshot frame;
+        frame.capture(world, false, -1);
+        QCOMPARE(frame.objects.front().delivered, false);
+    }
+
+    void aBlockThatStartsInAZoneNeverCounts()
+    {
+        // The construction site's seed block: it lies in the site from the start, and even
+        // carried out and put back it is not one of the blocks to deliver.
+        Scene scene = arena(4);
+        ZoneSpec zone;
+        zone.name = u"site"_qs;
+        zone.position = {2, 0};
+        zone.size = {1, 1};
+        scene.zones << zone;
+        scene.robots << pioneer(u"r1"_qs, {1.65, 0}, 0);
+        scene.objects << block(u"seed"_qs, {2.0, 0});
+        World world(scene, 1);
+        SimRobot& r = world.robot(0);
+        QCOMPARE(world.object(0).startedInZone, true);
+        QCOMPARE(world.blocksDropped(), 0);
+        r.setGripper(false);
+        QCOMPARE(r.held(), 0);
+        r.setGripper(true); // released inside the zone
+        QCOMPARE(world.object(0).droppedInZone, false);
+        QCOMPARE(world.blocksDropped(), 0);
+        QCOMPARE(world.delivered(0), false);
     }
 
     void heldBlockDoesNotPassThroughWalls()
