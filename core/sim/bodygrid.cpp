@@ -130,17 +130,30 @@ double BodyGrid::distance(int index, Vec2 p) const
     if (b.n == 0)
         return std::numeric_limits<double>::infinity();
     bool inside = b.n >= 3;
-    double best = std::numeric_limits<double>::infinity();
+    Vec2 offset[kMaxVertices];
+    double squared[kMaxVertices];
+    double nearest = std::numeric_limits<double>::infinity();
     for (int i = 0; i < b.n; ++i) {
         const Vec2 a = b.v[i];
         const Vec2 e = b.v[(i + 1) % b.n] - a;
         const double len2 = e.lengthSquared();
         const double s = len2 > 0 ? std::clamp((p - a).dot(e) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, (p - (a + e * s)).length());
+        offset[i] = p - (a + e * s);
+        squared[i] = offset[i].lengthSquared();
+        nearest = std::min(nearest, squared[i]);
         if (e.cross(p - a) < 0)
             inside = false; // right of a counter-clockwise edge: outside
     }
-    return inside ? 0.0 : best;
+    if (inside)
+        return 0.0;
+    // The minimum of the edges' hypot() lengths, as before, but only the edges whose squared
+    // length is within rounding of the least are measured (usually one): the others are longer
+    // by far more than hypot's last-bit error.
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < b.n; ++i)
+        if (squared[i] <= nearest * (1 + 1e-12))
+            best = std::min(best, offset[i].length());
+    return best;
 }
 
 double BodyGrid::clearance(Vec2 p, double needed, int ignore, int ignoreAlso) const

@@ -15,6 +15,8 @@ class BodyGrid {
 public:
     /// Bodies are identified by index; `vertexCount` ≤ kMaxVertices.
     static constexpr int kMaxVertices = 8;
+    /// Below this many bodies every query tests every body (no grid).
+    static constexpr int kExhaustiveBelow = 24;
 
     /// Sets the area covered by the grid (bodies outside it are still found, exhaustively).
     void setBounds(Vec2 min, Vec2 max);
@@ -56,7 +58,6 @@ private:
         double radius = 0;
         bool enabled = false;
     };
-    static constexpr int kExhaustiveBelow = 24;
     static constexpr double kCell = 1.0;
 
     std::vector<Body> m_bodies;

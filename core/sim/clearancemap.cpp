@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <mutex>
 
 namespace bebal {
 
@@ -29,7 +31,41 @@ bool segmentTouchesBox(Vec2 a, Vec2 b, Vec2 lo, Vec2 hi)
     return below && above;
 }
 
+/// Wall sets whose maps shared() keeps (most recently asked first).
+constexpr size_t kSharedMaps = 4;
+
+/// Same segments, bit for bit (so -0.0 and 0.0 differ, which only costs a rebuild).
+bool sameSegments(const std::vector<Segment>& a, const std::vector<Segment>& b)
+{
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Segment)) == 0);
+}
+
 } // namespace
+
+std::shared_ptr<const ClearanceMap> ClearanceMap::shared(const std::vector<Segment>& segments)
+{
+    struct Entry {
+        std::vector<Segment> segments;
+        std::shared_ptr<const ClearanceMap> map;
+    };
+    static std::mutex mutex;
+    static std::vector<Entry> cache;
+    {
+        std::lock_guard lock(mutex);
+        for (size_t i = 0; i < cache.size(); ++i)
+            if (sameSegments(cache[i].segments, segments)) {
+                std::rotate(cache.begin(), cache.begin() + static_cast<std::ptrdiff_t>(i), cache.begin() + static_cast<std::ptrdiff_t>(i) + 1);
+                return cache.front().map;
+            }
+    }
+    // Built outside the lock: two threads may build the same map once each, which is harmless.
+    auto map = std::make_shared<const ClearanceMap>(segments);
+    std::lock_guard lock(mutex);
+    cache.insert(cache.begin(), Entry{segments, map});
+    if (cache.size() > kSharedMaps)
+        cache.pop_back();
+    return map;
+}
 
 ClearanceMap::ClearanceMap(const std::vector<Segment>& segments, double cellSize)
 {

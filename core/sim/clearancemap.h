@@ -3,6 +3,7 @@
 #include "core/sim/geometry.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace bebal {
@@ -31,6 +32,11 @@ public:
     [[nodiscard]] double cellSize() const { return m_cell; }
 
     static constexpr double kDefaultCellSize = 0.1;
+
+    /// The map of `segments` at the default cell size, shared: a world built again on the same
+    /// walls (every trial of an evolution) reuses the map instead of rebuilding it (about 2 ms
+    /// for a 24 m arena). Keeps the few most recently asked wall sets; thread-safe.
+    [[nodiscard]] static std::shared_ptr<const ClearanceMap> shared(const std::vector<Segment>& segments);
 
 private:
     bool m_empty = true;

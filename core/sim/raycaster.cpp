@@ -151,7 +151,10 @@ void RayCaster::build()
             continue;
         const Item item{s.a.x, s.a.y, s.b.x - s.a.x, s.b.y - s.a.y, std::int32_t(i)};
         forEachCell(s, [&](int cell) { m_items[std::size_t(fill[std::size_t(cell)]++)] = item; });
+        m_direct.push_back(item);
     }
+    if (m_direct.size() >= kDirectBelow)
+        m_direct = {};
 }
 
 double RayCaster::cast(Vec2 origin, Vec2 dir, double maxRange) const
@@ -164,7 +167,12 @@ double RayCaster::cast(Vec2 origin, Vec2 dir, double maxRange, int* segment) con
     return walk(origin, dir, maxRange, segment);
 }
 
-double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment) const
+double RayCaster::castBeyond(Vec2 origin, Vec2 dir, double maxRange, double clear) const
+{
+    return walk(origin, dir, maxRange, nullptr, clear);
+}
+
+double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment, double clear) const
 {
     if (segment)
         *segment = -1;
@@ -180,6 +188,22 @@ double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment) const
     const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;
     const double inverseX = dx != 0 ? 1 / dx : 0.0;
     const double inverseY = dy != 0 ? 1 / dy : 0.0;
+    if (!m_direct.empty()) {
+        // The walk's answer without the walk: it visits every cell a hit can lie in and keeps
+        // the nearest hit, ties to the lowest index; so does a scan of all segments in index order.
+        double best = maxRange;
+        int bestIndex = -1;
+        for (const Item& it : m_direct) {
+            const double t = hitSegment(p.x, p.y, dx, dy, it.ax, it.ay, it.ex, it.ey);
+            if (t >= 0 && (t < best || (t == best && bestIndex < 0))) {
+                best = t;
+                bestIndex = it.index;
+            }
+        }
+        if (segment)
+            *segment = bestIndex;
+        return best;
+    }
     const Vec2 lo = m_gridMin;
     const Vec2 hi = m_gridMin + Vec2{m_columns * m_cellSize, m_rows * m_cellSize};
 
@@ -198,6 +222,15 @@ double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment) const
         };
         if (!clip(p.x, dx, inverseX, lo.x, hi.x) || !clip(p.y, dy, inverseY, lo.y, hi.y))
             return maxRange;
+    }
+    if (clear > tEnter) {
+        // Every hit lies at least `clear` along the ray, in a cell the ray crosses from there on.
+        if (!(clear < maxRange))
+            return maxRange;
+        const double qx = p.x + dx * clear, qy = p.y + dy * clear;
+        if (!(qx >= lo.x && qx <= hi.x && qy >= lo.y && qy <= hi.y))
+            return maxRange; // the ray has left the grid, which holds every segment, for good
+        tEnter = clear;
     }
     const auto cellOf = [this](double v, double origin, int count) {
         const double c = std::floor((v - origin) * m_inverseCell);

@@ -36,6 +36,11 @@ public:
     /// Same, also storing the index (into segments()) of the segment hit in `*segment`, or -1 if
     /// none; of several segments hit at the same distance, the lowest index. `segment` may be null.
     [[nodiscard]] double cast(Vec2 origin, Vec2 dir, double maxRange, int* segment) const;
+    /// Same as cast(origin, dir, maxRange), given that no segment lies within `clear` metres of
+    /// `origin` (a lower bound such as ClearanceMap's): the walk starts where the ray is `clear`
+    /// from its origin, skipping the cells before. The result is the same as cast()'s if the
+    /// bound holds; `clear` ≤ 0 is no knowledge.
+    [[nodiscard]] double castBeyond(Vec2 origin, Vec2 dir, double maxRange, double clear) const;
 
     /// The segments, in the order given to the constructor.
     [[nodiscard]] const std::vector<Segment>& segments() const { return m_segments; }
@@ -66,9 +71,13 @@ private:
     };
 
     void build();
-    [[nodiscard]] double walk(Vec2 origin, Vec2 dir, double maxRange, int* segment) const;
+    [[nodiscard]] double walk(Vec2 origin, Vec2 dir, double maxRange, int* segment, double clear = 0) const;
 
     std::vector<Segment> m_segments;
+    /// Below this many usable segments a cast tests them all, in index order, instead of
+    /// walking the grid (a walled arena: its four walls cost less than the cells in between).
+    static constexpr size_t kDirectBelow = 16;
+    std::vector<Item> m_direct;     ///< every usable segment, if fewer than kDirectBelow
     Bounds m_bounds;
     Vec2 m_gridMin;                 ///< lower-left corner of cell (0, 0)
     double m_cellSize = kDefaultCellSize;

@@ -97,6 +97,11 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
         m_laserOffset = m_spec.laser.origin.length();
         m_maxReach = std::max(m_maxReach, m_laserOffset + m_spec.laser.maxRange);
     }
+    m_camHalfCos = std::cos(m_spec.camera.fov / 2);
+    m_camHalfSin = std::sin(m_spec.camera.fov / 2);
+    m_nearReach = m_maxReach;
+    if (m_spec.camera.present)
+        m_nearReach = std::max(m_nearReach, m_spec.camera.origin.length() + m_spec.camera.range);
     readBody();
     updateReach();
 }
@@ -138,11 +143,6 @@ void SimRobot::computeAllSensors()
     (void)blobs();
 }
 
-Vec2 SimRobot::toWorld(Vec2 p) const
-{
-    const double c = m_cos, s = m_sin;
-    return Vec2{m_position.x + c * p.x - s * p.y, m_position.y + s * p.x + c * p.y};
-}
 
 Vec2 SimRobot::gripperPoint() const
 {
@@ -162,6 +162,55 @@ void SimRobot::invalidate()
     m_laserFull.clear();
     m_blobsValid = false;
     m_clearance = -1;
+    m_nearValid = false;
+}
+
+void SimRobot::collectNear()
+{
+    m_nearValid = true;
+    m_near.clear();
+    const BodyGrid& bodies = m_world.bodies();
+    m_near.reserve(static_cast<size_t>(bodies.count())); // once: steps do not allocate
+    const int held = m_held >= 0 ? m_world.robotCount() + m_held : -1;
+    for (int i = 0, n = bodies.count(); i < n; ++i) {
+        if (i == m_index || i == held || !bodies.enabled(i))
+            continue;
+        const Vec2 c = bodies.centre(i);
+        const double dx = c.x - m_position.x, dy = c.y - m_position.y;
+        const double bound = std::max(0.0, std::sqrt(dx * dx + dy * dy) - bodies.radius(i));
+        if (bound <= m_nearReach + 1e-6)
+            m_near.push_back(Near{bound, i});
+    }
+}
+
+double SimRobot::castBodies(Vec2 origin, double offset, Vec2 dir, double maxRange, int* body)
+{
+    // With many bodies the world's grid finds them (its ties follow the cells, not the index
+    // order this list emulates); a list per robot would cost O(bodies) per robot and step.
+    const BodyGrid& bodies = m_world.bodies();
+    if (bodies.count() >= BodyGrid::kExhaustiveBelow || !(offset + maxRange <= m_nearReach) || !std::isfinite(origin.x) || !std::isfinite(origin.y)
+        || !std::isfinite(dir.x) || !std::isfinite(dir.y) || !(maxRange > 0))
+        return m_world.castBodies(origin, dir, maxRange, m_index, body);
+    if (!m_nearValid)
+        collectNear();
+    // A point of body i is at least bound_i from the robot's origin, hence at least
+    // bound_i - offset from the ray's origin (the margin covers the rotation's float rounding).
+    const double slack = offset + 1e-6;
+    double best = maxRange;
+    int bestBody = -1;
+    // In index order, keeping the first of equal distances, as BodyGrid::cast does.
+    for (const Near& n : m_near) {
+        if (n.bound - slack > best)
+            continue;
+        const double t = bodies.castOne(n.body, origin, dir, best);
+        if (t < best) {
+            best = t;
+            bestBody = n.body;
+        }
+    }
+    if (body)
+        *body = bestBody;
+    return best;
 }
 
 double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double offset, double maxRange, double limit, bool* robotHit)
@@ -180,10 +229,15 @@ double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double offset, double
     // The heading's sine and cosine are computed once per step; beam directions are rotated, not re-derived.
     const Vec2 origin = toWorld(beam.origin);
     const Vec2 dir{m_cos * localDir.x - m_sin * localDir.y, m_sin * localDir.x + m_cos * localDir.y};
-    const RayHit hit = m_world.cast(origin, dir, std::min(limit, maxRange), m_index);
+    // World::cast, with the bodies from this step's list of those in reach.
+    // clearance() has found the walls at least m_wallsClear from the robot's origin.
+    const double walls = m_world.castWalls(origin, dir, reach, m_wallsClear - offset - 1e-6);
+    int body = -1;
+    const double d = castBodies(origin, offset, dir, walls, &body);
+    const bool hitBody = body >= 0 && d < walls;
     if (robotHit)
-        *robotHit = hit.robot >= 0;
-    return hit.distance;
+        *robotHit = hitBody && body < m_world.robotCount();
+    return hitBody ? d : walls;
 }
 
 double SimRobot::sonarMin(SonarGroup group, double limit)
@@ -329,10 +383,12 @@ void SimRobot::computeBlobs()
     if (!cam.present)
         return;
     const Vec2 origin = toWorld(cam.origin);
+    const double camOffset = cam.origin.length();
+    double camClear = std::nan(""); // lower bound on the walls' distance from the camera, once asked
     const double heading = m_heading + cam.heading;
     const double half = cam.fov / 2;
     const double camCos = std::cos(heading), camSin = std::sin(heading);
-    const double halfCos = std::cos(half), halfSin = std::sin(half);
+    const double halfCos = m_camHalfCos, halfSin = m_camHalfSin;
     auto wanted = [&](std::uint32_t colour) {
         return cam.colours.empty() || std::find(cam.colours.begin(), cam.colours.end(), colour) != cam.colours.end();
     };
@@ -344,33 +400,37 @@ void SimRobot::computeBlobs()
         if (!wanted(colour))
             return;
         const double dx = target.x - origin.x, dy = target.y - origin.y;
-        const double dist = std::sqrt(dx * dx + dy * dy);
-        // Cheap rejections first (no trigonometry): out of range, or the target's circle lies
-        // wholly outside the field-of-view wedge (beyond either edge line through the camera).
-        if (dist - radius > cam.range)
-            return;
+        // Cheap rejections first (no trigonometry): the target's circle lies wholly outside the
+        // field-of-view wedge (beyond either edge line through the camera), which most targets
+        // do, or out of range (after a square root: tested second).
         if (cam.fov < std::numbers::pi) {
             const double lx = dx * camCos + dy * camSin, ly = -dx * camSin + dy * camCos;
             if (lx < -radius || lx * halfSin - ly * halfCos < -radius || lx * halfSin + ly * halfCos < -radius)
                 return;
         }
-        const double range = body >= 0 ? bodies.distance(body, origin) : std::max(0.0, dist - radius);
-        if (range > cam.range)
+        const double dist = std::sqrt(dx * dx + dy * dy);
+        if (dist - radius > cam.range)
             return;
         // A target around the camera (e.g. the zone it stands in) is seen straight ahead.
         const double bearing = dist > 1e-9 ? std::remainder(std::atan2(dy, dx) - heading, 2 * std::numbers::pi) : 0.0;
         const double angular = dist > radius ? std::asin(std::min(1.0, radius / dist)) : half;
         if (std::abs(bearing) - angular > half)
             return;
+        // The outline's nearest point after the cheaper angular test (both only reject).
+        const double range = body >= 0 ? bodies.distance(body, origin) : std::max(0.0, dist - radius);
+        if (range > cam.range)
+            return;
         // Occlusion: the line of sight to the target's centre must reach it before walls or other
         // bodies do. It meets the target's outline after `reach`.
         if (dist > 1e-9) {
             const Vec2 dir{dx / dist, dy / dist};
             const double reach = body >= 0 ? bodies.castOne(body, origin, dir, dist) : std::max(0.0, dist - radius);
-            if (m_world.castWalls(origin, dir, reach) < reach - 1e-6)
+            if (std::isnan(camClear))
+                camClear = m_world.wallClearance(origin) - 1e-6;
+            if (m_world.castWalls(origin, dir, reach, camClear) < reach - 1e-6)
                 return;
             int hitBody = -1;
-            const double d = m_world.castBodies(origin, dir, reach, m_index, &hitBody);
+            const double d = castBodies(origin, camOffset, dir, reach, &hitBody);
             if (hitBody >= 0 && hitBody != clear && hitBody != also && d < reach - 1e-6)
                 return;
         }
@@ -406,7 +466,7 @@ void SimRobot::computeBlobs()
     for (int z = 0; z < m_world.scene().zones.size(); ++z) {
         const ZoneSpec& zone = m_world.scene().zones[z];
         // A zone is seen where it is nearest to the camera (it is a floor marking, not a body).
-        const double c = std::cos(zone.heading), sn = std::sin(zone.heading);
+        const double c = m_world.zoneCos(z), sn = m_world.zoneSin(z);
         const double dx = origin.x - zone.position.x, dy = origin.y - zone.position.y;
         const double lx = std::clamp(c * dx + sn * dy, -zone.size.x / 2, zone.size.x / 2);
         const double ly = std::clamp(-sn * dx + c * dy, -zone.size.y / 2, zone.size.y / 2);
@@ -518,8 +578,32 @@ bool SimRobot::touching() const
 void SimRobot::prepareBox2D()
 {
     syncBody();
+    if (m_parked) {
+        m_body->SetAwake(true);
+        m_parked = false;
+    }
     m_body->SetLinearVelocity(b2Vec2(m_vx, m_vy));
     m_body->SetAngularVelocity(m_w);
+}
+
+void SimRobot::park(bool resync)
+{
+    if (resync)
+        syncBody();
+    // Asleep, the body is neither integrated nor given contact impulses; SetAwake(false) also
+    // zeroes its velocities, which prepareBox2D() sets again before it next steps.
+    m_body->SetAwake(false);
+    m_parked = true;
+}
+
+double SimRobot::drift() const
+{
+    if (!m_stale)
+        return 0;
+    const double dx = static_cast<double>(m_px) - m_syncX, dy = static_cast<double>(m_py) - m_syncY;
+    const double turned = std::abs(static_cast<double>(m_angle) - m_syncAngle);
+    // The origin's offset plus what the turn moves the farthest point of the body by.
+    return (std::sqrt(dx * dx + dy * dy) + turned * m_reach) * (1 + 1e-6) + 1e-6;
 }
 
 void SimRobot::flyFree(float h)
@@ -591,6 +675,9 @@ void SimRobot::readBody()
     m_cy = c.y;
     m_angle = m_body->GetAngle();
     m_stale = false;
+    m_syncX = m_px;
+    m_syncY = m_py;
+    m_syncAngle = m_angle;
 }
 
 void SimRobot::afterStep(double dt)
@@ -626,6 +713,7 @@ void SimRobot::teleport(Vec2 position, double heading)
     m_body->SetLinearVelocity(b2Vec2(0, 0));
     m_body->SetAngularVelocity(0);
     m_body->SetAwake(true);
+    m_parked = false;
     readBody();
     m_speed = 0;
     m_turn = 0;

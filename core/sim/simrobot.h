@@ -68,7 +68,10 @@ public:
     /// Gripper centre in world coordinates.
     [[nodiscard]] Vec2 gripperPoint() const;
     /// World coordinates of a robot-frame point.
-    [[nodiscard]] Vec2 toWorld(Vec2 local) const;
+    [[nodiscard]] Vec2 toWorld(Vec2 local) const
+    {
+        return Vec2{m_position.x + m_cos * local.x - m_sin * local.y, m_position.y + m_sin * local.x + m_cos * local.y};
+    }
 
     // Driven by World.
     /// Computes this step's body velocities from the commands and the acceleration limits.
@@ -79,8 +82,24 @@ public:
     [[nodiscard]] double reach() const { return m_reach; }
     /// True if Box2D holds a touching contact of this body (it must then step it).
     [[nodiscard]] bool touching() const;
-    /// Hands the velocities to Box2D (bringing a free-flying body's pose up to date first).
+    /// Hands the velocities to Box2D (bringing a free-flying body's pose up to date first, and
+    /// waking it if it was parked).
     void prepareBox2D();
+    /// Takes the body out of this Box2D step (asleep: not solved, its contacts not evaluated
+    /// unless another body is awake) while the robot flies free beside the bodies Box2D steps.
+    /// `resync`: bring the Box2D body to the robot's pose first (it had drifted too far).
+    void park(bool resync);
+    /// This step's free-flight decision (World::step): fly free, and sync the body first.
+    void setFree(bool free, bool resync)
+    {
+        m_free = free;
+        m_resync = resync;
+    }
+    [[nodiscard]] bool isFree() const { return m_free; }
+    [[nodiscard]] bool needsResync() const { return m_resync; }
+    /// How far (m) any point of the Box2D body may lie from where the robot is (0 unless it flew
+    /// free since its last sync): the stale body must stay clear of everything as well.
+    [[nodiscard]] double drift() const;
     /// Moves the body as Box2D moves a body that touches nothing (bit for bit the same
     /// arithmetic), without Box2D; the Box2D body is updated lazily (syncBody).
     void flyFree(float h);
@@ -103,6 +122,14 @@ private:
     double clearance(double want);
     double laserBeam(size_t k, double limit);
     void computeBlobs();
+    /// The nearest moving body (BodyGrid index) along a ray from `origin`, which lies at most
+    /// `offset` metres from the robot's origin, before `maxRange`: exactly what
+    /// BodyGrid::cast(origin, dir, maxRange, index(), body, nullptr, held body) returns, ties
+    /// included, but testing only this step's bodies within reach and skipping those that lie
+    /// beyond the best hit so far. Distance, or maxRange (*body = -1).
+    double castBodies(Vec2 origin, double offset, Vec2 dir, double maxRange, int* body);
+    /// Fills m_near (once per step, when a cast first asks).
+    void collectNear();
 
     World& m_world;
     int m_index;
@@ -143,6 +170,14 @@ private:
     double m_clearance = -1;            ///< this step's clearance(), -1 = not yet computed
     double m_wallsClear = 0;            ///< this step's wall part of it
     bool m_clearanceOpen = false;       ///< the body part stopped short: a longer beam asks again
+    struct Near {
+        double bound; ///< lower bound on the distance from the robot's origin to the body, m
+        int body;     ///< BodyGrid index
+    };
+    std::vector<Near> m_near;           ///< this step's bodies within m_nearReach, in index order
+    bool m_nearValid = false;
+    double m_nearReach = 0;             ///< how far from the origin a beam or the camera looks, m
+    double m_camHalfCos = 1, m_camHalfSin = 0; ///< of half the camera's field of view
     std::uint64_t m_readings = 0;
 
     // The body's state as Box2D keeps it (floats), mirrored so that a robot can fly free.
@@ -152,6 +187,10 @@ private:
     float m_qc = 1, m_qs = 0;   ///< b2Transform::q
     float m_vx = 0, m_vy = 0, m_w = 0; ///< this step's velocities
     bool m_stale = false;       ///< the Box2D body lags behind the mirror
+    bool m_parked = false;      ///< put to sleep by park(): prepareBox2D() wakes it
+    bool m_free = false;        ///< this step flies free (World::markFree)
+    bool m_resync = false;      ///< ... after syncing its drifted Box2D body
+    float m_syncX = 0, m_syncY = 0, m_syncAngle = 0; ///< the pose the Box2D body holds (origin, angle)
     double m_reach = 0;         ///< body (and carried object) radius around the origin, m
 
 public:

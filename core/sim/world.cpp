@@ -141,6 +141,10 @@ World::World(const Scene& scene, std::uint64_t seed)
     setInterval(scene.intervalSim);
     m_allSensors = scene.allSensors;
     m_contacts = std::make_unique<ContactCounter>(*this);
+    for (const ZoneSpec& z : m_scene.zones) {
+        m_zoneCos.push_back(std::cos(z.heading));
+        m_zoneSin.push_back(std::sin(z.heading));
+    }
     m_physics->SetContactListener(m_contacts.get());
     buildWalls();
     for (int i = 0; i < m_scene.robots.size(); ++i) {
@@ -197,7 +201,7 @@ void World::setInterval(double seconds)
 void World::buildWalls()
 {
     m_walls = std::make_unique<RayCaster>(m_scene.walls);
-    m_wallClearance = std::make_unique<ClearanceMap>(m_scene.walls);
+    m_wallClearance = ClearanceMap::shared(m_scene.walls);
     if (m_scene.walls.empty())
         return;
     b2BodyDef def;
@@ -292,31 +296,59 @@ void World::invalidateSensors()
 /// Room (m) kept between a free-flying body and anything else: Box2D's contacts act from
 /// 2 b2_polygonRadius (2 cm) apart.
 constexpr double kFreeMargin = 0.05;
+/// A parked robot's Box2D body is brought to its pose once it has drifted this far (m), so that
+/// the room its clearance needs stays small.
+constexpr double kResyncDrift = 0.25;
 
-bool World::allFree(float h) const
+int World::markFree(float h)
 {
-    for (size_t i = 0; i < m_objects.size(); ++i)
-        if (m_objects[i].heldBy < 0 && m_objectBodies[i]->IsAwake())
-            return false;
     // A contact Box2D still holds as touching must be ended by Box2D, or the next touch would not
-    // count as a collision.
-    for (const auto& r : m_robots)
-        if (r->touching())
-            return false;
+    // count as a collision; so a robot that touches anything is stepped by Box2D.
     double maxSweep = 0;
     for (const auto& r : m_robots)
         maxSweep = std::max(maxSweep, r->sweep(h));
+    bool blocksAtRest = true;
+    const int robots = robotCount();
+    for (size_t i = 0; i < m_objects.size(); ++i) {
+        const b2Body* b = m_objectBodies[i];
+        if (m_objects[i].heldBy >= 0 || !b->IsAwake())
+            continue;
+        blocksAtRest = false;
+        // A block moves as it was moving or as it is pushed; twice its own sweep covers the first,
+        // the robots' sweeps the second. (Should a block hit by a robot squeezing it fly faster,
+        // it meets the free robot one step late: the robot is then not clear and Box2D separates
+        // them, counting the collision.)
+        const b2Vec2 v = b->GetLinearVelocity();
+        const double lever = m_bodies.radius(robots + static_cast<int>(i));
+        const double sweep = h * (std::hypot(static_cast<double>(v.x), static_cast<double>(v.y)) + std::abs(static_cast<double>(b->GetAngularVelocity())) * lever);
+        maxSweep = std::max(maxSweep, 2 * sweep);
+    }
+    int free = 0;
     for (const auto& r : m_robots) {
+        r->setFree(false, false);
+        if (r->touching())
+            continue;
+        // The robot after this step must be clear; so must its Box2D body where it was last
+        // synced if Box2D steps beside it (else the body is synced first).
         const double needed = r->reach() + r->sweep(h) + kFreeMargin;
-        if (!(m_wallClearance->lowerBound(r->position()) > needed))
-            return false;
+        const double walls = m_wallClearance->lowerBound(r->position());
+        if (!(walls > needed))
+            continue;
         // Every other body may move by up to maxSweep towards this one.
         const double room = needed + maxSweep;
-        const int held = r->held() >= 0 ? robotCount() + r->held() : -1;
-        if (!(m_bodies.clearance(r->position(), room + 1e-3, r->index(), held) > room))
-            return false;
+        const double drift = r->drift();
+        const double roomDrifted = drift <= kResyncDrift ? room + drift : room;
+        const int held = r->held() >= 0 ? robots + r->held() : -1;
+        const double bodies = m_bodies.clearance(r->position(), roomDrifted + 1e-3, r->index(), held);
+        if (!(bodies > room))
+            continue;
+        const bool driftClear = drift == 0 || (drift <= kResyncDrift && walls > needed + drift && bodies > roomDrifted);
+        r->setFree(true, !driftClear);
+        ++free;
     }
-    return true;
+    // Everything flies free (and Box2D need not step at all) only when every block is at rest too;
+    // the stale bodies then do not matter.
+    return free == robots && blocksAtRest ? -1 : free;
 }
 
 void World::step()
@@ -324,24 +356,40 @@ void World::step()
     const float h = static_cast<float>(m_interval);
     for (auto& r : m_robots)
         r->applyDrive(m_interval);
-    const bool free = m_freeFlight && allFree(h);
-    if (free) {
+    const int free = m_freeFlight ? markFree(h) : 0;
+    const bool allFree = free < 0;
+    if (allFree) {
         for (auto& r : m_robots)
             r->flyFree(h);
+        m_freeRobotSteps += robotCount();
     } else {
-        for (auto& r : m_robots)
-            r->prepareBox2D();
+        // Robots clear of everything fly free beside Box2D (per robot: setPerRobot(false) turns
+        // that off); the others, and every block, are stepped by Box2D.
+        const bool perRobot = m_perRobot && free > 0;
+        for (auto& r : m_robots) {
+            if (perRobot && r->isFree())
+                r->park(r->needsResync());
+            else
+                r->prepareBox2D();
+        }
+        m_physics->SetContinuousPhysics(m_continuous);
         // Robot velocities are set every step, so few solver iterations suffice.
         m_physics->Step(h, 4, 2);
         ++m_box2dSteps;
-        for (auto& r : m_robots)
-            r->readBody();
+        for (auto& r : m_robots) {
+            if (perRobot && r->isFree()) {
+                r->flyFree(h);
+                ++m_freeRobotSteps;
+            } else {
+                r->readBody();
+            }
+        }
     }
     m_time += m_interval;
     ++m_steps;
     for (auto& r : m_robots)
         r->afterStep(m_interval);
-    if (!free) {
+    if (!allFree) {
         for (size_t i = 0; i < m_objects.size(); ++i) {
             if (m_objects[i].heldBy >= 0)
                 continue;
@@ -505,9 +553,9 @@ RayHit World::cast(Vec2 origin, Vec2 dir, double maxRange, int selfRobot, bool s
     return hit;
 }
 
-double World::castWalls(Vec2 origin, Vec2 dir, double maxRange) const
+double World::castWalls(Vec2 origin, Vec2 dir, double maxRange, double clear) const
 {
-    return m_walls->cast(origin, dir, maxRange);
+    return m_walls->castBeyond(origin, dir, maxRange, clear);
 }
 
 bool World::inZone(int zone, Vec2 p) const
@@ -515,7 +563,7 @@ bool World::inZone(int zone, Vec2 p) const
     if (zone < 0 || zone >= m_scene.zones.size())
         return false;
     const ZoneSpec& z = m_scene.zones[zone];
-    const double c = std::cos(z.heading), s = std::sin(z.heading);
+    const double c = m_zoneCos[static_cast<size_t>(zone)], s = m_zoneSin[static_cast<size_t>(zone)];
     const double dx = p.x - z.position.x, dy = p.y - z.position.y;
     const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
     return std::abs(lx) <= z.size.x / 2 && std::abs(ly) <= z.size.y / 2;

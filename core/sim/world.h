@@ -58,8 +58,23 @@ public:
     /// moves a body that touches nothing, without stepping Box2D. Off: Box2D steps every step.
     void setFreeFlight(bool on) { m_freeFlight = on; }
     [[nodiscard]] bool freeFlight() const { return m_freeFlight; }
-    /// Steps in which Box2D was stepped (the others flew free).
+    /// Per-robot free flight (on by default, with free flight): in a step where not everything
+    /// may fly free, the robots that are clear of everything (as above, and their Box2D bodies
+    /// too, which lag behind while they fly) still fly free, parked asleep in Box2D, while Box2D
+    /// steps the others. Their own motion is Box2D's arithmetic as above; the others' may differ
+    /// from a run without it in the last bits (Box2D's broad phase then sees the parked bodies'
+    /// proxies move at other times, which changes the order of its contacts). Off: all-or-nothing.
+    void setPerRobotFreeFlight(bool on) { m_perRobot = on; }
+    [[nodiscard]] bool perRobotFreeFlight() const { return m_perRobot; }
+    /// Box2D's continuous collision (time of impact against the walls), on by default. Off only
+    /// for experiments (tst_world freeFlightDivergesOnlyThroughContinuousCollision): without it a
+    /// robot driving into a wall sinks into it for a step and is pushed back.
+    void setContinuousCollision(bool on) { m_continuous = on; }
+    [[nodiscard]] bool continuousCollision() const { return m_continuous; }
+    /// Steps in which Box2D was stepped (in the others everything flew free).
     [[nodiscard]] qint64 box2dSteps() const { return m_box2dSteps; }
+    /// Robot-steps flown free (whole-world free steps and per-robot ones).
+    [[nodiscard]] qint64 freeRobotSteps() const { return m_freeRobotSteps; }
     /// All-sensors mode (Scene::allSensors): every sensor of every robot computed every step.
     void setAllSensors(bool on) { m_allSensors = on; }
     [[nodiscard]] bool allSensors() const { return m_allSensors; }
@@ -84,10 +99,14 @@ public:
     /// Nearest moving body (BodyGrid index: robots first, then objects) along the ray, seen from
     /// robot `selfRobot` (which, with what it carries, is ignored; -1 = none). Distance, or maxRange.
     [[nodiscard]] double castBodies(Vec2 origin, Vec2 dir, double maxRange, int selfRobot, int* body) const;
-    /// Distance to the walls only.
-    [[nodiscard]] double castWalls(Vec2 origin, Vec2 dir, double maxRange) const;
+    /// Distance to the walls only. `clear`: a lower bound on the distance from `origin` to every
+    /// wall (e.g. wallClearance(origin)) that lets the cast skip the empty cells before it.
+    [[nodiscard]] double castWalls(Vec2 origin, Vec2 dir, double maxRange, double clear = 0) const;
     /// True if `p` is inside zone `zone` (scene index).
     [[nodiscard]] bool inZone(int zone, Vec2 p) const;
+    /// cos and sin of zone `zone`'s heading (a valid scene index).
+    [[nodiscard]] double zoneCos(int zone) const { return m_zoneCos[static_cast<size_t>(zone)]; }
+    [[nodiscard]] double zoneSin(int zone) const { return m_zoneSin[static_cast<size_t>(zone)]; }
     /// True if `p` is inside any zone.
     [[nodiscard]] bool inAnyZone(Vec2 p) const;
 
@@ -119,8 +138,9 @@ private:
     void refreshBodies();
     void updateHeld();
     void invalidateSensors();
-    /// True if this step may fly free (see setFreeFlight).
-    [[nodiscard]] bool allFree(float h) const;
+    /// Marks each robot that may fly free this step (see setFreeFlight); returns how many, or -1
+    /// if everything may (every robot, and every block at rest).
+    int markFree(float h);
     /// True if a contact beginning between `robot` and `object` is the robot touching the block
     /// it has just put down, which is not a collision.
     [[nodiscard]] bool justReleased(int robot, int object) const;
@@ -128,7 +148,7 @@ private:
     Scene m_scene;
     std::unique_ptr<b2World> m_physics;
     std::unique_ptr<RayCaster> m_walls;
-    std::unique_ptr<ClearanceMap> m_wallClearance;
+    std::shared_ptr<const ClearanceMap> m_wallClearance; ///< shared between worlds on the same walls
     std::unique_ptr<class ContactCounter> m_contacts;
     std::vector<std::unique_ptr<SimRobot>> m_robots;
     std::vector<Polygon> m_robotShapes;  ///< per robot: physical outline, robot frame
@@ -140,6 +160,7 @@ private:
     std::vector<b2Fixture*> m_heldFixture; ///< per robot: the carried object's shape on its body, or null
     std::vector<int> m_releasedBy;         ///< per object: the robot that last put it down, -1 = none
     std::vector<qint64> m_releasedAt;      ///< per object: step count when it was put down
+    std::vector<double> m_zoneCos, m_zoneSin; ///< per zone: cos and sin of its heading
     std::vector<char> m_robotMask;         ///< BodyGrid filter: robots only
     std::vector<char> m_objectMask;        ///< BodyGrid filter: objects only
     struct Placed {
@@ -152,7 +173,10 @@ private:
     double m_interval = 0.1;
     qint64 m_steps = 0;
     qint64 m_box2dSteps = 0;
+    qint64 m_freeRobotSteps = 0;
     bool m_freeFlight = true;
+    bool m_perRobot = true;
+    bool m_continuous = true;
     bool m_allSensors = false;
 
 public:

@@ -3,7 +3,9 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
 
@@ -101,6 +103,66 @@ private Q_SLOTS:
         QVERIFY2(c.maxError < 1e-9, qPrintable(QString::number(c.maxError)));
         QCOMPARE(c.indexMismatches, 0);
         QVERIFY(c.hits > 60'000); // most rays end on a wall, not at maxRange
+    }
+
+    void fewSegmentsScanEqualsTheGridWalk()
+    {
+        // Below 16 segments a cast scans them all; the same walls with 16 far-away specks added
+        // are walked through the grid. Same distances, same segment, bit for bit (corners,
+        // grazing rays, rays along the walls and origins outside included), and the brute force
+        // agrees.
+        std::vector<Segment> walls = arena(12);
+        walls.push_back({{-3, 2}, {4, 2.5}});
+        walls.push_back({{1, -5}, {1, 5}}); // crosses the one above
+        std::vector<Segment> padded = walls;
+        for (int i = 0; i < 16; ++i)
+            padded.push_back({{40.0 + i, 40}, {40.0 + i, 40.01}});
+        const RayCaster direct(walls), walked(padded);
+        Random random(99);
+        int hits = 0;
+        for (int k = 0; k < 50'000; ++k) {
+            const bool outside = k % 10 == 0;
+            const bool onGrid = k % 7 == 0;
+            Vec2 o{random.uniform(-13, 13), random.uniform(-13, 13)};
+            if (outside)
+                o = Vec2{random.uniform(-30, 30), random.uniform(-30, 30)};
+            if (onGrid)
+                o = Vec2{std::round(o.x * 2) / 2, std::round(o.y * 2) / 2};
+            const double angle = k % 5 == 0 ? (k % 4) * std::numbers::pi / 2 : random.uniform(0, 2 * std::numbers::pi);
+            const Vec2 d = unit(angle);
+            const double range = k % 3 == 0 ? std::numeric_limits<double>::infinity() : random.uniform(0, 20);
+            int a = -2, b = -2;
+            const double ta = direct.cast(o, d, range, &a), tb = walked.cast(o, d, range, &b);
+            QCOMPARE(ta, tb);
+            QCOMPARE(a, b);
+            int brute = -2;
+            const double tb2 = bruteForce(walls, o, d, range, &brute); // with d's tiny components kept
+            QVERIFY2(std::abs(ta - tb2) < 1e-9 || ta == tb2, qPrintable(QStringLiteral("%1 vs %2").arg(ta).arg(tb2)));
+            hits += a >= 0 ? 1 : 0;
+        }
+        QVERIFY(hits > 30'000);
+    }
+
+    void castBeyondSkipsOnlyWhatIsEmpty()
+    {
+        // castBeyond with a lower bound on the walls' distance (here the exact distance to the
+        // nearest segment, minus 1 um) gives cast()'s answer, on a grid of many segments.
+        const std::vector<Segment> segments = randomScene(7);
+        const RayCaster caster(segments);
+        Random random(3);
+        for (int k = 0; k < 20'000; ++k) {
+            const Vec2 o{random.uniform(-12, 12), random.uniform(-12, 12)};
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const Segment& s : segments) {
+                const Vec2 e = s.b - s.a;
+                const double len2 = e.lengthSquared();
+                const double u = len2 > 0 ? std::clamp((o - s.a).dot(e) / len2, 0.0, 1.0) : 0.0;
+                nearest = std::min(nearest, (o - (s.a + e * u)).length());
+            }
+            const Vec2 d = unit(random.uniform(0, 2 * std::numbers::pi));
+            const double range = random.uniform(0, 10);
+            QCOMPARE(caster.castBeyond(o, d, range, nearest - 1e-6), caster.cast(o, d, range));
+        }
     }
 
     void knownDistancesInTheArena()

@@ -1164,6 +1164,10 @@ private Q_SLOTS:
         World flying(scene, 3), stepped(scene, 3);
         stepped.setFreeFlight(false);
         QVERIFY(flying.freeFlight());
+        // All or nothing: a robot flying beside one that Box2D steps changes the order of Box2D's
+        // contacts (perRobotFreeFlight below), which this bit-for-bit comparison would see.
+        QVERIFY(flying.perRobotFreeFlight());
+        flying.setPerRobotFreeFlight(false);
         for (int step = 0; step < 4000; ++step) {
             for (World* w : {&flying, &stepped})
                 for (int i = 0; i < 2; ++i) {
@@ -1198,15 +1202,16 @@ private Q_SLOTS:
     void freeFlightKeepsTrialsFaithful()
     {
         // The soak trial (pushed blocks, noise) with and without free flight: bit for bit the same
-        // until the first grasp. After it the runs drift apart (by millimetres after 3000 steps;
-        // the cause is not pinned down yet, see docs/performance.md); both stay physical, as
-        // soakRandomVariables and noTunnelling check.
+        // until the first grasp. Later the runs may drift apart (by millimetres after 2000
+        // steps), through Box2D's continuous collision (see the test below); both stay
+        // physical, as soakRandomVariables and noTunnelling check.
         auto program = compile(soakBehaviours(), soakVars(), 2);
         QVERIFY(program);
         auto setup = makeSetup(soakScene(0.02), program, 0);
         const std::vector<double> vars{0.6, -0.3, 50, 0.8, 0.5, 1.5, 10, 2, 0.5, 2};
         Trial flying(setup, vars, 5), stepped(setup, vars, 5);
         stepped.world().setFreeFlight(false);
+        flying.world().setPerRobotFreeFlight(false); // all or nothing, as above
         int compared = 0;
         for (; compared < 3000 && flying.world().blocksHeld() == 0 && stepped.world().blocksHeld() == 0; ++compared) {
             flying.step();
@@ -1220,6 +1225,84 @@ private Q_SLOTS:
         }
         QVERIFY2(compared > 20 && compared < 3000, qPrintable(QString::number(compared)));
         QCOMPARE(flying.world().blocksHeld(), stepped.world().blocksHeld()); // the same grasp, at the same step
+    }
+
+    void freeFlightDivergesOnlyThroughContinuousCollision()
+    {
+        // Why whole-world free flight drifts from Box2D-every-step (freeFlightKeepsTrialsFaithful):
+        // Box2D's broad phase keeps a fattened box per body, moved as the body moves. A body that
+        // flew free gets its box back in one move when it rejoins Box2D, not step by step, so
+        // the two runs can hold different sets of (not touching) contacts; Box2D's continuous
+        // collision tests every contact of a body with a wall, touching or not, and an extra one
+        // there changes its sub-steps. Without continuous collision the set does not matter:
+        // the whole soak trial, grasps, drops and noise included, is then bit for bit the same.
+        auto program = compile(soakBehaviours(), soakVars(), 2);
+        QVERIFY(program);
+        auto setup = makeSetup(soakScene(0.02), program, 0);
+        const std::vector<double> vars{0.6, -0.3, 50, 0.8, 0.5, 1.5, 10, 2, 0.5, 2};
+        Trial flying(setup, vars, 5), stepped(setup, vars, 5);
+        stepped.world().setFreeFlight(false);
+        flying.world().setPerRobotFreeFlight(false);
+        flying.world().setContinuousCollision(false);
+        stepped.world().setContinuousCollision(false);
+        int grasped = 0;
+        for (int step = 0; step < 3000; ++step) {
+            flying.step();
+            stepped.step();
+            for (int r = 0; r < 2; ++r) {
+                QCOMPARE(flying.world().robot(r).position().x, stepped.world().robot(r).position().x);
+                QCOMPARE(flying.world().robot(r).position().y, stepped.world().robot(r).position().y);
+                QCOMPARE(flying.world().robot(r).heading(), stepped.world().robot(r).heading());
+                QCOMPARE(flying.world().robot(r).collisions(), stepped.world().robot(r).collisions());
+            }
+            QCOMPARE(flying.world().blocksHeld(), stepped.world().blocksHeld());
+            grasped += flying.world().blocksHeld();
+        }
+        QVERIFY(grasped > 0); // robot-steps spent carrying a block
+        QVERIFY2(flying.world().box2dSteps() < 3000, qPrintable(QString::number(flying.world().box2dSteps()))); // it did fly free
+    }
+
+    void perRobotFreeFlight()
+    {
+        // r1 circles in the open while r2 keeps running into a wall: r1 flies free beside the
+        // Box2D steps of r2, bit for bit on its own trail; r2 meets the wall as often as it does
+        // with every robot in Box2D, and nothing passes through anything.
+        Scene scene = arena(6);
+        addWallBox(scene, {4, 0}, {0.2, 3});
+        scene.robots << pioneer(u"r1"_qs, {-2, -1}, 0.4) << pioneer(u"r2"_qs, {2.5, 0}, 0.0);
+        World flying(scene, 3), stepped(scene, 3);
+        stepped.setFreeFlight(false);
+        QVERIFY(flying.freeFlight() && flying.perRobotFreeFlight());
+        for (int step = 0; step < 3000; ++step) {
+            for (World* w : {&flying, &stepped}) {
+                w->robot(0).setMotion(0.5, 30);
+                const int phase = step % 60;
+                w->robot(1).setMotion(phase < 40 ? 0.6 : -0.6, 0);
+            }
+            flying.step();
+            stepped.step();
+            QCOMPARE(flying.robot(0).position().x, stepped.robot(0).position().x);
+            QCOMPARE(flying.robot(0).position().y, stepped.robot(0).position().y);
+            QCOMPARE(flying.robot(0).heading(), stepped.robot(0).heading());
+            for (World* w : {&flying, &stepped}) {
+                const Vec2 p = w->robot(1).position();
+                QVERIFY2(p.x < 3.8 && std::abs(p.y) < 6, qPrintable(QStringLiteral("step %1: r2 at %2").arg(step).arg(describe(p))));
+            }
+        }
+        QCOMPARE(stepped.box2dSteps(), 3000);
+        QCOMPARE(stepped.freeRobotSteps(), 0);
+        // r2 is at the wall in part of the run: Box2D steps then, with r1 parked beside it.
+        QVERIFY2(flying.box2dSteps() > 500, qPrintable(QString::number(flying.box2dSteps())));
+        QVERIFY2(flying.freeRobotSteps() >= 3000 + (3000 - flying.box2dSteps()), qPrintable(QString::number(flying.freeRobotSteps())));
+        QVERIFY(stepped.robot(1).collisions() > 10);
+        QCOMPARE(flying.robot(1).collisions(), stepped.robot(1).collisions());
+        QCOMPARE(flying.robot(0).collisions(), 0);
+        // r2's trail: the same physics, perhaps not the same last bits.
+        QVERIFY2((flying.robot(1).position() - stepped.robot(1).position()).length() < 0.05,
+                 qPrintable(describe(flying.robot(1).position()) + u" vs "_qs + describe(stepped.robot(1).position())));
+        // The parked body is brought up to date when asked for.
+        flying.physics();
+        QCOMPARE(static_cast<double>(flying.robot(0).body()->GetPosition().x), flying.robot(0).position().x);
     }
 
     void allSensorsComputesEveryBeam()
