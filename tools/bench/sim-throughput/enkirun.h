@@ -21,6 +21,7 @@ struct RunResult {
     std::uint64_t beams = 0;     ///< rays cast (Bebal: counted when the counter is linked in; Enki: 0)
     std::uint64_t readings = 0;  ///< beam readings computed (Bebal; some answered without a ray)
     std::int64_t box2dSteps = 0; ///< steps in which Box2D ran (Bebal; the others flew free)
+    std::int64_t freeRobotSteps = 0; ///< robot-steps flown free (Bebal)
 };
 
 /// Side of the square arena both simulators use, metres.

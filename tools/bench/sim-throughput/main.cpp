@@ -31,8 +31,9 @@
 #include <optional>
 #include <string>
 
-// Beam counter. The build links this program with -Wl,--wrap=<the symbol below>, which is
-// bebal::RayCaster::cast(Vec2, Vec2, double) const: World::cast calls it once per sonar beam
+// Beam counter. The build links this program with -Wl,--wrap=<the symbols below>, which are
+// bebal::RayCaster::cast(Vec2, Vec2, double) const and castBeyond(Vec2, Vec2, double, double)
+// const: a sensor calls one of them once per beam
 // (walls first, then the body grid), so counting its calls counts the beams Bebal casts. The
 // real function is declared weak: if the linker does not wrap (another toolchain, a changed
 // signature), nothing calls the wrapper, the count stays 0 and the report says so.
@@ -47,6 +48,17 @@ double __wrap__ZNK5bebal9RayCaster4castENS_4Vec2ES1_d(const void* self, bebal::V
 {
     ++g_beams;
     return __real__ZNK5bebal9RayCaster4castENS_4Vec2ES1_d(self, origin, dir, maxRange);
+}
+// The sensors' casts, which skip the cells their wall clearance has ruled out (World::castWalls).
+double __real__ZNK5bebal9RayCaster10castBeyondENS_4Vec2ES1_dd(const void* self, bebal::Vec2 origin, bebal::Vec2 dir, double maxRange,
+                                                              double clear) __attribute__((weak));
+double __wrap__ZNK5bebal9RayCaster10castBeyondENS_4Vec2ES1_dd(const void* self, bebal::Vec2 origin, bebal::Vec2 dir, double maxRange,
+                                                              double clear);
+double __wrap__ZNK5bebal9RayCaster10castBeyondENS_4Vec2ES1_dd(const void* self, bebal::Vec2 origin, bebal::Vec2 dir, double maxRange,
+                                                              double clear)
+{
+    ++g_beams;
+    return __real__ZNK5bebal9RayCaster10castBeyondENS_4Vec2ES1_dd(self, origin, dir, maxRange, clear);
 }
 }
 
@@ -249,6 +261,7 @@ RunResult runBebal(const std::shared_ptr<const Program>& program, const std::vec
     for (int i = 0; i < trial.world().robotCount(); ++i)
         result.readings += trial.world().robot(i).beamReadings();
     result.box2dSteps = trial.world().box2dSteps();
+    result.freeRobotSteps = trial.world().freeRobotSteps();
     const TrialMetrics m = trial.metrics();
     result.distancePerRobot = poses.empty() ? 0 : m.distance / static_cast<double>(poses.size());
     const double h = bench::kArenaSide / 2;
@@ -349,8 +362,8 @@ int main(int argc, char** argv)
 
     std::printf("simulator throughput: 24 x 24 m walled arena, 100 ms steps, robots on a jittered grid\n"
                 "  lazy = Bebal as users get it; all = --all-sensors (every beam of every robot, full 2 m range, 1 cm noise, every step)\n");
-    std::printf("%6s %8s %14s %14s %9s %14s %9s %9s %9s %9s %9s %8s\n", "N", "steps", "enki r-st/s", "lazy r-st/s", "lazy/enki",
-                "all r-st/s", "all/enki", "lazy b/rs", "lazy r/rs", "all b/rs", "all r/rs", "box2d %");
+    std::printf("%6s %8s %14s %14s %9s %14s %9s %9s %9s %9s %9s %8s %7s\n", "N", "steps", "enki r-st/s", "lazy r-st/s", "lazy/enki",
+                "all r-st/s", "all/enki", "lazy b/rs", "lazy r/rs", "all b/rs", "all r/rs", "box2d %", "free %");
     struct Row {
         int n;
         double lazy;
@@ -376,9 +389,10 @@ int main(int argc, char** argv)
         const double lazyRatio = runLazy && re > 0 ? rate(lazy) / re : 0;
         const double allRatio = runAll && re > 0 ? rate(all) / re : 0;
         const RunResult& box = runLazy ? lazy : all;
-        std::printf("%6d %8d %14.0f %14.0f %9.2f %14.0f %9.2f %9.2f %9.2f %9.2f %9.2f %8.1f\n", n, steps, re, rate(lazy), lazyRatio, rate(all),
+        std::printf("%6d %8d %14.0f %14.0f %9.2f %14.0f %9.2f %9.2f %9.2f %9.2f %9.2f %8.1f %7.1f\n", n, steps, re, rate(lazy), lazyRatio, rate(all),
                     allRatio, perStep(lazy.readings, lazy), perStep(lazy.beams, lazy), perStep(all.readings, all), perStep(all.beams, all),
-                    steps > 0 ? 100.0 * static_cast<double>(box.box2dSteps) / steps : 0.0);
+                    steps > 0 ? 100.0 * static_cast<double>(box.box2dSteps) / steps : 0.0,
+                    box.robotSteps > 0 ? 100.0 * static_cast<double>(box.freeRobotSteps) / static_cast<double>(box.robotSteps) : 0.0);
         std::fflush(stdout);
         rows.push_back(Row{n, lazyRatio, allRatio});
         // Sanity: every robot stays in the arena and moves (at least 1 cm per simulated second).
@@ -398,11 +412,12 @@ int main(int argc, char** argv)
     }
     std::printf("  b/rs = beam readings computed per robot-step (of 8 transducers); r/rs = rays actually cast per robot-step\n"
                 "  (counted by wrapping RayCaster::cast; a beam that ends nearer than the nearest wall or body is answered\n"
-                "  without a ray); box2d %% = steps in which Box2D ran (the others flew free: nothing near any robot).\n");
+                "  without a ray); box2d %% = steps in which Box2D ran (in the others everything flew free); free %% = robot-steps\n"
+                "  flown free (whole steps, and robots clear of everything flying beside the ones Box2D stepped).\n");
     std::printf("\nwhat each side computes per step:\n"
                 "  bebal: Trial::step = 4-behaviour priority controller per robot (avoid_left NW<0.5, avoid_right NE<0.5,\n"
                 "         avoid_front FRONT<0.5, wander FRONT>0.5), then the physics of N 0.44x0.38 m boxes + 4 wall edges\n"
-                "         (Box2D, or free flight when nothing is near any robot), then the body grid rebuild. Lazy sensors:\n"
+                "         (Box2D, with the robots clear of everything flying free), then the body grid rebuild. Lazy sensors:\n"
                 "         only the transducer groups that an evaluated condition reads, each only as far as its threshold,\n"
                 "         of 8 transducers (Pioneer front ring +-90..+-10 deg, 0-2 m, no noise). All sensors: all 8 to 2 m\n"
                 "         with 1 cm Gaussian noise, every robot, every step. r-st/s = robots x steps / wall second.\n");
