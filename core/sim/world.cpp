@@ -363,7 +363,7 @@ void World::step()
             r->flyFree(h);
         m_freeRobotSteps += robotCount();
     } else {
-        // Robots clear of everything fly free beside Box2D (per robot: setPerRobot(false) turns
+        // Robots clear of everything fly free beside Box2D (setPerRobotFreeFlight(false) turns
         // that off); the others, and every block, are stepped by Box2D.
         const bool perRobot = m_perRobot && free > 0;
         for (auto& r : m_robots) {
