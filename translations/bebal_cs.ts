@@ -605,6 +605,135 @@
     </message>
 </context>
 <context>
+    <name>bebal::BreakpointPanel</name>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="25"/>
+        <source>Behaviour fires</source>
+        <translation>Chování se spustí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="25"/>
+        <source>Conditions hold</source>
+        <translation>Podmínky platí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="25"/>
+        <source>Expression holds</source>
+        <translation>Výraz platí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="26"/>
+        <source>Fires: the behaviour takes control of the robot. Conditions hold: the arbiter finds the behaviour&apos;s conditions true after finding them false. Expression: FITNESS syntax over the trial&apos;s metrics and the variables becomes true. Each stops the trial once, in the first cycle it becomes true.</source>
+        <translation>Spustí se: chování převezme řízení robota. Podmínky platí: arbitr zjistí, že podmínky chování platí, poté co neplatily. Výraz: výraz v syntaxi FITNESS nad metrikami pokusu a proměnnými začne platit. Každá zastaví pokus jednou, v prvním cyklu, ve kterém začne platit.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="30"/>
+        <source>The behaviour to watch</source>
+        <translation>Sledované chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="32"/>
+        <source>The robot to watch, or any robot</source>
+        <translation>Sledovaný robot nebo kterýkoli robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="34"/>
+        <source>e.g. NR_OF_BLOCKS_DROPPED &gt;= 3</source>
+        <translation>např. NR_OF_BLOCKS_DROPPED &gt;= 3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="35"/>
+        <source>Metrics: MAXIMAL_RUNTIME, ACTUAL_RUNTIME, SIM_TIME, NR_OF_ROBOTS, NR_OF_BLOCKS_DROPPED, BLOCKS_HELD, DISTANCE_TRAVELLED, COLLISIONS, GRIPPER_HOLDING, and the variables</source>
+        <translation>Metriky: MAXIMAL_RUNTIME, ACTUAL_RUNTIME, SIM_TIME, NR_OF_ROBOTS, NR_OF_BLOCKS_DROPPED, BLOCKS_HELD, DISTANCE_TRAVELLED, COLLISIONS, GRIPPER_HOLDING a proměnné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="37"/>
+        <source>Add</source>
+        <translation>Přidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="38"/>
+        <source>Add the breakpoint</source>
+        <translation>Přidat bod přerušení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="52"/>
+        <source>Untick a breakpoint to keep it without stopping at it</source>
+        <translation>Odškrtnutý bod přerušení zůstane v seznamu, ale nezastaví</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="57"/>
+        <source>Remove</source>
+        <translation>Odstranit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="58"/>
+        <source>Remove the selected breakpoint</source>
+        <translation>Odstranit vybraný bod přerušení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="95"/>
+        <location filename="../widgets/breakpointpanel.cpp" line="219"/>
+        <source>any robot</source>
+        <translation>kterýkoli robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="139"/>
+        <source>open a project first</source>
+        <translation>nejprve otevřete projekt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="143"/>
+        <source>column %1: %2</source>
+        <translation>sloupec %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="173"/>
+        <source>write an expression, e.g. COLLISIONS &gt; 0</source>
+        <translation>napište výraz, např. COLLISIONS &gt; 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="175"/>
+        <source>the behaviours have no candidate (a behaviour with conditions) to watch</source>
+        <translation>chování nemají kandidáta (chování s podmínkami), kterého by bylo možné sledovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="227"/>
+        <source>%1 fires (%2)</source>
+        <translation>%1 se spustí (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="230"/>
+        <source>the conditions of %1 hold (%2)</source>
+        <translation>podmínky %1 platí (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="233"/>
+        <source>%1 becomes true</source>
+        <translation>%1 začne platit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="240"/>
+        <source> — never stops: %1</source>
+        <translation> — nikdy nezastaví: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="242"/>
+        <source> — never stops: the behaviours have no &apos;%1&apos;</source>
+        <translation> — nikdy nezastaví: chování nemají &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="269"/>
+        <source>Stopped at %1 s (cycle %2, %3): %4</source>
+        <translation>Zastaveno v čase %1 s (cyklus %2, %3): %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="270"/>
+        <source>Stopped at %1 s (cycle %2): %3</source>
+        <translation>Zastaveno v čase %1 s (cyklus %2): %3</translation>
+    </message>
+</context>
+<context>
     <name>bebal::DocumentController</name>
     <message>
         <location filename="../app/studio/documentcontroller.cpp" line="101"/>
@@ -1508,237 +1637,247 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;řídicí systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začít nový řídicí systém ze šablony pro otevřený svět (nebo pro svět, který vyberete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="89"/>
+        <location filename="../app/studio/mainwindow.cpp" line="94"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvořit novou složku experimentu pro svět: roboty, počáteční řídicí systém a nastavení GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="94"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="96"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="97"/>
+        <location filename="../app/studio/mainwindow.cpp" line="102"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="103"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="102"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="133"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="134"/>
+        <location filename="../app/studio/mainwindow.cpp" line="139"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="137"/>
+        <location filename="../app/studio/mainwindow.cpp" line="142"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="142"/>
+        <location filename="../app/studio/mainwindow.cpp" line="147"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="143"/>
+        <location filename="../app/studio/mainwindow.cpp" line="148"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="144"/>
+        <location filename="../app/studio/mainwindow.cpp" line="149"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <source>Timeline</source>
+        <translation>Časová osa</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="155"/>
+        <source>Breakpoints</source>
+        <translation>Body přerušení</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="163"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="158"/>
+        <location filename="../app/studio/mainwindow.cpp" line="169"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="173"/>
+        <location filename="../app/studio/mainwindow.cpp" line="186"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="177"/>
+        <location filename="../app/studio/mainwindow.cpp" line="190"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="185"/>
+        <location filename="../app/studio/mainwindow.cpp" line="198"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="190"/>
+        <location filename="../app/studio/mainwindow.cpp" line="203"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="198"/>
+        <location filename="../app/studio/mainwindow.cpp" line="211"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="204"/>
+        <location filename="../app/studio/mainwindow.cpp" line="217"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="220"/>
+        <location filename="../app/studio/mainwindow.cpp" line="250"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="237"/>
+        <location filename="../app/studio/mainwindow.cpp" line="269"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="263"/>
+        <location filename="../app/studio/mainwindow.cpp" line="297"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="267"/>
+        <location filename="../app/studio/mainwindow.cpp" line="301"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="268"/>
+        <location filename="../app/studio/mainwindow.cpp" line="302"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="268"/>
+        <location filename="../app/studio/mainwindow.cpp" line="302"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -1747,115 +1886,115 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="299"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <location filename="../app/studio/mainwindow.cpp" line="356"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="323"/>
+        <location filename="../app/studio/mainwindow.cpp" line="361"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="330"/>
+        <location filename="../app/studio/mainwindow.cpp" line="368"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="330"/>
+        <location filename="../app/studio/mainwindow.cpp" line="368"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="333"/>
+        <location filename="../app/studio/mainwindow.cpp" line="371"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="340"/>
+        <location filename="../app/studio/mainwindow.cpp" line="378"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="347"/>
+        <location filename="../app/studio/mainwindow.cpp" line="385"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="358"/>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="358"/>
-        <location filename="../app/studio/mainwindow.cpp" line="382"/>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <location filename="../app/studio/mainwindow.cpp" line="420"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="382"/>
+        <location filename="../app/studio/mainwindow.cpp" line="420"/>
         <source>Save the New Controller As</source>
         <translation>Uložit nový řídicí systém jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="393"/>
+        <location filename="../app/studio/mainwindow.cpp" line="431"/>
         <source>New Controller for a World</source>
         <translation>Nový řídicí systém pro svět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="394"/>
+        <location filename="../app/studio/mainwindow.cpp" line="432"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="425"/>
+        <location filename="../app/studio/mainwindow.cpp" line="463"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="470"/>
+        <location filename="../app/studio/mainwindow.cpp" line="556"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="470"/>
+        <location filename="../app/studio/mainwindow.cpp" line="556"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="490"/>
+        <location filename="../app/studio/mainwindow.cpp" line="576"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="491"/>
+        <location filename="../app/studio/mainwindow.cpp" line="577"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="498"/>
+        <location filename="../app/studio/mainwindow.cpp" line="584"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="499"/>
+        <location filename="../app/studio/mainwindow.cpp" line="585"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="530"/>
+        <location filename="../app/studio/mainwindow.cpp" line="616"/>
         <source>Evolution Running</source>
         <translation>Evoluce běží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="531"/>
+        <location filename="../app/studio/mainwindow.cpp" line="617"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
     </message>
@@ -2334,7 +2473,7 @@
     </message>
     <message>
         <location filename="../widgets/robotinspector.cpp" line="143"/>
-        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <location filename="../widgets/robotinspector.cpp" line="324"/>
         <source>Laser</source>
         <translation>Laser</translation>
     </message>
@@ -2344,112 +2483,137 @@
         <translation>Kamera</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="160"/>
+        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <source>Behaviour</source>
+        <translation>Chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <source>Cycles</source>
+        <translation>Cykly</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <source>Share</source>
+        <translation>Podíl</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="146"/>
+        <source>How many control cycles each behaviour has had control of this robot so far (priority order)</source>
+        <translation>Kolik řídicích cyklů dosud každé chování řídilo tohoto robota (v pořadí priority)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="147"/>
+        <source>Behaviours</source>
+        <translation>Chování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="163"/>
         <source>(none)</source>
         <translation>(žádný)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="220"/>
+        <location filename="../widgets/robotinspector.cpp" line="258"/>
         <source>click a robot in the world view</source>
         <translation>klikněte na robota v zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <location filename="../widgets/robotinspector.cpp" line="281"/>
         <source>(none fired yet)</source>
         <translation>(zatím se žádné nespustilo)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <location filename="../widgets/robotinspector.cpp" line="281"/>
         <source>(uncontrolled)</source>
         <translation>(neřízený)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="243"/>
+        <location filename="../widgets/robotinspector.cpp" line="282"/>
         <source>x %1 m, y %2 m, heading %3°</source>
         <translation>x %1 m, y %2 m, směr %3°</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="244"/>
+        <location filename="../widgets/robotinspector.cpp" line="283"/>
         <source>%1 m/s (commanded %2 m/s, %3°/s)%4</source>
         <translation>%1 m/s (požadováno %2 m/s, %3°/s)%4</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="246"/>
+        <location filename="../widgets/robotinspector.cpp" line="285"/>
         <source> — stalled</source>
         <translation> — zaseknutý</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="248"/>
+        <location filename="../widgets/robotinspector.cpp" line="287"/>
         <source>none</source>
         <translation>žádné</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <location filename="../widgets/robotinspector.cpp" line="289"/>
         <source>open</source>
         <translation>otevřené</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <location filename="../widgets/robotinspector.cpp" line="289"/>
         <source>closed</source>
         <translation>zavřené</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="252"/>
+        <location filename="../widgets/robotinspector.cpp" line="291"/>
         <source>, holding &apos;%1&apos;</source>
         <translation>, drží &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="254"/>
+        <location filename="../widgets/robotinspector.cpp" line="293"/>
         <source>, beam broken</source>
         <translation>, paprsek přerušen</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="257"/>
+        <location filename="../widgets/robotinspector.cpp" line="296"/>
         <source>%1 m, collisions: %2</source>
         <translation>%1 m, kolize: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="268"/>
+        <location filename="../widgets/robotinspector.cpp" line="307"/>
         <source>%1 (max)</source>
         <translation>%1 (max)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
         <source>Sonar (%1)</source>
         <translation>Sonar (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
         <source>Sonar (none)</source>
         <translation>Sonar (žádný)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="274"/>
+        <location filename="../widgets/robotinspector.cpp" line="313"/>
         <source>no laser</source>
         <translation>bez laseru</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <location filename="../widgets/robotinspector.cpp" line="324"/>
         <source>Laser (none)</source>
         <translation>Laser (žádný)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="288"/>
+        <location filename="../widgets/robotinspector.cpp" line="327"/>
         <source>This robot has no camera.</source>
         <translation>Tento robot nemá kameru.</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="289"/>
+        <location filename="../widgets/robotinspector.cpp" line="328"/>
         <source>The camera has noise: its blobs are not listed, because computing them here would change the run.</source>
         <translation>Kamera má šum: její bloby se nezobrazují, protože jejich výpočet zde by změnil průběh běhu.</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <location filename="../widgets/robotinspector.cpp" line="348"/>
         <source>Camera (none)</source>
         <translation>Kamera (žádná)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <location filename="../widgets/robotinspector.cpp" line="348"/>
         <source>Camera (%1)</source>
         <translation>Kamera (%1)</translation>
     </message>
@@ -2472,12 +2636,12 @@
         <translation>evoluci pro snímek obrazovky nelze spustit: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="85"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="86"/>
         <source>cannot write the screenshot &apos;%1&apos;</source>
         <translation>snímek obrazovky &apos;%1&apos; nelze zapsat</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="88"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="89"/>
         <source>screenshot of %1 s written to %2 (%3 x %4)</source>
         <translation>snímek obrazovky v čase %1 s zapsán do %2 (%3 x %4)</translation>
     </message>
@@ -2585,6 +2749,126 @@
         <location filename="../widgets/simcontrols.cpp" line="176"/>
         <source>%1× real time</source>
         <translation>%1× reálný čas</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::TimelinePanel</name>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="19"/>
+        <source>Zoom In</source>
+        <translation>Přiblížit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="20"/>
+        <source>Zoom in on the timeline (Ctrl+wheel over it zooms around the mouse)</source>
+        <translation>Přiblížit časovou osu (Ctrl+kolečko nad ní přibližuje kolem myši)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="21"/>
+        <source>Zoom Out</source>
+        <translation>Oddálit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="22"/>
+        <source>Zoom out of the timeline</source>
+        <translation>Oddálit časovou osu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="23"/>
+        <source>Whole Trial</source>
+        <translation>Celý pokus</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="24"/>
+        <source>Fit the whole trial so far into the width, and keep it fitted while it grows</source>
+        <translation>Zobrazit celý dosavadní pokus na šířku a udržovat ho tak, dokud roste</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="25"/>
+        <source>Follow</source>
+        <translation>Sledovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="28"/>
+        <source>Keep the cursor (the moment the world view shows) in sight while the trial plays</source>
+        <translation>Udržovat kurzor (okamžik, který ukazuje pohled na svět) v záběru, dokud pokus běží</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::TimelineView</name>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="308"/>
+        <source>%1, cycle %2 (%3–%4 s)</source>
+        <translation>%1, cyklus %2 (%3–%4 s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="311"/>
+        <source>No behaviour had control: no candidate&apos;s conditions held.</source>
+        <translation>Žádné chování neřídilo: podmínky žádného kandidáta neplatily.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="312"/>
+        <source>No behaviour had control (the robot has finished, or no controller drives it).</source>
+        <translation>Žádné chování neřídilo (robot skončil nebo ho neřídí žádný ovladač).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="314"/>
+        <source>Behaviour: %1 — it fired: its conditions held:</source>
+        <translation>Chování: %1 — spustilo se: jeho podmínky platily:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="319"/>
+        <source>  (the conditions of %1, of higher priority, did not hold)</source>
+        <translation>  (podmínky %1 s vyšší prioritou neplatily)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="321"/>
+        <source>Behaviour: %1 — it kept control from an earlier cycle (a wait, or custom code still running); its conditions were not checked.</source>
+        <translation>Chování: %1 — řídilo dál z předchozího cyklu (čekání nebo ještě běžící vlastní kód); jeho podmínky se nekontrolovaly.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="324"/>
+        <source>This stretch: %1–%2 s, cycles %3–%4.</source>
+        <translation>Tento úsek: %1–%2 s, cykly %3–%4.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="328"/>
+        <source>Click to show the trial at this moment.</source>
+        <translation>Kliknutím zobrazíte pokus v tomto okamžiku.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="354"/>
+        <source>Play the trial: each robot&apos;s behaviours appear here, cycle by cycle.</source>
+        <translation>Spusťte pokus: chování každého robota se zde zobrazí cyklus po cyklu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="387"/>
+        <location filename="../widgets/timelineview.cpp" line="392"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::TrialStatus</name>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="25"/>
+        <source>%1 s · blocks delivered: %2 · collisions: %3</source>
+        <translation>%1 s · doručené kostky: %2 · kolize: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="30"/>
+        <source> · fitness: %1</source>
+        <translation> · fitness: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="40"/>
+        <source>Simulated time, blocks delivered (NR_OF_BLOCKS_DROPPED), collisions (COLLISIONS) and what FITNESS %1 gives for the trial so far: the evolution&apos;s score if the trial ended now. Distance travelled: %2 m.</source>
+        <translation>Simulovaný čas, doručené kostky (NR_OF_BLOCKS_DROPPED), kolize (COLLISIONS) a hodnota FITNESS %1 pro dosavadní pokus: skóre evoluce, kdyby pokus skončil teď. Ujetá vzdálenost: %2 m.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="44"/>
+        <source>Simulated time, blocks delivered (NR_OF_BLOCKS_DROPPED) and collisions (COLLISIONS); the project has no experiment FITNESS to show. Distance travelled: %1 m.</source>
+        <translation>Simulovaný čas, doručené kostky (NR_OF_BLOCKS_DROPPED) a kolize (COLLISIONS); projekt nemá FITNESS experimentu k zobrazení. Ujetá vzdálenost: %1 m.</translation>
     </message>
 </context>
 <context>

@@ -605,6 +605,135 @@
     </message>
 </context>
 <context>
+    <name>bebal::BreakpointPanel</name>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="25"/>
+        <source>Behaviour fires</source>
+        <translation>Správanie sa spustí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="25"/>
+        <source>Conditions hold</source>
+        <translation>Podmienky platia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="25"/>
+        <source>Expression holds</source>
+        <translation>Výraz platí</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="26"/>
+        <source>Fires: the behaviour takes control of the robot. Conditions hold: the arbiter finds the behaviour&apos;s conditions true after finding them false. Expression: FITNESS syntax over the trial&apos;s metrics and the variables becomes true. Each stops the trial once, in the first cycle it becomes true.</source>
+        <translation>Spustí sa: správanie prevezme riadenie robota. Podmienky platia: arbiter zistí, že podmienky správania platia, potom čo neplatili. Výraz: výraz v syntaxi FITNESS nad metrikami pokusu a premennými začne platiť. Každý zastaví pokus raz, v prvom cykle, v ktorom začne platiť.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="30"/>
+        <source>The behaviour to watch</source>
+        <translation>Sledované správanie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="32"/>
+        <source>The robot to watch, or any robot</source>
+        <translation>Sledovaný robot alebo ktorýkoľvek robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="34"/>
+        <source>e.g. NR_OF_BLOCKS_DROPPED &gt;= 3</source>
+        <translation>napr. NR_OF_BLOCKS_DROPPED &gt;= 3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="35"/>
+        <source>Metrics: MAXIMAL_RUNTIME, ACTUAL_RUNTIME, SIM_TIME, NR_OF_ROBOTS, NR_OF_BLOCKS_DROPPED, BLOCKS_HELD, DISTANCE_TRAVELLED, COLLISIONS, GRIPPER_HOLDING, and the variables</source>
+        <translation>Metriky: MAXIMAL_RUNTIME, ACTUAL_RUNTIME, SIM_TIME, NR_OF_ROBOTS, NR_OF_BLOCKS_DROPPED, BLOCKS_HELD, DISTANCE_TRAVELLED, COLLISIONS, GRIPPER_HOLDING a premenné</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="37"/>
+        <source>Add</source>
+        <translation>Pridať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="38"/>
+        <source>Add the breakpoint</source>
+        <translation>Pridať bod prerušenia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="52"/>
+        <source>Untick a breakpoint to keep it without stopping at it</source>
+        <translation>Odškrtnutý bod prerušenia zostane v zozname, ale nezastaví</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="57"/>
+        <source>Remove</source>
+        <translation>Odstrániť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="58"/>
+        <source>Remove the selected breakpoint</source>
+        <translation>Odstrániť vybraný bod prerušenia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="95"/>
+        <location filename="../widgets/breakpointpanel.cpp" line="219"/>
+        <source>any robot</source>
+        <translation>ktorýkoľvek robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="139"/>
+        <source>open a project first</source>
+        <translation>najprv otvorte projekt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="143"/>
+        <source>column %1: %2</source>
+        <translation>stĺpec %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="173"/>
+        <source>write an expression, e.g. COLLISIONS &gt; 0</source>
+        <translation>napíšte výraz, napr. COLLISIONS &gt; 0</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="175"/>
+        <source>the behaviours have no candidate (a behaviour with conditions) to watch</source>
+        <translation>správania nemajú kandidáta (správanie s podmienkami), ktorého by bolo možné sledovať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="227"/>
+        <source>%1 fires (%2)</source>
+        <translation>%1 sa spustí (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="230"/>
+        <source>the conditions of %1 hold (%2)</source>
+        <translation>podmienky %1 platia (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="233"/>
+        <source>%1 becomes true</source>
+        <translation>%1 začne platiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="240"/>
+        <source> — never stops: %1</source>
+        <translation> — nikdy nezastaví: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="242"/>
+        <source> — never stops: the behaviours have no &apos;%1&apos;</source>
+        <translation> — nikdy nezastaví: správania nemajú &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="269"/>
+        <source>Stopped at %1 s (cycle %2, %3): %4</source>
+        <translation>Zastavené v čase %1 s (cyklus %2, %3): %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/breakpointpanel.cpp" line="270"/>
+        <source>Stopped at %1 s (cycle %2): %3</source>
+        <translation>Zastavené v čase %1 s (cyklus %2): %3</translation>
+    </message>
+</context>
+<context>
     <name>bebal::DocumentController</name>
     <message>
         <location filename="../app/studio/documentcontroller.cpp" line="101"/>
@@ -1508,237 +1637,247 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="86"/>
+        <location filename="../app/studio/mainwindow.cpp" line="91"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;riadiaci systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="87"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začať nový riadiaci systém zo šablóny pre otvorený svet (alebo pre svet, ktorý vyberiete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="88"/>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="89"/>
+        <location filename="../app/studio/mainwindow.cpp" line="94"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvoriť nový priečinok experimentu pre svet: roboty, počiatočný riadiaci systém a nastavenia GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="90"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="94"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="96"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="97"/>
+        <location filename="../app/studio/mainwindow.cpp" line="102"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="103"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="102"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="133"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="134"/>
+        <location filename="../app/studio/mainwindow.cpp" line="139"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="137"/>
+        <location filename="../app/studio/mainwindow.cpp" line="142"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="142"/>
+        <location filename="../app/studio/mainwindow.cpp" line="147"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="143"/>
+        <location filename="../app/studio/mainwindow.cpp" line="148"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="144"/>
+        <location filename="../app/studio/mainwindow.cpp" line="149"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <source>Timeline</source>
+        <translation>Časová os</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="155"/>
+        <source>Breakpoints</source>
+        <translation>Body prerušenia</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="163"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="158"/>
+        <location filename="../app/studio/mainwindow.cpp" line="169"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="173"/>
+        <location filename="../app/studio/mainwindow.cpp" line="186"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="177"/>
+        <location filename="../app/studio/mainwindow.cpp" line="190"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="185"/>
+        <location filename="../app/studio/mainwindow.cpp" line="198"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="190"/>
+        <location filename="../app/studio/mainwindow.cpp" line="203"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="198"/>
+        <location filename="../app/studio/mainwindow.cpp" line="211"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="204"/>
+        <location filename="../app/studio/mainwindow.cpp" line="217"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="220"/>
+        <location filename="../app/studio/mainwindow.cpp" line="250"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="237"/>
+        <location filename="../app/studio/mainwindow.cpp" line="269"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="263"/>
+        <location filename="../app/studio/mainwindow.cpp" line="297"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="267"/>
+        <location filename="../app/studio/mainwindow.cpp" line="301"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="268"/>
+        <location filename="../app/studio/mainwindow.cpp" line="302"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="268"/>
+        <location filename="../app/studio/mainwindow.cpp" line="302"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -1747,115 +1886,115 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="299"/>
+        <location filename="../app/studio/mainwindow.cpp" line="333"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="318"/>
+        <location filename="../app/studio/mainwindow.cpp" line="356"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="323"/>
+        <location filename="../app/studio/mainwindow.cpp" line="361"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="330"/>
+        <location filename="../app/studio/mainwindow.cpp" line="368"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="330"/>
+        <location filename="../app/studio/mainwindow.cpp" line="368"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="333"/>
+        <location filename="../app/studio/mainwindow.cpp" line="371"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="340"/>
+        <location filename="../app/studio/mainwindow.cpp" line="378"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="347"/>
+        <location filename="../app/studio/mainwindow.cpp" line="385"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="358"/>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="358"/>
-        <location filename="../app/studio/mainwindow.cpp" line="382"/>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <location filename="../app/studio/mainwindow.cpp" line="420"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="382"/>
+        <location filename="../app/studio/mainwindow.cpp" line="420"/>
         <source>Save the New Controller As</source>
         <translation>Uložiť nový riadiaci systém ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="393"/>
+        <location filename="../app/studio/mainwindow.cpp" line="431"/>
         <source>New Controller for a World</source>
         <translation>Nový riadiaci systém pre svet</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="394"/>
+        <location filename="../app/studio/mainwindow.cpp" line="432"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="425"/>
+        <location filename="../app/studio/mainwindow.cpp" line="463"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="470"/>
+        <location filename="../app/studio/mainwindow.cpp" line="556"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="470"/>
+        <location filename="../app/studio/mainwindow.cpp" line="556"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="490"/>
+        <location filename="../app/studio/mainwindow.cpp" line="576"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="491"/>
+        <location filename="../app/studio/mainwindow.cpp" line="577"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="498"/>
+        <location filename="../app/studio/mainwindow.cpp" line="584"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="499"/>
+        <location filename="../app/studio/mainwindow.cpp" line="585"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="530"/>
+        <location filename="../app/studio/mainwindow.cpp" line="616"/>
         <source>Evolution Running</source>
         <translation>Evolúcia beží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="531"/>
+        <location filename="../app/studio/mainwindow.cpp" line="617"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
     </message>
@@ -2334,7 +2473,7 @@
     </message>
     <message>
         <location filename="../widgets/robotinspector.cpp" line="143"/>
-        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <location filename="../widgets/robotinspector.cpp" line="324"/>
         <source>Laser</source>
         <translation>Laser</translation>
     </message>
@@ -2344,112 +2483,137 @@
         <translation>Kamera</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="160"/>
+        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <source>Behaviour</source>
+        <translation>Správanie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <source>Cycles</source>
+        <translation>Cykly</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <source>Share</source>
+        <translation>Podiel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="146"/>
+        <source>How many control cycles each behaviour has had control of this robot so far (priority order)</source>
+        <translation>Koľko riadiacich cyklov doteraz každé správanie riadilo tohto robota (v poradí priority)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="147"/>
+        <source>Behaviours</source>
+        <translation>Správania</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="163"/>
         <source>(none)</source>
         <translation>(žiadny)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="220"/>
+        <location filename="../widgets/robotinspector.cpp" line="258"/>
         <source>click a robot in the world view</source>
         <translation>kliknite na robota v zobrazení sveta</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <location filename="../widgets/robotinspector.cpp" line="281"/>
         <source>(none fired yet)</source>
         <translation>(zatiaľ sa žiadne nespustilo)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="242"/>
+        <location filename="../widgets/robotinspector.cpp" line="281"/>
         <source>(uncontrolled)</source>
         <translation>(neriadený)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="243"/>
+        <location filename="../widgets/robotinspector.cpp" line="282"/>
         <source>x %1 m, y %2 m, heading %3°</source>
         <translation>x %1 m, y %2 m, smer %3°</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="244"/>
+        <location filename="../widgets/robotinspector.cpp" line="283"/>
         <source>%1 m/s (commanded %2 m/s, %3°/s)%4</source>
         <translation>%1 m/s (požadované %2 m/s, %3°/s)%4</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="246"/>
+        <location filename="../widgets/robotinspector.cpp" line="285"/>
         <source> — stalled</source>
         <translation> — zaseknutý</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="248"/>
+        <location filename="../widgets/robotinspector.cpp" line="287"/>
         <source>none</source>
         <translation>žiadne</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <location filename="../widgets/robotinspector.cpp" line="289"/>
         <source>open</source>
         <translation>otvorené</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="250"/>
+        <location filename="../widgets/robotinspector.cpp" line="289"/>
         <source>closed</source>
         <translation>zatvorené</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="252"/>
+        <location filename="../widgets/robotinspector.cpp" line="291"/>
         <source>, holding &apos;%1&apos;</source>
         <translation>, drží &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="254"/>
+        <location filename="../widgets/robotinspector.cpp" line="293"/>
         <source>, beam broken</source>
         <translation>, lúč prerušený</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="257"/>
+        <location filename="../widgets/robotinspector.cpp" line="296"/>
         <source>%1 m, collisions: %2</source>
         <translation>%1 m, zrážky: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="268"/>
+        <location filename="../widgets/robotinspector.cpp" line="307"/>
         <source>%1 (max)</source>
         <translation>%1 (max)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
         <source>Sonar (%1)</source>
         <translation>Sonar (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="270"/>
+        <location filename="../widgets/robotinspector.cpp" line="309"/>
         <source>Sonar (none)</source>
         <translation>Sonar (žiadny)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="274"/>
+        <location filename="../widgets/robotinspector.cpp" line="313"/>
         <source>no laser</source>
         <translation>bez lasera</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <location filename="../widgets/robotinspector.cpp" line="324"/>
         <source>Laser (none)</source>
         <translation>Laser (žiadny)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="288"/>
+        <location filename="../widgets/robotinspector.cpp" line="327"/>
         <source>This robot has no camera.</source>
         <translation>Tento robot nemá kameru.</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="289"/>
+        <location filename="../widgets/robotinspector.cpp" line="328"/>
         <source>The camera has noise: its blobs are not listed, because computing them here would change the run.</source>
         <translation>Kamera má šum: jej bloby sa nezobrazujú, pretože ich výpočet tu by zmenil priebeh behu.</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <location filename="../widgets/robotinspector.cpp" line="348"/>
         <source>Camera (none)</source>
         <translation>Kamera (žiadna)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <location filename="../widgets/robotinspector.cpp" line="348"/>
         <source>Camera (%1)</source>
         <translation>Kamera (%1)</translation>
     </message>
@@ -2472,12 +2636,12 @@
         <translation>evolúcia pre snímku obrazovky sa nedá spustiť: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="85"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="86"/>
         <source>cannot write the screenshot &apos;%1&apos;</source>
         <translation>snímku obrazovky &apos;%1&apos; sa nedá zapísať</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="88"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="89"/>
         <source>screenshot of %1 s written to %2 (%3 x %4)</source>
         <translation>snímka obrazovky v čase %1 s zapísaná do %2 (%3 x %4)</translation>
     </message>
@@ -2585,6 +2749,126 @@
         <location filename="../widgets/simcontrols.cpp" line="176"/>
         <source>%1× real time</source>
         <translation>%1× reálny čas</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::TimelinePanel</name>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="19"/>
+        <source>Zoom In</source>
+        <translation>Priblížiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="20"/>
+        <source>Zoom in on the timeline (Ctrl+wheel over it zooms around the mouse)</source>
+        <translation>Priblížiť časovú os (Ctrl+koliesko nad ňou približuje okolo myši)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="21"/>
+        <source>Zoom Out</source>
+        <translation>Oddialiť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="22"/>
+        <source>Zoom out of the timeline</source>
+        <translation>Oddialiť časovú os</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="23"/>
+        <source>Whole Trial</source>
+        <translation>Celý pokus</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="24"/>
+        <source>Fit the whole trial so far into the width, and keep it fitted while it grows</source>
+        <translation>Zobraziť celý doterajší pokus na šírku a udržiavať ho tak, kým rastie</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="25"/>
+        <source>Follow</source>
+        <translation>Sledovať</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelinepanel.cpp" line="28"/>
+        <source>Keep the cursor (the moment the world view shows) in sight while the trial plays</source>
+        <translation>Udržiavať kurzor (okamih, ktorý ukazuje pohľad na svet) v zábere, kým pokus beží</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::TimelineView</name>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="308"/>
+        <source>%1, cycle %2 (%3–%4 s)</source>
+        <translation>%1, cyklus %2 (%3–%4 s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="311"/>
+        <source>No behaviour had control: no candidate&apos;s conditions held.</source>
+        <translation>Žiadne správanie neriadilo: podmienky žiadneho kandidáta neplatili.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="312"/>
+        <source>No behaviour had control (the robot has finished, or no controller drives it).</source>
+        <translation>Žiadne správanie neriadilo (robot skončil alebo ho neriadi žiadny ovládač).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="314"/>
+        <source>Behaviour: %1 — it fired: its conditions held:</source>
+        <translation>Správanie: %1 — spustilo sa: jeho podmienky platili:</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="319"/>
+        <source>  (the conditions of %1, of higher priority, did not hold)</source>
+        <translation>  (podmienky %1 s vyššou prioritou neplatili)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="321"/>
+        <source>Behaviour: %1 — it kept control from an earlier cycle (a wait, or custom code still running); its conditions were not checked.</source>
+        <translation>Správanie: %1 — riadilo ďalej z predchádzajúceho cyklu (čakanie alebo ešte bežiaci vlastný kód); jeho podmienky sa nekontrolovali.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="324"/>
+        <source>This stretch: %1–%2 s, cycles %3–%4.</source>
+        <translation>Tento úsek: %1–%2 s, cykly %3–%4.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="328"/>
+        <source>Click to show the trial at this moment.</source>
+        <translation>Kliknutím zobrazíte pokus v tomto okamihu.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="354"/>
+        <source>Play the trial: each robot&apos;s behaviours appear here, cycle by cycle.</source>
+        <translation>Spustite pokus: správania každého robota sa tu zobrazia cyklus po cykle.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/timelineview.cpp" line="387"/>
+        <location filename="../widgets/timelineview.cpp" line="392"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::TrialStatus</name>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="25"/>
+        <source>%1 s · blocks delivered: %2 · collisions: %3</source>
+        <translation>%1 s · doručené kocky: %2 · zrážky: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="30"/>
+        <source> · fitness: %1</source>
+        <translation> · fitness: %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="40"/>
+        <source>Simulated time, blocks delivered (NR_OF_BLOCKS_DROPPED), collisions (COLLISIONS) and what FITNESS %1 gives for the trial so far: the evolution&apos;s score if the trial ended now. Distance travelled: %2 m.</source>
+        <translation>Simulovaný čas, doručené kocky (NR_OF_BLOCKS_DROPPED), zrážky (COLLISIONS) a hodnota FITNESS %1 pre doterajší pokus: skóre evolúcie, keby pokus skončil teraz. Prejdená vzdialenosť: %2 m.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialstatus.cpp" line="44"/>
+        <source>Simulated time, blocks delivered (NR_OF_BLOCKS_DROPPED) and collisions (COLLISIONS); the project has no experiment FITNESS to show. Distance travelled: %1 m.</source>
+        <translation>Simulovaný čas, doručené kocky (NR_OF_BLOCKS_DROPPED) a zrážky (COLLISIONS); projekt nemá FITNESS experimentu na zobrazenie. Prejdená vzdialenosť: %1 m.</translation>
     </message>
 </context>
 <context>

@@ -142,6 +142,9 @@ RobotInspector::RobotInspector(QWidget* parent) : QWidget(parent)
     m_tabs->addTab(m_sonar, tr("Sonar"));
     m_tabs->addTab(m_laser, tr("Laser"));
     m_tabs->addTab(camera, tr("Camera"));
+    m_cycles = makeTable({tr("Behaviour"), tr("Cycles"), tr("Share")}, m_tabs);
+    m_cycles->setToolTip(tr("How many control cycles each behaviour has had control of this robot so far (priority order)"));
+    m_tabs->addTab(m_cycles, tr("Behaviours"));
     layout->addWidget(m_tabs, 1);
 
     connect(m_robots, &QComboBox::activated, this, [this](int item) {
@@ -183,6 +186,41 @@ QString RobotInspector::laserText(int sector) const
 {
     const QTableWidgetItem* item = m_laser->item(sector, 1);
     return item ? item->text() : QString();
+}
+
+QStringList RobotInspector::behaviourCycleRows() const
+{
+    QStringList rows;
+    for (int r = 0; r < m_cycles->rowCount(); ++r) {
+        QStringList cells;
+        for (int c = 0; c < 3; ++c)
+            cells << (m_cycles->item(r, c) ? m_cycles->item(r, c)->text() : QString());
+        rows << cells.join(u' ');
+    }
+    return rows;
+}
+
+void RobotInspector::setTrace(const LiveTrace& trace)
+{
+    if (trace.robot != m_robot || m_robot < 0) {
+        m_cycles->setRowCount(0);
+        return;
+    }
+    // As the readings: a table refreshed faster than this is unreadable anyway.
+    if (trace.running && m_lastCyclesRefresh.isValid() && m_lastCyclesRefresh.elapsed() < 1000 / kRefreshPerSecond
+        && m_cycles->rowCount() == static_cast<int>(trace.behaviourCycles.size()))
+        return;
+    m_lastCyclesRefresh.start();
+    qint64 total = 0;
+    for (const auto& [name, cycles] : trace.behaviourCycles)
+        total += cycles;
+    m_cycles->setRowCount(static_cast<int>(trace.behaviourCycles.size()));
+    for (int i = 0; i < m_cycles->rowCount(); ++i) {
+        const auto& [name, cycles] = trace.behaviourCycles[static_cast<size_t>(i)];
+        setCell(m_cycles, i, 0, name, Qt::AlignLeft | Qt::AlignVCenter);
+        setCell(m_cycles, i, 1, QString::number(cycles));
+        setCell(m_cycles, i, 2, total > 0 ? QStringLiteral("%1 %").arg(fixed(100.0 * double(cycles) / double(total), 1)) : QStringLiteral("–"));
+    }
 }
 
 QString RobotInspector::behaviourText() const
@@ -230,6 +268,7 @@ void RobotInspector::clearReadings()
     }
     m_blobs->setRowCount(0);
     m_blobNote->hide();
+    m_cycles->setRowCount(0);
 }
 
 void RobotInspector::showReadings(const Snapshot& snapshot)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/experiment/livetrace.h"
 #include "core/sim/snapshot.h"
 
 #include <QElapsedTimer>
@@ -14,7 +15,8 @@ namespace bebal {
 
 /// The selected robot's sensor readings (SPEC §11 "click a robot to inspect"): active
 /// behaviour, pose and motion, gripper, the sonar ranges, the laser minimum per sector and the
-/// camera's blobs, refreshed from snapshots (at most ~10 times a second while playing).
+/// camera's blobs, refreshed from snapshots (at most ~10 times a second while playing); and from
+/// the session's traces, the cycles each of its behaviours has had control so far.
 /// It only shows what snapshots carry; choosing a robot in its list emits robotChosen().
 class RobotInspector : public QWidget {
     Q_OBJECT
@@ -32,10 +34,14 @@ public:
     [[nodiscard]] QString laserText(int sector) const;
     /// Text of the behaviour field, for tests.
     [[nodiscard]] QString behaviourText() const;
+    /// Rows of the Behaviours tab: "name cycles share" per candidate behaviour, for tests.
+    [[nodiscard]] QStringList behaviourCycleRows() const;
 
 public Q_SLOTS:
     /// Shows the readings the snapshot carries for the selected robot.
     void setSnapshot(const bebal::Snapshot& snapshot);
+    /// Shows the selected robot's cycles per behaviour from a trace of the session.
+    void setTrace(const bebal::LiveTrace& trace);
     /// Shows robot `index` (scene order), -1 = none; does not emit robotChosen().
     void setRobot(int index);
 
@@ -62,6 +68,8 @@ private:
     QTableWidget* m_sonar = nullptr;
     QTableWidget* m_laser = nullptr;
     QTableWidget* m_blobs = nullptr;
+    QTableWidget* m_cycles = nullptr;
+    QElapsedTimer m_lastCyclesRefresh;
     QLabel* m_blobNote = nullptr;
 };
 

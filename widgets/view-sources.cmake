@@ -7,4 +7,8 @@ set(BEBAL_WIDGETS_VIEW_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/robotinspector.h ${CMAKE_CURRENT_LIST_DIR}/robotinspector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/logconsole.h ${CMAKE_CURRENT_LIST_DIR}/logconsole.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simcontrols.h ${CMAKE_CURRENT_LIST_DIR}/simcontrols.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trialstatus.h ${CMAKE_CURRENT_LIST_DIR}/trialstatus.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/timelineview.h ${CMAKE_CURRENT_LIST_DIR}/timelineview.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/timelinepanel.h ${CMAKE_CURRENT_LIST_DIR}/timelinepanel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/breakpointpanel.h ${CMAKE_CURRENT_LIST_DIR}/breakpointpanel.cpp
 )

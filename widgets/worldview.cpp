@@ -143,8 +143,19 @@ void WorldView::setSnapshot(const Snapshot& snapshot)
             fitToWorld();
         m_worldFile = file;
     }
-    if (m_follow)
+    if (m_follow || (m_centrePending && m_selected >= 0)) {
         followSelected();
+        m_centrePending = false;
+    }
+    update();
+}
+
+void WorldView::centreOnRobot(int index)
+{
+    m_selected = index >= 0 ? index : -1;
+    m_centrePending = m_selected >= 0;
+    if (m_centrePending && m_selected < static_cast<int>(m_snapshot.robots.size()))
+        followSelected(); // now, with the pose known; again with the frame of the hit
     update();
 }
 

@@ -79,6 +79,9 @@ public Q_SLOTS:
     void setFollowing(bool on);
     /// Highlights robot `index` (scene order), -1 = none. Does not emit robotSelected().
     void setSelectedRobot(int index);
+    /// Selects robot `index` and centres the view on it in the next snapshot (a breakpoint hit:
+    /// the frame of that moment is on its way). Keeps the zoom; does not emit robotSelected().
+    void centreOnRobot(int index);
     void zoomIn();
     void zoomOut();
     /// The whole world: the world file's `window` view if it shows all of it, else the arena
@@ -139,6 +142,7 @@ private:
     bool m_follow = false;
     int m_selected = -1;
     int m_hovered = -1;
+    bool m_centrePending = false; ///< centreOnRobot(): centre on the selected robot in the next snapshot
     QString m_worldFile;   ///< world file of the last load: reloading it keeps the user's view
 
     // Mouse interaction.

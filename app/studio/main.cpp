@@ -1,11 +1,12 @@
 // bebal-studio: the Bebal Studio GUI (SPEC §11).
-//   bebal-studio [--language sk|cs|en] [--tab tree|xml|variables] [--screenshot FILE] [--sim-seconds S]
-//                [--evolve-generations N] [PATH]
+//   bebal-studio [--language sk|cs|en] [--tab tree|xml|variables|timeline] [--screenshot FILE] [--sim-seconds S]
+//                [--evolve-generations N] [--break EXPR] [PATH]
 #include "app/studio/documentcontroller.h"
 #include "app/studio/mainwindow.h"
 #include "app/studio/screenshotrunner.h"
 #include "app/studio/uilanguage.h"
 #include "core/control/registry.h"
+#include "widgets/breakpointpanel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -40,8 +41,14 @@ void configure(QCommandLineParser& parser)
                       QStringLiteral("N"), QStringLiteral("0")});
     parser.addOption({QStringLiteral("tab"),
                       QStringLiteral("Show this part of the editor: tree (the behaviour tree, default), xml (the behaviours' "
-                                     "XML source, in a wider dock) or variables (the variable table)."),
+                                     "XML source, in a wider dock), variables (the variable table) or timeline (the behaviour timeline, "
+                                     "below the world)."),
                       QStringLiteral("TAB")});
+    parser.addOption({QStringLiteral("break"),
+                      QStringLiteral("With --screenshot: stop at the first cycle in which EXPR (FITNESS syntax over the trial's "
+                                     "metrics and the variables, e.g. \"NR_OF_BLOCKS_DROPPED >= 1\") becomes true, and grab "
+                                     "then (the Breakpoints dock shows the hit). Without a hit the run ends at --sim-seconds."),
+                      QStringLiteral("EXPR")});
     parser.addOption({QStringLiteral("language"),
                       QStringLiteral("Language of the user interface: sk (Slovak), cs (Czech) or en (English). "
                                      "Default: the system's, from LANGUAGE, LC_ALL, LC_MESSAGES or LANG."),
@@ -101,9 +108,12 @@ int main(int argc, char* argv[])
     if (parser.isSet(QStringLiteral("language")) && !bebal::UiLanguage::known().contains(language.toLower()))
         return fail(QStringLiteral("unknown --language '%1' (choose %2)").arg(language, bebal::UiLanguage::known().join(QStringLiteral(", "))));
     const QString tab = parser.value(QStringLiteral("tab")).toLower();
-    static const QStringList kTabs = {QStringLiteral("tree"), QStringLiteral("xml"), QStringLiteral("variables")};
+    static const QStringList kTabs = {QStringLiteral("tree"), QStringLiteral("xml"), QStringLiteral("variables"), QStringLiteral("timeline")};
     if (parser.isSet(QStringLiteral("tab")) && !kTabs.contains(tab))
         return fail(QStringLiteral("unknown --tab '%1' (choose %2)").arg(parser.value(QStringLiteral("tab")), kTabs.join(QStringLiteral(", "))));
+    const QString breakExpression = parser.value(QStringLiteral("break"));
+    if (parser.isSet(QStringLiteral("break")) && !screenshot)
+        return fail(QStringLiteral("--break works with --screenshot only (see --help)"));
     if (screenshot && path.isEmpty())
         return fail(QStringLiteral("--screenshot needs a PATH to open (see --help)"));
     if (screenshot && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY")
@@ -129,6 +139,13 @@ int main(int argc, char* argv[])
         window.show();
         if (!tab.isEmpty())
             window.showEditorTab(tab);
+        if (!breakExpression.isEmpty()) {
+            bebal::Breakpoint b;
+            b.kind = bebal::Breakpoint::Kind::Expression;
+            b.expression = breakExpression;
+            if (!window.breakpoints()->addBreakpoint(b))
+                return fail(QStringLiteral("--break '%1': %2").arg(breakExpression, window.breakpoints()->errorText()));
+        }
         bebal::ScreenshotRunner runner(&window, parser.value(QStringLiteral("screenshot")), simSeconds);
         runner.setEvolveGenerations(evolveGenerations);
         QObject::connect(&runner, &bebal::ScreenshotRunner::finished, &app, [](int code) { QCoreApplication::exit(code); });

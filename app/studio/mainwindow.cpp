@@ -8,7 +8,9 @@
 #include "app/studio/simulationhost.h"
 #include "core/control/program.h"
 #include "core/control/threadhandoff.h"
+#include "core/formats/behaviourdocument.h"
 #include "widgets/behavioureditor.h"
+#include "widgets/breakpointpanel.h"
 #include "widgets/behaviourtreemodel.h"
 #include "widgets/experimentpanel.h"
 #include "widgets/logconsole.h"
@@ -17,6 +19,9 @@
 #include "widgets/projectdock.h"
 #include "widgets/robotinspector.h"
 #include "widgets/simcontrols.h"
+#include "widgets/timelinepanel.h"
+#include "widgets/timelineview.h"
+#include "widgets/trialstatus.h"
 #include "widgets/variabletable.h"
 #include "widgets/worldview.h"
 
@@ -143,6 +148,12 @@ void MainWindow::createDocks()
     QDockWidget* log = dock(tr("Log"), QStringLiteral("logDock"), m_log, Qt::BottomDockWidgetArea);
     m_experimentDock = dock(tr("Experiment"), QStringLiteral("experimentDock"), m_experimentPanel, Qt::BottomDockWidgetArea);
     tabifyDockWidget(log, m_experimentDock);
+    m_timeline = new TimelinePanel(this);
+    m_timelineDock = dock(tr("Timeline"), QStringLiteral("timelineDock"), m_timeline, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(m_experimentDock, m_timelineDock);
+    m_breakpoints = new BreakpointPanel(this);
+    m_breakpointsDock = dock(tr("Breakpoints"), QStringLiteral("breakpointsDock"), m_breakpoints, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(m_timelineDock, m_breakpointsDock);
     log->raise();
     // At 1280 × 800: the editor's tree and palette wide enough for the longest symbol names, the
     // inspector's pose on one line, about 570 × 600 px for the world and four log lines.
@@ -165,6 +176,8 @@ void MainWindow::createDocks()
 
     m_cursorLabel = new QLabel(this);
     m_cursorLabel->setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("x -000.00 m  y -000.00 m")));
+    m_trialStatus = new TrialStatus(this);
+    statusBar()->addPermanentWidget(m_trialStatus);
     statusBar()->addPermanentWidget(m_cursorLabel);
 }
 
@@ -213,6 +226,23 @@ void MainWindow::wire()
     connect(session, &LiveSession::snapshotReady, m_inspector, &RobotInspector::setSnapshot);
     connect(session, &LiveSession::snapshotReady, m_simControls, &SimControls::setSnapshot);
     connect(session, &LiveSession::message, m_log, &LogConsole::append);
+    // The trial's metrics and behaviour record, with every frame.
+    TimelineView* timeline = m_timeline->view();
+    connect(session, &LiveSession::traceReady, m_trialStatus, &TrialStatus::setTrace);
+    connect(session, &LiveSession::traceReady, m_inspector, &RobotInspector::setTrace);
+    connect(session, &LiveSession::traceReady, timeline, &TimelineView::setTrace);
+    connect(session, &LiveSession::snapshotReady, timeline, &TimelineView::setSnapshot);
+    connect(timeline, &TimelineView::seekRequested, session, &LiveSession::seek);
+    connect(timeline, &TimelineView::robotChosen, this, &MainWindow::selectRobot);
+    connect(m_breakpoints, &BreakpointPanel::breakpointsChanged, session, &LiveSession::setBreakpoints);
+    connect(session, &LiveSession::breakpointHit, m_breakpoints, &BreakpointPanel::showHit);
+    connect(session, &LiveSession::breakpointHit, this, [this](const BreakpointHit& hit) {
+        statusBar()->showMessage(m_breakpoints->hitText(), 8000);
+        m_log->append(QtInfoMsg, m_breakpoints->hitText());
+        onBreakpointHit(hit.robot);
+    });
+    connect(m_programUpdater, &LiveProgramUpdater::programSent, this,
+            [this] { setBehaviourContext(m_editors->behaviourModel()->document()); });
     connect(session, &LiveSession::bodyMoved, m_documents, &DocumentController::recordMovedBody);
     connect(m_editors, &EditorPanels::variableEdited, session, &LiveSession::setVariable); // live, SPEC §11
     connect(m_editors, &EditorPanels::statusMessage, this, [this](const QString& m) { statusBar()->showMessage(m, 5000); });
@@ -231,6 +261,8 @@ void MainWindow::wire()
     connect(m_view, &WorldView::framePainted, session, &LiveSession::framePainted);
     connect(m_view, &WorldView::robotSelected, session, &LiveSession::selectRobot);
     connect(m_view, &WorldView::robotSelected, m_inspector, &RobotInspector::setRobot);
+    connect(m_view, &WorldView::robotSelected, timeline, &TimelineView::setSelectedRobot);
+    connect(m_inspector, &RobotInspector::robotChosen, timeline, &TimelineView::setSelectedRobot);
     connect(m_inspector, &RobotInspector::robotChosen, session, &LiveSession::selectRobot);
     connect(m_inspector, &RobotInspector::robotChosen, m_view, &WorldView::setSelectedRobot);
     connect(m_view, &WorldView::cursorMoved, this,
@@ -254,6 +286,8 @@ void MainWindow::wire()
         m_programUpdater->clear();
         m_simulation->unload();
         m_simControls->setSessionLoaded(false);
+        m_trialStatus->clear();
+        m_breakpoints->clearContext();
         updateTitle();
     });
     connect(m_documents, &DocumentController::openFailed, this, &MainWindow::onOpenFailed);
@@ -305,6 +339,10 @@ void MainWindow::onProjectOpened(const Project& project)
     const int first = controlled.empty() ? -1 : controlled.front();
     m_view->setSelectedRobot(first);
     m_inspector->setRobot(first);
+    m_timeline->view()->setSelectedRobot(first);
+    m_breakpoints->setContext({}, project.run.setup->program->variableNames, *project.run.setup->scene, controlled);
+    setBehaviourContext(project.run.document);
+    postTo(m_simulation->session(), [s = m_simulation->session(), list = m_breakpoints->breakpoints()] { s->setBreakpoints(list); });
     postTo(m_simulation->session(), [s = m_simulation->session(), first, rays = m_view->raysVisible(), speed = m_simControls->speed()] {
         s->setRaysEnabled(rays);
         s->setSpeed(speed);
@@ -435,9 +473,57 @@ void MainWindow::startUp(const QString& path)
         m_documents->offerStartupRecovery();
 }
 
+void MainWindow::setBehaviourContext(const BehaviourDocument& document)
+{
+    QHash<QString, QStringList> conditions;
+    QStringList priority;
+    for (const BehaviourDecl& b : document.behaviours) {
+        if (!b.isCandidate())
+            continue;
+        priority << b.name;
+        QStringList texts;
+        for (const ConditionDecl& c : b.conditions) {
+            QStringList parts;
+            if (c.negate)
+                parts << QStringLiteral("not");
+            parts << c.type;
+            for (const ValueRef& v : c.constraints)
+                parts << v.text;
+            texts << parts.join(u' ');
+        }
+        conditions.insert(b.name, texts);
+    }
+    m_timeline->view()->setConditions(conditions, priority);
+    m_breakpoints->setCandidates(priority);
+}
+
+void MainWindow::selectRobot(int robot)
+{
+    m_view->setSelectedRobot(robot);
+    m_inspector->setRobot(robot);
+    m_timeline->view()->setSelectedRobot(robot);
+    postTo(m_simulation->session(), [s = m_simulation->session(), robot] { s->selectRobot(robot); });
+}
+
+void MainWindow::onBreakpointHit(int robot)
+{
+    m_breakpointsDock->show();
+    m_breakpointsDock->raise();
+    if (robot < 0)
+        return;
+    selectRobot(robot);
+    m_view->centreOnRobot(robot);
+}
+
 bool MainWindow::showEditorTab(const QString& name)
 {
     const QString tab = name.toLower();
+    if (tab == QStringLiteral("timeline")) {
+        m_timelineDock->show();
+        m_timelineDock->raise();
+        resizeDocks({m_timelineDock}, {kTimelineDockHeight}, Qt::Vertical);
+        return true;
+    }
     if (tab == QStringLiteral("variables")) {
         m_variablesDock->raise();
         return true;

@@ -12,6 +12,8 @@ class QMenu;
 
 namespace bebal {
 
+class BehaviourDocument;
+class BreakpointPanel;
 class DocumentController;
 class EditorPanels;
 class ExperimentController;
@@ -23,6 +25,8 @@ class Registry;
 class RobotInspector;
 class SimControls;
 class SimulationHost;
+class TimelinePanel;
+class TrialStatus;
 class WorldView;
 struct Project;
 
@@ -31,6 +35,8 @@ struct Project;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    /// Height the Timeline dock gets when showEditorTab("timeline") raises it.
+    static constexpr int kTimelineDockHeight = 250;
     /// Default dock sizes, pixels (made for 1280 × 800).
     static constexpr int kBehavioursDockWidth = 400;
     static constexpr int kRobotDockWidth = 310;
@@ -55,6 +61,12 @@ public:
     [[nodiscard]] LiveProgramUpdater* programUpdater() const { return m_programUpdater; }
     [[nodiscard]] ExperimentPanel* experimentPanel() const { return m_experimentPanel; }
     [[nodiscard]] ExperimentController* experiments() const { return m_experiments; }
+    /// The Timeline dock's content (behaviour timeline).
+    [[nodiscard]] TimelinePanel* timeline() const { return m_timeline; }
+    /// The Breakpoints dock's content.
+    [[nodiscard]] BreakpointPanel* breakpoints() const { return m_breakpoints; }
+    /// The live trial's figures in the status bar.
+    [[nodiscard]] TrialStatus* trialStatus() const { return m_trialStatus; }
     /// The Project dock's content: the open project's folder and its files.
     [[nodiscard]] ProjectDock* projectDock() const { return m_project; }
     [[nodiscard]] QAction* newControllerAction() const { return m_newControllerAction; }
@@ -66,8 +78,9 @@ public:
     /// recovery set, if any), or without a path offers to recover a project that was not
     /// closed cleanly.
     void startUp(const QString& path);
-    /// Shows the behaviour editor's "tree" or "xml" tab, or raises the "variables" dock; "xml"
-    /// also widens the Behaviours dock so the source lines fit. False for an unknown name.
+    /// Shows the behaviour editor's "tree" or "xml" tab, or raises the "variables" dock, or the
+    /// "timeline" dock (at kTimelineDockHeight); "xml" also widens the Behaviours dock so the
+    /// source lines fit. False for an unknown name.
     bool showEditorTab(const QString& name);
 
 protected:
@@ -93,6 +106,11 @@ private:
     void showShortcuts();
     void showAbout();
     void updateTitle();
+    /// The behaviours' conditions and candidates for the timeline's hover and the breakpoints.
+    void setBehaviourContext(const BehaviourDocument& document);
+    void onBreakpointHit(int robot);
+    /// Selects a robot everywhere (view, inspector, timeline, session).
+    void selectRobot(int robot);
 
     bool m_persistent = true;
     bool m_interactive = true;
@@ -107,6 +125,11 @@ private:
     QDockWidget* m_variablesDock = nullptr;
     QDockWidget* m_projectDock = nullptr;
     ProjectDock* m_project = nullptr;
+    TimelinePanel* m_timeline = nullptr;
+    QDockWidget* m_timelineDock = nullptr;
+    BreakpointPanel* m_breakpoints = nullptr;
+    QDockWidget* m_breakpointsDock = nullptr;
+    TrialStatus* m_trialStatus = nullptr;
     WorldView* m_view = nullptr;
     RobotInspector* m_inspector = nullptr;
     LogConsole* m_log = nullptr;

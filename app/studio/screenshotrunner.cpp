@@ -49,6 +49,7 @@ void ScreenshotRunner::simulate()
         return;
     LiveSession* session = m_window->simulation()->session();
     connect(session, &LiveSession::snapshotReady, this, &ScreenshotRunner::onSnapshot);
+    connect(session, &LiveSession::breakpointHit, this, [this] { m_breakpointHit = true; });
     connect(m_window->worldView(), &WorldView::framePainted, this, &ScreenshotRunner::onFramePainted);
     m_window->simControls()->setSpeed(0); // shows "max" and tells the session
     const double seconds = m_simSeconds;
@@ -59,8 +60,8 @@ void ScreenshotRunner::onSnapshot(const Snapshot& snapshot)
 {
     if (m_done || m_targetSequence != 0 || snapshot.running || !snapshot.scene)
         return;
-    // The final frame: paused at the target time (or earlier if the trial ended first).
-    if (snapshot.over || snapshot.time + 0.5 * snapshot.interval >= m_simSeconds) {
+    // The final frame: paused at the target time (or earlier if the trial ended first, or at a breakpoint).
+    if (snapshot.over || m_breakpointHit || snapshot.time + 0.5 * snapshot.interval >= m_simSeconds) {
         m_targetSequence = snapshot.sequence;
         m_window->worldView()->update();
     }

@@ -12,7 +12,8 @@ class MainWindow;
 
 /// Drives `bebal-studio --screenshot FILE`: runs the loaded project as fast as possible to
 /// `simSeconds` of simulated time, waits until the world view has painted the snapshot of that
-/// moment, grabs the whole main window into FILE (PNG) and reports the exit code. With
+/// moment (or the moment a breakpoint paused it), grabs the whole main window into FILE (PNG)
+/// and reports the exit code. With
 /// setEvolveGenerations(), a short evolution runs first (`--evolve-generations N`).
 class ScreenshotRunner : public QObject {
     Q_OBJECT
@@ -46,6 +47,7 @@ private:
     int m_evolveGenerations = 0;
     quint64 m_targetSequence = 0; ///< the snapshot to be painted before grabbing, 0 = not reached yet
     bool m_done = false;
+    bool m_breakpointHit = false; ///< a breakpoint paused the trial: grab its frame
     QTimer m_timeout;
 };
 

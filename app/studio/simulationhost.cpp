@@ -3,6 +3,7 @@
 #include "app/studio/project.h"
 #include "core/control/program.h"
 #include "core/control/threadhandoff.h"
+#include "core/experiment/fitnessexpression.h"
 
 #include <QThread>
 
@@ -28,7 +29,21 @@ void SimulationHost::load(const Project& project)
     run.variables = project.run.setup->program->variableValues;
     run.seed = project.seed;
     run.intervalReal = project.intervalReal;
+    run.fitness = compileFitness(project);
     postTo(m_session, [session = m_session, run] { session->load(run); });
+}
+
+std::shared_ptr<const FitnessExpression> SimulationHost::compileFitness(const Project& project)
+{
+    if (!project.experiment || project.experiment->fitness.isEmpty() || !project.run.setup)
+        return nullptr;
+    // As TrialEvaluator compiles it: the metrics, then the program's variables.
+    QStringList names = FitnessExpression::metricNames();
+    names << project.run.setup->program->variableNames;
+    auto compiled = FitnessExpression::compile(project.experiment->fitness, names, project.experiment->fileName());
+    if (!compiled)
+        return nullptr; // the project's load reported it
+    return std::make_shared<const FitnessExpression>(std::move(*compiled));
 }
 
 void SimulationHost::unload()

@@ -8,6 +8,7 @@ class QThread;
 
 namespace bebal {
 
+class FitnessExpression;
 struct Project;
 
 /// Owns the simulation thread and the LiveSession living on it. Connect to session() (its
@@ -19,6 +20,10 @@ class SimulationHost : public QObject {
 public:
     explicit SimulationHost(QObject* parent = nullptr);
     ~SimulationHost() override;
+
+    /// The project's FITNESS compiled as the evaluator compiles it, null if it has none (or it
+    /// does not compile: the project's load reports that).
+    [[nodiscard]] static std::shared_ptr<const FitnessExpression> compileFitness(const Project& project);
 
     /// The session, for connections only (it lives on the simulation thread).
     [[nodiscard]] LiveSession* session() const { return m_session; }

@@ -157,10 +157,12 @@ void PriorityController::cycle(RobotIO& io, const double* variables, double dt)
     if (spec && ((spec->maxCycles > 0 && m_cycles >= spec->maxCycles) || (spec->timeout > 0 && io.simTime() >= spec->timeout))) {
         m_finished = true;
         m_active = -1;
+        m_arbitrated = false;
         io.setMotion(0, 0);
         return;
     }
     ++m_cycles;
+    m_arbitrated = false;
 
     // A behaviour that suspended arbitration (wait, random_wait, running custom code) keeps control.
     if (m_holder >= 0) {
@@ -184,6 +186,7 @@ void PriorityController::cycle(RobotIO& io, const double* variables, double dt)
     }
 
     m_active = -1;
+    m_arbitrated = true;
     for (int index : m_program->candidates) {
         if (!conditionsHold(index, io, variables))
             continue;

@@ -30,6 +30,11 @@ public:
 
     /// Behaviour that had control in the last cycle (fired, waiting, or running), -1 if none.
     [[nodiscard]] int activeBehaviour() const { return m_active; }
+    /// True if the last cycle arbitrated: the candidates' conditions were checked in priority
+    /// order up to activeBehaviour(), whose conditions held (none held if it is -1); false if a
+    /// behaviour kept control from an earlier cycle (a wait, running custom code) or the robot
+    /// has finished. The studio's timeline and breakpoints read it.
+    [[nodiscard]] bool arbitrated() const { return m_arbitrated; }
     /// Name of activeBehaviour(), or an empty string.
     [[nodiscard]] QString activeBehaviourName() const;
     /// How many cycles each behaviour had control (index = behaviour index).
@@ -64,6 +69,7 @@ private:
     std::vector<double> m_runningArgs;   ///< its arguments
     int m_holder = -1;                   ///< behaviour holding control while suspended
     int m_active = -1;
+    bool m_arbitrated = false;
     qint64 m_cycles = 0;
     bool m_finished = false;
 };

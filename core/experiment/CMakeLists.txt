@@ -9,6 +9,9 @@ set(BEBAL_EXPERIMENT_SOURCES
   startposes.h startposes.cpp
   devicecheck.h devicecheck.cpp
   livesession.h livesession.cpp
+  behaviourtimeline.h behaviourtimeline.cpp
+  livetrace.h livetrace.cpp
+  breakpoints.h breakpoints.cpp
   controllertemplate.h controllertemplate.cpp
   sweep.h sweep.cpp
   starterexperiment.h starterexperiment.cpp

@@ -44,6 +44,10 @@ LiveSession::LiveSession(QObject* parent) : QObject(parent), m_timer(new QTimer(
     qRegisterMetaType<bebal::LiveRun>();
     qRegisterMetaType<bebal::BodyKind>();
     qRegisterMetaType<QtMsgType>();
+    qRegisterMetaType<bebal::LiveTrace>();
+    qRegisterMetaType<bebal::Breakpoint>();
+    qRegisterMetaType<bebal::BreakpointHit>();
+    qRegisterMetaType<QList<bebal::Breakpoint>>();
     m_timer->setSingleShot(true);
     m_timer->setTimerType(Qt::PreciseTimer);
     connect(m_timer, &QTimer::timeout, this, &LiveSession::tick);
@@ -76,6 +80,10 @@ void LiveSession::load(const LiveRun& run)
                        : m_setup->scene->fileName.isEmpty() ? QString()
                                                              : QFileInfo(m_setup->scene->fileName).absolutePath();
     m_movementFileName = run.movementFileName;
+    m_fitnessPrototype = run.fitness;
+    m_fitness.reset();
+    if (m_fitnessPrototype)
+        m_fitness.emplace(m_fitnessPrototype->clone());
     const Program& program = *m_setup->program;
     m_variables = program.variableValues;
     m_variables.resize(static_cast<size_t>(program.variableNames.size()), 0);
@@ -144,6 +152,24 @@ void LiveSession::rebuildTrial()
     if (!m_movementFolder.isEmpty())
         m_movement = std::make_unique<TrialMovementLog>(m_movementFolder, m_movementFileName);
     ++m_epoch;
+    // A new trial: a new record, and seek() re-runs it from exactly this setup.
+    m_runSetup = m_setup;
+    m_runVariables = m_variables;
+    m_journal.clear();
+    m_journalApplied = 0;
+    const int robots = m_trial->world().robotCount();
+    m_timeline.reset(robots);
+    m_sentRuns.assign(static_cast<size_t>(robots), 0);
+    m_timelineRestart = true;
+    m_timelineTruncate = -1;
+    updateControllerMap();
+    m_breakpoints.arm(*m_trial);
+    restartTrails();
+    restartPacing();
+}
+
+void LiveSession::restartTrails()
+{
     const World& world = m_trial->world();
     const auto robots = static_cast<size_t>(world.robotCount());
     m_trails.assign(robots, {});
@@ -153,7 +179,108 @@ void LiveSession::rebuildTrial()
         m_trailLast[i] = world.robot(static_cast<int>(i)).position();
         m_trails[i].push_back(m_trailLast[i]);
     }
+}
+
+void LiveSession::updateControllerMap()
+{
+    const TrialSetup& setup = m_trial->setup();
+    m_controllerOfRobot.assign(static_cast<size_t>(m_trial->world().robotCount()), -1);
+    for (size_t c = 0; c < setup.robotOfController.size(); ++c)
+        m_controllerOfRobot[static_cast<size_t>(setup.robotOfController[c])] = static_cast<int>(c);
+}
+
+void LiveSession::journal(Edit edit)
+{
+    edit.steps = m_trial->world().steps();
+    // What was recorded after this moment is no longer what the trial does.
+    const auto future = std::find_if(m_journal.begin(), m_journal.end(), [&](const Edit& e) { return e.steps > edit.steps; });
+    m_journal.erase(future, m_journal.end());
+    m_journal.push_back(std::move(edit));
+    m_journalApplied = m_journal.size();
+    if (m_timeline.cycles() > m_trial->world().steps()) {
+        m_timeline.truncate(m_trial->world().steps());
+        m_timelineTruncate = m_timelineTruncate < 0 ? m_timeline.cycles() : std::min(m_timelineTruncate, m_timeline.cycles());
+        for (int r = 0; r < m_timeline.robots(); ++r)
+            m_sentRuns[static_cast<size_t>(r)] = std::min(m_sentRuns[static_cast<size_t>(r)], m_timeline.runs(r).size());
+    }
+}
+
+void LiveSession::applyDueEdits()
+{
+    const qint64 steps = m_trial->world().steps();
+    while (m_journalApplied < m_journal.size() && m_journal[m_journalApplied].steps <= steps)
+        applyEdit(m_journal[m_journalApplied++]);
+}
+
+void LiveSession::applyEdit(const Edit& edit)
+{
+    World& world = m_trial->world();
+    switch (edit.kind) {
+    case Edit::Kind::Variable:
+        if (edit.index >= 0 && static_cast<size_t>(edit.index) < m_trial->variables().size())
+            m_trial->variables()[static_cast<size_t>(edit.index)] = edit.value;
+        break;
+    case Edit::Kind::Program:
+        m_trial->setProgram(*edit.program);
+        updateControllerMap();
+        break;
+    case Edit::Kind::Move:
+        if (edit.body == BodyKind::Robot)
+            world.moveRobot(edit.index, edit.position, edit.heading);
+        else
+            (void)world.moveObject(edit.index, edit.position, edit.heading);
+        break;
+    }
+}
+
+bool LiveSession::stepRecorded()
+{
+    applyDueEdits();
+    const bool more = m_trial->step();
+    m_timeline.record(*m_trial);
+    recordTrails(false);
+    if (m_movement)
+        m_movement->record(*m_trial);
+    return more;
+}
+
+void LiveSession::seek(qint64 steps)
+{
+    if (!m_trial)
+        return;
+    m_stopAt = -1;
+    setRunning(false);
+    steps = std::max<qint64>(0, steps);
+    if (steps < m_trial->world().steps()) {
+        // Back in time: the same trial again from its start, with the same edits at the same cycles.
+        finishMovementLog();
+        m_trial = std::make_unique<Trial>(m_runSetup, m_runVariables, m_seed);
+        if (!m_movementFolder.isEmpty())
+            m_movement = std::make_unique<TrialMovementLog>(m_movementFolder, m_movementFileName);
+        m_journalApplied = 0;
+        updateControllerMap();
+        ++m_epoch;
+        restartTrails();
+    }
+    try {
+        while (m_trial->world().steps() < steps && !m_trial->over())
+            (void)stepRecorded();
+        applyDueEdits();
+    } catch (const std::exception& e) {
+        Q_EMIT message(QtCriticalMsg, tr("the simulation stopped at %1 s: %2").arg(m_trial->world().time()).arg(QString::fromUtf8(e.what())));
+    } catch (...) {
+        Q_EMIT message(QtCriticalMsg, tr("the simulation stopped at %1 s: unknown error in a behaviour").arg(m_trial->world().time()));
+    }
+    if (m_trial->over())
+        finishMovementLog();
+    m_breakpoints.arm(*m_trial);
     restartPacing();
+    emitSnapshot();
+}
+
+void LiveSession::setBreakpoints(const QList<Breakpoint>& breakpoints)
+{
+    m_breakpoints.set(breakpoints, m_trial.get());
 }
 
 double LiveSession::secondsPerStep() const
@@ -280,8 +407,10 @@ void LiveSession::setVariable(const QString& name, double value)
         return;
     }
     m_variables[static_cast<size_t>(index)] = value;
-    if (m_trial)
+    if (m_trial) {
         m_trial->variables()[static_cast<size_t>(index)] = value;
+        journal(Edit{Edit::Kind::Variable, 0, index, value, {}, BodyKind::Robot, {}, 0});
+    }
 }
 
 void LiveSession::moveBody(BodyKind kind, int index, double x, double y, double heading)
@@ -309,6 +438,7 @@ void LiveSession::moveBody(BodyKind kind, int index, double x, double y, double 
         m_trails[i].push_back(r.position());
         m_trailLast[i] = r.position();
         m_startsEdited = true;
+        journal(Edit{Edit::Kind::Move, 0, index, 0, {}, kind, Vec2{x, y}, heading});
         Q_EMIT bodyMoved(kind, index, scene.robots[index].name, r.position().x, r.position().y, r.heading());
     } else {
         if (index < 0 || index >= world.objectCount())
@@ -322,6 +452,7 @@ void LiveSession::moveBody(BodyKind kind, int index, double x, double y, double 
         m_objectStarts[i] = o.position;
         m_objectStartHeadings[i] = o.heading;
         m_startsEdited = true;
+        journal(Edit{Edit::Kind::Move, 0, index, 0, {}, kind, Vec2{x, y}, heading});
         Q_EMIT bodyMoved(kind, index, scene.objects[index].name, o.position.x, o.position.y, o.heading);
     }
     emitSnapshot();
@@ -356,6 +487,9 @@ void LiveSession::setProgram(std::shared_ptr<const TrialSetup> compiled)
     if (m_trial) {
         try {
             m_trial->setProgram(*compiled);
+            updateControllerMap();
+            journal(Edit{Edit::Kind::Program, 0, -1, 0, compiled, BodyKind::Robot, {}, 0});
+            m_breakpoints.arm(*m_trial);
         } catch (const std::exception& e) {
             Q_EMIT message(QtCriticalMsg, tr("the edited behaviours could not start: %1").arg(QString::fromUtf8(e.what())));
             return;
@@ -396,7 +530,7 @@ bool LiveSession::advance()
         return false;
     }
     try {
-        m_trial->step();
+        (void)stepRecorded();
     } catch (const std::exception& e) {
         setRunning(false);
         Q_EMIT message(QtCriticalMsg, tr("the simulation stopped at %1 s: %2").arg(m_trial->world().time()).arg(QString::fromUtf8(e.what())));
@@ -406,10 +540,13 @@ bool LiveSession::advance()
         Q_EMIT message(QtCriticalMsg, tr("the simulation stopped at %1 s: unknown error in a behaviour").arg(m_trial->world().time()));
         return false;
     }
-    recordTrails(false);
-    if (m_movement)
-        m_movement->record(*m_trial);
     const World& world = m_trial->world();
+    const std::optional<BreakpointHit> hit = m_breakpoints.empty() ? std::nullopt : m_breakpoints.check(*m_trial);
+    if (hit) {
+        m_stopAt = -1;
+        setRunning(false);
+        Q_EMIT breakpointHit(*hit);
+    }
     if (m_trial->over()) {
         m_stopAt = -1;
         setRunning(false);
@@ -418,6 +555,8 @@ bool LiveSession::advance()
         finishMovementLog();
         return false;
     }
+    if (hit)
+        return false;
     if (m_stopAt >= 0 && world.time() + 0.5 * world.interval() >= m_stopAt) {
         m_stopAt = -1;
         setRunning(false);
@@ -552,7 +691,52 @@ void LiveSession::emitSnapshot()
         }
     }
     m_lastEmitNs = now;
+    LiveTrace trace;
+    trace.loadId = s.loadId;
+    trace.epoch = s.epoch;
+    trace.sequence = s.sequence;
+    fillTrace(trace);
+    Q_EMIT traceReady(trace);
     Q_EMIT snapshotReady(s);
+}
+
+void LiveSession::fillTrace(LiveTrace& trace)
+{
+    const World& world = m_trial->world();
+    trace.steps = world.steps();
+    trace.time = world.time();
+    trace.interval = world.interval();
+    trace.running = m_running;
+    trace.metrics = m_trial->metrics();
+    if (m_fitness) {
+        // The evaluator's values and expression: at the trial's end this is its fitness.
+        writeExpressionValues(trace.metrics, m_trial->variables(), m_values);
+        trace.hasFitness = true;
+        trace.fitness = m_fitness->evaluate(m_values);
+        trace.fitnessExpression = m_fitness->expression();
+    }
+    trace.robot = m_selected;
+    const int c = m_selected >= 0 && static_cast<size_t>(m_selected) < m_controllerOfRobot.size() ? m_controllerOfRobot[static_cast<size_t>(m_selected)] : -1;
+    if (c >= 0 && c < m_trial->controllerCount()) {
+        const PriorityController& controller = m_trial->controller(c);
+        const Program& program = controller.program();
+        for (int b : program.candidates)
+            trace.behaviourCycles.emplace_back(program.behaviours[static_cast<size_t>(b)].name, controller.activeCounts()[static_cast<size_t>(b)]);
+    }
+    TimelineDelta& d = trace.timeline;
+    d.restart = m_timelineRestart;
+    d.robots = m_timeline.robots();
+    d.truncateTo = m_timelineRestart ? -1 : m_timelineTruncate;
+    d.cycles = m_timeline.cycles();
+    d.names = m_timeline.behaviourNames();
+    for (int r = 0; r < m_timeline.robots(); ++r) {
+        const std::vector<BehaviourRun>& runs = m_timeline.runs(r);
+        size_t& sent = m_sentRuns[static_cast<size_t>(r)];
+        for (; sent < runs.size(); ++sent)
+            d.added.push_back({r, runs[sent]});
+    }
+    m_timelineRestart = false;
+    m_timelineTruncate = -1;
 }
 
 } // namespace bebal

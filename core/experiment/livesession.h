@@ -1,5 +1,9 @@
 #pragma once
 
+#include "core/experiment/behaviourtimeline.h"
+#include "core/experiment/breakpoints.h"
+#include "core/experiment/fitnessexpression.h"
+#include "core/experiment/livetrace.h"
 #include "core/experiment/trial.h"
 #include "core/experiment/trialmovementlog.h"
 #include "core/sim/snapshot.h"
@@ -9,6 +13,7 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QTimer;
@@ -26,6 +31,10 @@ struct LiveRun {
     QString movementFolder = {};
     /// The file name of a robot's movement CSV; empty = "<robot>_movement.csv" (as `bebal run`).
     TrialMovementLog::FileName movementFileName = {};
+    /// The experiment's FITNESS, compiled over FitnessExpression::metricNames() and the
+    /// program's variables (as TrialEvaluator compiles it); null = no fitness to show. The
+    /// session evaluates its own clone.
+    std::shared_ptr<const FitnessExpression> fitness = {};
 };
 
 /// A trial stepped on its own thread for the studio (ARCHITECTURE.md "Studio"). Create it
@@ -36,6 +45,17 @@ struct LiveRun {
 /// emits a Snapshot at most ~60 times per second whatever the speed, plus one after every
 /// user action (step, reset, move, select …). Runtime faults (a custom behaviour that throws)
 /// are caught here, reported through message() and pause the session.
+///
+/// With every snapshot goes a LiveTrace (traceReady(), emitted just before it): the metrics,
+/// the fitness FITNESS gives now, and what changed in the behaviour timeline the session
+/// records (which behaviour had control of each robot in every cycle, run-length encoded).
+/// seek() shows any moment of the trial again by re-simulating it from the start: the session
+/// keeps a journal of the edits made while the trial ran (variables, live behaviour edits,
+/// bodies moved by hand) and replays them at the cycles they were made, so the same trial is
+/// re-run exactly (same seed, same inputs → same state). An edit made after seeking back
+/// replaces the recorded future from that cycle on. Breakpoints (setBreakpoints()) are checked
+/// after every cycle while playing or stepping; the first that becomes true pauses the trial at
+/// that cycle and is reported by breakpointHit().
 ///
 /// Robots whose `<Robot>` says log_movement="true" get a movement CSV (TrialMovementLog, the
 /// columns of `bebal run`) of every cycle the trial runs, in LiveRun::movementFolder. It is
@@ -104,6 +124,13 @@ public Q_SLOTS:
     /// does not have is refused with a message. Pass it with a queued call
     /// (QMetaObject::invokeMethod): shared_ptr is not a registered metatype.
     void setProgram(std::shared_ptr<const bebal::TrialSetup> compiled);
+    /// Pauses and shows the trial as it was after `steps` control cycles (0 = the start): by
+    /// re-simulating it from the start with the journal of edits if `steps` is before the
+    /// current cycle, else by simulating on (a trial that ends earlier stops at its end). The
+    /// behaviour timeline is kept; breakpoints are not checked on the way.
+    void seek(qint64 steps);
+    /// Replaces the breakpoints (see Breakpoint); edges count from the current cycle.
+    void setBreakpoints(const QList<bebal::Breakpoint>& breakpoints);
     /// A view painted the snapshot with this sequence number (connect WorldView::framePainted).
     /// From the first call on, while playing, the session sends a new frame only once the view
     /// has painted the last one (or kMaxUnpaintedMs passed), so a view slower than the frame
@@ -124,6 +151,10 @@ Q_SIGNALS:
     void message(QtMsgType level, const QString& text);
     /// setProgram() took effect at `time` seconds of simulated time.
     void programChanged(double time);
+    /// The metrics, fitness and timeline delta that go with the next snapshotReady().
+    void traceReady(const bebal::LiveTrace& trace);
+    /// A breakpoint became true in the cycle just run: the session paused there.
+    void breakpointHit(const bebal::BreakpointHit& hit);
 
 private:
     void tick();
@@ -138,6 +169,29 @@ private:
     /// Writes the movement logs of the trial so far (and says where), then forgets them.
     void finishMovementLog();
     [[nodiscard]] double secondsPerStep() const;
+    /// An edit of the running trial, replayed at the same cycle when seek() re-simulates.
+    struct Edit {
+        enum class Kind { Variable, Program, Move };
+        Kind kind = Kind::Variable;
+        qint64 steps = 0;                          ///< Trial steps when it was made
+        int index = -1;                            ///< variable or body index
+        double value = 0;                          ///< Variable
+        std::shared_ptr<const TrialSetup> program; ///< Program
+        BodyKind body = BodyKind::Robot;           ///< Move
+        Vec2 position;
+        double heading = 0;
+    };
+    /// A live edit at the current cycle: replaces the journal's and the timeline's future.
+    void journal(Edit edit);
+    /// Applies the journal's edits made at the current cycle that are not applied yet.
+    void applyDueEdits();
+    void applyEdit(const Edit& edit);
+    /// Steps on the current trial, recording the timeline; false once over.
+    bool stepRecorded();
+    /// Restarts the trails at the robots' current positions.
+    void restartTrails();
+    void updateControllerMap();
+    void fillTrace(LiveTrace& trace);
 
     std::shared_ptr<const TrialSetup> m_setup;
     std::unique_ptr<Trial> m_trial;
@@ -176,6 +230,19 @@ private:
     QString m_movementFolder;
     TrialMovementLog::FileName m_movementFileName;
     std::unique_ptr<TrialMovementLog> m_movement; ///< of m_trial
+
+    std::shared_ptr<const TrialSetup> m_runSetup; ///< what the current trial started from (seek re-runs it)
+    std::vector<double> m_runVariables;
+    std::vector<Edit> m_journal;
+    size_t m_journalApplied = 0;          ///< edits of m_journal applied to m_trial
+    BehaviourTimeline m_timeline;
+    std::vector<size_t> m_sentRuns;       ///< per robot: stretches already sent in a trace
+    bool m_timelineRestart = true;
+    qint64 m_timelineTruncate = -1;
+    std::shared_ptr<const FitnessExpression> m_fitnessPrototype;
+    std::optional<FitnessExpression> m_fitness;
+    std::vector<double> m_values;
+    BreakpointChecker m_breakpoints;
 
     std::vector<std::vector<Vec2>> m_trails; ///< per robot: points since the last snapshot
     std::vector<Vec2> m_trailLast;           ///< per robot: last recorded point

@@ -68,6 +68,7 @@ public:
     [[nodiscard]] const PriorityController& controller(int i) const { return m_controllers[static_cast<size_t>(i)]; }
     /// Live variables (the studio edits them while the trial runs; same thread only).
     [[nodiscard]] std::vector<double>& variables() { return m_variables; }
+    [[nodiscard]] const std::vector<double>& variables() const { return m_variables; }
 
     /// Hot swap (the studio's live edits): takes `compiled`'s program, controller → robot
     /// mapping and zone map, and replaces every controller by a fresh one on the new program,

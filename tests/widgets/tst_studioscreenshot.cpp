@@ -50,6 +50,7 @@ private Q_SLOTS:
     void unopenablePathExitsWithTwo();
     void brokenProjectPrintsItsDiagnostics();
     void helpAndUsageErrors();
+    void timelineTabAndBreakpoint();
 };
 
 void TestStudioScreenshot::screenshotOfExample_data()
@@ -123,6 +124,34 @@ void TestStudioScreenshot::helpAndUsageErrors()
     const Result unknown = studio({QStringLiteral("--frobnicate")});
     QCOMPARE(unknown.exitCode, 2);
     QCOMPARE(unknown.err, QStringLiteral("bebal-studio: Unknown option 'frobnicate'. (see --help)\n"));
+}
+
+void TestStudioScreenshot::timelineTabAndBreakpoint()
+{
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("timeline.png"));
+    const QString exp = QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-4.exp");
+    const Result shot = studio({QStringLiteral("--screenshot"), png, QStringLiteral("--sim-seconds"), QStringLiteral("20"),
+                                QStringLiteral("--tab"), QStringLiteral("timeline"), exp});
+    QVERIFY2(shot.exitCode == 0, qPrintable(shot.err));
+    QVERIFY2(shot.out.contains(QStringLiteral("screenshot of 20 s written to %1 (1280 x 800)").arg(png)), qPrintable(shot.out));
+    QVERIFY(distinctColours(QImage(png)) > 200);
+
+    // --break: the grab is of the moment the breakpoint stopped the trial, well before --sim-seconds.
+    const Result hit = studio({QStringLiteral("--screenshot"), png, QStringLiteral("--sim-seconds"), QStringLiteral("600"),
+                               QStringLiteral("--break"), QStringLiteral("COLLISIONS > 0 || BLOCKS_HELD > 0"), exp});
+    QVERIFY2(hit.exitCode == 0, qPrintable(hit.err));
+    QVERIFY2(hit.out.startsWith(QStringLiteral("screenshot of ")) && !hit.out.startsWith(QStringLiteral("screenshot of 600 s")),
+             qPrintable(hit.out));
+
+    const Result bad = studio({QStringLiteral("--screenshot"), png, QStringLiteral("--break"), QStringLiteral("COLLISONS > 0"), exp});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains(QStringLiteral("bebal-studio: --break 'COLLISONS > 0': column 1: unknown variable 'COLLISONS'")),
+             qPrintable(bad.err));
+    QVERIFY2(bad.err.contains(QStringLiteral("'COLLISIONS'")), qPrintable(bad.err));
+    const Result alone = studio({QStringLiteral("--break"), QStringLiteral("COLLISIONS > 0"), exp});
+    QCOMPARE(alone.exitCode, 2);
+    QCOMPARE(alone.err, QStringLiteral("bebal-studio: --break works with --screenshot only (see --help)\n"));
 }
 
 QTEST_GUILESS_MAIN(TestStudioScreenshot)

@@ -7,3 +7,6 @@ foreach(t tst_studioproject tst_studioscreenshot tst_liveedit tst_studiorecovery
   bebal_add_test(${t} SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp LIBS bebal_studio)
   add_dependencies(${t} bebal-studio)
 endforeach()
+# Timeline, trial status, breakpoints (issue 14): widgets against a live session, and the main window.
+bebal_add_test(tst_timeline SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_timeline.cpp ${PROJECT_SOURCE_DIR}/tests/experiment/sessionfixture.h
+               LIBS bebal_studio)
