@@ -1637,247 +1637,252 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="91"/>
+        <location filename="../app/studio/mainwindow.cpp" line="92"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;řídicí systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="93"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začít nový řídicí systém ze šablony pro otevřený svět (nebo pro svět, který vyberete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="94"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="94"/>
+        <location filename="../app/studio/mainwindow.cpp" line="95"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvořit novou složku experimentu pro svět: roboty, počáteční řídicí systém a nastavení GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="96"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="97"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="102"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="102"/>
+        <location filename="../app/studio/mainwindow.cpp" line="103"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="103"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="111"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="113"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="113"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="120"/>
+        <location filename="../app/studio/mainwindow.cpp" line="121"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="138"/>
+        <location filename="../app/studio/mainwindow.cpp" line="139"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="139"/>
+        <location filename="../app/studio/mainwindow.cpp" line="140"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="142"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="147"/>
+        <location filename="../app/studio/mainwindow.cpp" line="148"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="148"/>
+        <location filename="../app/studio/mainwindow.cpp" line="149"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="149"/>
+        <location filename="../app/studio/mainwindow.cpp" line="150"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <location filename="../app/studio/mainwindow.cpp" line="153"/>
         <source>Timeline</source>
         <translation>Časová osa</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="155"/>
+        <location filename="../app/studio/mainwindow.cpp" line="156"/>
         <source>Breakpoints</source>
         <translation>Body přerušení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="163"/>
+        <location filename="../app/studio/mainwindow.cpp" line="159"/>
+        <source>Watches</source>
+        <translation>Sledování</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="167"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="169"/>
+        <location filename="../app/studio/mainwindow.cpp" line="173"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="186"/>
+        <location filename="../app/studio/mainwindow.cpp" line="190"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="190"/>
+        <location filename="../app/studio/mainwindow.cpp" line="194"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="198"/>
+        <location filename="../app/studio/mainwindow.cpp" line="202"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="203"/>
+        <location filename="../app/studio/mainwindow.cpp" line="207"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="211"/>
+        <location filename="../app/studio/mainwindow.cpp" line="215"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="217"/>
+        <location filename="../app/studio/mainwindow.cpp" line="221"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="250"/>
+        <location filename="../app/studio/mainwindow.cpp" line="258"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="269"/>
+        <location filename="../app/studio/mainwindow.cpp" line="279"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="297"/>
+        <location filename="../app/studio/mainwindow.cpp" line="308"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="301"/>
+        <location filename="../app/studio/mainwindow.cpp" line="312"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="302"/>
+        <location filename="../app/studio/mainwindow.cpp" line="313"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="302"/>
+        <location filename="../app/studio/mainwindow.cpp" line="313"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -1886,115 +1891,115 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="333"/>
+        <location filename="../app/studio/mainwindow.cpp" line="344"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="356"/>
+        <location filename="../app/studio/mainwindow.cpp" line="369"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="361"/>
+        <location filename="../app/studio/mainwindow.cpp" line="374"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="368"/>
+        <location filename="../app/studio/mainwindow.cpp" line="381"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="368"/>
+        <location filename="../app/studio/mainwindow.cpp" line="381"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="371"/>
+        <location filename="../app/studio/mainwindow.cpp" line="384"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="378"/>
+        <location filename="../app/studio/mainwindow.cpp" line="391"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="385"/>
+        <location filename="../app/studio/mainwindow.cpp" line="398"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <location filename="../app/studio/mainwindow.cpp" line="409"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="396"/>
-        <location filename="../app/studio/mainwindow.cpp" line="420"/>
+        <location filename="../app/studio/mainwindow.cpp" line="409"/>
+        <location filename="../app/studio/mainwindow.cpp" line="433"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="420"/>
+        <location filename="../app/studio/mainwindow.cpp" line="433"/>
         <source>Save the New Controller As</source>
         <translation>Uložit nový řídicí systém jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="431"/>
+        <location filename="../app/studio/mainwindow.cpp" line="444"/>
         <source>New Controller for a World</source>
         <translation>Nový řídicí systém pro svět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="432"/>
+        <location filename="../app/studio/mainwindow.cpp" line="445"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="463"/>
+        <location filename="../app/studio/mainwindow.cpp" line="476"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="556"/>
+        <location filename="../app/studio/mainwindow.cpp" line="570"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="556"/>
+        <location filename="../app/studio/mainwindow.cpp" line="570"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="576"/>
+        <location filename="../app/studio/mainwindow.cpp" line="590"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="577"/>
+        <location filename="../app/studio/mainwindow.cpp" line="591"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="584"/>
+        <location filename="../app/studio/mainwindow.cpp" line="598"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="585"/>
+        <location filename="../app/studio/mainwindow.cpp" line="599"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="616"/>
+        <location filename="../app/studio/mainwindow.cpp" line="630"/>
         <source>Evolution Running</source>
         <translation>Evoluce běží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="617"/>
+        <location filename="../app/studio/mainwindow.cpp" line="631"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
     </message>
@@ -2970,6 +2975,89 @@
         <location filename="../widgets/variabletablemodel.cpp" line="308"/>
         <source>Max</source>
         <translation>Max</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::WatchPanel</name>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="23"/>
+        <source>A metric, the fitness so far, a variable, or a reading of the selected robot</source>
+        <translation>Metrika, dosavadní fitness, proměnná nebo údaj vybraného robota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="24"/>
+        <source>Watch</source>
+        <translation>Sledovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="25"/>
+        <source>Plot the chosen quantity over simulated time (at most %1 at once)</source>
+        <translation>Vykreslit zvolenou veličinu v simulovaném čase (nejvýše %1 najednou)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="26"/>
+        <source>Clear</source>
+        <translation>Vymazat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="27"/>
+        <source>Remove every watch</source>
+        <translation>Odstranit všechny sledované veličiny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="36"/>
+        <source>simulated time [s]</source>
+        <translation>simulovaný čas [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="86"/>
+        <source>fitness so far</source>
+        <translation>dosavadní fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="91"/>
+        <source>%1: speed [m/s]</source>
+        <translation>%1: rychlost [m/s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="92"/>
+        <source>%1: distance travelled [m]</source>
+        <translation>%1: ujetá vzdálenost [m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="93"/>
+        <source>%1: collisions</source>
+        <translation>%1: kolize</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="95"/>
+        <source>%1: sonar beam %2 [m]</source>
+        <translation>%1: paprsek sonaru %2 [m]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="97"/>
+        <source>front</source>
+        <translation>vpředu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="97"/>
+        <source>left</source>
+        <translation>vlevo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="97"/>
+        <source>right</source>
+        <translation>vpravo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="97"/>
+        <source>all</source>
+        <translation>všechny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/watchpanel.cpp" line="99"/>
+        <source>%1: laser minimum, %2 [m]</source>
+        <translation>%1: minimum laseru, %2 [m]</translation>
     </message>
 </context>
 <context>

@@ -14,9 +14,11 @@ namespace bebal {
 
 namespace {
 
-/// Tableau's ten colours: distinct side by side, readable under black text.
-constexpr std::array<QRgb, 10> kPalette = {0x4e79a7, 0xf28e2b, 0x59a14f, 0xe15759, 0x76b7b2,
-                                           0xedc948, 0xb07aa1, 0xff9da7, 0x9c755f, 0xbab0ac};
+/// Twenty colours distinct side by side and readable under black text (Tableau's ten, the grey
+/// swapped for cyan so that it is not taken for "none", then ten more).
+constexpr std::array<QRgb, 20> kPalette = {0x4e79a7, 0xf28e2b, 0x59a14f, 0xe15759, 0x76b7b2, 0xedc948, 0xb07aa1,
+                                           0xff9da7, 0x9c755f, 0x17becf, 0x8cd17d, 0xd37295, 0xb6992d, 0x499894,
+                                           0xa0cbe8, 0xffbe7d, 0x79706e, 0xd4a6c8, 0x86bcb6, 0xbcbd22};
 constexpr double kZoomStep = 1.25;
 
 QString seconds(double s) { return QString::number(s, 'f', 2); }

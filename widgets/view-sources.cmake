@@ -11,4 +11,5 @@ set(BEBAL_WIDGETS_VIEW_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/timelineview.h ${CMAKE_CURRENT_LIST_DIR}/timelineview.cpp
   ${CMAKE_CURRENT_LIST_DIR}/timelinepanel.h ${CMAKE_CURRENT_LIST_DIR}/timelinepanel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/breakpointpanel.h ${CMAKE_CURRENT_LIST_DIR}/breakpointpanel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/watchpanel.h ${CMAKE_CURRENT_LIST_DIR}/watchpanel.cpp
 )

@@ -23,6 +23,7 @@
 #include "widgets/timelineview.h"
 #include "widgets/trialstatus.h"
 #include "widgets/variabletable.h"
+#include "widgets/watchpanel.h"
 #include "widgets/worldview.h"
 
 #include <QAction>
@@ -154,6 +155,9 @@ void MainWindow::createDocks()
     m_breakpoints = new BreakpointPanel(this);
     m_breakpointsDock = dock(tr("Breakpoints"), QStringLiteral("breakpointsDock"), m_breakpoints, Qt::BottomDockWidgetArea);
     tabifyDockWidget(m_timelineDock, m_breakpointsDock);
+    m_watches = new WatchPanel(this);
+    QDockWidget* watches = dock(tr("Watches"), QStringLiteral("watchesDock"), m_watches, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(m_breakpointsDock, watches);
     log->raise();
     // At 1280 × 800: the editor's tree and palette wide enough for the longest symbol names, the
     // inspector's pose on one line, about 570 × 600 px for the world and four log lines.
@@ -228,13 +232,20 @@ void MainWindow::wire()
     connect(session, &LiveSession::message, m_log, &LogConsole::append);
     // The trial's metrics and behaviour record, with every frame.
     TimelineView* timeline = m_timeline->view();
-    connect(session, &LiveSession::traceReady, m_trialStatus, &TrialStatus::setTrace);
-    connect(session, &LiveSession::traceReady, m_inspector, &RobotInspector::setTrace);
-    connect(session, &LiveSession::traceReady, timeline, &TimelineView::setTrace);
+    // One queued copy of each trace (a swarm's timeline delta can be long), handed to all four here.
+    connect(session, &LiveSession::traceReady, this, [this, timeline](const LiveTrace& trace) {
+        m_trialStatus->setTrace(trace);
+        m_inspector->setTrace(trace);
+        timeline->setTrace(trace);
+        m_watches->setTrace(trace);
+    });
     connect(session, &LiveSession::snapshotReady, timeline, &TimelineView::setSnapshot);
+    connect(session, &LiveSession::snapshotReady, m_watches, &WatchPanel::setSnapshot);
     connect(timeline, &TimelineView::seekRequested, session, &LiveSession::seek);
     connect(timeline, &TimelineView::robotChosen, this, &MainWindow::selectRobot);
-    connect(m_breakpoints, &BreakpointPanel::breakpointsChanged, session, &LiveSession::setBreakpoints);
+    connect(m_breakpoints, &BreakpointPanel::breakpointsChanged, this, [session](const QList<Breakpoint>& list) {
+        postTo(session, [session, list] { session->setBreakpoints(list); });
+    });
     connect(session, &LiveSession::breakpointHit, m_breakpoints, &BreakpointPanel::showHit);
     connect(session, &LiveSession::breakpointHit, this, [this](const BreakpointHit& hit) {
         statusBar()->showMessage(m_breakpoints->hitText(), 8000);
@@ -262,6 +273,8 @@ void MainWindow::wire()
     connect(m_view, &WorldView::robotSelected, session, &LiveSession::selectRobot);
     connect(m_view, &WorldView::robotSelected, m_inspector, &RobotInspector::setRobot);
     connect(m_view, &WorldView::robotSelected, timeline, &TimelineView::setSelectedRobot);
+    connect(m_view, &WorldView::robotSelected, m_watches, &WatchPanel::setRobot);
+    connect(m_inspector, &RobotInspector::robotChosen, m_watches, &WatchPanel::setRobot);
     connect(m_inspector, &RobotInspector::robotChosen, timeline, &TimelineView::setSelectedRobot);
     connect(m_inspector, &RobotInspector::robotChosen, session, &LiveSession::selectRobot);
     connect(m_inspector, &RobotInspector::robotChosen, m_view, &WorldView::setSelectedRobot);
@@ -288,6 +301,7 @@ void MainWindow::wire()
         m_simControls->setSessionLoaded(false);
         m_trialStatus->clear();
         m_breakpoints->clearContext();
+        m_watches->clearContext();
         updateTitle();
     });
     connect(m_documents, &DocumentController::openFailed, this, &MainWindow::onOpenFailed);
@@ -342,6 +356,8 @@ void MainWindow::onProjectOpened(const Project& project)
     m_timeline->view()->setSelectedRobot(first);
     m_breakpoints->setContext({}, project.run.setup->program->variableNames, *project.run.setup->scene, controlled);
     setBehaviourContext(project.run.document);
+    m_watches->setContext(project.run.setup->scene, project.run.setup->program->variableNames, SimulationHost::compileFitness(project) != nullptr);
+    m_watches->setRobot(first);
     postTo(m_simulation->session(), [s = m_simulation->session(), list = m_breakpoints->breakpoints()] { s->setBreakpoints(list); });
     postTo(m_simulation->session(), [s = m_simulation->session(), first, rays = m_view->raysVisible(), speed = m_simControls->speed()] {
         s->setRaysEnabled(rays);
@@ -502,6 +518,7 @@ void MainWindow::selectRobot(int robot)
     m_view->setSelectedRobot(robot);
     m_inspector->setRobot(robot);
     m_timeline->view()->setSelectedRobot(robot);
+    m_watches->setRobot(robot);
     postTo(m_simulation->session(), [s = m_simulation->session(), robot] { s->selectRobot(robot); });
 }
 

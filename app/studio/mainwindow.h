@@ -27,6 +27,7 @@ class SimControls;
 class SimulationHost;
 class TimelinePanel;
 class TrialStatus;
+class WatchPanel;
 class WorldView;
 struct Project;
 
@@ -65,6 +66,8 @@ public:
     [[nodiscard]] TimelinePanel* timeline() const { return m_timeline; }
     /// The Breakpoints dock's content.
     [[nodiscard]] BreakpointPanel* breakpoints() const { return m_breakpoints; }
+    /// The Watches dock's content.
+    [[nodiscard]] WatchPanel* watches() const { return m_watches; }
     /// The live trial's figures in the status bar.
     [[nodiscard]] TrialStatus* trialStatus() const { return m_trialStatus; }
     /// The Project dock's content: the open project's folder and its files.
@@ -130,6 +133,7 @@ private:
     BreakpointPanel* m_breakpoints = nullptr;
     QDockWidget* m_breakpointsDock = nullptr;
     TrialStatus* m_trialStatus = nullptr;
+    WatchPanel* m_watches = nullptr;
     WorldView* m_view = nullptr;
     RobotInspector* m_inspector = nullptr;
     LogConsole* m_log = nullptr;

@@ -715,6 +715,7 @@ void LiveSession::fillTrace(LiveTrace& trace)
         trace.fitness = m_fitness->evaluate(m_values);
         trace.fitnessExpression = m_fitness->expression();
     }
+    trace.variables = m_trial->variables();
     trace.robot = m_selected;
     const int c = m_selected >= 0 && static_cast<size_t>(m_selected) < m_controllerOfRobot.size() ? m_controllerOfRobot[static_cast<size_t>(m_selected)] : -1;
     if (c >= 0 && c < m_trial->controllerCount()) {

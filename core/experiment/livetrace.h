@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/control/threadhandoff.h"
 #include "core/experiment/behaviourtimeline.h"
 #include "core/experiment/trial.h"
 
@@ -39,6 +40,8 @@ struct TimelineDelta {
 /// The trial's metrics, fitness and timeline as the session sends them with every snapshot
 /// (same loadId, epoch and sequence), for the studio's status line, inspector and timeline.
 struct LiveTrace {
+    /// ThreadSanitizer: a trace travels from the session's thread in queued signals (as Snapshot).
+    [[no_unique_address]] CopyAcquire<LiveTrace> copyAcquire;
     quint64 loadId = 0;
     quint64 epoch = 0;
     quint64 sequence = 0;     ///< the snapshot this trace goes with
@@ -52,10 +55,12 @@ struct LiveTrace {
     /// may be inf or NaN, which the evaluator would count as a failed trial.
     double fitness = 0;
     QString fitnessExpression;
+    std::vector<double> variables; ///< the live variable values (Program::variableNames order)
     int robot = -1;           ///< the selected robot (scene index), -1 = none
     /// The selected robot's candidate behaviours in priority order, with the cycles each had control.
     std::vector<std::pair<QString, qint64>> behaviourCycles;
     TimelineDelta timeline;
+    [[no_unique_address]] CopyRelease<LiveTrace> copyRelease; ///< the last member (see copyAcquire)
 };
 
 } // namespace bebal

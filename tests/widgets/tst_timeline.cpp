@@ -15,6 +15,7 @@
 #include "widgets/timelinepanel.h"
 #include "widgets/timelineview.h"
 #include "widgets/trialstatus.h"
+#include "widgets/watchpanel.h"
 #include "widgets/worldview.h"
 
 #include <QImage>
@@ -66,6 +67,7 @@ private Q_SLOTS:
     void inspectorCountsCyclesPerBehaviour();
     void breakpointPanelChecksExpressions();
     void breakpointHitCentresOnTheRobot();
+    void watchesSampleTheFrames();
 };
 
 void TestTimeline::bandsAreTheControllersBehaviours()
@@ -274,6 +276,51 @@ void TestTimeline::breakpointHitCentresOnTheRobot()
     QVERIFY(w.breakpoints()->hitText().startsWith(QStringLiteral("Stopped at ")));
     QVERIFY(w.trialStatus()->text().startsWith(QString::number(h.time, 'f', 1) + QStringLiteral(" s · ")));
     QVERIFY(w.trialStatus()->text().contains(QStringLiteral(" · fitness: ")));
+}
+
+void TestTimeline::watchesSampleTheFrames()
+{
+    const LoadedRun run = construction();
+    SessionFixture f;
+    WatchPanel watches;
+    QObject::connect(f.session, &LiveSession::traceReady, &watches, &WatchPanel::setTrace);
+    QObject::connect(f.session, &LiveSession::snapshotReady, &watches, &WatchPanel::setSnapshot);
+    watches.setContext(run.setup->scene, run.setup->program->variableNames, false);
+    const int robot = run.setup->robotOfController[0];
+    watches.setRobot(robot);
+    const QStringList offered = watches.offered();
+    const QString name = run.setup->scene->robots[robot].name;
+    const auto distance = static_cast<int>(offered.indexOf(name + QStringLiteral(": distance travelled [m]")));
+    const auto metric = static_cast<int>(offered.indexOf(QStringLiteral("DISTANCE_TRAVELLED")));
+    QVERIFY(distance >= 0 && metric >= 0);
+    QVERIFY(!offered.contains(QStringLiteral("fitness so far")));
+    QVERIFY(watches.addWatch(distance));
+    QVERIFY(watches.addWatch(metric));
+    QCOMPARE(watches.watchCount(), 2);
+    f.load(run);
+    f.call([robot](LiveSession& s) {
+        s.selectRobot(robot);
+        s.setSpeed(0);
+        s.playUntil(20);
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty() && !f.last().running && f.last().steps == 200, kWait);
+    QCoreApplication::processEvents();
+    // The last sample is the robot's distance at 20 s, as a headless run has it; samples only grow in time.
+    Trial t(run.setup, run.setup->program->variableValues, 1);
+    for (int i = 0; i < 200; ++i)
+        t.step();
+    const QList<QPointF>& d = watches.samples(0);
+    QVERIFY(d.size() >= 2);
+    QCOMPARE(d.back().x(), 20.0);
+    QCOMPARE(d.back().y(), t.world().robot(robot).distance());
+    QCOMPARE(watches.samples(1).back().y(), t.metrics().distance);
+    for (qsizetype i = 1; i < d.size(); ++i)
+        QVERIFY(d[i].x() > d[i - 1].x());
+    // Back in time: the samples after the new moment go.
+    f.call([](LiveSession& s) { s.seek(50); });
+    QTRY_VERIFY_WITH_TIMEOUT(f.last().steps == 50, kWait);
+    QCoreApplication::processEvents();
+    QCOMPARE(watches.samples(0).back().x(), 5.0);
 }
 
 QTEST_MAIN(TestTimeline)
