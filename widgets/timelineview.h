@@ -16,7 +16,8 @@ namespace bebal {
 /// control at each cycle drawn as coloured bands over simulated time, like a logic analyser.
 /// Hatched bands: the behaviour kept control without arbitration (a wait or custom code still
 /// running); grey: no behaviour had control. A red cursor marks the world view's moment.
-/// Ctrl+wheel (or +/−) zooms around the mouse, the wheel and scroll bars scroll; until the
+/// Ctrl+wheel zooms around the mouse (the panel's buttons around the cursor), the wheel and
+/// scroll bars scroll; until the
 /// user zooms, the whole trial is fitted in. Clicking a moment asks the session to show the
 /// trial then (seekRequested()) and picks that row's robot; hovering tells the behaviour, the
 /// stretch, and which conditions held.
