@@ -17,10 +17,9 @@ namespace bebal {
 /// Hatched bands: the behaviour kept control without arbitration (a wait or custom code still
 /// running); grey: no behaviour had control. A red cursor marks the world view's moment.
 /// Ctrl+wheel zooms around the mouse (the panel's buttons around the cursor), the wheel and
-/// scroll bars scroll; until the
-/// user zooms, the whole trial is fitted in. Clicking a moment asks the session to show the
-/// trial then (seekRequested()) and picks that row's robot; hovering tells the behaviour, the
-/// stretch, and which conditions held.
+/// scroll bars scroll; until the user zooms, the whole trial is fitted in. Clicking a moment
+/// asks the session to show the trial then (seekRequested()) and picks that row's robot;
+/// hovering tells the behaviour, the stretch, and which conditions held.
 ///
 /// It keeps its own copy of the session's record, kept up to date from the traces' deltas, so
 /// painting never waits for the simulation thread.
