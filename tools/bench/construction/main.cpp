@@ -52,19 +52,47 @@ int main(int argc, char** argv)
     QList<int> robots{1, 2, 4};
     int threads = 0, generations = 0;
     QString outDir = QDir::current().filePath(QStringLiteral("construction-results"));
-    for (qsizetype i = 0; i + 1 < args.size(); i += 2) {
-        if (args[i] == QStringLiteral("--robots")) {
+    const QString usage = QStringLiteral("usage: bench_construction [--robots 1,2,4] [--threads N] [--generations N] [--out DIR]\n"
+                                         "  --robots       robot counts, each 1, 2 or 4 (examples/construction/construction-N.exp)\n"
+                                         "  --threads      evaluation threads (default: the .exp's THREADS, else all cores)\n"
+                                         "  --generations  generations per run (default: the .exp's 50)\n"
+                                         "  --out          folder for the charts (default ./construction-results)\n");
+    auto positive = [](const QString& text, int* out) {
+        bool ok = false;
+        *out = text.toInt(&ok);
+        return ok && *out > 0;
+    };
+    for (qsizetype i = 0; i < args.size(); i += 2) {
+        const QString& option = args[i];
+        if (option == QStringLiteral("--help") || option == QStringLiteral("-h")) {
+            print(usage);
+            return 0;
+        }
+        if (i + 1 >= args.size()) {
+            print(QStringLiteral("bench_construction: %1 needs a value\n").arg(option) + usage);
+            return 2;
+        }
+        const QString& value = args[i + 1];
+        bool ok = true;
+        if (option == QStringLiteral("--robots")) {
             robots.clear();
-            for (const QString& r : args[i + 1].split(u','))
-                robots << r.toInt();
-        } else if (args[i] == QStringLiteral("--threads")) {
-            threads = args[i + 1].toInt();
-        } else if (args[i] == QStringLiteral("--generations")) {
-            generations = args[i + 1].toInt();
-        } else if (args[i] == QStringLiteral("--out")) {
-            outDir = QDir(args[i + 1]).absolutePath();
+            for (const QString& r : value.split(u',')) {
+                int n = 0;
+                ok = ok && positive(r, &n) && (n == 1 || n == 2 || n == 4);
+                robots << n;
+            }
+        } else if (option == QStringLiteral("--threads")) {
+            ok = positive(value, &threads);
+        } else if (option == QStringLiteral("--generations")) {
+            ok = positive(value, &generations);
+        } else if (option == QStringLiteral("--out")) {
+            outDir = QDir(value).absolutePath();
         } else {
-            print(QStringLiteral("unknown option %1\n").arg(args[i]));
+            print(QStringLiteral("bench_construction: unknown option '%1'\n").arg(option) + usage);
+            return 2;
+        }
+        if (!ok) {
+            print(QStringLiteral("bench_construction: bad value '%1' for %2\n").arg(value, option) + usage);
             return 2;
         }
     }
