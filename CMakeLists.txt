@@ -6,6 +6,9 @@ option(BEBAL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(BEBAL_SANITIZE_THREAD "Build with ThreadSanitizer (see the tsan preset and tools/tsan.supp)" OFF)
 option(BEBAL_BUILD_TESTS "Build the tests (top level only)" ${PROJECT_IS_TOP_LEVEL})
 option(BEBAL_BUILD_STUDIO "Build the Qt Widgets studio" ON)
+# MPI evaluation (`mpirun -np N bebal evolve`, docs/cluster.md): needs an MPI (Debian:
+# libopenmpi-dev openmpi-bin; tools/install-deps.sh --mpi). The default build has no MPI in it.
+option(BEBAL_WITH_MPI "Build bebal with MPI master-worker evaluation (mpirun -np N bebal evolve)" OFF)
 
 set(CMAKE_CXX_STANDARD 23)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,6 +24,9 @@ endif()
 find_package(box2d 2.4 REQUIRED CONFIG)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(muparser REQUIRED CONFIG)
+if(BEBAL_WITH_MPI)
+  find_package(MPI 3.0 REQUIRED COMPONENTS CXX)
+endif()
 qt_standard_project_setup()
 
 # Settings every bebal target shares.

@@ -4,6 +4,7 @@
 #   tools/install-deps.sh          product + test dependencies
 #   tools/install-deps.sh --bench  also the benchmark peer (Enki)
 #   tools/install-deps.sh --fuzz   also clang 16, libFuzzer and llvm-symbolizer for tools/fuzz
+#   tools/install-deps.sh --mpi    also Open MPI for the MPI build (cmake --preset mpi; docs/cluster.md)
 set -euo pipefail
 packages=(
   build-essential cmake
@@ -16,6 +17,8 @@ for arg in "$@"; do
   case $arg in
     --bench) packages+=(libenki-dev) ;;
     --fuzz) packages+=(clang-16 libclang-rt-16-dev llvm) ;;
+    --mpi) packages+=(libopenmpi-dev openmpi-bin) ;;
+    *) echo "install-deps: unknown option '$arg' (--bench, --fuzz, --mpi)" >&2; exit 2 ;;
   esac
 done
 

@@ -10,5 +10,10 @@ add_executable(bebal
   summarizecommand.cpp
 )
 target_link_libraries(bebal PRIVATE bebal::core)
+if(BEBAL_WITH_MPI)
+  target_sources(bebal PRIVATE mpicommands.h mpicommands.cpp)
+  target_link_libraries(bebal PRIVATE bebal::mpi)
+  target_compile_definitions(bebal PRIVATE BEBAL_WITH_MPI=1)
+endif()
 set_target_properties(bebal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 install(TARGETS bebal RUNTIME DESTINATION bin)

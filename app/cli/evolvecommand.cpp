@@ -5,6 +5,9 @@
 #include "core/evolve/evolution.h"
 #include "core/evolve/movementrecorder.h"
 #include "core/evolve/trialevaluator.h"
+#ifdef BEBAL_WITH_MPI
+#include "app/cli/mpicommands.h"
+#endif
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -62,6 +65,12 @@ QString duration(double seconds)
 
 int evolveCommand(const QStringList& args)
 {
+#ifdef BEBAL_WITH_MPI
+    // Under mpirun/srun: rank 0 runs the GA below, the other ranks evaluate for it.
+    MpiCommand mpi;
+    if (mpi.isWorker())
+        return mpi.serveEvolve();
+#endif
     QString expPath, resumeDir;
     std::optional<int> threads, generations;
     std::optional<quint64> seed;
@@ -149,15 +158,42 @@ int evolveCommand(const QStringList& args)
         printDiagnostics(evaluator.error());
         return kExitBadInput;
     }
+    // The threads of this process: the evaluations' (threaded run) and the movement logs'.
+    const int localThreads = loaded->settings.threads;
+    std::shared_ptr<const Evaluator> gaEvaluator = *evaluator;
+    QString evaluatedOn;
+#ifdef BEBAL_WITH_MPI
+    if (mpi.isMaster()) {
+        const auto fingerprint = Checkpoint::fingerprint(loaded->settings, loaded->run.variables, loaded->run.inputFiles);
+        if (!fingerprint) {
+            err(QStringLiteral("bebal evolve: %1").arg(fingerprint.error()));
+            return kExitBadInput;
+        }
+        auto master = mpi.startEvolve(QFileInfo(expPath).absoluteFilePath(), seed, generations, threads, fingerprintText(*fingerprint));
+        if (!master) {
+            err(QStringLiteral("bebal evolve: %1").arg(master.error()));
+            return kExitBadInput;
+        }
+        // The pool's threads on rank 0 only wait for the workers: one per evaluation in flight.
+        loaded->settings.threads = (*master)->slots();
+        gaEvaluator = (*master)->evaluator();
+        evaluatedOn = QStringLiteral("%1 MPI worker rank(s) with %2 thread(s) in all")
+                          .arg((*master)->workers().size())
+                          .arg((*master)->workerThreads());
+    }
+#endif
     auto evolution = resumeDir.isEmpty()
-                         ? Evolution::create(loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles)
-                         : Evolution::resume(resumeDir, loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles);
+                         ? Evolution::create(loaded->settings, loaded->run.variables, gaEvaluator, loaded->run.inputFiles)
+                         : Evolution::resume(resumeDir, loaded->settings, loaded->run.variables, gaEvaluator, loaded->run.inputFiles);
     if (!evolution) {
         err(QStringLiteral("bebal evolve: %1").arg(evolution.error()));
         return kExitBadInput;
     }
     Evolution& evo = *evolution;
     const ExperimentFile& s = loaded->settings;
+    if (evaluatedOn.isEmpty())
+        evaluatedOn = QStringLiteral("%1 thread(s)").arg(evo.threadCount());
+    const int movementThreads = localThreads;
     const bool terminal = stdoutIsTerminal() && !quiet;
     const int population = s.populationSize;
     std::atomic<int> done{0};
@@ -173,8 +209,8 @@ int evolveCommand(const QStringList& args)
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     if (!quiet)
-        out(QStringLiteral("evolving %1: %2 generation(s) × %3 individual(s) × %4 trial(s), %5 thread(s), logs in %6")
-                .arg(QFileInfo(expPath).fileName()).arg(s.generations).arg(population).arg(s.trials).arg(evo.threadCount())
+        out(QStringLiteral("evolving %1: %2 generation(s) × %3 individual(s) × %4 trial(s), %5, logs in %6")
+                .arg(QFileInfo(expPath).fileName()).arg(s.generations).arg(population).arg(s.trials).arg(evaluatedOn)
                 .arg(QDir::current().relativeFilePath(evo.runDirectory())));
     if (!quiet && movement.active())
         out(QStringLiteral("movement logs (LOG_MOVEMENT %1) in %2")
@@ -213,7 +249,7 @@ int evolveCommand(const QStringList& args)
         if (g_interrupted.load())
             evo.requestStop();
         // The movement of this generation's best (or every individual), re-run now that it is logged.
-        const auto movementError = movement.record(g, evo.population(), evo.threadCount());
+        const auto movementError = movement.record(g, evo.population(), movementThreads);
         std::lock_guard lock(printing);
         if (movementError) {
             if (terminal)

@@ -3,6 +3,10 @@
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/sweeprunner.h"
+#ifdef BEBAL_WITH_MPI
+#include "app/cli/mpicommands.h"
+#include "core/evolve/mpisweep.h"
+#endif
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -51,6 +55,12 @@ extern "C" void onSweepInterrupt(int)
 
 int sweepCommand(const QStringList& args)
 {
+#ifdef BEBAL_WITH_MPI
+    // Under mpirun/srun: rank 0 plans the sweep and hands its runs to the other ranks.
+    MpiCommand mpi;
+    if (mpi.isWorker())
+        return mpi.serveSweep();
+#endif
     QString specPath, resumeDir, outDir;
     QStringList experiments;
     std::optional<QList<quint64>> seeds;
@@ -185,15 +195,28 @@ int sweepCommand(const QStringList& args)
     const int perRun = threads.value_or(jobs ? std::max(1, cores / *jobs) : 1);
     const int atOnce = jobs.value_or(std::max(1, cores / std::max(1, perRun == 0 ? cores : perRun)));
     const QString where = QDir::current().relativeFilePath(runner->folder());
+#ifdef BEBAL_WITH_MPI
+    // Under MPI each worker rank runs --jobs runs at once (default 1) with --threads each
+    // (default 1): one rank per core, as one run per core locally.
+    const int rankJobs = jobs.value_or(1), rankThreads = threads.value_or(1);
+    if (mpi.isMaster())
+        mpi.announceSweep(runner->folder(), rankJobs, rankThreads);
+#endif
     int done = 0;
     for (const SweepRun& r : plan.runs)
         done += runner->status(r.index).state == SweepRunStatus::State::Done;
     const int total = static_cast<int>(plan.runs.size());
+    QString layout = QStringLiteral("%1 at a time × %2 thread(s) each").arg(atOnce).arg(perRun == 0 ? cores : perRun);
+#ifdef BEBAL_WITH_MPI
+    if (mpi.isMaster())
+        layout = QStringLiteral("over %1 MPI worker rank(s), %2 at a time × %3 thread(s) each per rank")
+                     .arg(mpi.size() - 1).arg(rankJobs).arg(rankThreads == 0 ? u"all"_qs : QString::number(rankThreads));
+#endif
     if (!quiet)
-        out(QStringLiteral("sweep: %1 run(s) (%2 setting(s) × %3 seed(s))%4, %5 at a time × %6 thread(s) each, in %7")
+        out(QStringLiteral("sweep: %1 run(s) (%2 setting(s) × %3 seed(s))%4, %5, in %6")
                 .arg(total).arg(plan.settings.size()).arg(total / std::max<qsizetype>(1, plan.settings.size()))
                 .arg(done ? QStringLiteral(", %1 done already").arg(done) : QString())
-                .arg(atOnce).arg(perRun == 0 ? cores : perRun).arg(where));
+                .arg(layout, where));
 
     std::mutex printing;
     std::atomic<int> finished{done};
@@ -223,6 +246,13 @@ int sweepCommand(const QStringList& args)
     std::atomic<bool> over{false};
     int failures = 0;
     std::thread work([&]() {
+#ifdef BEBAL_WITH_MPI
+        if (mpi.isMaster()) {
+            failures = runSweepOverRanks(mpi.session(), *runner, onEvent, [&] { return runner->stopRequested(); });
+            over.store(true);
+            return;
+        }
+#endif
         failures = runLocally(*runner, atOnce, perRun, onEvent);
         over.store(true);
     });
