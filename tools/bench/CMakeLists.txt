@@ -7,3 +7,7 @@ if(BEBAL_BUILD_STUDIO)
   add_subdirectory(construction)
   add_subdirectory(worldview-paint)
 endif()
+# MPI scaling (only in the MPI build).
+if(BEBAL_WITH_MPI)
+  add_subdirectory(mpi-scaling)
+endif()
