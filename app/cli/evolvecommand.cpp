@@ -194,7 +194,13 @@ int evolveCommand(const QStringList& args)
     if (evaluatedOn.isEmpty())
         evaluatedOn = QStringLiteral("%1 thread(s)").arg(evo.threadCount());
     const int movementThreads = localThreads;
-    const bool terminal = stdoutIsTerminal() && !quiet;
+    bool terminal = stdoutIsTerminal() && !quiet;
+#ifdef BEBAL_WITH_MPI
+    // mpirun hands rank 0 a pseudo-terminal even when its output goes to a file (a Slurm job's
+    // log): one line per generation, not a progress bar redrawn per individual.
+    if (mpi.isMaster())
+        terminal = false;
+#endif
     const int population = s.populationSize;
     std::atomic<int> done{0};
     std::mutex printing;

@@ -39,7 +39,8 @@ Summarise with bebal summarize DIR. The spec file format: docs/experiments.md, "
   --set KEY=V,…    an .exp key and its values (a comma inside a value: \,); several allowed
   --out DIR        the sweep folder (default: next to SPEC_FILE, named after it; else ./sweep)
   --jobs N         runs at once (default: all cores / --threads)
-  --threads N      evaluation threads per run (default 1: one run per core)
+  --threads N      evaluation threads per run (default: all cores, at most a generation's
+                   trials; measured faster than one run per core on the construction experiment)
   --resume DIR     continue the sweep in DIR
   --quiet          only the final summary
 exit codes: 0 every run finished, 1 a run failed or the sweep was stopped, 2 bad input or usage)";
@@ -191,8 +192,17 @@ int sweepCommand(const QStringList& args)
         return kExitBadInput;
     }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    // One run per core by default: independent runs never wait for a generation's slowest individual.
-    const int perRun = threads.value_or(jobs ? std::max(1, cores / *jobs) : 1);
+    // By default threads inside a run, one run at a time: on the construction experiment (4 seeds
+    // of construction-1.exp on 2 cores, docs/experiments.md "Options") --jobs 1 --threads 2 took
+    // 27.3-29.5 s against 28.1-31.1 s for --jobs 2 --threads 1, 3-5 % faster in each of 3 rounds.
+    // A run cannot keep more threads busy than a generation has trials, so never more than that;
+    // the cores left over run further runs at once.
+    int generationTrials = cores;
+    for (qsizetype i = 0; i < plan.settings.size(); ++i) {
+        const ExperimentFile& e = runner->experiment(static_cast<int>(i)).settings;
+        generationTrials = std::min(generationTrials, std::max(1, e.populationSize * e.trials));
+    }
+    const int perRun = threads.value_or(jobs ? std::max(1, cores / *jobs) : generationTrials);
     const int atOnce = jobs.value_or(std::max(1, cores / std::max(1, perRun == 0 ? cores : perRun)));
     const QString where = QDir::current().relativeFilePath(runner->folder());
 #ifdef BEBAL_WITH_MPI

@@ -23,11 +23,15 @@ using namespace mpiwire;
 
 namespace {
 
-/// How long a rank's MPI loop sleeps when nothing happened in `idleRounds` rounds in a row:
-/// 10 µs doubling up to 1 ms, so a busy loop reacts at once and an idle one costs no core.
-std::chrono::microseconds backoff(int idleRounds)
+/// How long a rank's MPI loop sleeps when nothing happened in `idleRounds` rounds in a row.
+/// MPI has no wait that does not spin a core, so the loops poll: 10 µs doubling up to 40 µs
+/// while a message is expected soon (`expecting`: results of jobs in flight, or jobs for idle
+/// threads) and for the first 2,000 idle rounds after that (some 0.1 s), then up to 1 ms, so
+/// that a waiting rank costs no core. The round trip of one job is then some 0.1 ms, not 1 ms.
+std::chrono::microseconds backoff(int idleRounds, bool expecting)
 {
-    return std::chrono::microseconds(std::min(1000, 5 << std::min(idleRounds, 8)));
+    const int cap = expecting || idleRounds < 2000 ? 40 : 1000;
+    return std::chrono::microseconds(std::min(cap, 5 << std::min(idleRounds, 8)));
 }
 
 /// One evaluation's outcome as it travels from a worker to the master.
@@ -159,7 +163,7 @@ void MpiMaster::Dispatcher::loop()
         {
             std::unique_lock lock(mutex);
             if (submitted.empty() && !quit && idle > 0)
-                wake.wait_for(lock, backoff(idle));
+                wake.wait_for(lock, backoff(idle, !flying.empty()));
             if (quit)
                 break;
             active = !submitted.empty();
@@ -505,7 +509,7 @@ int serveEvaluations(const MpiSession& session, std::shared_ptr<const Evaluator>
         {
             std::unique_lock lock(state->mutex);
             if (!active && state->results.empty())
-                state->done.wait_for(lock, backoff(idle));
+                state->done.wait_for(lock, backoff(idle, state->jobs.empty() && state->running > 0));
             results.swap(state->results);
         }
         if (!results.empty()) {

@@ -1,10 +1,10 @@
 #!/bin/bash
 # A sweep over seeds as a Slurm job array (docs/cluster.md): array task N runs seed N of the
-# experiment (every --set combination), in its own sweep folder OUT/seed-NNNN, one run per core
-# of the task. No MPI needed: the tasks are independent.
+# experiment (every --set combination), in its own sweep folder OUT/seed-NNNN, one run at a time
+# on all the task's cores. No MPI needed: the tasks are independent.
 #
 #   sbatch --array=1-30 tools/slurm/sweep-array.sbatch OUT EXPERIMENT.exp [--set KEY=V1,V2 ...] [-e MORE.exp ...]
-#   bebal summarize OUT/seed-*                       # afterwards: mean ± sd per setting
+#   bebal summarize OUT/seed-*/*/run_0001            # afterwards: mean ± sd per setting over the seeds
 #
 # A task that was killed or timed out continues where it stopped when it runs again (scontrol
 # requeue, or sbatch the same array index again). Set BEBAL to the binary (default: bebal on
@@ -29,7 +29,8 @@ bebal=${BEBAL:-bebal}
 cores=${SLURM_CPUS_PER_TASK:-1}
 folder=$(printf '%s/seed-%04d' "$out" "$seed")
 mkdir -p "$out"
-echo "sweep-array.sbatch: job ${SLURM_ARRAY_JOB_ID:-?}_$seed: seed $seed of $experiment into $folder, $cores run(s) at a time"
-# Independent runs, one per core, rather than threads inside one run: faster on the
-# construction experiment (docs/experiments.md, "Options"). Run again: the sweep continues.
-exec "$bebal" sweep -e "$experiment" --seeds "$seed" "$@" --out "$folder" --jobs "$cores" --threads 1 --quiet
+echo "sweep-array.sbatch: job ${SLURM_ARRAY_JOB_ID:-?}_$seed: seed $seed of $experiment into $folder, $cores thread(s)"
+# Threads inside a run rather than one run per core: faster on the construction experiment
+# (docs/experiments.md, "Options"). The task's cores, not the node's: Slurm may share the node.
+# Run again: the sweep continues where it stopped.
+exec "$bebal" sweep -e "$experiment" --seeds "$seed" "$@" --out "$folder" --jobs 1 --threads "$cores" --quiet
