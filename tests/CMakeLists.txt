@@ -9,11 +9,14 @@
 set(BEBAL_THREADED_TESTS
   tst_evaluatorpool tst_evolution tst_resume # EvaluatorPool's std::threads, Evolution::run
   tst_livesession                            # LiveSession on a QThread, queued calls both ways
-  tst_cli)                                   # `bebal evolve --threads 2`, resume, replay
+  tst_livedebug                              # its trace, seeks and breakpoints across the thread
+  tst_cli                                    # `bebal evolve --threads 2`, resume, replay
+  tst_sweep)                                 # `bebal sweep --jobs 2`: runs on threads, killed and resumed
 if(BEBAL_BUILD_STUDIO)
   # The studio's hosts: EvolutionHost (evolution thread + evaluation workers posting to the GUI),
   # SimulationHost (the simulation thread) under the experiment panel; LiveProgramUpdater.
-  list(APPEND BEBAL_THREADED_TESTS tst_experimentpanel tst_liveedit)
+  # The timeline view fed by a session on its thread.
+  list(APPEND BEBAL_THREADED_TESTS tst_experimentpanel tst_liveedit tst_timeline)
 endif()
 add_custom_target(bebal_tests)
 add_custom_target(bebal_threaded_tests)

@@ -202,6 +202,7 @@ QStringList RobotInspector::behaviourCycleRows() const
 
 void RobotInspector::setTrace(const LiveTrace& trace)
 {
+    acquireQueuedCopy(trace); // it may come from the session's thread
     if (trace.robot != m_robot || m_robot < 0) {
         m_cycles->setRowCount(0);
         return;

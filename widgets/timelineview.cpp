@@ -103,6 +103,7 @@ void TimelineView::setConditions(const QHash<QString, QStringList>& conditions, 
 
 void TimelineView::setTrace(const LiveTrace& trace)
 {
+    acquireQueuedCopy(trace); // it may come from the session's thread
     trace.timeline.applyTo(m_timeline);
     m_interval = trace.interval > 0 ? trace.interval : 0.1;
     const bool moved = trace.steps != m_cursorSteps;

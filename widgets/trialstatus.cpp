@@ -33,6 +33,7 @@ QString TrialStatus::format(const LiveTrace& trace)
 
 void TrialStatus::setTrace(const LiveTrace& trace)
 {
+    acquireQueuedCopy(trace); // it may come from the session's thread
     const QString text = format(trace);
     if (text != this->text())
         setText(text);

@@ -157,6 +157,7 @@ void WatchPanel::sample(Watch& w, double time, double value)
 
 void WatchPanel::setTrace(const LiveTrace& trace)
 {
+    acquireQueuedCopy(trace); // it may come from the session's thread
     for (Watch& w : m_watches) {
         switch (w.source.kind) {
         case Source::Kind::Metric: {

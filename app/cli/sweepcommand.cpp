@@ -204,7 +204,10 @@ int sweepCommand(const QStringList& args)
     }
     const int perRun = threads.value_or(jobs ? std::max(1, cores / *jobs) : generationTrials);
     const int atOnce = jobs.value_or(std::max(1, cores / std::max(1, perRun == 0 ? cores : perRun)));
-    const QString where = QDir::current().relativeFilePath(runner->folder());
+    // The sweep folder as the messages name it: relative to here when it lies below here, else
+    // absolute (never "../../../tmp/x").
+    const QString relative = QDir::current().relativeFilePath(runner->folder());
+    const QString where = relative.startsWith(QStringLiteral("..")) ? QFileInfo(runner->folder()).absoluteFilePath() : relative;
 #ifdef BEBAL_WITH_MPI
     // Under MPI each worker rank runs --jobs runs at once (default 1) with --threads each
     // (default 1): one rank per core, as one run per core locally.

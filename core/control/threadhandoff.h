@@ -105,6 +105,15 @@ struct CopyRelease {
     ~CopyRelease() { tsanAcquire(&CopyAcquire<T>::key); }
 };
 
+/// For a slot that reads a value of type `T` a queued signal delivered by reference (no copy
+/// made on this thread, which would acquire): call it before the first read. It acquires what
+/// the copy Qt made on the emitting thread released when it was complete (see CopyAcquire).
+template <class T>
+void acquireQueuedCopy(const T&) noexcept
+{
+    tsanAcquire(&CopyAcquire<T>::key);
+}
+
 /// Runs `f` on `receiver`'s thread from its event loop (a queued call), with the hand-off
 /// visible to ThreadSanitizer. `f` runs only if `receiver` still exists then.
 template <class F>

@@ -22,6 +22,7 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
+#include <vector>
 
 using namespace bebal;
 using namespace bebal::testing;
@@ -262,11 +263,15 @@ void TestTimeline::breakpointHitCentresOnTheRobot()
                       .name;
     b.robot = robot;
     QVERIFY(w.breakpoints()->addBreakpoint(b));
-    QSignalSpy hit(w.simulation()->session(), &LiveSession::breakpointHit);
+    // Received on this thread (a queued connection): a QSignalSpy on the session would append
+    // on the simulation thread while this one reads it.
+    std::vector<BreakpointHit> hits;
+    QObject receiver;
+    QObject::connect(w.simulation()->session(), &LiveSession::breakpointHit, &receiver, [&hits](const BreakpointHit& h) { hits.push_back(h); });
     w.simControls()->setSpeed(0);
     w.simControls()->playAction()->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(hit.size() == 1, kWait);
-    const auto h = hit[0][0].value<BreakpointHit>();
+    QTRY_VERIFY_WITH_TIMEOUT(hits.size() == 1, kWait);
+    const BreakpointHit h = hits.front();
     QCOMPARE(h.robot, robot);
     QTRY_VERIFY_WITH_TIMEOUT(!w.worldView()->snapshot().running && w.worldView()->snapshot().steps == h.steps, kWait);
     QCOMPARE(w.worldView()->selectedRobot(), robot);
