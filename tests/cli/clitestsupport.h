@@ -2,6 +2,7 @@
 // What the scenario tests share: running the real `bebal` binary (BEBAL_CLI, set by CMake) and
 // reaching files in the source tree (BEBAL_SOURCE_DIR).
 
+#include <QDir>
 #include <QFile>
 #include <QProcess>
 #include <QString>
@@ -42,6 +43,20 @@ inline void write(const QString& path, const QByteArray& text)
     QFile f(path);
     QVERIFY2(f.open(QIODevice::WriteOnly), qPrintable(path));
     f.write(text);
+}
+
+/// Copies an example folder (examples/NAME) and the resources its worlds include into `dir`,
+/// keeping their relative places, so a test can write logs beside it.
+inline void copyExample(const QString& dir, const char* example)
+{
+    const QString from = source("examples/") + QLatin1String(example);
+    const QString to = dir + QStringLiteral("/examples/") + QLatin1String(example);
+    QDir().mkpath(to);
+    for (const QString& f : QDir(from).entryList(QDir::Files))
+        QVERIFY(QFile::copy(from + u'/' + f, to + u'/' + f));
+    QDir().mkpath(dir + QStringLiteral("/resources/worlds"));
+    for (const QString& f : QDir(source("resources/worlds")).entryList(QDir::Files))
+        QFile::copy(source("resources/worlds/") + f, dir + QStringLiteral("/resources/worlds/") + f);
 }
 
 } // namespace clitest

@@ -11,18 +11,6 @@ using namespace clitest;
 
 namespace {
 
-/// Copies an example folder and the resources its worlds include into `dir`.
-void copyExample(const QString& dir, const char* example)
-{
-    const QString from = source("examples/") + QLatin1String(example);
-    QDir().mkpath(dir + QStringLiteral("/examples/") + QLatin1String(example));
-    for (const QString& f : QDir(from).entryList(QDir::Files))
-        QVERIFY(QFile::copy(from + u'/' + f, dir + QStringLiteral("/examples/") + QLatin1String(example) + u'/' + f));
-    QDir().mkpath(dir + QStringLiteral("/resources/worlds"));
-    for (const QString& f : QDir(source("resources/worlds")).entryList(QDir::Files))
-        QFile::copy(source("resources/worlds/") + f, dir + QStringLiteral("/resources/worlds/") + f);
-}
-
 /// Replaces `from` by `to` in the file at `path` (which must contain it).
 void replaceIn(const QString& path, const QByteArray& from, const QByteArray& to)
 {

@@ -20,17 +20,6 @@ QByteArray readFile(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("<cannot read ") + path.toUtf8() + '>';
 }
 
-void copyExample(const QString& dir, const char* example)
-{
-    const QString from = source("examples/") + QLatin1String(example);
-    QDir().mkpath(dir + QStringLiteral("/examples/") + QLatin1String(example));
-    for (const QString& f : QDir(from).entryList(QDir::Files))
-        QVERIFY(QFile::copy(from + u'/' + f, dir + QStringLiteral("/examples/") + QLatin1String(example) + u'/' + f));
-    QDir().mkpath(dir + QStringLiteral("/resources/worlds"));
-    for (const QString& f : QDir(source("resources/worlds")).entryList(QDir::Files))
-        QFile::copy(source("resources/worlds/") + f, dir + QStringLiteral("/resources/worlds/") + f);
-}
-
 /// results.csv without its time column.
 QStringList fitnessColumns(const QString& runDir)
 {
