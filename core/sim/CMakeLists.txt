@@ -39,3 +39,25 @@ else()
                   "left out. Box2D steps keep their gettimeofday calls.")
   target_compile_definitions(bebal_sim PUBLIC BEBAL_BOX2D_TIMERS_REPLACED=0)
 endif()
+
+# Box2D's time of impact (core/sim/box2dtoireplacement.h): a shortcut that answers "no impact" at
+# once for a body provably clear of a wall edge over the step, and hands every other call to the
+# library's own b2TimeOfImpact (dlsym RTLD_NEXT), so every step stays bit for bit Box2D's. Put in
+# only where the probe finds that a real b2World::Step calls it, that it finds the library's
+# function and that continuous collision still stops a box fired at a wall.
+try_run(BEBAL_BOX2D_TOI_PROBE_RUN BEBAL_BOX2D_TOI_PROBE_COMPILES
+        ${CMAKE_CURRENT_BINARY_DIR}/box2d-toi-probe ${CMAKE_CURRENT_SOURCE_DIR}/box2dtoiprobe.cpp
+        CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}"
+        LINK_LIBRARIES box2d::box2d ${CMAKE_DL_LIBS}
+        CXX_STANDARD 20
+        COMPILE_OUTPUT_VARIABLE BEBAL_BOX2D_TOI_PROBE_OUTPUT)
+if(BEBAL_BOX2D_TOI_PROBE_COMPILES AND BEBAL_BOX2D_TOI_PROBE_RUN EQUAL 0)
+  message(STATUS "Box2D time of impact: shortcut in (probe: Step calls it, the library's function found)")
+  target_compile_definitions(bebal_sim PUBLIC BEBAL_BOX2D_TOI_REPLACED=1)
+  target_link_libraries(bebal_sim PUBLIC ${CMAKE_DL_LIBS})
+else()
+  message(WARNING "Box2D time of impact: the shortcut does not take effect with this Box2D "
+                  "(probe compiled: ${BEBAL_BOX2D_TOI_PROBE_COMPILES}, exit: ${BEBAL_BOX2D_TOI_PROBE_RUN}); "
+                  "left out. Continuous collision runs Box2D's own time of impact for every contact.")
+  target_compile_definitions(bebal_sim PUBLIC BEBAL_BOX2D_TOI_REPLACED=0)
+endif()

@@ -172,6 +172,98 @@ double RayCaster::castBeyond(Vec2 origin, Vec2 dir, double maxRange, double clea
     return walk(origin, dir, maxRange, nullptr, clear);
 }
 
+bool RayCaster::collectNear(Vec2 centre, double radius, std::vector<Item>& out, std::size_t maxItems) const
+{
+    out.clear();
+    if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !(radius >= 0))
+        return false;
+    // Distance from the centre to segment a + s·e, s ∈ [0, 1], with a little slack for rounding:
+    // a segment left out lies clearly farther than `radius`.
+    const double limit = radius + 1e-6;
+    const auto near = [&](const Item& it) {
+        const double wx = centre.x - it.ax, wy = centre.y - it.ay;
+        const double len2 = it.ex * it.ex + it.ey * it.ey;
+        const double s = len2 > 0 ? std::clamp((wx * it.ex + wy * it.ey) / len2, 0.0, 1.0) : 0.0;
+        const double qx = wx - s * it.ex, qy = wy - s * it.ey;
+        return qx * qx + qy * qy <= limit * limit;
+    };
+    if (!m_direct.empty()) {
+        for (const Item& it : m_direct)
+            if (near(it))
+                out.push_back(it);
+    } else if (!m_items.empty()) {
+        // The cells around the circle list every segment that passes through it (fattened cells).
+        const auto cellOf = [this](double v, double origin, int count) {
+            const double c = std::floor((v - origin) * m_inverseCell);
+            return int(std::clamp(c, 0.0, double(count - 1)));
+        };
+        const int c0 = cellOf(centre.x - limit, m_gridMin.x, m_columns), c1 = cellOf(centre.x + limit, m_gridMin.x, m_columns);
+        const int r0 = cellOf(centre.y - limit, m_gridMin.y, m_rows), r1 = cellOf(centre.y + limit, m_gridMin.y, m_rows);
+        if (double(c1 - c0 + 1) * double(r1 - r0 + 1) > 4096.0) {
+            // A huge circle: every segment once, in index order.
+            for (const Segment& seg : m_segments) {
+                const Item it{seg.a.x, seg.a.y, seg.b.x - seg.a.x, seg.b.y - seg.a.y, std::int32_t(&seg - m_segments.data())};
+                if (std::isfinite(it.ax) && std::isfinite(it.ay) && std::isfinite(it.ex) && std::isfinite(it.ey) && near(it)) {
+                    if (out.size() >= maxItems) {
+                        out.clear();
+                        return false;
+                    }
+                    out.push_back(it);
+                }
+            }
+            return true;
+        }
+        for (int r = r0; r <= r1; ++r) {
+            for (int c = c0; c <= c1; ++c) {
+                const int cell = r * m_columns + c;
+                for (std::int32_t k = m_cellStart[std::size_t(cell)], end = m_cellStart[std::size_t(cell) + 1]; k < end; ++k) {
+                    const Item& it = m_items[std::size_t(k)];
+                    if (!near(it))
+                        continue;
+                    // A short list is kept free of repeats as it grows (so it never needs more
+                    // than maxItems + 1 places: no allocation once reserved); a long one at the end.
+                    if (maxItems <= 64) {
+                        if (std::any_of(out.begin(), out.end(), [&](const Item& o) { return o.index == it.index; }))
+                            continue;
+                        if (out.size() >= maxItems) {
+                            out.clear();
+                            return false;
+                        }
+                    }
+                    out.push_back(it);
+                }
+            }
+        }
+        std::sort(out.begin(), out.end(), [](const Item& a, const Item& b) { return a.index < b.index; });
+        out.erase(std::unique(out.begin(), out.end(), [](const Item& a, const Item& b) { return a.index == b.index; }), out.end());
+    }
+    if (out.size() > maxItems) {
+        out.clear();
+        return false;
+    }
+    return true;
+}
+
+double RayCaster::castList(const std::vector<Item>& items, Vec2 p, Vec2 d, double maxRange)
+{
+    // walk()'s guards and its direct scan, over the list.
+    if (!(maxRange > 0))
+        return 0;
+    if (items.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(d.x) || !std::isfinite(d.y))
+        return maxRange;
+    if (d.lengthSquared() < 0.5)
+        return maxRange;
+    const double dx = std::abs(d.x) < kTinyComponent ? 0.0 : d.x;
+    const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;
+    double best = maxRange;
+    for (const Item& it : items) {
+        const double t = hitSegment(p.x, p.y, dx, dy, it.ax, it.ay, it.ex, it.ey);
+        if (t >= 0 && t < best)
+            best = t;
+    }
+    return best;
+}
+
 double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment, double clear) const
 {
     if (segment)

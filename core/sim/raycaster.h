@@ -2,6 +2,7 @@
 
 #include "core/sim/geometry.h"
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -55,6 +56,22 @@ public:
     /// Grid cells along y (0 when there are no segments).
     [[nodiscard]] int rows() const { return m_rows; }
 
+    /// A segment as a cast tests it (its start point and extent), with its index in segments().
+    struct Item {
+        double ax, ay; ///< start point
+        double ex, ey; ///< b - a
+        std::int32_t index;
+    };
+    /// Replaces `out` with the (finite) segments that pass within `radius` metres of `centre`, in
+    /// index order: a local wall list for casts that start near `centre` (SimRobot's sensors).
+    /// Returns false (and leaves `out` empty) if there would be more than `maxItems`.
+    bool collectNear(Vec2 centre, double radius, std::vector<Item>& out, std::size_t maxItems) const;
+    /// cast(origin, dir, maxRange) against the segments of a list that collectNear(centre, radius)
+    /// filled, for a ray that cannot leave the circle: |origin - centre| + maxRange ≤ radius.
+    /// Every segment such a ray can reach is in the list, so the answer is cast()'s, bit for bit
+    /// (the same test per segment, the nearest hit; tst_raycaster localListsEqualTheGridWalk).
+    [[nodiscard]] static double castList(const std::vector<Item>& items, Vec2 origin, Vec2 dir, double maxRange);
+
     /// Default grid pitch (m).
     static constexpr double kDefaultCellSize = 0.5;
 
@@ -63,13 +80,6 @@ public:
     [[nodiscard]] static double intersect(Vec2 origin, Vec2 dir, const Segment& segment);
 
 private:
-    /// A segment as stored in a cell: its data copied in, so the walk reads one array only.
-    struct Item {
-        double ax, ay; ///< start point
-        double ex, ey; ///< b - a
-        std::int32_t index;
-    };
-
     void build();
     [[nodiscard]] double walk(Vec2 origin, Vec2 dir, double maxRange, int* segment, double clear = 0) const;
 

@@ -22,6 +22,12 @@ double clampOr(double v, double lo, double hi, double fallback) { return std::is
 /// Box2D keeps the angle as a float that grows with every turn; beyond this it is wrapped.
 constexpr double kWrapAngle = 8 * std::numbers::pi;
 
+/// How far (m) the robot may move before its local wall list is rebuilt: the list holds the walls
+/// within its farthest reach plus this.
+constexpr double kWallListSlack = 0.5;
+/// More walls than this near the robot (a dense map): its casts walk the world's grid instead.
+constexpr std::size_t kWallListMax = 48;
+
 } // namespace
 
 SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* body, std::uint64_t noiseSeed)
@@ -87,6 +93,7 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
     m_laserSectors[static_cast<size_t>(LaserSector::All)] = {0, n};
     m_laserValue.assign(m_laserBeams.size(), 0);
     m_laserLimit.assign(m_laserBeams.size(), -1);
+    m_laserStamp.assign(m_laserBeams.size(), 0);
     m_laserRobot.assign(m_laserBeams.size(), 0);
     m_blobs.reserve(64);
     for (const Beam& b : m_spec.sonar.beams) {
@@ -102,6 +109,7 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
     m_nearReach = m_maxReach;
     if (m_spec.camera.present)
         m_nearReach = std::max(m_nearReach, m_spec.camera.origin.length() + m_spec.camera.range);
+    m_wallList.reserve(kWallListMax + 1); // rebuilt lists never allocate
     readBody();
     updateReach();
 }
@@ -157,7 +165,11 @@ double SimRobot::simTime() const
 void SimRobot::invalidate()
 {
     std::fill(m_sonarLimit.begin(), m_sonarLimit.end(), -1.0);
-    std::fill(m_laserLimit.begin(), m_laserLimit.end(), -1.0);
+    // The laser's hundreds of beams are invalidated by a new epoch rather than one by one.
+    if (++m_laserEpoch == 0) {
+        std::fill(m_laserStamp.begin(), m_laserStamp.end(), 0u);
+        m_laserEpoch = 1;
+    }
     m_sonarFull.clear();
     m_laserFull.clear();
     m_blobsValid = false;
@@ -213,10 +225,37 @@ double SimRobot::castBodies(Vec2 origin, double offset, Vec2 dir, double maxRang
     return best;
 }
 
+double SimRobot::castWalls(Vec2 origin, double offset, Vec2 dir, double maxRange, double clear)
+{
+    // The ray stays within |robot - centre| + offset + maxRange of the list's centre (the margin
+    // covers the float rotation of the beam's origin).
+    const auto moved = [&] {
+        const double dx = m_position.x - m_wallListCentre.x, dy = m_position.y - m_wallListCentre.y;
+        return std::sqrt(dx * dx + dy * dy);
+    };
+    const double span = offset * (1 + 1e-6) + maxRange + 1e-6;
+    if (!(moved() + span <= m_wallListRadius)) {
+        if (m_wallListRadius < 0 || moved() > kWallListSlack) {
+            m_wallListCentre = m_position;
+            m_wallListRadius = m_nearReach + kWallListSlack;
+            m_wallListOk = m_world.walls().collectNear(m_wallListCentre, m_wallListRadius, m_wallList, kWallListMax);
+        }
+        if (!(moved() + span <= m_wallListRadius))
+            return m_world.castWalls(origin, dir, maxRange, clear);
+    }
+    if (!m_wallListOk)
+        return m_world.castWalls(origin, dir, maxRange, clear);
+    return RayCaster::castList(m_wallList, origin, dir, maxRange);
+}
+
 double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double offset, double maxRange, double limit, bool* robotHit)
 {
     ++m_readings;
-    const double reach = std::min(limit, maxRange);
+    return castRay(beam.origin, offset, localDir, std::min(limit, maxRange), robotHit);
+}
+
+double SimRobot::castRay(Vec2 localOrigin, double offset, Vec2 localDir, double reach, bool* robotHit)
+{
     // A beam that ends closer to the origin than the nearest wall or body hits nothing: the
     // answer a cast would give, without casting (the margin covers rounding and the ray caster's
     // 1e-9 m touch tolerance).
@@ -227,11 +266,11 @@ double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double offset, double
         return reach;
     }
     // The heading's sine and cosine are computed once per step; beam directions are rotated, not re-derived.
-    const Vec2 origin = toWorld(beam.origin);
+    const Vec2 origin = toWorld(localOrigin);
     const Vec2 dir{m_cos * localDir.x - m_sin * localDir.y, m_sin * localDir.x + m_cos * localDir.y};
     // World::cast, with the bodies from this step's list of those in reach.
     // clearance() has found the walls at least m_wallsClear from the robot's origin.
-    const double walls = m_world.castWalls(origin, dir, reach, m_wallsClear - offset - 1e-6);
+    const double walls = castWalls(origin, offset, dir, reach, m_wallsClear - offset - 1e-6);
     int body = -1;
     const double d = castBodies(origin, offset, dir, walls, &body);
     const bool hitBody = body >= 0 && d < walls;
@@ -282,8 +321,10 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
 double SimRobot::laserBeam(size_t k, double limit)
 {
     const LaserSpec& l = m_spec.laser;
-    const bool exact = m_laserLimit[k] == kInf; // see sonarMin
-    if (!exact && m_laserLimit[k] < limit) {
+    // A beam not cast in this step (its stamp is older) is known to read at least -1 m.
+    const double known = m_laserStamp[k] == m_laserEpoch ? m_laserLimit[k] : -1.0;
+    const bool exact = known == kInf; // see sonarMin
+    if (!exact && known < limit) {
         const double reach = std::nextafter(limit + 4 * l.noise, kInf); // see sonarMin
         const double castTo = reach >= l.maxRange ? l.maxRange : reach;
         bool robot = false;
@@ -293,6 +334,7 @@ double SimRobot::laserBeam(size_t k, double limit)
             d = std::clamp(d + l.noise * m_noise.gaussian(), l.minRange, l.maxRange);
         m_laserValue[k] = std::max(d, l.minRange);
         m_laserLimit[k] = hit || castTo >= l.maxRange ? kInf : castTo;
+        m_laserStamp[k] = m_laserEpoch;
         m_laserRobot[k] = robot ? 1 : 0;
     }
     return m_laserValue[k];
@@ -427,7 +469,7 @@ void SimRobot::computeBlobs()
             const double reach = body >= 0 ? bodies.castOne(body, origin, dir, dist) : std::max(0.0, dist - radius);
             if (std::isnan(camClear))
                 camClear = m_world.wallClearance(origin) - 1e-6;
-            if (m_world.castWalls(origin, dir, reach, camClear) < reach - 1e-6)
+            if (castWalls(origin, camOffset, dir, reach, camClear) < reach - 1e-6)
                 return;
             int hitBody = -1;
             const double d = castBodies(origin, camOffset, dir, reach, &hitBody);

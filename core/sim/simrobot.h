@@ -2,6 +2,7 @@
 
 #include "core/control/random.h"
 #include "core/control/robotio.h"
+#include "core/sim/raycaster.h"
 #include "core/sim/scene.h"
 
 #include <array>
@@ -63,6 +64,14 @@ public:
     /// Beam readings computed since construction (sonar and laser, each beam once per step at
     /// most; rays that the clearance test answers without casting count too).
     [[nodiscard]] std::uint64_t beamReadings() const { return m_readings; }
+    /// One ray of a range sensor: the distance from `localOrigin` (robot frame; `offset` is its
+    /// length, |localOrigin|) along the robot-frame unit direction `localDir` to the nearest wall,
+    /// other robot or object (not what this robot carries), or `reach` if none is nearer. The
+    /// cast the sonar and laser beams make, with their shortcuts: a ray ending short of this
+    /// step's clearance is not cast, the walls come from the robot's local wall list, the bodies
+    /// from this step's list of those in reach; the answer is World::cast's. No noise, not
+    /// cached, not counted in beamReadings(). `robotHit`: set to whether a robot is what it hit.
+    double castRay(Vec2 localOrigin, double offset, Vec2 localDir, double reach, bool* robotHit = nullptr);
     /// Computes every sonar and laser beam to full range and the blobs (all-sensors mode).
     void computeAllSensors();
     /// Gripper centre in world coordinates.
@@ -130,6 +139,10 @@ private:
     double castBodies(Vec2 origin, double offset, Vec2 dir, double maxRange, int* body);
     /// Fills m_near (once per step, when a cast first asks).
     void collectNear();
+    /// World::castWalls for a ray from `origin`, at most `offset` metres from the robot's origin:
+    /// against the robot's list of the walls near it (m_wallList, rebuilt when the robot has moved
+    /// too far for it), exactly the walk's answer; the world's grid walk for a ray too long for it.
+    double castWalls(Vec2 origin, double offset, Vec2 dir, double maxRange, double clear);
 
     World& m_world;
     int m_index;
@@ -156,6 +169,8 @@ private:
     // Per-step caches: a beam's value is exact if below its cast limit.
     std::vector<double> m_sonarValue, m_sonarLimit;
     std::vector<double> m_laserValue, m_laserLimit;
+    std::vector<std::uint32_t> m_laserStamp; ///< per beam: the epoch its limit was set in
+    std::uint32_t m_laserEpoch = 1;          ///< this step's (invalidate() starts a new one)
     std::vector<char> m_laserRobot;
     std::vector<Beam> m_laserBeams;
     std::vector<Vec2> m_sonarDir, m_laserDir; ///< unit beam directions, robot frame
@@ -178,6 +193,10 @@ private:
     bool m_nearValid = false;
     double m_nearReach = 0;             ///< how far from the origin a beam or the camera looks, m
     double m_camHalfCos = 1, m_camHalfSin = 0; ///< of half the camera's field of view
+    std::vector<RayCaster::Item> m_wallList; ///< the wall segments within m_wallListRadius of m_wallListCentre
+    Vec2 m_wallListCentre;
+    double m_wallListRadius = -1;       ///< -1: no list yet
+    bool m_wallListOk = false;          ///< false: too many walls near m_wallListCentre, walk the grid
     std::uint64_t m_readings = 0;
 
     // The body's state as Box2D keeps it (floats), mirrored so that a robot can fly free.

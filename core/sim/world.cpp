@@ -660,3 +660,38 @@ bool World::box2dTimersAreFree()
 #if BEBAL_BOX2D_TIMERS_REPLACED
 #include "core/sim/box2dtimerreplacement.h"
 #endif
+
+#if BEBAL_BOX2D_TOI_REPLACED
+#include "core/sim/box2dtoireplacement.h"
+#endif
+
+namespace bebal {
+
+bool World::box2dToiShortcutWorks()
+{
+#if BEBAL_BOX2D_TOI_REPLACED
+    return box2dtoi::selfTest();
+#else
+    return false;
+#endif
+}
+
+void World::setToiShortcut(bool on)
+{
+#if BEBAL_BOX2D_TOI_REPLACED
+    box2dtoi::enabled = on;
+#else
+    (void)on;
+#endif
+}
+
+std::pair<long long, long long> World::toiCalls()
+{
+#if BEBAL_BOX2D_TOI_REPLACED
+    return {box2dtoi::shortcutCalls, box2dtoi::libraryCalls};
+#else
+    return {0, 0};
+#endif
+}
+
+} // namespace bebal

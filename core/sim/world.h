@@ -4,6 +4,7 @@
 #include "core/sim/scene.h"
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 class b2World;
@@ -84,6 +85,18 @@ public:
     [[nodiscard]] static bool box2dTimersAreFree();
     /// True when the build put the timer replacement in (its configure-time probe succeeded).
     [[nodiscard]] static constexpr bool box2dTimersReplaced() { return BEBAL_BOX2D_TIMERS_REPLACED != 0; }
+    /// True when the build put the time-of-impact shortcut in (core/sim/box2dtoireplacement.h:
+    /// its configure-time probe passed). It changes no result, only how fast Box2D finds that a
+    /// body clear of the walls has no impact in a step.
+    [[nodiscard]] static constexpr bool box2dToiShortcutReplaced() { return BEBAL_BOX2D_TOI_REPLACED != 0; }
+    /// True when the shortcut takes effect in this process: steps a small b2World and checks that
+    /// Box2D's continuous collision called it, that it found the library's own function and that
+    /// a box fired at a wall still stops there. False where the build left it out.
+    [[nodiscard]] static bool box2dToiShortcutWorks();
+    /// Turns the shortcut off (every call to Box2D's own function) or on for this thread.
+    static void setToiShortcut(bool on);
+    /// This thread's time-of-impact calls so far: {answered by the shortcut, by Box2D's function}.
+    [[nodiscard]] static std::pair<long long, long long> toiCalls();
     /// A lower bound (m) on the distance from `p` to the walls.
     [[nodiscard]] double wallClearance(Vec2 p) const;
 
@@ -127,6 +140,8 @@ public:
 
     // Used by SimRobot.
     [[nodiscard]] const BodyGrid& bodies() const { return m_bodies; }
+    /// The walls' ray caster (SimRobot keeps a local list of the walls near it from it).
+    [[nodiscard]] const RayCaster& walls() const { return *m_walls; }
     /// Grasps the free object nearest the robot between its paddles, if any; true if it did.
     bool tryGrasp(int robot);
     /// Puts down what the robot holds, where it is (in front of the robot).

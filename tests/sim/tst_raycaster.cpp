@@ -143,6 +143,65 @@ private Q_SLOTS:
         QVERIFY(hits > 30'000);
     }
 
+    void localListsEqualTheGridWalk()
+    {
+        // A list of the segments near a centre (SimRobot's walls in reach) answers every ray that
+        // stays within its circle exactly as the grid walk does: the construction arena's 16
+        // walls (walked, not scanned), the random scenes (lists built from the grid's cells) and a
+        // walled arena below 16 segments (scanned).
+        std::vector<std::vector<Segment>> scenes{randomScene(7), {}, arena(12)};
+        for (const double y : {12.05, -12.05}) {
+            const std::vector<Segment> box = {{{-12.1, y - 0.05}, {12.1, y - 0.05}}, {{12.1, y - 0.05}, {12.1, y + 0.05}},
+                                              {{12.1, y + 0.05}, {-12.1, y + 0.05}}, {{-12.1, y + 0.05}, {-12.1, y - 0.05}}};
+            scenes[1].insert(scenes[1].end(), box.begin(), box.end());
+        }
+        for (const double x : {12.05, -12.05}) {
+            const std::vector<Segment> box = {{{x - 0.05, -12.1}, {x + 0.05, -12.1}}, {{x + 0.05, -12.1}, {x + 0.05, 12.1}},
+                                              {{x + 0.05, 12.1}, {x - 0.05, 12.1}}, {{x - 0.05, 12.1}, {x - 0.05, -12.1}}};
+            scenes[1].insert(scenes[1].end(), box.begin(), box.end());
+        }
+        QCOMPARE(scenes[1].size(), std::size_t(16));
+        Random random(2024);
+        int hits = 0, lists = 0, partial = 0;
+        for (std::size_t k = 0; k < scenes.size(); ++k) {
+            const RayCaster caster(scenes[k]);
+            std::vector<RayCaster::Item> list;
+            for (int c = 0; c < 400; ++c) {
+                const Vec2 centre{random.uniform(-12.5, 12.5), random.uniform(-12.5, 12.5)};
+                const double radius = c % 4 == 0 ? random.uniform(0, 0.5) : random.uniform(0.5, 9);
+                if (!caster.collectNear(centre, radius, list, 100000))
+                    QFAIL("collectNear refused a list within its limit");
+                ++lists;
+                partial += list.size() < scenes[k].size() ? 1 : 0;
+                QVERIFY(std::is_sorted(list.begin(), list.end(), [](const RayCaster::Item& a, const RayCaster::Item& b) { return a.index < b.index; }));
+                for (int r = 0; r < 60; ++r) {
+                    // Origins within the circle, rays that cannot leave it; some grazing the walls,
+                    // some along the axes, some exactly to the edge of the circle.
+                    const double off = random.uniform(0, radius) * (r % 5 == 0 ? 1.0 : 0.5);
+                    const Vec2 o = centre + unit(random.uniform(0, 2 * std::numbers::pi)) * off;
+                    const double angle = r % 6 == 0 ? (r % 4) * std::numbers::pi / 2 : random.uniform(0, 2 * std::numbers::pi);
+                    const Vec2 d = unit(angle);
+                    const double room = std::max(0.0, radius - (o - centre).length());
+                    const double range = r % 7 == 0 ? room : random.uniform(0, room);
+                    const double walked = caster.cast(o, d, range), listed = RayCaster::castList(list, o, d, range);
+                    if (walked != listed)
+                        QFAIL(qPrintable(QStringLiteral("scene %1: %2 vs %3 from (%4, %5)").arg(k).arg(walked, 0, 'g', 17).arg(listed, 0, 'g', 17).arg(o.x).arg(o.y)));
+                    hits += walked < range ? 1 : 0;
+                }
+            }
+        }
+        QVERIFY(hits > 10'000);
+        QVERIFY(partial > 500); // most lists hold only some of the walls
+        // A list longer than allowed is refused (empty).
+        const RayCaster dense(randomScene(8));
+        std::vector<RayCaster::Item> list;
+        QVERIFY(!dense.collectNear({0, 0}, 6, list, 48));
+        QVERIFY(list.empty());
+        QVERIFY(dense.collectNear({0, 0}, 6, list, 100000));
+        QVERIFY(list.size() > 48);
+        QVERIFY(!dense.collectNear({std::nan(""), 0}, 1, list, 100));
+    }
+
     void castBeyondSkipsOnlyWhatIsEmpty()
     {
         // castBeyond with a lower bound on the walls' distance (here the exact distance to the

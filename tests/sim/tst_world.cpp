@@ -377,6 +377,52 @@ private Q_SLOTS:
             qWarning("Box2D's profiling timers are active in this build (the replacement does not take effect here)");
     }
 
+    void toiShortcutChangesNothing()
+    {
+        // The time-of-impact shortcut (core/sim/box2dtoireplacement.h) is in only where its
+        // configure probe saw it take effect, and the library loaded here must agree. It answers
+        // "no impact" only where Box2D's own function could not find one, so a whole soak trial
+        // (walls, blocks pushed, grasped and dropped, noise) is bit for bit the same without it.
+        QCOMPARE(World::box2dToiShortcutWorks(), World::box2dToiShortcutReplaced());
+        if (!World::box2dToiShortcutReplaced())
+            QSKIP("the time-of-impact shortcut does not take effect with this Box2D");
+        auto program = compile(soakBehaviours(), soakVars(), 2);
+        QVERIFY(program);
+        auto setup = makeSetup(soakScene(0.02), program, 0);
+        const std::vector<double> vars{0.6, -0.3, 50, 0.8, 0.5, 1.5, 10, 2, 0.5, 2};
+        Trial fast(setup, vars, 5), full(setup, vars, 5);
+        long long shortcuts = 0, library = 0, libraryOnly = 0;
+        int grasped = 0;
+        for (int step = 0; step < 3000; ++step) {
+            const auto before = World::toiCalls();
+            fast.step();
+            const auto between = World::toiCalls();
+            World::setToiShortcut(false);
+            full.step();
+            World::setToiShortcut(true);
+            const auto after = World::toiCalls();
+            shortcuts += between.first - before.first;
+            library += between.second - before.second;
+            libraryOnly += after.second - between.second;
+            QCOMPARE(after.first, between.first); // off means off
+            for (int r = 0; r < 2; ++r) {
+                QCOMPARE(fast.world().robot(r).position().x, full.world().robot(r).position().x);
+                QCOMPARE(fast.world().robot(r).position().y, full.world().robot(r).position().y);
+                QCOMPARE(fast.world().robot(r).heading(), full.world().robot(r).heading());
+                QCOMPARE(fast.world().robot(r).collisions(), full.world().robot(r).collisions());
+            }
+            for (int o = 0; o < fast.world().objectCount(); ++o) {
+                QCOMPARE(fast.world().object(o).position.x, full.world().object(o).position.x);
+                QCOMPARE(fast.world().object(o).position.y, full.world().object(o).position.y);
+            }
+            grasped += fast.world().blocksHeld();
+        }
+        QVERIFY(grasped > 0);
+        // Both paths were taken, and the run without the shortcut asked Box2D every time.
+        QVERIFY2(shortcuts > 100 && library > 0, qPrintable(QStringLiteral("%1 shortcuts, %2 library calls").arg(shortcuts).arg(library)));
+        QCOMPARE(libraryOnly, shortcuts + library);
+    }
+
     // ---- sensor ground truth ------------------------------------------------------------
 
     void sonarGroundTruth_data()
