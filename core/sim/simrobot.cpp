@@ -228,19 +228,21 @@ double SimRobot::castBodies(Vec2 origin, double offset, Vec2 dir, double maxRang
 double SimRobot::castWalls(Vec2 origin, double offset, Vec2 dir, double maxRange, double clear)
 {
     // The ray stays within |robot - centre| + offset + maxRange of the list's centre (the margin
-    // covers the float rotation of the beam's origin).
-    const auto moved = [&] {
-        const double dx = m_position.x - m_wallListCentre.x, dy = m_position.y - m_wallListCentre.y;
-        return std::sqrt(dx * dx + dy * dy);
-    };
+    // covers the float rotation of the beam's origin): it fits if |robot - centre| ≤ radius - span.
     const double span = offset * (1 + 1e-6) + maxRange + 1e-6;
-    if (!(moved() + span <= m_wallListRadius)) {
-        if (m_wallListRadius < 0 || moved() > kWallListSlack) {
+    const auto fits = [&] {
+        const double room = m_wallListRadius - span;
+        const double dx = m_position.x - m_wallListCentre.x, dy = m_position.y - m_wallListCentre.y;
+        return room >= 0 && dx * dx + dy * dy <= room * room;
+    };
+    if (!fits()) {
+        const double dx = m_position.x - m_wallListCentre.x, dy = m_position.y - m_wallListCentre.y;
+        if (m_wallListRadius < 0 || dx * dx + dy * dy > kWallListSlack * kWallListSlack) {
             m_wallListCentre = m_position;
             m_wallListRadius = m_nearReach + kWallListSlack;
             m_wallListOk = m_world.walls().collectNear(m_wallListCentre, m_wallListRadius, m_wallList, kWallListMax);
         }
-        if (!(moved() + span <= m_wallListRadius))
+        if (!fits())
             return m_world.castWalls(origin, dir, maxRange, clear);
     }
     if (!m_wallListOk)
@@ -289,6 +291,10 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
     const auto& beams = m_sonarGroups[std::clamp<size_t>(static_cast<size_t>(group), 0, m_sonarGroups.size() - 1)];
     // Noise can move a reading across the threshold: cast a little further than asked.
     const double margin = 4 * s.noise;
+    // One ulp further than asked: a GREATER_THAN test asks just past the threshold that a
+    // SMALLER_THAN test on the same beams asked for, and then finds the beam cached.
+    const double reach = std::nextafter(limit + margin, kInf);
+    const double castTo = reach >= s.maxRange ? s.maxRange : reach;
     double best = kInf;
     for (int i : beams) {
         const size_t k = static_cast<size_t>(i);
@@ -296,10 +302,6 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
         // maximum range; otherwise it is only known to read at least its cast limit.
         const bool exact = m_sonarLimit[k] == kInf;
         if (!exact && m_sonarLimit[k] < limit) {
-            // One ulp further than asked: a GREATER_THAN test asks just past the threshold that a
-            // SMALLER_THAN test on the same beams asked for, and then finds the beam cached.
-            const double reach = std::nextafter(limit + margin, kInf);
-            const double castTo = reach >= s.maxRange ? s.maxRange : reach;
             double d = castBeam(s.beams[k], m_sonarDir[k], m_sonarOffset[k], s.maxRange, castTo, nullptr);
             // Decided before noise: a noisy miss must not pass for an exact reading.
             const bool hit = d < castTo;

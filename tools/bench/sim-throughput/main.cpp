@@ -32,8 +32,8 @@
 #include <string>
 
 // Beam counter. The build links this program with -Wl,--wrap=<the symbols below>, which are
-// bebal::RayCaster::cast(Vec2, Vec2, double) const and castBeyond(Vec2, Vec2, double, double)
-// const: a sensor calls one of them once per beam
+// bebal::RayCaster::cast(Vec2, Vec2, double) const, castBeyond(Vec2, Vec2, double, double)
+// const and castList(const std::vector<Item>&, Vec2, Vec2, double): a sensor calls one of them once per beam
 // (walls first, then the body grid), so counting its calls counts the beams Bebal casts. The
 // real function is declared weak: if the linker does not wrap (another toolchain, a changed
 // signature), nothing calls the wrapper, the count stays 0 and the report says so.
@@ -59,6 +59,18 @@ double __wrap__ZNK5bebal9RayCaster10castBeyondENS_4Vec2ES1_dd(const void* self, 
 {
     ++g_beams;
     return __real__ZNK5bebal9RayCaster10castBeyondENS_4Vec2ES1_dd(self, origin, dir, maxRange, clear);
+}
+// The sensors' casts against a robot's local list of the walls in reach (SimRobot::castWalls).
+double __real__ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec2ES7_d(const void* items, bebal::Vec2 origin,
+                                                                                       bebal::Vec2 dir, double maxRange)
+    __attribute__((weak));
+double __wrap__ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec2ES7_d(const void* items, bebal::Vec2 origin,
+                                                                                       bebal::Vec2 dir, double maxRange);
+double __wrap__ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec2ES7_d(const void* items, bebal::Vec2 origin,
+                                                                                       bebal::Vec2 dir, double maxRange)
+{
+    ++g_beams;
+    return __real__ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec2ES7_d(items, origin, dir, maxRange);
 }
 }
 
