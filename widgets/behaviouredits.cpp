@@ -290,7 +290,7 @@ std::expected<void, Diagnostics> BehaviourEdits::applyXml(const QString& text)
     auto parsed = BehaviourDocument::parse(text, m_model.document().fileName());
     if (!parsed)
         return std::unexpected(parsed.error());
-    // Only layout or comments changed: nothing to undo, but positions now refer to this text.
+    // Only layout changed: nothing to undo, but positions now refer to this text.
     if (m_model.adoptSourceText(text))
         return {};
     m_model.undoStack()->push(new ReplaceDocumentCommand(&m_model, std::move(*parsed), text));

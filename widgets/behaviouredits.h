@@ -47,7 +47,7 @@ public:
     /// behaviour a call, a constant or variable replaces a value (or is added to a condition/call).
     QModelIndex insertPaletteEntry(const PaletteEntry& entry, const QModelIndex& target);
     /// Text from the XML source view: valid → the document is replaced by one "Edit XML"
-    /// command (nothing is pushed if only layout or comments changed); invalid → nothing
+    /// command (nothing is pushed if only layout changed; comments are content); invalid → nothing
     /// changes and the parse errors come back.
     std::expected<void, Diagnostics> applyXml(const QString& text);
 

@@ -457,7 +457,7 @@ std::optional<CallDecl> BehaviourTreeModel::takeCallAt(int behaviour, int index)
     return taken;
 }
 
-bool BehaviourTreeModel::insertValueAt(const ItemPath& path, const QString& text)
+bool BehaviourTreeModel::insertValueAt(const ItemPath& path, const ValueRef& value)
 {
     QList<ValueRef>* list = valueList(path);
     const int position = valuePosition(path);
@@ -465,14 +465,14 @@ bool BehaviourTreeModel::insertValueAt(const ItemPath& path, const QString& text
         return false;
     const QModelIndex parent = valueParentIndex(path);
     beginInsertRows(parent, position, position);
-    list->insert(position, ValueRef{text, {}});
+    list->insert(position, ValueRef{value.text, {}, value.comments});
     nodeOf(parent)->insertChild(position);
     endInsertRows();
     documentChanged();
     return true;
 }
 
-std::optional<QString> BehaviourTreeModel::takeValueAt(const ItemPath& path)
+std::optional<ValueRef> BehaviourTreeModel::takeValueAt(const ItemPath& path)
 {
     QList<ValueRef>* list = valueList(path);
     const int position = valuePosition(path);
@@ -480,7 +480,8 @@ std::optional<QString> BehaviourTreeModel::takeValueAt(const ItemPath& path)
         return std::nullopt;
     const QModelIndex parent = valueParentIndex(path);
     beginRemoveRows(parent, position, position);
-    const QString taken = list->takeAt(position).text;
+    ValueRef taken = list->takeAt(position);
+    taken.pos = {};
     nodeOf(parent)->removeChild(position);
     endRemoveRows();
     documentChanged();
@@ -489,11 +490,17 @@ std::optional<QString> BehaviourTreeModel::takeValueAt(const ItemPath& path)
 
 std::optional<QString> BehaviourTreeModel::valueTextAt(const ItemPath& path) const
 {
+    const std::optional<ValueRef> value = valueAt(path);
+    return value ? std::optional<QString>(value->text) : std::nullopt;
+}
+
+std::optional<ValueRef> BehaviourTreeModel::valueAt(const ItemPath& path) const
+{
     const QList<ValueRef>* list = valueList(path);
     const int position = valuePosition(path);
     if (!list || position < 0 || position >= list->size())
         return std::nullopt;
-    return list->at(position).text;
+    return list->at(position);
 }
 
 bool BehaviourTreeModel::setValueTextAt(const ItemPath& path, const QString& text)

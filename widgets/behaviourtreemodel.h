@@ -128,16 +128,20 @@ public:
     bool insertCallAt(int behaviour, int index, const CallDecl& call);
     std::optional<CallDecl> takeCallAt(int behaviour, int index);
     /// Inserts a value at `path` (a value path: its child/value index is the position).
-    bool insertValueAt(const ItemPath& path, const QString& text);
-    std::optional<QString> takeValueAt(const ItemPath& path);
+    bool insertValueAt(const ItemPath& path, const QString& text) { return insertValueAt(path, ValueRef{text, {}}); }
+    /// The same with the value's comments (undoing a removal).
+    bool insertValueAt(const ItemPath& path, const ValueRef& value);
+    /// Removes the value at `path`; returns it with its comments.
+    std::optional<ValueRef> takeValueAt(const ItemPath& path);
+    [[nodiscard]] std::optional<ValueRef> valueAt(const ItemPath& path) const;
     bool setValueTextAt(const ItemPath& path, const QString& text);
     [[nodiscard]] std::optional<QString> valueTextAt(const ItemPath& path) const;
     bool setAttributeAt(const ItemPath& path, Attribute attribute, const QVariant& value);
     [[nodiscard]] QVariant attributeAt(const ItemPath& path, Attribute attribute) const;
     /// Replaces the whole document (the "Edit XML" command); `sourceText` as in setDocument().
     void replaceDocument(const BehaviourDocument& document, const QString& sourceText);
-    /// Takes `text` as sourceText() if it describes the current document (layout or comments
-    /// changed only); false (nothing done) otherwise.
+    /// Takes `text` as sourceText() if it describes the current document (layout changed only:
+    /// comments are part of the document); false (nothing done) otherwise.
     bool adoptSourceText(const QString& text);
 
     // ----- QAbstractItemModel -------------------------------------------------------------

@@ -124,9 +124,9 @@ void AddConstraintCommand::undo()
 }
 
 RemoveConstraintCommand::RemoveConstraintCommand(BehaviourTreeModel* model, const ItemPath& path, QUndoCommand* parent)
-    : QUndoCommand(parent), m_model(model), m_path(path), m_value(model->valueTextAt(path).value_or(QString()))
+    : QUndoCommand(parent), m_model(model), m_path(path), m_value(model->valueAt(path).value_or(ValueRef{}))
 {
-    setText(EditCommandText::tr("Remove constraint '%1'").arg(m_value));
+    setText(EditCommandText::tr("Remove constraint '%1'").arg(m_value.text));
 }
 
 void RemoveConstraintCommand::redo()
@@ -195,9 +195,9 @@ void AddArgumentCommand::undo()
 }
 
 RemoveArgumentCommand::RemoveArgumentCommand(BehaviourTreeModel* model, const ItemPath& path, QUndoCommand* parent)
-    : QUndoCommand(parent), m_model(model), m_path(path), m_value(model->valueTextAt(path).value_or(QString()))
+    : QUndoCommand(parent), m_model(model), m_path(path), m_value(model->valueAt(path).value_or(ValueRef{}))
 {
-    setText(EditCommandText::tr("Remove argument '%1'").arg(m_value));
+    setText(EditCommandText::tr("Remove argument '%1'").arg(m_value.text));
 }
 
 void RemoveArgumentCommand::redo()

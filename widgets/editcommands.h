@@ -108,7 +108,7 @@ public:
 private:
     BehaviourTreeModel* m_model;
     ItemPath m_path;
-    QString m_value;
+    ValueRef m_value; ///< with its comments
 };
 
 /// Inserts a call.
@@ -165,7 +165,7 @@ public:
 private:
     BehaviourTreeModel* m_model;
     ItemPath m_path;
-    QString m_value;
+    ValueRef m_value; ///< with its comments
 };
 
 /// Changes the `value` of a constraint or argument.

@@ -31,7 +31,10 @@ void LiveProgramUpdater::setProject(const Project& project)
     m_binding = project.run.binding;
     if (project.run.setup)
         m_binding.scene = project.run.setup->scene;
-    m_runningKey = project.run.setup ? keyOf(project.run.document.toXml(), project.run.setup->program->variableNames) : QString();
+    // Comments do not change what runs: a comment edited in the XML view sends nothing.
+    m_runningKey = project.run.setup
+        ? keyOf(project.run.document.withoutComments().toXml(), project.run.setup->program->variableNames)
+        : QString();
     m_stale = false;
     m_lastSent.reset();
 }
@@ -78,7 +81,7 @@ void LiveProgramUpdater::update()
         return;
     }
     const QString xml = document.toXml();
-    const QString key = keyOf(xml, (*compiled)->program->variableNames);
+    const QString key = keyOf(document.withoutComments().toXml(), (*compiled)->program->variableNames);
     const bool wasStale = m_stale;
     m_stale = false;
     if (key == m_runningKey) {

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 // Positions: lines are 1-based and break at "\n", "\r\n" or a lone "\r" (as XML counts them).
@@ -209,6 +210,10 @@ public:
             case QXmlStreamReader::StartElement: startElement(); break;
             case QXmlStreamReader::EndElement: endElement(); break;
             case QXmlStreamReader::Characters: characters(m_reader.text()); break;
+            case QXmlStreamReader::Comment:
+                if (m_stack.empty() || !m_stack.back().skip)
+                    m_pending << m_reader.text().toString();
+                break;
             case QXmlStreamReader::EntityReference:
                 characters(QString(u'&' + m_reader.name().toString() + u';'));
                 break;
@@ -234,6 +239,7 @@ public:
             m_errors.append(*m_overflow);
         if (!m_errors.isEmpty())
             return std::unexpected(m_errors);
+        m_document.trailingComments << std::exchange(m_pending, {});
         m_document.setFileName(m_file);
         return std::move(m_document);
     }
@@ -322,6 +328,7 @@ private:
             }
             if (!frame.skip)
                 readAttributes(Kind::Bbl, start, end);
+            m_document.leadingComments << std::exchange(m_pending, {});
             m_stack.push_back(frame);
             return;
         }
@@ -352,6 +359,8 @@ private:
             frame.kind = kind;
             checkOrder(parent, kind, start);
             addToDocument(parent.kind, kind, readAttributes(kind, start, end), pos(start), start, end);
+            if (Comments* c = comments(parent.kind, kind, false))
+                *c << std::exchange(m_pending, {});
         }
         m_stack.push_back(frame);
     }
@@ -481,6 +490,47 @@ private:
         }
     }
 
+    /// Where the comments before the start tag (`end` false) or the end tag (`end` true) of the
+    /// element of `kind` just added under `parentKind` go; nullptr = nowhere (a skipped element).
+    Comments* comments(Kind parentKind, Kind kind, bool end)
+    {
+        BehaviourDocument& d = m_document;
+        const auto lastBehaviour = [&d]() { return d.behaviours.isEmpty() ? nullptr : &d.behaviours.last(); };
+        BehaviourDecl* b = lastBehaviour();
+        switch (kind) {
+        case Kind::Bbl: return end ? &d.endComments : &d.leadingComments;
+        case Kind::Robots: return end ? &d.robotsEndComments : &d.robotsComments;
+        case Kind::Behaviours: return end ? &d.behavioursEndComments : &d.behavioursComments;
+        // Robot, Argument and Constraint are empty in canonical XML: a comment inside one stays with it.
+        case Kind::Robot: return d.robots.isEmpty() ? nullptr : &d.robots.last().comments;
+        case Kind::Behaviour: return b ? (end ? &b->endComments : &b->comments) : nullptr;
+        case Kind::Conditions: return b ? (end ? &b->conditionsEndComments : &b->conditionsComments) : nullptr;
+        case Kind::Calls: return b ? (end ? &b->callsEndComments : &b->callsComments) : nullptr;
+        case Kind::Condition:
+            if (!b || b->conditions.isEmpty())
+                return nullptr;
+            return end ? &b->conditions.last().endComments : &b->conditions.last().comments;
+        case Kind::Call:
+            if (!b || b->calls.isEmpty())
+                return nullptr;
+            return end ? &b->calls.last().endComments : &b->calls.last().comments;
+        case Kind::Constraint:
+            if (!b || b->conditions.isEmpty() || b->conditions.last().constraints.isEmpty())
+                return nullptr;
+            return &b->conditions.last().constraints.last().comments;
+        case Kind::Argument: {
+            if (!b)
+                return nullptr;
+            QList<ValueRef>* list = &b->arguments;
+            if (parentKind == Kind::Call)
+                list = b->calls.isEmpty() ? nullptr : &b->calls.last().arguments;
+            return list && !list->isEmpty() ? &list->last().comments : nullptr;
+        }
+        case Kind::Unknown: break;
+        }
+        return nullptr;
+    }
+
     void endElement()
     {
         if (m_stack.empty())
@@ -489,6 +539,8 @@ private:
         m_stack.pop_back();
         if (frame.skip)
             return;
+        if (Comments* c = comments(m_stack.empty() ? Kind::Unknown : m_stack.back().kind, frame.kind, true))
+            *c << std::exchange(m_pending, {});
         if (frame.kind == Kind::Robots && frame.robotCount == 0)
             report(frame.start, u"'Robots' has no 'Robot' (add at least one)"_qs);
         if (frame.kind == Kind::Bbl) {
@@ -526,6 +578,7 @@ private:
     BehaviourDocument m_document;
     Diagnostics m_errors;
     std::optional<Diagnostic> m_overflow;
+    Comments m_pending; ///< read, not yet attached to an element
     qsizetype m_markupEnd = 0;
     bool m_sawRoot = false;
     bool m_stop = false;
@@ -543,60 +596,82 @@ void writeOptional(QXmlStreamWriter& w, const QString& attribute, const QString&
         w.writeAttribute(attribute, value);
 }
 
+void writeComments(QXmlStreamWriter& w, const Comments& comments)
+{
+    for (const QString& c : comments)
+        w.writeComment(c);
+}
+
+void writeValue(QXmlStreamWriter& w, const QString& element, const ValueRef& value)
+{
+    writeComments(w, value.comments);
+    writeValue(w, element, value.text);
+}
+
+/// Starts `element`, as an empty one if `empty`.
+void startElement(QXmlStreamWriter& w, const QString& element, bool empty)
+{
+    if (empty)
+        w.writeEmptyElement(element);
+    else
+        w.writeStartElement(element);
+}
+
+/// Ends an element started by startElement() (an empty one is closed already).
+void endElement(QXmlStreamWriter& w, const Comments& endComments, bool empty)
+{
+    if (!empty) {
+        writeComments(w, endComments);
+        w.writeEndElement();
+    }
+}
+
 void writeBehaviour(QXmlStreamWriter& w, const BehaviourDecl& b)
 {
-    const bool conditions = b.hasConditionsElement || !b.conditions.isEmpty();
-    const bool calls = b.hasCallsElement || !b.calls.isEmpty();
-    if (b.arguments.isEmpty() && !conditions && !calls)
-        w.writeEmptyElement(u"Behaviour"_qs);
-    else
-        w.writeStartElement(u"Behaviour"_qs);
+    const bool conditions = b.hasConditionsElement || !b.conditions.isEmpty() || !b.conditionsEndComments.isEmpty();
+    const bool calls = b.hasCallsElement || !b.calls.isEmpty() || !b.callsEndComments.isEmpty();
+    writeComments(w, b.comments);
+    // Comments before a section that is not written stay where it would be.
+    const bool empty = b.arguments.isEmpty() && !conditions && !calls && b.endComments.isEmpty()
+        && b.conditionsComments.isEmpty() && b.callsComments.isEmpty();
+    startElement(w, u"Behaviour"_qs, empty);
     w.writeAttribute(u"name"_qs, b.name);
     writeOptional(w, u"type"_qs, b.type);
     for (const ValueRef& v : b.arguments)
-        writeValue(w, u"Argument"_qs, v.text);
+        writeValue(w, u"Argument"_qs, v);
+    writeComments(w, b.conditionsComments);
     if (conditions) {
-        if (b.conditions.isEmpty())
-            w.writeEmptyElement(u"Conditions"_qs);
-        else
-            w.writeStartElement(u"Conditions"_qs);
+        const bool none = b.conditions.isEmpty() && b.conditionsEndComments.isEmpty();
+        startElement(w, u"Conditions"_qs, none);
         for (const ConditionDecl& c : b.conditions) {
-            if (c.constraints.isEmpty())
-                w.writeEmptyElement(u"Condition"_qs);
-            else
-                w.writeStartElement(u"Condition"_qs);
+            writeComments(w, c.comments);
+            const bool leaf = c.constraints.isEmpty() && c.endComments.isEmpty();
+            startElement(w, u"Condition"_qs, leaf);
             w.writeAttribute(u"type"_qs, c.type);
             if (c.negate)
                 w.writeAttribute(u"negate"_qs, u"true"_qs);
             for (const ValueRef& v : c.constraints)
-                writeValue(w, u"Constraint"_qs, v.text);
-            if (!c.constraints.isEmpty())
-                w.writeEndElement();
+                writeValue(w, u"Constraint"_qs, v);
+            endElement(w, c.endComments, leaf);
         }
-        if (!b.conditions.isEmpty())
-            w.writeEndElement();
+        endElement(w, b.conditionsEndComments, none);
     }
+    writeComments(w, b.callsComments);
     if (calls) {
-        if (b.calls.isEmpty())
-            w.writeEmptyElement(u"Calls"_qs);
-        else
-            w.writeStartElement(u"Calls"_qs);
+        const bool none = b.calls.isEmpty() && b.callsEndComments.isEmpty();
+        startElement(w, u"Calls"_qs, none);
         for (const CallDecl& c : b.calls) {
-            if (c.arguments.isEmpty())
-                w.writeEmptyElement(u"Call"_qs);
-            else
-                w.writeStartElement(u"Call"_qs);
+            writeComments(w, c.comments);
+            const bool leaf = c.arguments.isEmpty() && c.endComments.isEmpty();
+            startElement(w, u"Call"_qs, leaf);
             w.writeAttribute(u"behaviour"_qs, c.behaviour);
             for (const ValueRef& v : c.arguments)
-                writeValue(w, u"Argument"_qs, v.text);
-            if (!c.arguments.isEmpty())
-                w.writeEndElement();
+                writeValue(w, u"Argument"_qs, v);
+            endElement(w, c.endComments, leaf);
         }
-        if (!b.calls.isEmpty())
-            w.writeEndElement();
+        endElement(w, b.callsEndComments, none);
     }
-    if (!b.arguments.isEmpty() || conditions || calls)
-        w.writeEndElement();
+    endElement(w, b.endComments, empty);
 }
 
 /// The canonical UTF-8 bytes; `ok` is false if some text could not be written (a character
@@ -610,12 +685,13 @@ QByteArray canonicalXml(const BehaviourDocument& d, bool* ok)
     w.setAutoFormatting(true);
     w.setAutoFormattingIndent(2);
     w.writeStartDocument();
+    writeComments(w, d.leadingComments);
     w.writeStartElement(u"bbl"_qs);
-    if (d.robots.isEmpty())
-        w.writeEmptyElement(u"Robots"_qs);
-    else
-        w.writeStartElement(u"Robots"_qs);
+    writeComments(w, d.robotsComments);
+    const bool noRobots = d.robots.isEmpty() && d.robotsEndComments.isEmpty();
+    startElement(w, u"Robots"_qs, noRobots);
     for (const RobotDecl& r : d.robots) {
+        writeComments(w, r.comments);
         w.writeEmptyElement(u"Robot"_qs);
         w.writeAttribute(u"name"_qs, r.name);
         w.writeAttribute(u"host"_qs, r.host);
@@ -624,17 +700,15 @@ QByteArray canonicalXml(const BehaviourDocument& d, bool* ok)
         writeOptional(w, u"timeout"_qs, r.timeout);
         writeOptional(w, u"max_cycles"_qs, r.maxCycles);
     }
-    if (!d.robots.isEmpty())
-        w.writeEndElement();
-    if (d.behaviours.isEmpty())
-        w.writeEmptyElement(u"Behaviours"_qs);
-    else
-        w.writeStartElement(u"Behaviours"_qs);
+    endElement(w, d.robotsEndComments, noRobots);
+    writeComments(w, d.behavioursComments);
+    const bool noBehaviours = d.behaviours.isEmpty() && d.behavioursEndComments.isEmpty();
+    startElement(w, u"Behaviours"_qs, noBehaviours);
     for (const BehaviourDecl& b : d.behaviours)
         writeBehaviour(w, b);
-    if (!d.behaviours.isEmpty())
-        w.writeEndElement();
-    w.writeEndElement();
+    endElement(w, d.behavioursEndComments, noBehaviours);
+    endElement(w, d.endComments, false);
+    writeComments(w, d.trailingComments);
     w.writeEndDocument();
     *ok = !w.hasError();
     return bytes;
@@ -698,12 +772,21 @@ QString BehaviourDocument::toXml() const
     return QString::fromUtf8(canonicalXml(*this, &ok));
 }
 
-std::optional<QString> BehaviourDocument::save(const QString& path) const
+std::expected<QByteArray, QString> BehaviourDocument::bytesFor(const QString& path) const
 {
     bool ok = true;
-    const QByteArray bytes = canonicalXml(*this, &ok);
+    QByteArray bytes = canonicalXml(*this, &ok);
     if (!ok)
-        return QStringLiteral("cannot save '%1': a value contains a character that XML cannot store").arg(path);
+        return std::unexpected(QStringLiteral("cannot save '%1': a value contains a character that XML cannot store").arg(path));
+    return bytes;
+}
+
+std::optional<QString> BehaviourDocument::save(const QString& path) const
+{
+    const auto canonical = bytesFor(path);
+    if (!canonical)
+        return canonical.error();
+    const QByteArray& bytes = *canonical;
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return QStringLiteral("cannot save '%1': %2").arg(path, file.errorString());
@@ -716,6 +799,37 @@ std::optional<QString> BehaviourDocument::save(const QString& path) const
     if (!file.commit())
         return QStringLiteral("cannot save '%1': %2").arg(path, file.errorString());
     return std::nullopt;
+}
+
+BehaviourDocument BehaviourDocument::withoutComments() const
+{
+    BehaviourDocument d = *this;
+    for (Comments* c : {&d.leadingComments, &d.robotsComments, &d.robotsEndComments, &d.behavioursComments,
+                        &d.behavioursEndComments, &d.endComments, &d.trailingComments})
+        c->clear();
+    for (RobotDecl& r : d.robots)
+        r.comments.clear();
+    const auto clearValues = [](QList<ValueRef>& values) {
+        for (ValueRef& v : values)
+            v.comments.clear();
+    };
+    for (BehaviourDecl& b : d.behaviours) {
+        for (Comments* c : {&b.comments, &b.conditionsComments, &b.conditionsEndComments, &b.callsComments,
+                            &b.callsEndComments, &b.endComments})
+            c->clear();
+        clearValues(b.arguments);
+        for (ConditionDecl& c : b.conditions) {
+            c.comments.clear();
+            c.endComments.clear();
+            clearValues(c.constraints);
+        }
+        for (CallDecl& c : b.calls) {
+            c.comments.clear();
+            c.endComments.clear();
+            clearValues(c.arguments);
+        }
+    }
+    return d;
 }
 
 int BehaviourDocument::indexOf(const QString& behaviourName) const

@@ -2,6 +2,7 @@
 
 #include "core/formats/diagnostic.h"
 
+#include <QByteArray>
 #include <QList>
 #include <QString>
 #include <expected>
@@ -16,12 +17,19 @@ struct SourcePos {
     friend bool operator==(const SourcePos&, const SourcePos&) = default;
 };
 
+/// XML comments as written (the text between `<!--` and `-->`, one entry per comment). Each
+/// declaration keeps the comments that precede it in the file, so they move, go and come back
+/// with it (tree edits, drag-reorder, delete, undo); the `…EndComments` are those before a
+/// closing tag. toXml() writes them back where they were.
+using Comments = QStringList;
+
 /// A `value` attribute as written: resolution (number, variable, constant, behaviour name)
 /// happens in control/validator, not here.
 struct ValueRef {
     QString text;
     SourcePos pos; ///< position of the element that carries the value
-    friend bool operator==(const ValueRef& a, const ValueRef& b) { return a.text == b.text; }
+    Comments comments = {}; ///< before the element (and any inside it)
+    friend bool operator==(const ValueRef& a, const ValueRef& b) { return a.text == b.text && a.comments == b.comments; }
 };
 
 /// `<Condition type="sensor" [negate="true"]>` with its `<Constraint value=…/>` list.
@@ -30,8 +38,13 @@ struct ConditionDecl {
     bool negate = false;   ///< extension: the condition holds when the sensor test fails
     QList<ValueRef> constraints;
     SourcePos pos;
+    Comments comments = {};    ///< before `<Condition>`
+    Comments endComments = {}; ///< before `</Condition>`
     friend bool operator==(const ConditionDecl& a, const ConditionDecl& b)
-    { return a.type == b.type && a.negate == b.negate && a.constraints == b.constraints; }
+    {
+        return a.type == b.type && a.negate == b.negate && a.constraints == b.constraints
+            && a.comments == b.comments && a.endComments == b.endComments;
+    }
 };
 
 /// `<Call behaviour="name">` with its `<Argument value=…/>` list.
@@ -39,8 +52,13 @@ struct CallDecl {
     QString behaviour;
     QList<ValueRef> arguments;
     SourcePos pos;
+    Comments comments = {};    ///< before `<Call>`
+    Comments endComments = {}; ///< before `</Call>`
     friend bool operator==(const CallDecl& a, const CallDecl& b)
-    { return a.behaviour == b.behaviour && a.arguments == b.arguments; }
+    {
+        return a.behaviour == b.behaviour && a.arguments == b.arguments && a.comments == b.comments
+            && a.endComments == b.endComments;
+    }
 };
 
 /// `<Behaviour name type>`: a candidate if it has conditions, a procedure otherwise.
@@ -53,11 +71,20 @@ struct BehaviourDecl {
     QList<ConditionDecl> conditions;
     QList<CallDecl> calls;
     SourcePos pos;
+    Comments comments = {};              ///< before `<Behaviour>`
+    Comments conditionsComments = {};    ///< before `<Conditions>`
+    Comments conditionsEndComments = {}; ///< before `</Conditions>`
+    Comments callsComments = {};         ///< before `<Calls>`
+    Comments callsEndComments = {};      ///< before `</Calls>`
+    Comments endComments = {};           ///< before `</Behaviour>`
     [[nodiscard]] bool isCandidate() const { return !conditions.isEmpty(); }
     friend bool operator==(const BehaviourDecl& a, const BehaviourDecl& b)
     {
         return a.name == b.name && a.type == b.type && a.arguments == b.arguments
-            && a.conditions == b.conditions && a.calls == b.calls;
+            && a.conditions == b.conditions && a.calls == b.calls && a.comments == b.comments
+            && a.conditionsComments == b.conditionsComments && a.conditionsEndComments == b.conditionsEndComments
+            && a.callsComments == b.callsComments && a.callsEndComments == b.callsEndComments
+            && a.endComments == b.endComments;
     }
 };
 
@@ -70,10 +97,11 @@ struct RobotDecl {
     QString timeout;     ///< seconds of simulated time, "" = not set
     QString maxCycles;   ///< "" = not set
     SourcePos pos;
+    Comments comments = {};   ///< before `<Robot>` (and any inside it)
     friend bool operator==(const RobotDecl& a, const RobotDecl& b)
     {
         return a.name == b.name && a.host == b.host && a.port == b.port && a.logMovement == b.logMovement
-            && a.timeout == b.timeout && a.maxCycles == b.maxCycles;
+            && a.timeout == b.timeout && a.maxCycles == b.maxCycles && a.comments == b.comments;
     }
 };
 
@@ -83,6 +111,13 @@ class BehaviourDocument {
 public:
     QList<RobotDecl> robots;
     QList<BehaviourDecl> behaviours; ///< document order = priority
+    Comments leadingComments = {};        ///< before `<bbl>`
+    Comments robotsComments = {};         ///< in `bbl`, before `<Robots>`
+    Comments robotsEndComments = {};      ///< before `</Robots>`
+    Comments behavioursComments = {};     ///< before `<Behaviours>`
+    Comments behavioursEndComments = {};  ///< before `</Behaviours>`
+    Comments endComments = {};            ///< before `</bbl>`
+    Comments trailingComments = {};       ///< after `</bbl>`
 
     /// Parses XML text. Structural errors (not well-formed XML, wrong root, unknown element or
     /// attribute, missing required attribute, element in the wrong place, duplicate sections,
@@ -93,10 +128,17 @@ public:
     [[nodiscard]] static std::expected<BehaviourDocument, Diagnostics> parse(const QString& text, const QString& fileName);
     [[nodiscard]] static std::expected<BehaviourDocument, Diagnostics> load(const QString& path);
 
-    /// Canonical XML (UTF-8 declaration, 2-space indent, DTD element order, attributes in DTD order).
+    /// Canonical XML (UTF-8 declaration, 2-space indent, DTD element order, attributes in DTD order),
+    /// each comment on its own line where it was (see Comments).
     [[nodiscard]] QString toXml() const;
     /// Atomic save (QSaveFile); returns an error message on failure.
     [[nodiscard]] std::optional<QString> save(const QString& path) const;
+    /// The bytes save() writes to `path`, or its error message when a value holds a character
+    /// XML cannot store (for writers that stage several files, such as the studio's Save As).
+    [[nodiscard]] std::expected<QByteArray, QString> bytesFor(const QString& path) const;
+
+    /// The same document with every comment removed (what a controller runs does not depend on them).
+    [[nodiscard]] BehaviourDocument withoutComments() const;
 
     /// Index of the behaviour with that name, or -1.
     [[nodiscard]] int indexOf(const QString& behaviourName) const;
@@ -104,7 +146,12 @@ public:
     void setFileName(const QString& f) { m_fileName = f; }
 
     friend bool operator==(const BehaviourDocument& a, const BehaviourDocument& b)
-    { return a.robots == b.robots && a.behaviours == b.behaviours; }
+    {
+        return a.robots == b.robots && a.behaviours == b.behaviours && a.leadingComments == b.leadingComments
+            && a.robotsComments == b.robotsComments && a.robotsEndComments == b.robotsEndComments
+            && a.behavioursComments == b.behavioursComments && a.behavioursEndComments == b.behavioursEndComments
+            && a.endComments == b.endComments && a.trailingComments == b.trailingComments;
+    }
 
 private:
     QString m_fileName;

@@ -2,6 +2,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -457,6 +458,131 @@ private Q_SLOTS:
         QVERIFY(back.has_value());
         QCOMPARE(*back, d);
         QCOMPARE(back->toXml(), expected);
+    }
+
+    void commentsStayWithTheirElements()
+    {
+        const QString xml = QString::fromUtf8(R"(<?xml version="1.0"?>
+<!-- head -->
+<bbl>
+  <!-- robots -->
+  <Robots>
+    <!-- r1 --><Robot name="r1" host="localhost" port="6665"><!-- inside r1 --></Robot>
+    <!-- end of robots -->
+  </Robots>
+  <Behaviours>
+    <!-- first: flee -->
+    <Behaviour name="flee">
+      <!-- arg --><Argument value="1"/>
+      <!-- conditions -->
+      <Conditions>
+        <!-- bumper -->
+        <Condition type="bumper"><!-- zero --><Constraint value="0"/><!-- end of bumper --></Condition>
+        <!-- end of conditions -->
+      </Conditions>
+      <!-- calls -->
+      <Calls><!-- stop --><Call behaviour="stop"><!-- end of stop --></Call><!-- end of calls --></Calls>
+      <!-- end of flee -->
+    </Behaviour>
+    <!-- second:
+         idle -->
+    <Behaviour name="idle"/>
+    <!-- end of behaviours -->
+  </Behaviours>
+  <!-- end of bbl -->
+</bbl>
+<!-- tail -->
+)");
+        const auto doc = BehaviourDocument::parse(xml, kFile);
+        QVERIFY2(doc.has_value(), qPrintable(doc ? QString() : doc.error().front().toString()));
+        QCOMPARE(doc->leadingComments, QStringList{u" head "_qs});
+        QCOMPARE(doc->robotsComments, QStringList{u" robots "_qs});
+        QCOMPARE(doc->robots[0].comments, (QStringList{u" r1 "_qs, u" inside r1 "_qs}));
+        QCOMPARE(doc->robotsEndComments, QStringList{u" end of robots "_qs});
+        const BehaviourDecl& flee = doc->behaviours[0];
+        QCOMPARE(flee.comments, QStringList{u" first: flee "_qs});
+        QCOMPARE(flee.arguments[0].comments, QStringList{u" arg "_qs});
+        QCOMPARE(flee.conditionsComments, QStringList{u" conditions "_qs});
+        QCOMPARE(flee.conditions[0].comments, QStringList{u" bumper "_qs});
+        QCOMPARE(flee.conditions[0].constraints[0].comments, QStringList{u" zero "_qs});
+        QCOMPARE(flee.conditions[0].endComments, QStringList{u" end of bumper "_qs});
+        QCOMPARE(flee.conditionsEndComments, QStringList{u" end of conditions "_qs});
+        QCOMPARE(flee.callsComments, QStringList{u" calls "_qs});
+        QCOMPARE(flee.calls[0].comments, QStringList{u" stop "_qs});
+        QCOMPARE(flee.calls[0].endComments, QStringList{u" end of stop "_qs});
+        QCOMPARE(flee.callsEndComments, QStringList{u" end of calls "_qs});
+        QCOMPARE(flee.endComments, QStringList{u" end of flee "_qs});
+        QCOMPARE(doc->behaviours[1].comments, QStringList{u" second:\n         idle "_qs});
+        QCOMPARE(doc->behavioursEndComments, QStringList{u" end of behaviours "_qs});
+        QCOMPARE(doc->endComments, QStringList{u" end of bbl "_qs});
+        QCOMPARE(doc->trailingComments, QStringList{u" tail "_qs});
+
+        const QString expected = QString::fromUtf8(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- head -->
+<bbl>
+  <!-- robots -->
+  <Robots>
+    <!-- r1 -->
+    <!-- inside r1 -->
+    <Robot name="r1" host="localhost" port="6665"/>
+    <!-- end of robots -->
+  </Robots>
+  <Behaviours>
+    <!-- first: flee -->
+    <Behaviour name="flee">
+      <!-- arg -->
+      <Argument value="1"/>
+      <!-- conditions -->
+      <Conditions>
+        <!-- bumper -->
+        <Condition type="bumper">
+          <!-- zero -->
+          <Constraint value="0"/>
+          <!-- end of bumper -->
+        </Condition>
+        <!-- end of conditions -->
+      </Conditions>
+      <!-- calls -->
+      <Calls>
+        <!-- stop -->
+        <Call behaviour="stop">
+          <!-- end of stop -->
+        </Call>
+        <!-- end of calls -->
+      </Calls>
+      <!-- end of flee -->
+    </Behaviour>
+    <!-- second:
+         idle -->
+    <Behaviour name="idle"/>
+    <!-- end of behaviours -->
+  </Behaviours>
+  <!-- end of bbl -->
+</bbl>
+<!-- tail -->
+)");
+        QCOMPARE(doc->toXml(), expected);
+        const auto back = BehaviourDocument::parse(expected, kFile);
+        QVERIFY(back.has_value());
+        QCOMPARE(*back, *doc);
+        QCOMPARE(back->toXml(), expected);
+
+        // Comments are content: a document without them is a different one.
+        BehaviourDocument bare = *doc;
+        bare.behaviours[0].conditions[0].constraints[0].comments.clear();
+        QVERIFY(!(bare == *doc));
+        // Without its comments, it is the document the same text without them gives.
+        QString stripped = xml;
+        stripped.remove(QRegularExpression(QStringLiteral("<!--.*?-->"), QRegularExpression::DotMatchesEverythingOption));
+        const auto plain = BehaviourDocument::parse(stripped, kFile);
+        QVERIFY(plain.has_value());
+        QCOMPARE(doc->withoutComments(), *plain);
+        QVERIFY(!plain->toXml().contains(u"<!--"_qs));
+        // Only an empty container gets the empty-element form.
+        BehaviourDocument empty;
+        empty.behavioursEndComments << u" none yet "_qs;
+        QCOMPARE(empty.toXml(), u"<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<bbl>\n  <Robots/>\n  <Behaviours>\n"
+                                "    <!-- none yet -->\n  </Behaviours>\n</bbl>\n"_qs);
     }
 
     void roundTrips_data()

@@ -8,8 +8,9 @@
 
 namespace avoidtexts {
 
-// Canonical text of examples/avoid/avoid.xml (the comment is not kept by toXml()).
+// Canonical text of examples/avoid/avoid.xml (toXml() keeps its comment).
 inline const QString kAvoidBehavioursHead = QStringLiteral(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- The thesis's basic example (section 4.9): avoid walls with the front sonars, else wander. -->
 <bbl>
   <Robots>
     <Robot name="robot1" host="localhost" port="6665"/>

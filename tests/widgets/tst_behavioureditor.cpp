@@ -194,12 +194,13 @@ private Q_SLOTS:
         const QString message = u"unknown symbol 'SONAR_DIRECTION_NWW' (did you mean 'SONAR_DIRECTION_NW'?)"_qs;
         QTreeWidget* list = editor.diagnosticsView();
         QCOMPARE(list->topLevelItemCount(), 1);
-        QCOMPARE(list->topLevelItem(0)->text(0), u"10:11"_qs);
+        // Line 11: avoid.xml's comment is kept on line 2 of the canonical text.
+        QCOMPARE(list->topLevelItem(0)->text(0), u"11:11"_qs);
         QCOMPARE(list->topLevelItem(0)->text(1), message);
         QCOMPARE(direction.data(Qt::ToolTipRole).toString(), message);
         // The XML tab marks the same line.
         QCOMPARE(editor.sourceView()->editor()->markers().size(), 1);
-        QCOMPARE(editor.sourceView()->editor()->markers().front().line, 10);
+        QCOMPARE(editor.sourceView()->editor()->markers().front().line, 11);
 
         editor.selectItem(model.index(2, 0));
         editor.showDiagnostic(0);

@@ -216,10 +216,10 @@ private Q_SLOTS:
         QCOMPARE(model.diagnostics().size(), 1);
         const Diagnostic& d = model.diagnostics().front();
         QCOMPARE(d.message, message);
-        // Line 10 of the canonical text: the <Constraint> element.
-        QCOMPARE(d.line, 10);
+        // Line 11 of the canonical text (the file's comment kept on line 2): the <Constraint> element.
+        QCOMPARE(d.line, 11);
         QCOMPARE(d.column, 11);
-        QCOMPARE(model.sourceText().split(u'\n').at(9).trimmed(), u"<Constraint value=\"SONAR_DIRECTION_NWW\"/>"_qs);
+        QCOMPARE(model.sourceText().split(u'\n').at(10).trimmed(), u"<Constraint value=\"SONAR_DIRECTION_NWW\"/>"_qs);
         QCOMPARE(model.indexForDiagnostic(0), direction);
         QCOMPARE(direction.data(Qt::ToolTipRole).toString(), message);
         QCOMPARE(direction.data(BehaviourTreeModel::DiagnosticsRole).toStringList(), QStringList{message});
@@ -334,6 +334,111 @@ private Q_SLOTS:
         stack.undo();
         stack.undo();
         QCOMPARE(model.document().toXml(), kAvoidBehavioursHead + kAvoidLeft + kAvoidRight + kWander + kTail);
+    }
+
+    void commentsSurviveDragReorderAndSave()
+    {
+        const QString text = QStringLiteral(R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- priorities -->
+<bbl>
+  <Robots>
+    <Robot name="r" host="localhost" port="6665"/>
+  </Robots>
+  <Behaviours>
+    <!-- A: back off when stalled -->
+    <Behaviour name="unstick">
+      <Conditions>
+        <Condition type="motor">
+          <!-- stalled for a cycle -->
+          <Constraint value="MOTOR_STALLED"/>
+        </Condition>
+      </Conditions>
+      <Calls>
+        <Call behaviour="move">
+          <Argument value="-0.2"/>
+          <Argument value="0"/>
+        </Call>
+      </Calls>
+    </Behaviour>
+    <!-- B: the default -->
+    <Behaviour name="forward">
+      <Conditions>
+        <Condition type="sonar">
+          <Constraint value="SONAR_DIRECTION_ALL"/>
+          <Constraint value="SONAR_MIN_RANGE_GREATER_THAN"/>
+          <Constraint value="0.5"/>
+        </Condition>
+      </Conditions>
+      <Calls>
+        <!-- slowly -->
+        <Call behaviour="move">
+          <Argument value="0.3"/>
+          <Argument value="0"/>
+        </Call>
+      </Calls>
+      <!-- end of B -->
+    </Behaviour>
+    <!-- nothing after this -->
+  </Behaviours>
+</bbl>
+)");
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        const auto doc = BehaviourDocument::parse(text, u"c.xml"_qs);
+        QVERIFY(doc.has_value());
+        model.setDocument(*doc, text);
+        QCOMPARE(model.document().toXml(), text);
+
+        // Drag B above A: each comment goes with the behaviour it precedes.
+        std::unique_ptr<QMimeData> mime(model.mimeData({model.index(1, 0)}));
+        QVERIFY(mime);
+        QVERIFY(model.dropMimeData(mime.get(), Qt::MoveAction, 0, 0, QModelIndex()));
+        QCOMPARE(model.document().behaviours[0].name, u"forward"_qs);
+        QCOMPARE(model.document().behaviours[0].comments, QStringList{u" B: the default "_qs});
+        QCOMPARE(model.document().behaviours[0].endComments, QStringList{u" end of B "_qs});
+        QCOMPARE(model.document().behaviours[0].calls[0].comments, QStringList{u" slowly "_qs});
+        QCOMPARE(model.document().behaviours[1].comments, QStringList{u" A: back off when stalled "_qs});
+        QCOMPARE(model.document().behaviours[1].conditions[0].constraints[0].comments,
+                 QStringList{u" stalled for a cycle "_qs});
+        const qsizetype b = text.indexOf(u"    <!-- B"_qs);
+        const qsizetype tail = text.indexOf(u"    <!-- nothing"_qs);
+        const qsizetype a = text.indexOf(u"    <!-- A"_qs);
+        QString reordered = text;
+        reordered = text.left(a) + text.mid(b, tail - b) + text.mid(a, b - a) + text.mid(tail);
+        QCOMPARE(model.document().toXml(), reordered);
+        QCOMPARE(model.sourceText(), reordered);
+
+        // Saved and reloaded, the comments are still where they were.
+        const QString file = saved(model);
+        QCOMPARE(file, reordered);
+        const auto reloaded = BehaviourDocument::parse(file, u"c.xml"_qs);
+        QVERIFY(reloaded.has_value());
+        QCOMPARE(*reloaded, model.document());
+
+        // Editing a value keeps the comment above it.
+        const QModelIndex stalled = model.index(0, 0, model.index(0, 0, model.index(1, 0)));
+        QCOMPARE(stalled.data(Qt::EditRole).toString(), u"MOTOR_STALLED"_qs);
+        QVERIFY(model.setData(stalled, u"MOTOR_NOT_STALLED"_qs));
+        QCOMPARE(model.document().behaviours[1].conditions[0].constraints[0].comments,
+                 QStringList{u" stalled for a cycle "_qs});
+        stack.undo();
+
+        // A deleted element takes its comment along; undo brings both back.
+        QVERIFY(model.edits().removeItem(model.index(0, 0, model.index(0, 0, model.index(1, 0)))));
+        QVERIFY(!model.document().toXml().contains(u"stalled for a cycle"_qs));
+        stack.undo();
+        QCOMPARE(model.document().toXml(), reordered);
+        QVERIFY(model.edits().removeItem(model.index(0, 0)));
+        QVERIFY(!model.document().toXml().contains(u"B: the default"_qs));
+        QVERIFY(!model.document().toXml().contains(u"slowly"_qs));
+        QVERIFY(model.document().toXml().contains(u"nothing after this"_qs));
+        stack.undo();
+        QCOMPARE(model.document().toXml(), reordered);
+        // Undoing the move restores the original order with every comment.
+        stack.undo();
+        QCOMPARE(model.document().toXml(), text);
+        stack.redo();
+        QCOMPARE(model.document().toXml(), reordered);
     }
 
     void paletteEntriesInsert()

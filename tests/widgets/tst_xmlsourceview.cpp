@@ -160,13 +160,36 @@ private Q_SLOTS:
         load(model, kStart);
         XmlSourceView view(&model);
         QString text = kStart;
-        text.replace(u"<Behaviours>"_qs, u"<Behaviours>\n    <!-- nothing but a comment -->"_qs);
+        text.replace(u"<Behaviours>"_qs, u"<Behaviours>\n\n   "_qs);
         view.editor()->setPlainText(text);
         QVERIFY(view.applyNow());
         QCOMPARE(stack.count(), 0);
         QVERIFY(!model.isModified());
         QCOMPARE(model.sourceText(), text);
         QVERIFY(!view.hasPendingEdit());
+    }
+
+    void aCommentIsAnEditThatTreeEditsKeep()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        load(model, kStart);
+        XmlSourceView view(&model);
+        QString text = kStart;
+        text.replace(u"<Behaviours>"_qs, u"<Behaviours>\n    <!-- nothing but a comment -->"_qs);
+        view.editor()->setPlainText(text);
+        QVERIFY(view.applyNow());
+        QCOMPARE(stack.count(), 1);
+        QCOMPARE(stack.undoText(), u"Edit XML"_qs);
+        QVERIFY(model.isModified());
+        QCOMPARE(model.document().behaviours.front().comments, QStringList{u" nothing but a comment "_qs});
+        // A later edit in the tree writes the canonical text, comment included.
+        QVERIFY(model.edits().addBehaviour(model.index(0, 0)).isValid());
+        QVERIFY(view.editor()->toPlainText().contains(u"<!-- nothing but a comment -->"_qs));
+        stack.undo();
+        stack.undo();
+        QVERIFY(!model.isModified());
+        QVERIFY(!view.editor()->toPlainText().contains(u"comment"_qs));
     }
 
     void revertThrowsTypingAway()
