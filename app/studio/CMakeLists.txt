@@ -3,6 +3,7 @@ add_library(bebal_studio STATIC
   project.h
   projectloader.h projectloader.cpp
   worldposepatcher.h worldposepatcher.cpp
+  projectcopy.h projectcopy.cpp
   recoverystore.h recoverystore.cpp
   documentcontroller.h documentcontroller.cpp
   simulationhost.h simulationhost.cpp
@@ -18,12 +19,15 @@ target_link_libraries(bebal_studio PUBLIC bebal::widgets)
 
 # Translations (SPEC §1, §11). lrelease compiles translations/bebal_<lang>.ts into the resource
 # :/i18n/bebal_<lang>.qm of bebal_studio; UiLanguage installs it. `cmake --build build --target
-# update_translations` runs lupdate over widgets/ and app/studio/ — never core/, whose diagnostics
-# stay English, word for word the CLI's. translations/README.md says how to translate.
+# update_translations` runs lupdate over widgets/, app/studio/ and the live session's log lines
+# (core/experiment/livesession.*) — not the rest of core/, whose diagnostics stay English, word for
+# word the CLI's; the registry's texts are translated in widgets/registrytexts. Keep the core list
+# in step with tools/check-translations.sh. translations/README.md says how to translate.
 target_sources(bebal_studio PRIVATE uilanguage.h uilanguage.cpp)
 file(GLOB BEBAL_STUDIO_TR_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/widgets/*.h ${PROJECT_SOURCE_DIR}/widgets/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${PROJECT_SOURCE_DIR}/core/experiment/livesession.h ${PROJECT_SOURCE_DIR}/core/experiment/livesession.cpp)
 qt_add_translations(bebal_studio
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/bebal_sk.ts ${PROJECT_SOURCE_DIR}/translations/bebal_cs.ts
   SOURCES ${BEBAL_STUDIO_TR_SOURCES}

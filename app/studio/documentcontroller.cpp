@@ -1,11 +1,11 @@
 #include "app/studio/documentcontroller.h"
 
+#include "app/studio/projectcopy.h"
+
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/formats/textfile.h"
 #include "widgets/controllertexts.h"
-
-#include "core/formats/textfile.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -459,17 +459,18 @@ bool DocumentController::saveAs(const QString& path)
     const QString var = dir.filePath(base + QStringLiteral(".var"));
     const QString exp = dir.filePath(base + QStringLiteral(".exp"));
     const ProjectFiles& f = m_project->files;
-    QStringList errors, written;
-    if (auto e = m_project->run.document.save(xml))
-        errors << *e;
-    else
-        written << xml;
-    if (auto e = m_project->run.variables.save(var))
-        errors << *e;
-    else
-        written << var;
-    // The copy is an experiment that names the same world (worlds are not copied: their
-    // includes and bitmaps are relative to where they are).
+    // Everything is prepared in memory, then written as one batch: a failure leaves no half project.
+    FileBatch batch;
+    const auto failed = [this](const QString& why) {
+        Q_EMIT saveFailed(why);
+        return false;
+    };
+    auto xmlBytes = m_project->run.document.bytesFor(xml);
+    if (!xmlBytes)
+        return failed(xmlBytes.error());
+    batch.add(xml, *xmlBytes);
+    batch.add(var, m_project->run.variables.toText().toUtf8());
+
     ExperimentFile copy;
     if (m_project->experiment) {
         copy = *m_project->experiment;
@@ -482,22 +483,64 @@ bool DocumentController::saveAs(const QString& path)
     copy.varFile = base + QStringLiteral(".var");
     if (wasNew)
         copy.logFolder = QStringLiteral("log/") + base;
-    if (!f.playerConfig.isEmpty() && (copy.world.isEmpty() || !m_project->experiment)) {
-        copy.playerConfig = dir.relativeFilePath(f.playerConfig);
-        copy.world.clear();
+    const bool usesConfig = !f.playerConfig.isEmpty() && (copy.world.isEmpty() || !m_project->experiment);
+
+    // An existing project saved into another folder takes a copy of its world along (the
+    // includes and bitmaps beside it copied, shared ones re-linked); a new controller, or a
+    // copy in the world's own folder, names the world where it is.
+    const bool copyWorld = !wasNew && QFileInfo(f.world).absoluteDir() != dir;
+    // The world with the poses moved in the view.
+    QString worldText;
+    if (!m_poses.isEmpty() || copyWorld) {
+        QFile in(f.world);
+        if (!in.open(QIODevice::ReadOnly))
+            return failed(tr("cannot read '%1': %2").arg(f.world, in.errorString()));
+        worldText = QString::fromUtf8(in.readAll());
+    }
+    const QString originalWorldText = worldText;
+    if (!m_poses.isEmpty()) {
+        auto patched = WorldPosePatcher::patch(worldText, f.world, m_poses);
+        if (!patched) {
+            QStringList lines;
+            for (const Diagnostic& d : patched.error())
+                lines << d.toString();
+            return failed(tr("the poses were not saved: %1").arg(lines.join(QStringLiteral("; "))));
+        }
+        for (const Diagnostic& d : patched->warnings)
+            Q_EMIT notice(QtWarningMsg, d.toString());
+        worldText = patched->text;
+    }
+    if (copyWorld) {
+        auto planned = planWorldCopy(f.world, worldText, usesConfig ? f.playerConfig : QString(), dir.absolutePath(), base);
+        if (!planned)
+            return failed(planned.error());
+        for (auto& [file, bytes] : planned->files) {
+            if (batch.contains(file))
+                return failed(tr("cannot copy the world: '%1' would overwrite a file of the saved project").arg(file));
+            batch.add(file, bytes);
+        }
+        if (usesConfig) {
+            copy.playerConfig = dir.relativeFilePath(planned->playerConfig);
+            copy.world.clear();
+        } else {
+            copy.world = dir.relativeFilePath(planned->world);
+        }
     } else {
-        copy.world = dir.relativeFilePath(f.world);
+        if (usesConfig) {
+            copy.playerConfig = dir.relativeFilePath(f.playerConfig);
+            copy.world.clear();
+        } else {
+            copy.world = dir.relativeFilePath(f.world);
+        }
+        if (worldText != originalWorldText)
+            batch.add(f.world, worldText.toUtf8());
     }
-    if (auto e = copy.save(exp))
-        errors << *e;
-    else
-        written << exp;
-    if (auto e = writeWorldPoses(&written))
-        errors << *e;
-    if (!errors.isEmpty()) {
-        Q_EMIT saveFailed(errors.join(u'\n'));
-        return false;
-    }
+    batch.add(exp, copy.toText().toUtf8());
+    auto committed = batch.commit();
+    if (!committed)
+        return failed(committed.error());
+    const QStringList written = *committed;
+    m_poses.clear();
     // Everything is on disk: open the copy without asking about the old project (which, if it
     // was new, now has files).
     if (wasNew) {

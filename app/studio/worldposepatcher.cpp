@@ -13,10 +13,15 @@ namespace {
 /// One top-level model block as the patcher sees it.
 struct Block {
     QString name;
+    bool inheritedName = false;  ///< the name comes from the block's define, not the block
+    int typeLine = 0;            ///< of the type word, as WorldFile reports the entity
+    int typeColumn = 0;
+    qsizetype open = -1;         ///< offset of the block's '('
     qsizetype nameEnd = -1;      ///< offset just after the name's closing quote
     qsizetype poseOpen = -1;     ///< offset of the pose tuple's '['
     qsizetype poseClose = -1;    ///< offset of its ']'
     QStringList poseValues;      ///< values as written
+    QString inheritedZ;          ///< the z of a pose the block inherits (Stage 3/4), else empty
 };
 
 struct Edit {
@@ -43,7 +48,8 @@ QString WorldPosePatcher::formatNumber(double value, int decimals)
     return s;
 }
 
-std::expected<PatchedWorld, Diagnostics> WorldPosePatcher::patch(const QString& text, const QString& fileName, const QList<ModelPose>& poses)
+std::expected<PatchedWorld, Diagnostics> WorldPosePatcher::patch(const QString& text, const QString& fileName, const QList<ModelPose>& poses,
+                                                                  const WorldFile::IncludeResolver& resolver)
 {
     auto tokens = WorldFile::tokenize(text, fileName);
     if (!tokens)
@@ -72,8 +78,15 @@ std::expected<PatchedWorld, Diagnostics> WorldPosePatcher::patch(const QString& 
             if (depth == 0) {
                 // `type (` or `define NAME BASE (`.
                 inDefine = i >= 3 && tk[i - 3].kind == K::Word && tk[i - 3].text == QStringLiteral("define");
-                if (!inDefine)
-                    blocks.append(Block{});
+                if (!inDefine) {
+                    Block b;
+                    b.open = offsetOf(t);
+                    if (i >= 1 && tk[i - 1].kind == K::Word) {
+                        b.typeLine = tk[i - 1].line;
+                        b.typeColumn = tk[i - 1].column;
+                    }
+                    blocks.append(b);
+                }
             }
             ++depth;
             continue;
@@ -114,6 +127,33 @@ std::expected<PatchedWorld, Diagnostics> WorldPosePatcher::patch(const QString& 
         return std::unexpected(Diagnostics{makeError(fileName, last.line, last.column, QStringLiteral("'(' without a matching ')' before the end of the file"))});
     }
 
+    // Names inherited from defines, and models written in included files: only the resolved
+    // world knows them. A world that does not load (a missing include) keeps the names written here.
+    QHash<QString, QString> includedModels; ///< name → the included file its block is written in
+    if (!poses.isEmpty()) {
+        if (auto world = WorldFile::parse(text, fileName, resolver)) {
+            for (const WorldEntity& e : world->root().children) {
+                if (e.name.isEmpty())
+                    continue;
+                if (e.file != fileName) {
+                    if (!includedModels.contains(e.name))
+                        includedModels.insert(e.name, e.file);
+                    continue;
+                }
+                for (Block& b : blocks) {
+                    if (b.typeLine != e.line || b.typeColumn != e.column)
+                        continue;
+                    if (b.name.isEmpty()) {
+                        b.name = e.name;
+                        b.inheritedName = true;
+                    }
+                    if (const WorldProperty* pose = e.property(QStringLiteral("pose")); pose && pose->values.size() >= 4)
+                        b.inheritedZ = pose->values[2].text;
+                }
+            }
+        }
+    }
+
     QHash<QString, int> byName;
     for (int i = 0; i < blocks.size(); ++i)
         if (!blocks[i].name.isEmpty() && !byName.contains(blocks[i].name))
@@ -129,6 +169,13 @@ std::expected<PatchedWorld, Diagnostics> WorldPosePatcher::patch(const QString& 
     for (const ModelPose& pose : latest) {
         const auto it = byName.constFind(pose.name);
         if (it == byName.constEnd()) {
+            if (const auto inc = includedModels.constFind(pose.name); inc != includedModels.constEnd()) {
+                out.warnings << makeWarning(fileName, 0, 0,
+                                            QStringLiteral("model '%1' is written in the included file '%2', which the studio does not "
+                                                           "edit: its new pose was not saved (instantiate it in this file, e.g. "
+                                                           "from a define in '%2', to save its pose here)").arg(pose.name, *inc));
+                continue;
+            }
             out.warnings << makeWarning(fileName, 0, 0,
                                         QStringLiteral("model '%1' is not a top-level block of this file (it may come from an include): "
                                                        "its new pose was not saved").arg(pose.name));
@@ -144,8 +191,14 @@ std::expected<PatchedWorld, Diagnostics> WorldPosePatcher::patch(const QString& 
                 tuple = QStringLiteral("[ %1 %2 %3 %4 ]").arg(x, y, b.poseValues.size() >= 4 ? b.poseValues[2] : QStringLiteral("0"), a);
             edits << Edit{b.poseOpen, b.poseClose + 1, tuple};
         } else {
-            const QString tuple = stage2 ? QStringLiteral(" pose [ %1 %2 %3 ]").arg(x, y, a) : QStringLiteral(" pose [ %1 %2 0 %3 ]").arg(x, y, a);
-            edits << Edit{b.nameEnd, b.nameEnd, tuple};
+            // A pose inherited from a define keeps its z; a new one follows the file's habit.
+            const QString z = b.inheritedZ.isEmpty() ? QStringLiteral("0") : b.inheritedZ;
+            const QString tuple = stage2 && b.inheritedZ.isEmpty() ? QStringLiteral(" pose [ %1 %2 %3 ]").arg(x, y, a)
+                                                                   : QStringLiteral(" pose [ %1 %2 %3 %4 ]").arg(x, y, z, a);
+            // After its own name, or right after the '(' of an instantiation that inherits its name.
+            const qsizetype at = b.inheritedName ? b.open + 1 : b.nameEnd;
+            const bool spaced = !b.inheritedName || (at < text.size() && text[at].isSpace());
+            edits << Edit{at, at, spaced ? tuple : tuple + u' '};
         }
     }
     std::sort(edits.begin(), edits.end(), [](const Edit& l, const Edit& r) { return l.from > r.from; });

@@ -1,9 +1,11 @@
 // The studio's project handling (app/studio): finding a project's files, loading them,
 // writing moved poses back into the .world text, saving and "save as".
 #include "app/studio/documentcontroller.h"
+#include "app/studio/projectcopy.h"
 #include "app/studio/projectloader.h"
 #include "app/studio/worldposepatcher.h"
 #include "core/control/registry.h"
+#include "core/formats/worldfile.h"
 
 #include <QDir>
 #include <QFile>
@@ -11,6 +13,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <algorithm>
 #include <numbers>
 
 using namespace bebal;
@@ -66,6 +69,8 @@ private Q_SLOTS:
     void patcherLeavesDefinesAndNestedBlocksAlone();
     void patcherReportsUnknownModelsAndBadText();
     void patcherHandlesCrLfAndByteOrderMark();
+    void patcherOverridesPosesOfModelsDefinedInIncludes();
+    void savesPosesOfAModelDefinedInAnInclude();
     void locatesAFolderByName();
     void locatesTheExperimentThatNamesAFile();
     void opensTheThesisAvoidExample();
@@ -76,6 +81,9 @@ private Q_SLOTS:
     void savesMovedPosesIntoTheWorld();
     void savesOnlyChangedDocuments();
     void saveAsWritesACopyThatOpens();
+    void saveAsIntoTheWorldsFolderRelinks();
+    void saveAsFailureWritesNothing();
+    void fileBatchRestoresWhatItReplaced();
 };
 
 void TestStudioProject::patcherRewritesOnlyThePoseValues()
@@ -164,6 +172,78 @@ void TestStudioProject::patcherHandlesCrLfAndByteOrderMark()
     auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("b"), 4, 5, 6}});
     QVERIFY(out.has_value());
     QCOMPARE(out->text, QString(QChar(0xFEFF)) + QStringLiteral("size [ 8 8 ]\r\nmodel ( name \"b\"\r\n  pose [ 4 5 0 6 ] )\r\n"));
+}
+
+void TestStudioProject::patcherOverridesPosesOfModelsDefinedInIncludes()
+{
+    // robots.inc defines robot1 (name and pose) and writes a whole block r2; the world
+    // instantiates robot1 twice over: once bare, once with its own pose.
+    const QString inc = QStringLiteral(R"(define robot1 position ( name "robot1" pose [ 1 2 0.3 45 ] color "red" )
+define robot2 position ( name "robot2" )
+define robot3 position ( name "robot3" pose [ 5 5 0 5 ] )
+position ( name "r2" pose [ 0 0 0 0 ] )
+)");
+    const QString text = QStringLiteral("include \"robots.inc\"\nrobot1( )\nrobot2()\nrobot3 ( pose [ 7 7 0 7 ] color \"blue\" )\n");
+    const auto resolver = [&inc](const QString& path) -> std::expected<QString, QString> {
+        if (path.endsWith(QStringLiteral("robots.inc")))
+            return inc;
+        return std::unexpected(QStringLiteral("no such file '%1'").arg(path));
+    };
+    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
+                                       {ModelPose{QStringLiteral("robot1"), 3, 4, 90}, ModelPose{QStringLiteral("robot2"), -1, 0.5, 0},
+                                        ModelPose{QStringLiteral("robot3"), 8, 8, 8}, ModelPose{QStringLiteral("r2"), 9, 9, 9}},
+                                       resolver);
+    QVERIFY(out.has_value());
+    // The override goes into the instantiation (keeping the define's z); the own pose is rewritten.
+    QCOMPARE(out->text, QStringLiteral("include \"robots.inc\"\nrobot1( pose [ 3 4 0.3 90 ] )\nrobot2( pose [ -1 0.5 0 0 ] )\n"
+                                       "robot3 ( pose [ 8 8 0 8 ] color \"blue\" )\n"));
+    QCOMPARE(texts(out->warnings),
+             QStringList{QStringLiteral("t.world: warning: model 'r2' is written in the included file 'robots.inc', which the studio does "
+                                        "not edit: its new pose was not saved (instantiate it in this file, e.g. from a define in "
+                                        "'robots.inc', to save its pose here)")});
+    // The patched world loads with the new poses: the instantiation's own pose wins.
+    auto world = WorldFile::parse(out->text, QStringLiteral("t.world"), resolver);
+    QVERIFY(world.has_value());
+    const auto& models = world->root().children;
+    const auto robot1 = std::find_if(models.begin(), models.end(), [](const WorldEntity& e) { return e.name == u"robot1"; });
+    QVERIFY(robot1 != models.end());
+    QCOMPARE(robot1->numbers(QStringLiteral("pose")), (QList<double>{3, 4, 0.3, 90}));
+    // Without the include (it does not load), only names written here are found.
+    auto alone = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot1"), 3, 4, 90}},
+                                         [](const QString&) -> std::expected<QString, QString> { return std::unexpected(QStringLiteral("gone")); });
+    QVERIFY(alone.has_value());
+    QCOMPARE(alone->text, text);
+    QCOMPARE(alone->warnings.size(), 1);
+}
+
+void TestStudioProject::savesPosesOfAModelDefinedInAnInclude()
+{
+    // The avoid example with its robot defined in an include of its own folder.
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("avoid"));
+    const QString world = folder + QStringLiteral("/avoid.world");
+    QString text = readAll(world);
+    const QString block = QStringLiteral("bebal_pioneer\n(\n  name \"robot1\"\n  pose [ 1.6 2.0 0 30 ]\n  color \"red\"\n)\n");
+    QVERIFY(text.contains(block));
+    text.replace(block, QStringLiteral("include \"robot1.inc\"\nrobot1 ( )\n"));
+    writeAll(world, text);
+    const QString inc = QStringLiteral("define robot1 bebal_pioneer ( name \"robot1\" pose [ 1.6 2.0 0 30 ] color \"red\" )\n");
+    writeAll(folder + QStringLiteral("/robot1.inc"), inc);
+
+    DocumentController docs(Registry::createDefault(), nullptr, false);
+    QVERIFY(docs.open(folder));
+    QCOMPARE(docs.project().run.setup->scene->robots[0].position.x, 1.6);
+    QSignalSpy notices(&docs, &DocumentController::notice);
+    docs.recordMovedBody(BodyKind::Robot, 0, QStringLiteral("robot1"), -2.5, 1.25, std::numbers::pi / 2);
+    QVERIFY(docs.save());
+    QCOMPARE(notices.size(), 0);
+    QString expected = text;
+    expected.replace(QStringLiteral("robot1 ( )"), QStringLiteral("robot1 ( pose [ -2.5 1.25 0 90 ] )"));
+    QCOMPARE(readAll(world), expected);
+    QCOMPARE(readAll(folder + QStringLiteral("/robot1.inc")), inc); // never edited
+    QVERIFY(docs.reload());
+    QCOMPARE(docs.project().run.setup->scene->robots[0].position.x, -2.5);
+    QCOMPARE(docs.project().run.setup->scene->robots[0].position.y, 1.25);
 }
 
 void TestStudioProject::locatesAFolderByName()
@@ -383,22 +463,123 @@ void TestStudioProject::saveAsWritesACopyThatOpens()
 {
     QTemporaryDir root;
     const QString folder = copyExample(root, QStringLiteral("avoid"));
+    const QString worldBefore = readAll(folder + QStringLiteral("/avoid.world"));
     DocumentController docs(Registry::createDefault(), nullptr, false);
     QVERIFY(docs.open(folder));
+    // A robot moved before Save As: its pose goes into the copy, not into the original world.
+    docs.recordMovedBody(BodyKind::Robot, 0, QStringLiteral("robot1"), -2.5, 1.25, std::numbers::pi / 2);
     QDir(root.path()).mkpath(QStringLiteral("mine"));
     const QString target = root.filePath(QStringLiteral("mine/cave.exp"));
+    QSignalSpy saved(&docs, &DocumentController::saved);
     QVERIFY(docs.saveAs(target));
-    QVERIFY(QFile::exists(root.filePath(QStringLiteral("mine/cave.xml"))));
-    QVERIFY(QFile::exists(root.filePath(QStringLiteral("mine/cave.var"))));
+    const QString mine = root.filePath(QStringLiteral("mine"));
+    QStringList files = QDir(mine).entryList(QDir::Files);
+    files.sort();
+    // The experiment, its behaviours and variables, the world with its .cfg and the bitmap
+    // beside it; nothing left over from the staging.
+    QCOMPARE(files, (QStringList{QStringLiteral("cave.cfg"), QStringLiteral("cave.exp"), QStringLiteral("cave.png"),
+                                 QStringLiteral("cave.var"), QStringLiteral("cave.world"), QStringLiteral("cave.xml")}));
+    QCOMPARE(saved.size(), 1);
+    QCOMPARE(saved[0][0].toStringList().size(), 6);
     auto exp = ExperimentFile::load(target);
     QVERIFY(exp.has_value());
-    QCOMPARE(exp->playerConfig, QStringLiteral("../examples/avoid/avoid.cfg"));
+    QCOMPARE(exp->playerConfig, QStringLiteral("cave.cfg"));
     QCOMPARE(exp->behavioursFile, QStringLiteral("cave.xml"));
     QCOMPARE(exp->varFile, QStringLiteral("cave.var"));
     QVERIFY(exp->world.isEmpty());
+    QVERIFY(readAll(mine + QStringLiteral("/cave.cfg")).contains(QStringLiteral("worldfile \"cave.world\"")));
+    // The shared includes are re-linked where they are; the bitmap keeps its name beside the copy.
+    const QString world = readAll(mine + QStringLiteral("/cave.world"));
+    QVERIFY(world.contains(QStringLiteral("include \"../resources/worlds/bebal-pioneer.inc\"")));
+    QVERIFY(world.contains(QStringLiteral("include \"../resources/worlds/bebal-map.inc\"")));
+    QVERIFY(world.contains(QStringLiteral("bitmap \"cave.png\"")));
+    QVERIFY(world.contains(QStringLiteral("pose [ -2.5 1.25 0 90 ]")));
+    QCOMPARE(QFile(mine + QStringLiteral("/cave.png")).size(), QFile(folder + QStringLiteral("/cave.png")).size());
+    QCOMPARE(readAll(folder + QStringLiteral("/avoid.world")), worldBefore);
+    // The studio now has the copy open, and it runs from its new place.
+    QVERIFY(!docs.isDirty());
     QCOMPARE(docs.project().files.experiment, target);
-    QCOMPARE(docs.project().files.world, folder + QStringLiteral("/avoid.world"));
+    QCOMPARE(docs.project().files.world, mine + QStringLiteral("/cave.world"));
+    QCOMPARE(docs.project().files.playerConfig, mine + QStringLiteral("/cave.cfg"));
+    QVERIFY(docs.project().run.setup);
+    QCOMPARE(docs.project().run.setup->scene->robots[0].position.x, -2.5);
+    QCOMPARE(docs.project().run.setup->scene->bitmaps.front().path, mine + QStringLiteral("/cave.png"));
     QCOMPARE(docs.project().run.document, BehaviourDocument(*BehaviourDocument::load(folder + QStringLiteral("/avoid.xml"))));
+    // Even with the original folder gone, the copy opens (only the shared includes are outside it).
+    QVERIFY(QDir(folder).removeRecursively());
+    DocumentController again(Registry::createDefault(), nullptr, false);
+    QVERIFY(again.open(target));
+    QVERIFY(again.project().run.setup);
+}
+
+void TestStudioProject::saveAsIntoTheWorldsFolderRelinks()
+{
+    // Beside the world, the copy names the world where it is: nothing is duplicated.
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("gripper"));
+    DocumentController docs(Registry::createDefault(), nullptr, false);
+    QVERIFY(docs.open(folder + QStringLiteral("/gripper.exp")));
+    const QString target = folder + QStringLiteral("/variant.exp");
+    QVERIFY(docs.saveAs(target));
+    auto exp = ExperimentFile::load(target);
+    QVERIFY(exp.has_value());
+    QCOMPARE(exp->playerConfig, QStringLiteral("gripper.cfg"));
+    QVERIFY(!QFile::exists(folder + QStringLiteral("/variant.world")));
+    QCOMPARE(docs.project().files.world, folder + QStringLiteral("/gripper.world"));
+}
+
+void TestStudioProject::saveAsFailureWritesNothing()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("avoid"));
+    DocumentController docs(Registry::createDefault(), nullptr, false);
+    QVERIFY(docs.open(folder));
+    docs.recordMovedBody(BodyKind::Robot, 0, QStringLiteral("robot1"), -2.5, 1.25, 0);
+    const QString mine = root.filePath(QStringLiteral("mine"));
+    // A folder where the bitmap's copy would go: the copy cannot be completed.
+    QVERIFY(QDir(root.path()).mkpath(QStringLiteral("mine/cave.png")));
+    writeAll(mine + QStringLiteral("/cave.xml"), QStringLiteral("an older file, kept"));
+    QSignalSpy failed(&docs, &DocumentController::saveFailed);
+    QVERIFY(!docs.saveAs(mine + QStringLiteral("/cave.exp")));
+    QCOMPARE(failed.size(), 1);
+    QCOMPARE(failed[0][0].toString(), QStringLiteral("cannot write '%1/cave.png': a folder of that name is in the way").arg(mine));
+    // Nothing of the new project: the older file is as it was, no staging files remain.
+    QCOMPARE(QDir(mine).entryList(QDir::Files), QStringList{QStringLiteral("cave.xml")});
+    QCOMPARE(readAll(mine + QStringLiteral("/cave.xml")), QStringLiteral("an older file, kept"));
+    // The open project is unchanged and still has its unsaved pose.
+    QVERIFY(docs.isDirty());
+    QCOMPARE(docs.project().files.world, folder + QStringLiteral("/avoid.world"));
+
+    // A world that names a missing include cannot be copied: the reason names both.
+    QVERIFY(QDir().rmdir(mine + QStringLiteral("/cave.png")));
+    auto plan = planWorldCopy(folder + QStringLiteral("/avoid.world"), QStringLiteral("include \"gone.inc\"\n"), QString(), mine,
+                              QStringLiteral("cave"));
+    QVERIFY(!plan.has_value());
+    QCOMPARE(plan.error(), QStringLiteral("cannot copy the world: '%1/avoid.world' names 'gone.inc', which does not exist").arg(folder));
+}
+
+void TestStudioProject::fileBatchRestoresWhatItReplaced()
+{
+    QTemporaryDir root;
+    const QString a = root.filePath(QStringLiteral("a.txt"));
+    const QString sub = root.filePath(QStringLiteral("new/deeper"));
+    writeAll(a, QStringLiteral("old a"));
+    FileBatch batch;
+    batch.add(a, "new a");
+    batch.add(sub + QStringLiteral("/b.txt"), "new b");
+    batch.add(root.filePath(QStringLiteral("c")), "c");
+    QVERIFY(QDir(root.path()).mkpath(QStringLiteral("c"))); // in the way
+    QVERIFY(!batch.commit().has_value());
+    QCOMPARE(readAll(a), QStringLiteral("old a"));
+    QVERIFY(!QFileInfo::exists(root.filePath(QStringLiteral("new")))); // the folders it made are gone
+    QCOMPARE(QDir(root.path()).entryList(QDir::Files), QStringList{QStringLiteral("a.txt")});
+    QVERIFY(QDir().rmdir(root.filePath(QStringLiteral("c"))));
+    auto done = batch.commit();
+    QVERIFY(done.has_value());
+    QCOMPARE(done->size(), 3);
+    QCOMPARE(readAll(a), QStringLiteral("new a"));
+    QCOMPARE(readAll(sub + QStringLiteral("/b.txt")), QStringLiteral("new b"));
+    QCOMPARE(QDir(root.path()).entryList(QDir::Files), (QStringList{QStringLiteral("a.txt"), QStringLiteral("c")}));
 }
 
 QTEST_MAIN(TestStudioProject)
