@@ -12,6 +12,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QLayout>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -71,6 +72,10 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     formArea->setWidgetResizable(true);
     formArea->setFrameShape(QFrame::NoFrame);
     formArea->setMinimumWidth(m_form->sizeHint().width() + 16);
+    // The chart keeps its height; the form scrolls in its own pane instead.
+    m_chart->setMinimumHeight(kMinChartHeight);
+    formArea->setMinimumHeight(0);
+    m_table->setMinimumHeight(0);
     auto* split = new QSplitter(Qt::Horizontal, this);
     split->addWidget(formArea);
     split->addWidget(m_chart);
@@ -99,6 +104,7 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     layout->addWidget(split, 1);
     layout->addLayout(exports);
     auto* scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("experimentScroll"));
     scroll->setWidget(content);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
@@ -118,6 +124,14 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     connect(m_table, &PopulationTable::replayRequested, this, &ExperimentPanel::replayRequested);
     updateButtons();
     updateProgress();
+}
+
+int ExperimentPanel::comfortableHeight() const
+{
+    // The content's minimum: the buttons' rows, the margins and the splitter row, which is as
+    // low as the chart allows (the form and the table scroll).
+    const auto* scroll = findChild<QScrollArea*>(QStringLiteral("experimentScroll"));
+    return scroll->widget()->layout()->minimumSize().height();
 }
 
 void ExperimentPanel::setExperiment(const std::optional<ExperimentFile>& experiment, const QStringList& variableNames)

@@ -44,6 +44,9 @@ class ExperimentPanel : public QWidget {
     Q_OBJECT
 public:
     enum class RunState { Idle, Running, Paused, Stopping };
+    /// The fitness chart is never lower than this (pixels): at 1280 × 800 the Experiment dock
+    /// gets the height for it and the form beside it scrolls.
+    static constexpr int kMinChartHeight = 300;
 
     explicit ExperimentPanel(QWidget* parent = nullptr);
 
@@ -56,6 +59,9 @@ public:
     [[nodiscard]] const QString& runDirectory() const { return m_info.runDirectory; }
     /// The best individual of the current or last run (generation 0 if none).
     [[nodiscard]] const BestIndividual& best() const { return m_best; }
+    /// The panel's height with the chart at kMinChartHeight: what its dock needs so that
+    /// nothing scrolls but the form.
+    [[nodiscard]] int comfortableHeight() const;
     /// The counters and ETA line (for tests and screenshots).
     [[nodiscard]] QString progressText() const;
     /// Progress of the run, 0 … 1.

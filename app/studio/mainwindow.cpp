@@ -38,8 +38,12 @@
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QStyle>
+#include <QTabBar>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
+#include <algorithm>
 
 namespace bebal {
 
@@ -149,6 +153,14 @@ void MainWindow::createDocks()
     QDockWidget* log = dock(tr("Log"), QStringLiteral("logDock"), m_log, Qt::BottomDockWidgetArea);
     m_experimentDock = dock(tr("Experiment"), QStringLiteral("experimentDock"), m_experimentPanel, Qt::BottomDockWidgetArea);
     tabifyDockWidget(log, m_experimentDock);
+    // Raising the Experiment tab (by hand or by a run) makes the dock tall enough for its chart.
+    connect(m_experimentDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            QTimer::singleShot(0, this, [this] {
+                if (m_experimentDock->isVisible() && m_experimentPanel->height() < m_experimentPanel->comfortableHeight())
+                    resizeDocks({m_experimentDock}, {experimentDockHeight()}, Qt::Vertical);
+            });
+    });
     m_timeline = new TimelinePanel(this);
     m_timelineDock = dock(tr("Timeline"), QStringLiteral("timelineDock"), m_timeline, Qt::BottomDockWidgetArea);
     tabifyDockWidget(m_experimentDock, m_timelineDock);
@@ -563,8 +575,26 @@ void MainWindow::showExperimentPanel()
 {
     m_experimentDock->show();
     m_experimentDock->raise();
-    if (m_experimentDock->height() < kExperimentDockHeight)
-        resizeDocks({m_experimentDock}, {kExperimentDockHeight}, Qt::Vertical);
+    if (m_experimentPanel->height() < m_experimentPanel->comfortableHeight())
+        resizeDocks({m_experimentDock}, {experimentDockHeight()}, Qt::Vertical);
+}
+
+int MainWindow::experimentDockHeight() const
+{
+    // resizeDocks() sizes the dock area: the panel, the dock's title bar and, when the dock is
+    // tabbed with others (the Log, the Timeline …), the tab bar below them.
+    int extra = m_experimentDock->style()->pixelMetric(QStyle::PM_TitleBarHeight, nullptr, m_experimentDock);
+    if (!tabifiedDockWidgets(m_experimentDock).isEmpty()) {
+        for (const QTabBar* bar : findChildren<QTabBar*>(Qt::FindDirectChildrenOnly)) {
+            for (int i = 0; i < bar->count(); ++i) {
+                if (bar->tabText(i) == m_experimentDock->windowTitle()) {
+                    extra += bar->sizeHint().height();
+                    i = bar->count();
+                }
+            }
+        }
+    }
+    return std::max(kExperimentDockHeight, m_experimentPanel->comfortableHeight() + extra);
 }
 
 void MainWindow::updateTitle()

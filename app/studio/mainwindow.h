@@ -42,7 +42,8 @@ public:
     static constexpr int kBehavioursDockWidth = 400;
     static constexpr int kRobotDockWidth = 310;
     static constexpr int kLogDockHeight = 120;
-    /// Height the Experiment dock (tabbed with the Log) grows to when a run starts.
+    /// Height the Experiment dock (tabbed with the Log) grows to at least when a run starts or
+    /// its tab is raised; more if the panel needs it for its chart (ExperimentPanel::kMinChartHeight).
     static constexpr int kExperimentDockHeight = 300;
     /// Width of the Behaviours dock when showEditorTab("xml") makes room for the source.
     static constexpr int kWideEditorWidth = 560;
@@ -74,8 +75,12 @@ public:
     [[nodiscard]] ProjectDock* projectDock() const { return m_project; }
     [[nodiscard]] QAction* newControllerAction() const { return m_newControllerAction; }
     [[nodiscard]] QAction* newExperimentAction() const { return m_newExperimentAction; }
-    /// Raises the Experiment dock and gives it at least kExperimentDockHeight.
+    /// Raises the Experiment dock and gives it the height its chart needs (experimentDockHeight()).
     void showExperimentPanel();
+    /// The height resizeDocks() gives the Experiment dock's area so that the panel gets its
+    /// ExperimentPanel::comfortableHeight() (with the dock's title and tab bar), at least
+    /// kExperimentDockHeight.
+    [[nodiscard]] int experimentDockHeight() const;
 
     /// What the studio does once the window is shown: opens `path` (which asks about its
     /// recovery set, if any), or without a path offers to recover a project that was not

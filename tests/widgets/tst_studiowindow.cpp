@@ -9,12 +9,18 @@
 #include "widgets/behaviouredits.h"
 #include "widgets/behaviourpalette.h"
 #include "widgets/behaviourtreemodel.h"
+#include "widgets/experimentpanel.h"
+#include "widgets/experimentsettingsform.h"
+#include "widgets/fitnesschart.h"
 #include "widgets/logconsole.h"
 #include "widgets/worldview.h"
 
 #include <QDockWidget>
 #include <QImage>
 #include <QProcess>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSplitter>
 #include <QStatusBar>
@@ -61,6 +67,7 @@ class TestStudioWindow : public QObject {
     Q_OBJECT
 private Q_SLOTS:
     void defaultLayoutAt1280x800();
+    void experimentPanelAt1280x800();
     void paletteNamesAreReadable();
     void titleShowsTheProjectAndItsModifiedState();
     void behaviourEditsReachTheSimulation();
@@ -97,6 +104,48 @@ void TestStudioWindow::defaultLayoutAt1280x800()
     // No diagnostics: the list under the tree gives its room to the tree.
     QVERIFY(w.editors()->behaviourModel()->diagnostics().isEmpty());
     QVERIFY(!editor->diagnosticsView()->isVisible());
+}
+
+void TestStudioWindow::experimentPanelAt1280x800()
+{
+    MainWindow w(Registry::createDefault(), false, false);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.documents()->open(example("construction/construction-4.exp")));
+    QCoreApplication::processEvents();
+    QCOMPARE(w.size(), QSize(1280, 800));
+    // Raising the tab by hand, as a click on it does: the dock grows for the chart.
+    QDockWidget* experiment = dock(w, "experimentDock");
+    experiment->raise();
+    auto* panel = w.findChild<ExperimentPanel*>();
+    QVERIFY(panel);
+    QTRY_VERIFY(panel->height() >= panel->comfortableHeight());
+    auto* scroll = panel->findChild<QScrollArea*>(QStringLiteral("experimentScroll"));
+    QVERIFY(scroll);
+    QCoreApplication::processEvents();
+    const FitnessChart* chart = panel->chart();
+    qInfo("experiment dock %d px, chart %dx%d, world %dx%d", experiment->height(), chart->width(), chart->height(),
+          w.worldView()->width(), w.worldView()->height());
+    QVERIFY2(chart->height() >= ExperimentPanel::kMinChartHeight, qPrintable(QString::number(chart->height())));
+    QVERIFY(chart->width() >= 400);
+    // The panel itself does not scroll: the buttons and the status line are in sight.
+    QVERIFY2(scroll->widget()->height() <= scroll->viewport()->height(),
+             qPrintable(QStringLiteral("%1 > %2").arg(scroll->widget()->height()).arg(scroll->viewport()->height())));
+    auto* start = panel->findChild<QPushButton*>(QStringLiteral("start"));
+    QVERIFY(start && start->isVisible());
+    // The form scrolls in its own pane, its fields at full width.
+    ExperimentSettingsForm* form = panel->settingsForm();
+    auto* formArea = qobject_cast<QScrollArea*>(form->parentWidget()->parentWidget());
+    QVERIFY(formArea);
+    QVERIFY(formArea->viewport()->width() >= form->minimumSizeHint().width());
+    QVERIFY(formArea->verticalScrollBar()->maximum() > 0 || form->height() <= formArea->viewport()->height());
+    // The world stays usable above.
+    QVERIFY(w.worldView()->height() >= 250);
+    // Back on the Log, the Experiment tab keeps what it got when raised again.
+    dock(w, "logDock")->raise();
+    w.showExperimentPanel();
+    QCoreApplication::processEvents();
+    QVERIFY(chart->height() >= ExperimentPanel::kMinChartHeight);
 }
 
 void TestStudioWindow::paletteNamesAreReadable()
