@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Checks that translations/*.ts hold a finished translation of every tr() string in widgets/ and
-# app/studio/ (core/ is never scanned: its diagnostics stay English, as the CLI prints them).
+# Checks that translations/*.ts hold a finished translation of every tr() string in widgets/,
+# app/studio/ and the few core files whose text the studio shows as it is (the live session's log
+# lines: core/experiment/livesession.*). The rest of core/ is not scanned: its diagnostics stay
+# English, as the CLI prints them; the registry's texts are translated in widgets/registrytexts.
 #   tools/check-translations.sh [PROJECT_ROOT]
 # Runs lupdate on temporary copies, so the .ts files are never touched, then lists per file the
 # strings that are not translated (new in the sources, or unfinished) and those no longer in the
@@ -19,6 +21,11 @@ if ((${#tsfiles[@]} == 0)); then
   echo "check-translations: no .ts files in $root/translations" >&2
   exit 1
 fi
+# Core files with tr() strings the studio shows (as app/studio/CMakeLists.txt lists them for lupdate).
+coresources=()
+for f in core/experiment/livesession.h core/experiment/livesession.cpp; do
+  [[ -f "$root/$f" ]] && coresources+=("$f")
+done
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -27,7 +34,7 @@ for ts in "${tsfiles[@]}"; do
   name=$(basename "$ts")
   cp "$ts" "$tmp/$name"
   # Obsolete entries are kept (no -no-obsolete), so strings gone from the sources show as vanished.
-  (cd "$root" && "$lupdate" -silent -locations none -I . widgets app/studio -ts "$tmp/$name") >"$tmp/lupdate.log" 2>&1 || {
+  (cd "$root" && "$lupdate" -silent -locations none -I . widgets app/studio "${coresources[@]}" -ts "$tmp/$name") >"$tmp/lupdate.log" 2>&1 || {
     echo "check-translations: lupdate failed on $name:" >&2
     cat "$tmp/lupdate.log" >&2
     exit 2

@@ -273,75 +273,119 @@
 <context>
     <name>ItemText</name>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="55"/>
+        <location filename="../widgets/itemtext.cpp" line="56"/>
         <source>not %1</source>
         <translation>ne %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="75"/>
+        <location filename="../widgets/itemtext.cpp" line="76"/>
         <source>custom procedure</source>
         <translation>vlastní procedura</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="75"/>
+        <location filename="../widgets/itemtext.cpp" line="76"/>
         <source>procedure</source>
         <translation>procedura</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="81"/>
+        <location filename="../widgets/itemtext.cpp" line="82"/>
         <source>custom, priority %1</source>
         <translation>vlastní, priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="81"/>
+        <location filename="../widgets/itemtext.cpp" line="82"/>
         <source>priority %1</source>
         <translation>priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="84"/>
+        <location filename="../widgets/itemtext.cpp" line="85"/>
         <source>negated condition</source>
         <translation>negovaná podmínka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="84"/>
+        <location filename="../widgets/itemtext.cpp" line="85"/>
         <source>condition</source>
         <translation>podmínka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="86"/>
+        <location filename="../widgets/itemtext.cpp" line="87"/>
         <source>call</source>
         <translation>volání</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="92"/>
+        <location filename="../widgets/itemtext.cpp" line="93"/>
         <source>constraint %1</source>
         <translation>omezení %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="93"/>
+        <location filename="../widgets/itemtext.cpp" line="94"/>
         <source>argument %1</source>
         <translation>argument %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="106"/>
+        <location filename="../widgets/itemtext.cpp" line="107"/>
         <source>fires when all its conditions hold and no behaviour above it fires</source>
         <translation>spustí se, když platí všechny jeho podmínky a nespustí se žádné chování nad ním</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="107"/>
+        <location filename="../widgets/itemtext.cpp" line="108"/>
         <source>a procedure: runs its calls when another behaviour calls it</source>
         <translation>procedura: provede svá volání, když ji zavolá jiné chování</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="115"/>
+        <location filename="../widgets/itemtext.cpp" line="116"/>
         <source>runs the behaviour &apos;%1&apos; of this document</source>
         <translation>spustí chování &apos;%1&apos; tohoto dokumentu</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="44"/>
-        <location filename="../widgets/itemtext.cpp" line="124"/>
+        <location filename="../widgets/itemtext.cpp" line="45"/>
+        <location filename="../widgets/itemtext.cpp" line="126"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>ProjectCopy</name>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="76"/>
+        <location filename="../app/studio/projectcopy.cpp" line="79"/>
+        <source>cannot read &apos;%1&apos;: %2</source>
+        <translation>nelze číst &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="151"/>
+        <source>cannot write &apos;%1&apos;: a folder of that name is in the way</source>
+        <translation>nelze zapsat &apos;%1&apos;: překáží složka s tímto názvem</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="164"/>
+        <source>cannot write &apos;%1&apos;: cannot create the folder &apos;%2&apos;</source>
+        <translation>nelze zapsat &apos;%1&apos;: složku &apos;%2&apos; nelze vytvořit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="180"/>
+        <source>cannot write &apos;%1&apos;: it cannot be replaced</source>
+        <translation>nelze zapsat &apos;%1&apos;: soubor nelze nahradit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="186"/>
+        <source>cannot write &apos;%1&apos;: the new file cannot be moved into place</source>
+        <translation>nelze zapsat &apos;%1&apos;: nový soubor nelze přesunout na místo</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="200"/>
+        <source>cannot copy the world: %1</source>
+        <translation>svět nelze zkopírovat: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="215"/>
+        <source>&apos;%1&apos; and &apos;%2&apos; would both be copied to &apos;%3&apos;</source>
+        <translation>&apos;%1&apos; i &apos;%2&apos; by se zkopírovaly do &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/projectcopy.cpp" line="252"/>
+        <source>&apos;%1&apos; names &apos;%2&apos;, which does not exist</source>
+        <translation>&apos;%1&apos; odkazuje na &apos;%2&apos;, který neexistuje</translation>
     </message>
 </context>
 <context>
@@ -378,157 +422,157 @@
 <context>
     <name>bebal::BehaviourEditor</name>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="29"/>
+        <location filename="../widgets/behavioureditor.cpp" line="30"/>
         <source>Behaviour editing</source>
         <translation>Úpravy chování</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="48"/>
+        <location filename="../widgets/behavioureditor.cpp" line="49"/>
         <source>Filter palette…</source>
         <translation>Filtrovat paletu…</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="57"/>
+        <location filename="../widgets/behavioureditor.cpp" line="58"/>
         <source>Location</source>
         <translation>Místo</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="57"/>
+        <location filename="../widgets/behavioureditor.cpp" line="58"/>
         <source>Message</source>
         <translation>Zpráva</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="67"/>
+        <location filename="../widgets/behavioureditor.cpp" line="68"/>
         <source>Tree</source>
         <translation>Strom</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="68"/>
+        <location filename="../widgets/behavioureditor.cpp" line="69"/>
         <source>XML</source>
         <translation>XML</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="136"/>
+        <location filename="../widgets/behavioureditor.cpp" line="137"/>
         <source>Add Behaviour</source>
         <translation>Přidat chování</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="136"/>
+        <location filename="../widgets/behavioureditor.cpp" line="137"/>
         <source>Add a behaviour after the selected one</source>
         <translation>Přidat chování za vybrané</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <location filename="../widgets/behavioureditor.cpp" line="138"/>
         <source>Add Value</source>
         <translation>Přidat hodnotu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <location filename="../widgets/behavioureditor.cpp" line="138"/>
         <source>Add a constraint or an argument to the selected condition or call</source>
         <translation>Přidat omezení nebo argument k vybrané podmínce nebo volání</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <location filename="../widgets/behavioureditor.cpp" line="139"/>
         <source>Duplicate</source>
         <translation>Duplikovat</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <location filename="../widgets/behavioureditor.cpp" line="139"/>
         <source>Copy the selected item</source>
         <translation>Zkopírovat vybranou položku</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <location filename="../widgets/behavioureditor.cpp" line="140"/>
         <source>Remove</source>
         <translation>Odstranit</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <location filename="../widgets/behavioureditor.cpp" line="140"/>
         <source>Remove the selected item and everything under it</source>
         <translation>Odstranit vybranou položku i vše pod ní</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <location filename="../widgets/behavioureditor.cpp" line="141"/>
         <source>Raise Priority</source>
         <translation>Zvýšit prioritu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <location filename="../widgets/behavioureditor.cpp" line="141"/>
         <source>Move the selected behaviour up: it is tried earlier</source>
         <translation>Posunout vybrané chování výš: zkouší se dříve</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <location filename="../widgets/behavioureditor.cpp" line="142"/>
         <source>Lower Priority</source>
         <translation>Snížit prioritu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <location filename="../widgets/behavioureditor.cpp" line="142"/>
         <source>Move the selected behaviour down: it is tried later</source>
         <translation>Posunout vybrané chování níž: zkouší se později</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <location filename="../widgets/behavioureditor.cpp" line="143"/>
         <source>Negate</source>
         <translation>Negovat</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <location filename="../widgets/behavioureditor.cpp" line="143"/>
         <source>The condition holds when the sensor test fails</source>
         <translation>Podmínka platí, když test senzoru selže</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <location filename="../widgets/behavioureditor.cpp" line="144"/>
         <source>Custom</source>
         <translation>Vlastní</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <location filename="../widgets/behavioureditor.cpp" line="144"/>
         <source>The behaviour&apos;s action is the registered C++ behaviour of that name</source>
         <translation>Akcí chování je registrované chování v C++ s tímto názvem</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="146"/>
+        <location filename="../widgets/behavioureditor.cpp" line="147"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="148"/>
+        <location filename="../widgets/behavioureditor.cpp" line="149"/>
         <source>Ctrl+Up</source>
         <translation>Ctrl+Up</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="149"/>
+        <location filename="../widgets/behavioureditor.cpp" line="150"/>
         <source>Ctrl+Down</source>
         <translation>Ctrl+Down</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="165"/>
+        <location filename="../widgets/behavioureditor.cpp" line="166"/>
         <source>Add Condition</source>
         <translation>Přidat podmínku</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="166"/>
+        <location filename="../widgets/behavioureditor.cpp" line="167"/>
         <source>Add a condition on a sensor to the selected behaviour</source>
         <translation>Přidat k vybranému chování podmínku na senzor</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="170"/>
+        <location filename="../widgets/behavioureditor.cpp" line="171"/>
         <source>Add Call</source>
         <translation>Přidat volání</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="171"/>
+        <location filename="../widgets/behavioureditor.cpp" line="172"/>
         <source>Add a call of a behaviour to the selected behaviour</source>
         <translation>Přidat k vybranému chování volání chování</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="227"/>
+        <location filename="../widgets/behavioureditor.cpp" line="228"/>
         <source>a candidate behaviour of this document</source>
         <translation>kandidátní chování tohoto dokumentu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="227"/>
+        <location filename="../widgets/behavioureditor.cpp" line="228"/>
         <source>a procedure of this document</source>
         <translation>procedura tohoto dokumentu</translation>
     </message>
@@ -536,52 +580,52 @@
 <context>
     <name>bebal::BehaviourPalette</name>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="98"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="99"/>
         <source>Sensors</source>
         <translation>Senzory</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="110"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="113"/>
         <source>Constants</source>
         <translation>Konstanty</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="119"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="122"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="122"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="125"/>
         <source>value %1</source>
         <translation>hodnota %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="124"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="127"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="125"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="128"/>
         <source>Built-in</source>
         <translation>Vestavěné</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="126"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="129"/>
         <source>Custom</source>
         <translation>Vlastní</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="127"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="130"/>
         <source>This document</source>
         <translation>Tento dokument</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="140"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="143"/>
         <source>a candidate behaviour of this document</source>
         <translation>kandidátní chování tohoto dokumentu</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourpalette.cpp" line="140"/>
+        <location filename="../widgets/behaviourpalette.cpp" line="143"/>
         <source>a procedure of this document</source>
         <translation>procedura tohoto dokumentu</translation>
     </message>
@@ -589,17 +633,17 @@
 <context>
     <name>bebal::BehaviourTreeModel</name>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="642"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="649"/>
         <source>warning: %1</source>
         <translation>varování: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="699"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="706"/>
         <source>Element</source>
         <translation>Prvek</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="701"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="708"/>
         <source>Detail</source>
         <translation>Detail</translation>
     </message>
@@ -811,11 +855,13 @@
     </message>
     <message>
         <location filename="../app/studio/documentcontroller.cpp" line="369"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="497"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze přečíst &apos;%1&apos;: %2</translation>
     </message>
     <message>
         <location filename="../app/studio/documentcontroller.cpp" line="377"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="507"/>
         <source>the poses were not saved: %1</source>
         <translation>polohy nebyly uloženy: %1</translation>
     </message>
@@ -825,44 +871,49 @@
         <translation>nový řídicí systém zatím nemá soubory: příkazem Uložit jako… vyberte, kam se uloží</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="609"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="519"/>
+        <source>cannot copy the world: &apos;%1&apos; would overwrite a file of the saved project</source>
+        <translation>svět nelze zkopírovat: &apos;%1&apos; by přepsal soubor ukládaného projektu</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/documentcontroller.cpp" line="652"/>
         <source>autosave failed: %1</source>
         <translation>automatické ukládání selhalo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="639"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="682"/>
         <source>Recover Unsaved Changes</source>
         <translation>Obnovit neuložené změny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="640"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="683"/>
         <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
         <translation>Bebal Studio nebylo řádně ukončeno. Obnovit neuložené změny v %1?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="644"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="710"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="712"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="687"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="753"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="755"/>
         <source>behaviours</source>
         <translation>chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="646"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="718"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="720"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="689"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="761"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="763"/>
         <source>variables</source>
         <translation>proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="648"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="726"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="728"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="691"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="771"/>
         <source>experiment settings</source>
         <translation>nastavení experimentu</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="650"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="753"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="693"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="796"/>
         <source>poses of %n body(s)</source>
         <translation>
             <numerusform>polohy %n tělesa</numerusform>
@@ -871,57 +922,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="651"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="694"/>
         <source>Autosaved %1: %2.</source>
         <translation>Automaticky uloženo %1: %2.</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="696"/>
         <source>Restore</source>
         <translation>Obnovit</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="654"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="697"/>
         <source>Discard</source>
         <translation>Zahodit</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="655"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="698"/>
         <source>Not Now</source>
         <translation>Teď ne</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="676"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="719"/>
         <source>discarded the autosaved changes of %1: its files were saved after them</source>
         <translation>automaticky uložené změny %1 byly zahozeny: jeho soubory byly uloženy později</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="686"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="729"/>
         <source>discarded the autosaved changes of %1</source>
         <translation>automaticky uložené změny %1 byly zahozeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="690"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="733"/>
         <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
         <translation>automaticky uložené změny %1 zůstaly v %2; automatické ukládání je pro něj vypnuto, dokud je neobnovíte (otevřete projekt znovu) nebo nezahodíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="705"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="748"/>
         <source>the autosaved %1 could not be read, the saved file is used: %2</source>
         <translation>automatické uložení (%1) nelze přečíst, použije se uložený soubor: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="765"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="808"/>
         <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
         <translation>obnovená chování obsahují chyby: simulace spouští uložená, dokud je neopravíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="812"/>
         <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
         <translation>obnoveno automatické uložení (%1) projektu %2 (neuloženo: chcete-li změny zachovat, uložte je)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="770"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="813"/>
         <source>changes</source>
         <translation>změny</translation>
     </message>
@@ -1089,209 +1140,209 @@
 <context>
     <name>bebal::ExperimentPanel</name>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="30"/>
+        <location filename="../widgets/experimentpanel.cpp" line="31"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="33"/>
+        <location filename="../widgets/experimentpanel.cpp" line="34"/>
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="34"/>
+        <location filename="../widgets/experimentpanel.cpp" line="35"/>
         <source>%1 h %2 min</source>
         <translation>%1 h %2 min</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="50"/>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
         <source>Start</source>
         <translation>Spustit</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="50"/>
-        <location filename="../widgets/experimentpanel.cpp" line="245"/>
+        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="259"/>
         <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
         <translation>Vyvíjet geny experimentu: nový běh v LOG_FOLDER/run_NNNN</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
-        <location filename="../widgets/experimentpanel.cpp" line="251"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="265"/>
         <source>Pause</source>
         <translation>Pozastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
         <source>Pause the evolution after the running trials (again to continue)</source>
         <translation>Pozastavit evoluci po běžících pokusech (opětovným stisknutím pokračovat)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
         <source>Stop</source>
         <translation>Zastavit</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
         <source>Stop after the running trials; the checkpoint keeps the last completed generation</source>
         <translation>Zastavit po běžících pokusech; kontrolní bod uchová poslední dokončenou generaci</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Resume…</source>
         <translation>Pokračovat…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Continue a stopped or killed run from its folder&apos;s checkpoint</source>
         <translation>Pokračovat v zastaveném nebo přerušeném běhu od kontrolního bodu v jeho složce</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Export Best .var…</source>
         <translation>Exportovat nejlepší .var…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Save the variables with the best individual&apos;s genes</source>
         <translation>Uložit proměnné s geny nejlepšího jedince</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Export Results CSV…</source>
         <translation>Exportovat výsledky CSV…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Save a copy of the run&apos;s results.csv</source>
         <translation>Uložit kopii souboru results.csv běhu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="56"/>
+        <location filename="../widgets/experimentpanel.cpp" line="57"/>
         <source>Export Chart…</source>
         <translation>Exportovat graf…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="56"/>
+        <location filename="../widgets/experimentpanel.cpp" line="57"/>
         <source>Save the fitness chart as a PNG image or an SVG drawing</source>
         <translation>Uložit graf fitness jako obrázek PNG nebo kresbu SVG</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="152"/>
+        <location filename="../widgets/experimentpanel.cpp" line="166"/>
         <source>Evolving into %1</source>
         <translation>Evoluce do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="153"/>
+        <location filename="../widgets/experimentpanel.cpp" line="167"/>
         <source>Resumed %1 after generation %2</source>
         <translation>Pokračování běhu %1 po generaci %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="218"/>
+        <location filename="../widgets/experimentpanel.cpp" line="232"/>
         <source>no run yet</source>
         <translation>zatím žádný běh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="224"/>
+        <location filename="../widgets/experimentpanel.cpp" line="238"/>
         <source>generation %1/%2 · individual %3/%4</source>
         <translation>generace %1/%2 · jedinec %3/%4</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="231"/>
+        <location filename="../widgets/experimentpanel.cpp" line="245"/>
         <source> · ETA %1</source>
         <translation> · zbývá %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="233"/>
+        <location filename="../widgets/experimentpanel.cpp" line="247"/>
         <source> · paused</source>
         <translation> · pozastaveno</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="235"/>
+        <location filename="../widgets/experimentpanel.cpp" line="249"/>
         <source> · stopping</source>
         <translation> · zastavuje se</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="246"/>
+        <location filename="../widgets/experimentpanel.cpp" line="260"/>
         <source>Open an experiment (.exp) to evolve</source>
         <translation>K evoluci otevřete experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="247"/>
+        <location filename="../widgets/experimentpanel.cpp" line="261"/>
         <source>Fix the settings first: %1</source>
         <translation>Nejprve opravte nastavení: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="251"/>
+        <location filename="../widgets/experimentpanel.cpp" line="265"/>
         <source>Continue</source>
         <translation>Pokračovat</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="262"/>
+        <location filename="../widgets/experimentpanel.cpp" line="276"/>
         <source>no generation has been evaluated yet: start a run first</source>
         <translation>zatím nebyla vyhodnocena žádná generace: nejprve spusťte běh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="272"/>
+        <location filename="../widgets/experimentpanel.cpp" line="286"/>
         <source>there is no run yet: start one first</source>
         <translation>zatím neexistuje žádný běh: nejprve nějaký spusťte</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="276"/>
+        <location filename="../widgets/experimentpanel.cpp" line="290"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze přečíst &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="301"/>
+        <location filename="../widgets/experimentpanel.cpp" line="315"/>
         <source>Resume Run</source>
         <translation>Pokračovat v běhu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="309"/>
+        <location filename="../widgets/experimentpanel.cpp" line="323"/>
         <source>Export Best Individual</source>
         <translation>Exportovat nejlepšího jedince</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="309"/>
+        <location filename="../widgets/experimentpanel.cpp" line="323"/>
         <source>Variables (*.var)</source>
         <translation>Proměnné (*.var)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="311"/>
+        <location filename="../widgets/experimentpanel.cpp" line="325"/>
         <source>exported the best individual (fitness %1) to %2</source>
         <translation>nejlepší jedinec (fitness %1) exportován do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="317"/>
+        <location filename="../widgets/experimentpanel.cpp" line="331"/>
         <source>Export Results</source>
         <translation>Exportovat výsledky</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="317"/>
+        <location filename="../widgets/experimentpanel.cpp" line="331"/>
         <source>CSV files (*.csv)</source>
         <translation>Soubory CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="319"/>
+        <location filename="../widgets/experimentpanel.cpp" line="333"/>
         <source>exported the results to %1</source>
         <translation>výsledky exportovány do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="324"/>
+        <location filename="../widgets/experimentpanel.cpp" line="338"/>
         <source>PNG images (*.png)</source>
         <translation>Obrázky PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="326"/>
+        <location filename="../widgets/experimentpanel.cpp" line="340"/>
         <source>Export Chart</source>
         <translation>Exportovat graf</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="327"/>
+        <location filename="../widgets/experimentpanel.cpp" line="341"/>
         <source>PNG images (*.png);;SVG drawings (*.svg)</source>
         <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="332"/>
+        <location filename="../widgets/experimentpanel.cpp" line="346"/>
         <source>exported the chart to %1</source>
         <translation>graf exportován do %1</translation>
     </message>
@@ -1561,38 +1612,139 @@
 <context>
     <name>bebal::LiveProgramUpdater</name>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="57"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="60"/>
         <source>the behaviours have errors: the simulation keeps running the last valid behaviours</source>
         <translation>chování obsahují chyby: simulace dál spouští poslední platná chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="58"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="61"/>
         <source>the behaviours have errors (%1): the simulation keeps running the last valid behaviours</source>
         <translation>chování obsahují chyby (%1): simulace dál spouští poslední platná chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="59"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="62"/>
         <source>The behaviours have errors: the simulation keeps running the last valid ones</source>
         <translation>Chování obsahují chyby: simulace dál spouští poslední platná</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="86"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="89"/>
         <source>The behaviours are valid again</source>
         <translation>Chování jsou opět platná</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="93"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="96"/>
         <source>The behaviours are valid again: the simulation runs them</source>
         <translation>Chování jsou opět platná: simulace je spouští</translation>
     </message>
     <message>
-        <location filename="../app/studio/liveprogramupdater.cpp" line="94"/>
+        <location filename="../app/studio/liveprogramupdater.cpp" line="97"/>
         <source>The simulation runs the edited behaviours</source>
         <translation>Simulace spouští upravená chování</translation>
     </message>
 </context>
 <context>
+    <name>bebal::LiveSession</name>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="270"/>
+        <location filename="../core/experiment/livesession.cpp" line="536"/>
+        <source>the simulation stopped at %1 s: %2</source>
+        <translation>simulace se zastavila v čase %1 s: %2</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="272"/>
+        <location filename="../core/experiment/livesession.cpp" line="540"/>
+        <source>the simulation stopped at %1 s: unknown error in a behaviour</source>
+        <translation>simulace se zastavila v čase %1 s: neznámá chyba v chování</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="324"/>
+        <source>the trial was over: started again from the beginning</source>
+        <translation>pokus skončil: spuštěn znovu od začátku</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="368"/>
+        <source>the trial is over at %1 s: reset to run it again</source>
+        <translation>pokus skončil v čase %1 s: chcete-li ho spustit znovu, resetujte ho</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="402"/>
+        <source>variable &apos;%1&apos; is not used by the behaviours: the running simulation is unchanged</source>
+        <translation>proměnnou &apos;%1&apos; chování nepoužívají: běžící simulace se nemění</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="406"/>
+        <source>variable &apos;%1&apos; must be a finite number</source>
+        <translation>proměnná &apos;%1&apos; musí být konečné číslo</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="421"/>
+        <source>pause the simulation to move robots and blocks</source>
+        <translation>chcete-li přesouvat roboty a kostky, pozastavte simulaci</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="447"/>
+        <source>block &apos;%1&apos; is held by a robot: open its gripper first</source>
+        <translation>kostku &apos;%1&apos; drží robot: nejprve otevřete jeho chapadlo</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="482"/>
+        <source>the edited behaviours control a robot this world does not have: the simulation keeps its program</source>
+        <translation>upravená chování ovládají robota, kterého tento svět nemá: simulace si ponechá svůj program</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="494"/>
+        <source>the edited behaviours could not start: %1</source>
+        <translation>upravená chování se nepodařilo spustit: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="497"/>
+        <source>the edited behaviours could not start: unknown error in a behaviour</source>
+        <translation>upravená chování se nepodařilo spustit: neznámá chyba v chování</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="522"/>
+        <source>the robots run the edited behaviours from %1 s</source>
+        <translation>roboty vykonávají upravená chování od času %1 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="554"/>
+        <source>the trial is over at %1 s</source>
+        <translation>pokus skončil v čase %1 s</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="576"/>
+        <source>the movement log could not be written: %1</source>
+        <translation>záznam pohybu se nepodařilo zapsat: %1</translation>
+    </message>
+    <message>
+        <location filename="../core/experiment/livesession.cpp" line="578"/>
+        <source>movement log of the trial up to %1 s written to %2</source>
+        <translation>záznam pohybu pokusu do času %1 s byl zapsán do %2</translation>
+    </message>
+</context>
+<context>
     <name>bebal::LogConsole</name>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="27"/>
+        <source>debug</source>
+        <translation>ladění</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="29"/>
+        <location filename="../widgets/logconsole.cpp" line="36"/>
+        <source>info</source>
+        <translation>info</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="31"/>
+        <source>warning</source>
+        <translation>varování</translation>
+    </message>
+    <message>
+        <location filename="../widgets/logconsole.cpp" line="34"/>
+        <source>error</source>
+        <translation>chyba</translation>
+    </message>
     <message>
         <location filename="../widgets/logconsole.cpp" line="49"/>
         <source>Everything</source>
@@ -1637,252 +1789,252 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="92"/>
+        <location filename="../app/studio/mainwindow.cpp" line="96"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;řídicí systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="93"/>
+        <location filename="../app/studio/mainwindow.cpp" line="97"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začít nový řídicí systém ze šablony pro otevřený svět (nebo pro svět, který vyberete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="94"/>
+        <location filename="../app/studio/mainwindow.cpp" line="98"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="95"/>
+        <location filename="../app/studio/mainwindow.cpp" line="99"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvořit novou složku experimentu pro svět: roboty, počáteční řídicí systém a nastavení GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="96"/>
+        <location filename="../app/studio/mainwindow.cpp" line="100"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="97"/>
+        <location filename="../app/studio/mainwindow.cpp" line="101"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="102"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="103"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="102"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="103"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="111"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="111"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="112"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="111"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="121"/>
+        <location filename="../app/studio/mainwindow.cpp" line="125"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="139"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="140"/>
+        <location filename="../app/studio/mainwindow.cpp" line="144"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="143"/>
+        <location filename="../app/studio/mainwindow.cpp" line="147"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="148"/>
+        <location filename="../app/studio/mainwindow.cpp" line="152"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="149"/>
+        <location filename="../app/studio/mainwindow.cpp" line="153"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="150"/>
+        <location filename="../app/studio/mainwindow.cpp" line="154"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="153"/>
+        <location filename="../app/studio/mainwindow.cpp" line="165"/>
         <source>Timeline</source>
         <translation>Časová osa</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="156"/>
+        <location filename="../app/studio/mainwindow.cpp" line="168"/>
         <source>Breakpoints</source>
         <translation>Body přerušení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="159"/>
+        <location filename="../app/studio/mainwindow.cpp" line="171"/>
         <source>Watches</source>
         <translation>Sledování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="167"/>
+        <location filename="../app/studio/mainwindow.cpp" line="179"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="173"/>
+        <location filename="../app/studio/mainwindow.cpp" line="185"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="190"/>
+        <location filename="../app/studio/mainwindow.cpp" line="202"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="194"/>
+        <location filename="../app/studio/mainwindow.cpp" line="206"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="202"/>
+        <location filename="../app/studio/mainwindow.cpp" line="214"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="207"/>
+        <location filename="../app/studio/mainwindow.cpp" line="219"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="215"/>
+        <location filename="../app/studio/mainwindow.cpp" line="227"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="221"/>
+        <location filename="../app/studio/mainwindow.cpp" line="233"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="258"/>
+        <location filename="../app/studio/mainwindow.cpp" line="273"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="279"/>
+        <location filename="../app/studio/mainwindow.cpp" line="294"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="308"/>
+        <location filename="../app/studio/mainwindow.cpp" line="323"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="312"/>
+        <location filename="../app/studio/mainwindow.cpp" line="327"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="313"/>
+        <location filename="../app/studio/mainwindow.cpp" line="328"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="313"/>
+        <location filename="../app/studio/mainwindow.cpp" line="328"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -1891,115 +2043,115 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="344"/>
+        <location filename="../app/studio/mainwindow.cpp" line="359"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="369"/>
+        <location filename="../app/studio/mainwindow.cpp" line="384"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="374"/>
+        <location filename="../app/studio/mainwindow.cpp" line="389"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="381"/>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="381"/>
+        <location filename="../app/studio/mainwindow.cpp" line="396"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="384"/>
+        <location filename="../app/studio/mainwindow.cpp" line="399"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="391"/>
+        <location filename="../app/studio/mainwindow.cpp" line="406"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="398"/>
+        <location filename="../app/studio/mainwindow.cpp" line="413"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="409"/>
+        <location filename="../app/studio/mainwindow.cpp" line="424"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="409"/>
-        <location filename="../app/studio/mainwindow.cpp" line="433"/>
+        <location filename="../app/studio/mainwindow.cpp" line="424"/>
+        <location filename="../app/studio/mainwindow.cpp" line="448"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="433"/>
+        <location filename="../app/studio/mainwindow.cpp" line="448"/>
         <source>Save the New Controller As</source>
         <translation>Uložit nový řídicí systém jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="444"/>
+        <location filename="../app/studio/mainwindow.cpp" line="459"/>
         <source>New Controller for a World</source>
         <translation>Nový řídicí systém pro svět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="445"/>
+        <location filename="../app/studio/mainwindow.cpp" line="460"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="476"/>
+        <location filename="../app/studio/mainwindow.cpp" line="491"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="570"/>
+        <location filename="../app/studio/mainwindow.cpp" line="603"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="570"/>
+        <location filename="../app/studio/mainwindow.cpp" line="603"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="590"/>
+        <location filename="../app/studio/mainwindow.cpp" line="623"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="591"/>
+        <location filename="../app/studio/mainwindow.cpp" line="624"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="598"/>
+        <location filename="../app/studio/mainwindow.cpp" line="631"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="599"/>
+        <location filename="../app/studio/mainwindow.cpp" line="632"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="630"/>
+        <location filename="../app/studio/mainwindow.cpp" line="663"/>
         <source>Evolution Running</source>
         <translation>Evoluce běží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="631"/>
+        <location filename="../app/studio/mainwindow.cpp" line="664"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
     </message>
@@ -2361,6 +2513,529 @@
     </message>
 </context>
 <context>
+    <name>bebal::RegistryTexts</name>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="5"/>
+        <source>ring of 16 sonars at the Pioneer 2DX poses, 0–5 m</source>
+        <translation>prstenec 16 sonarů v polohách robota Pioneer 2DX, 0–5 m</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="6"/>
+        <source>minimum range of a transducer group compared with a threshold</source>
+        <translation>nejmenší vzdálenost skupiny měničů porovnaná s prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="7"/>
+        <source>direction</source>
+        <translation>směr</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="8"/>
+        <source>transducer group</source>
+        <translation>skupina měničů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="9"/>
+        <source>comparison</source>
+        <translation>porovnání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="10"/>
+        <source>smaller or greater</source>
+        <translation>menší nebo větší</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="11"/>
+        <source>range</source>
+        <translation>vzdálenost</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="12"/>
+        <source>threshold</source>
+        <translation>práh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="13"/>
+        <source>SICK-like laser scanner, 180°, 181 samples, 0–8 m; robots are bright returns</source>
+        <translation>laserový skener podobný SICK, 180°, 181 vzorků, 0–8 m; roboty dávají jasný odraz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="14"/>
+        <source>minimum range of a scan sector compared with a threshold</source>
+        <translation>nejmenší vzdálenost v sektoru skenu porovnaná s prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="15"/>
+        <source>scan sector</source>
+        <translation>sektor skenu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="16"/>
+        <source>smaller or greater, all or robots only</source>
+        <translation>menší nebo větší, vše nebo jen roboty</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="17"/>
+        <source>colour camera (Stage blobfinder), 60° field of view, 80×60 px, sees 0–8 m, occluded by walls and objects; blob ranges are metres from the camera to the blob&apos;s nearest visible point</source>
+        <translation>barevná kamera (blobfinder ze Stage), zorné pole 60°, 80×60 px, vidí 0–8 m, zakrývají ji stěny a předměty; vzdálenosti skvrn jsou metry od kamery k nejbližšímu viditelnému bodu skvrny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="18"/>
+        <source>sees a blob of any colour (thesis BlobSensor::eval with 0 arguments)</source>
+        <translation>vidí skvrnu libovolné barvy (BlobSensor::eval z práce s 0 argumenty)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="19"/>
+        <source>sees a blob of the colour</source>
+        <translation>vidí skvrnu dané barvy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="20"/>
+        <source>colour</source>
+        <translation>barva</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="21"/>
+        <source>0xRRGGBB or COLOR_*</source>
+        <translation>0xRRGGBB nebo COLOR_*</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="22"/>
+        <source>the nearest blob of the colour compared with a threshold</source>
+        <translation>nejbližší skvrna dané barvy porovnaná s prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="23"/>
+        <source>sees a blob of the colour that is not next to a blob of the other colour (e.g. a block not held by a robot)</source>
+        <translation>vidí skvrnu dané barvy, která není vedle skvrny druhé barvy (např. kostku, kterou nedrží robot)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="24"/>
+        <source>relation</source>
+        <translation>vztah</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="25"/>
+        <source>BLOB_NOT_NEAR_COLOR</source>
+        <translation>BLOB_NOT_NEAR_COLOR</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="26"/>
+        <source>other colour</source>
+        <translation>druhá barva</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="27"/>
+        <source>two-paddle gripper at the front, with a break-beam</source>
+        <translation>dvoučelisťové chapadlo vpředu se světelnou závorou</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="28"/>
+        <source>tests the gripper&apos;s state</source>
+        <translation>testuje stav chapadla</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="29"/>
+        <source>state</source>
+        <translation>stav</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="30"/>
+        <source>what to test</source>
+        <translation>co testovat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="31"/>
+        <source>the differential drive</source>
+        <translation>diferenciální pohon</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="32"/>
+        <source>tests the drive</source>
+        <translation>testuje pohon</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="33"/>
+        <source>the simulated world itself</source>
+        <translation>samotný simulovaný svět</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="34"/>
+        <source>simulated time compared with a threshold</source>
+        <translation>simulovaný čas porovnaný s prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="35"/>
+        <source>query</source>
+        <translation>dotaz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="36"/>
+        <source>SIM_TIME_GREATER_THAN</source>
+        <translation>SIM_TIME_GREATER_THAN</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="37"/>
+        <source>time</source>
+        <translation>čas</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="38"/>
+        <source>simulated seconds</source>
+        <translation>simulované sekundy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="39"/>
+        <source>the robot is inside a zone</source>
+        <translation>robot je uvnitř zóny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="40"/>
+        <source>SIM_ROBOT_IN_ZONE</source>
+        <translation>SIM_ROBOT_IN_ZONE</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="41"/>
+        <source>zone</source>
+        <translation>zóna</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="42"/>
+        <source>a zone of the world</source>
+        <translation>zóna světa</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="43"/>
+        <source>minimum over the two front transducers (±10°)</source>
+        <translation>minimum ze dvou předních měničů (±10°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="44"/>
+        <source>minimum over front-right (−30°, −50°)</source>
+        <translation>minimum vpředu vpravo (−30°, −50°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="45"/>
+        <source>minimum over right side (−90°)</source>
+        <translation>minimum na pravé straně (−90°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="46"/>
+        <source>minimum over rear-right (−130°, −150°)</source>
+        <translation>minimum vzadu vpravo (−130°, −150°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="47"/>
+        <source>minimum over the two rear transducers (±170°)</source>
+        <translation>minimum ze dvou zadních měničů (±170°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="48"/>
+        <source>minimum over rear-left (130°, 150°)</source>
+        <translation>minimum vzadu vlevo (130°, 150°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="49"/>
+        <source>minimum over left side (90°)</source>
+        <translation>minimum na levé straně (90°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="50"/>
+        <source>minimum over front-left (30°, 50°)</source>
+        <translation>minimum vpředu vlevo (30°, 50°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="51"/>
+        <source>minimum over all 16 transducers</source>
+        <translation>minimum ze všech 16 měničů</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="52"/>
+        <source>holds if the group&apos;s minimum range is below the threshold</source>
+        <translation>platí, je-li nejmenší vzdálenost skupiny pod prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="53"/>
+        <source>holds if the group&apos;s minimum range is above the threshold</source>
+        <translation>platí, je-li nejmenší vzdálenost skupiny nad prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="54"/>
+        <source>minimum over the middle 60° of the scan</source>
+        <translation>minimum z prostředních 60° skenu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="55"/>
+        <source>minimum over the left 60°</source>
+        <translation>minimum z levých 60°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="56"/>
+        <source>minimum over the right 60°</source>
+        <translation>minimum z pravých 60°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="57"/>
+        <source>minimum over the whole 180° scan</source>
+        <translation>minimum z celého skenu 180°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="58"/>
+        <source>holds if the sector&apos;s minimum range is below the threshold</source>
+        <translation>platí, je-li nejmenší vzdálenost v sektoru pod prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="59"/>
+        <source>holds if the sector&apos;s minimum range is above the threshold</source>
+        <translation>platí, je-li nejmenší vzdálenost v sektoru nad prahem</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="60"/>
+        <source>holds if another robot (a bright return) is closer than the threshold</source>
+        <translation>platí, je-li jiný robot (jasný odraz) blíže než práh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="61"/>
+        <source>holds if no other robot is within the threshold</source>
+        <translation>platí, není-li v rámci prahu žádný jiný robot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="62"/>
+        <source>holds if the nearest blob of the colour is closer than the threshold</source>
+        <translation>platí, je-li nejbližší skvrna dané barvy blíže než práh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="63"/>
+        <source>holds if a blob of the colour is seen and the nearest is farther than the threshold</source>
+        <translation>platí, je-li vidět skvrnu dané barvy a nejbližší je dál než práh</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="64"/>
+        <source>holds if a blob of the first colour is seen with no blob of the second colour within 1 m of it</source>
+        <translation>platí, je-li vidět skvrnu první barvy a do 1 m od ní není žádná skvrna druhé barvy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="65"/>
+        <source>holds if an object is grasped</source>
+        <translation>platí, je-li uchopen předmět</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="66"/>
+        <source>holds if no object is grasped</source>
+        <translation>platí, není-li uchopen žádný předmět</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="67"/>
+        <source>holds if the paddles are open</source>
+        <translation>platí, jsou-li čelisti otevřené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="68"/>
+        <source>holds if the paddles are closed</source>
+        <translation>platí, jsou-li čelisti zavřené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="69"/>
+        <source>holds if something is between the paddles</source>
+        <translation>platí, je-li mezi čelistmi něco</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="70"/>
+        <source>open the paddles (releases a held object in front)</source>
+        <translation>otevřít čelisti (pustí držený předmět před robotem)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="71"/>
+        <source>close the paddles (grasps an object between them)</source>
+        <translation>zavřít čelisti (uchopí předmět mezi nimi)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="72"/>
+        <source>holds if the robot is commanded to move but does not</source>
+        <translation>platí, má-li robot příkaz pohybovat se, ale nepohybuje se</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="73"/>
+        <source>holds once the simulated time exceeds the given seconds</source>
+        <translation>platí, jakmile simulovaný čas překročí zadané sekundy</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="74"/>
+        <source>holds while the robot&apos;s centre is inside the given zone</source>
+        <translation>platí, dokud je střed robota uvnitř zadané zóny</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="75"/>
+        <source>X11 red</source>
+        <translation>X11 červená</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="76"/>
+        <source>X11 green</source>
+        <translation>X11 zelená</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="77"/>
+        <source>X11 blue</source>
+        <translation>X11 modrá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="78"/>
+        <source>X11 yellow</source>
+        <translation>X11 žlutá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="79"/>
+        <source>X11 cyan</source>
+        <translation>X11 azurová</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="80"/>
+        <source>X11 magenta</source>
+        <translation>X11 purpurová</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="81"/>
+        <source>X11 white</source>
+        <translation>X11 bílá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="82"/>
+        <source>X11 black</source>
+        <translation>X11 černá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="83"/>
+        <source>X11 orange</source>
+        <translation>X11 oranžová</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="84"/>
+        <source>X11 purple</source>
+        <translation>X11 fialová</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="85"/>
+        <source>X11 grey</source>
+        <translation>X11 šedá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="86"/>
+        <source>X11 brown</source>
+        <translation>X11 hnědá</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="87"/>
+        <source>drive: the command persists until replaced</source>
+        <translation>jízda: příkaz platí, dokud ho nenahradí jiný</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="88"/>
+        <source>speed</source>
+        <translation>rychlost</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="89"/>
+        <source>forward speed, clamped to the robot&apos;s limit</source>
+        <translation>rychlost vpřed, omezená na maximum robota</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="90"/>
+        <source>turn</source>
+        <translation>otáčení</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="91"/>
+        <source>turn rate, positive = left (counter-clockwise)</source>
+        <translation>rychlost otáčení, kladná = doleva (proti směru hodinových ručiček)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="92"/>
+        <source>open or close the gripper</source>
+        <translation>otevřít nebo zavřít chapadlo</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="93"/>
+        <source>command</source>
+        <translation>příkaz</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="94"/>
+        <source>GRIPPER_OPEN or GRIPPER_CLOSE</source>
+        <translation>GRIPPER_OPEN nebo GRIPPER_CLOSE</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="95"/>
+        <source>stand still</source>
+        <translation>stát na místě</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="96"/>
+        <source>stand still; arbitration is suspended for the duration, then the remaining calls run</source>
+        <translation>stát na místě; arbitráž je po tuto dobu pozastavena, poté se provedou zbývající volání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="97"/>
+        <source>duration</source>
+        <translation>trvání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="98"/>
+        <source>like wait, for a uniformly random duration in [min, max]</source>
+        <translation>jako wait, na rovnoměrně náhodnou dobu v [min, max]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="99"/>
+        <source>min</source>
+        <translation>min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="100"/>
+        <source>shortest wait</source>
+        <translation>nejkratší čekání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="101"/>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="102"/>
+        <source>longest wait</source>
+        <translation>nejdelší čekání</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="103"/>
+        <source>thesis §5.5: drive to the nearest green blob, speed (m/s) = 1000 × range (m) / VAR_APPROACH_BLOCK_SPEED_COEF, at most 1</source>
+        <translation>práce §5.5: jet k nejbližší zelené skvrně, rychlost (m/s) = 1000 × vzdálenost (m) / VAR_APPROACH_BLOCK_SPEED_COEF, nejvýše 1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="104"/>
+        <source>like approach_block, but skips green blobs next to either colour (held by a robot, already built in)</source>
+        <translation>jako approach_block, ale vynechá zelené skvrny vedle kterékoli z barev (drží je robot, už jsou zabudované)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="105"/>
+        <source>skip near</source>
+        <translation>vynechat u</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="106"/>
+        <source>blocks next to this colour are left alone</source>
+        <translation>kostky vedle této barvy zůstanou nedotčené</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="107"/>
+        <source>and near</source>
+        <translation>a u</translation>
+    </message>
+    <message>
+        <location filename="../widgets/registrytexts_catalogue.h" line="108"/>
+        <source>blocks next to this colour are left alone too</source>
+        <translation>i kostky vedle této barvy zůstanou nedotčené</translation>
+    </message>
+</context>
+<context>
     <name>bebal::RobotChecklist</name>
     <message>
         <location filename="../widgets/robotchecklist.cpp" line="19"/>
@@ -2371,254 +3046,261 @@
 <context>
     <name>bebal::RobotInspector</name>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="103"/>
+        <location filename="../widgets/robotinspector.cpp" line="108"/>
         <source>The robot whose sensors are shown; click a robot in the world view to pick it</source>
         <translation>Robot, jehož senzory se zobrazují; jiného robota vyberete kliknutím v zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="104"/>
+        <location filename="../widgets/robotinspector.cpp" line="109"/>
         <source>Robot:</source>
         <translation>Robot:</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="119"/>
+        <location filename="../widgets/robotinspector.cpp" line="124"/>
         <source>Behaviour:</source>
         <translation>Chování:</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="120"/>
+        <location filename="../widgets/robotinspector.cpp" line="125"/>
         <source>Pose:</source>
         <translation>Poloha:</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="121"/>
+        <location filename="../widgets/robotinspector.cpp" line="126"/>
         <source>Motion:</source>
         <translation>Pohyb:</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="122"/>
+        <location filename="../widgets/robotinspector.cpp" line="127"/>
         <source>Gripper:</source>
         <translation>Chapadlo:</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="123"/>
+        <location filename="../widgets/robotinspector.cpp" line="128"/>
         <source>Travelled:</source>
         <translation>Ujeto:</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <location filename="../widgets/robotinspector.cpp" line="132"/>
         <source>Beam</source>
         <translation>Paprsek</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="127"/>
+        <location filename="../widgets/robotinspector.cpp" line="132"/>
         <source>Direction</source>
         <translation>Směr</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="127"/>
-        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <location filename="../widgets/robotinspector.cpp" line="132"/>
+        <location filename="../widgets/robotinspector.cpp" line="141"/>
         <source>Range</source>
         <translation>Vzdálenost</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <location filename="../widgets/robotinspector.cpp" line="133"/>
         <source>Sector</source>
         <translation>Sektor</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <location filename="../widgets/robotinspector.cpp" line="133"/>
         <source>Minimum</source>
         <translation>Minimum</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="128"/>
+        <location filename="../widgets/robotinspector.cpp" line="133"/>
         <source>At</source>
         <translation>Úhel</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <location filename="../widgets/robotinspector.cpp" line="26"/>
+        <location filename="../widgets/robotinspector.cpp" line="135"/>
         <source>front</source>
         <translation>vpředu</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <location filename="../widgets/robotinspector.cpp" line="135"/>
         <source>left</source>
         <translation>vlevo</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <location filename="../widgets/robotinspector.cpp" line="135"/>
         <source>right</source>
         <translation>vpravo</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="130"/>
+        <location filename="../widgets/robotinspector.cpp" line="28"/>
+        <location filename="../widgets/robotinspector.cpp" line="135"/>
         <source>all</source>
         <translation>všechny</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <location filename="../widgets/robotinspector.cpp" line="27"/>
+        <source>back</source>
+        <translation>vzadu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/robotinspector.cpp" line="141"/>
         <source>Colour</source>
         <translation>Barva</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <location filename="../widgets/robotinspector.cpp" line="141"/>
         <source>Bearing</source>
         <translation>Azimut</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="136"/>
+        <location filename="../widgets/robotinspector.cpp" line="141"/>
         <source>Area</source>
         <translation>Plocha</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="142"/>
+        <location filename="../widgets/robotinspector.cpp" line="147"/>
         <source>Sonar</source>
         <translation>Sonar</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="143"/>
-        <location filename="../widgets/robotinspector.cpp" line="324"/>
+        <location filename="../widgets/robotinspector.cpp" line="148"/>
+        <location filename="../widgets/robotinspector.cpp" line="330"/>
         <source>Laser</source>
         <translation>Laser</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="144"/>
+        <location filename="../widgets/robotinspector.cpp" line="149"/>
         <source>Camera</source>
         <translation>Kamera</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <location filename="../widgets/robotinspector.cpp" line="150"/>
         <source>Behaviour</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <location filename="../widgets/robotinspector.cpp" line="150"/>
         <source>Cycles</source>
         <translation>Cykly</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="145"/>
+        <location filename="../widgets/robotinspector.cpp" line="150"/>
         <source>Share</source>
         <translation>Podíl</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="146"/>
+        <location filename="../widgets/robotinspector.cpp" line="151"/>
         <source>How many control cycles each behaviour has had control of this robot so far (priority order)</source>
         <translation>Kolik řídicích cyklů dosud každé chování řídilo tohoto robota (v pořadí priority)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="147"/>
+        <location filename="../widgets/robotinspector.cpp" line="152"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="163"/>
+        <location filename="../widgets/robotinspector.cpp" line="168"/>
         <source>(none)</source>
         <translation>(žádný)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="258"/>
+        <location filename="../widgets/robotinspector.cpp" line="264"/>
         <source>click a robot in the world view</source>
         <translation>klikněte na robota v zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="281"/>
+        <location filename="../widgets/robotinspector.cpp" line="287"/>
         <source>(none fired yet)</source>
         <translation>(zatím se žádné nespustilo)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="281"/>
+        <location filename="../widgets/robotinspector.cpp" line="287"/>
         <source>(uncontrolled)</source>
         <translation>(neřízený)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="282"/>
+        <location filename="../widgets/robotinspector.cpp" line="288"/>
         <source>x %1 m, y %2 m, heading %3°</source>
         <translation>x %1 m, y %2 m, směr %3°</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="283"/>
+        <location filename="../widgets/robotinspector.cpp" line="289"/>
         <source>%1 m/s (commanded %2 m/s, %3°/s)%4</source>
         <translation>%1 m/s (požadováno %2 m/s, %3°/s)%4</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="285"/>
+        <location filename="../widgets/robotinspector.cpp" line="291"/>
         <source> — stalled</source>
         <translation> — zaseknutý</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="287"/>
+        <location filename="../widgets/robotinspector.cpp" line="293"/>
         <source>none</source>
         <translation>žádné</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="289"/>
+        <location filename="../widgets/robotinspector.cpp" line="295"/>
         <source>open</source>
         <translation>otevřené</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="289"/>
+        <location filename="../widgets/robotinspector.cpp" line="295"/>
         <source>closed</source>
         <translation>zavřené</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="291"/>
+        <location filename="../widgets/robotinspector.cpp" line="297"/>
         <source>, holding &apos;%1&apos;</source>
         <translation>, drží &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="293"/>
+        <location filename="../widgets/robotinspector.cpp" line="299"/>
         <source>, beam broken</source>
         <translation>, paprsek přerušen</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="296"/>
+        <location filename="../widgets/robotinspector.cpp" line="302"/>
         <source>%1 m, collisions: %2</source>
         <translation>%1 m, kolize: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="307"/>
+        <location filename="../widgets/robotinspector.cpp" line="313"/>
         <source>%1 (max)</source>
         <translation>%1 (max)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <location filename="../widgets/robotinspector.cpp" line="315"/>
         <source>Sonar (%1)</source>
         <translation>Sonar (%1)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="309"/>
+        <location filename="../widgets/robotinspector.cpp" line="315"/>
         <source>Sonar (none)</source>
         <translation>Sonar (žádný)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="313"/>
+        <location filename="../widgets/robotinspector.cpp" line="319"/>
         <source>no laser</source>
         <translation>bez laseru</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="324"/>
+        <location filename="../widgets/robotinspector.cpp" line="330"/>
         <source>Laser (none)</source>
         <translation>Laser (žádný)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="327"/>
+        <location filename="../widgets/robotinspector.cpp" line="333"/>
         <source>This robot has no camera.</source>
         <translation>Tento robot nemá kameru.</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="328"/>
+        <location filename="../widgets/robotinspector.cpp" line="334"/>
         <source>The camera has noise: its blobs are not listed, because computing them here would change the run.</source>
         <translation>Kamera má šum: její bloby se nezobrazují, protože jejich výpočet zde by změnil průběh běhu.</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="348"/>
+        <location filename="../widgets/robotinspector.cpp" line="354"/>
         <source>Camera (none)</source>
         <translation>Kamera (žádná)</translation>
     </message>
     <message>
-        <location filename="../widgets/robotinspector.cpp" line="348"/>
+        <location filename="../widgets/robotinspector.cpp" line="354"/>
         <source>Camera (%1)</source>
         <translation>Kamera (%1)</translation>
     </message>
@@ -2757,6 +3439,14 @@
     </message>
 </context>
 <context>
+    <name>bebal::SymbolCatalog</name>
+    <message>
+        <location filename="../widgets/symbolcatalog.cpp" line="182"/>
+        <source>%1 (no constraints)</source>
+        <translation>%1 (bez omezení)</translation>
+    </message>
+</context>
+<context>
     <name>bebal::TimelinePanel</name>
     <message>
         <location filename="../widgets/timelinepanel.cpp" line="19"/>
@@ -2802,53 +3492,53 @@
 <context>
     <name>bebal::TimelineView</name>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="308"/>
+        <location filename="../widgets/timelineview.cpp" line="311"/>
         <source>%1, cycle %2 (%3–%4 s)</source>
         <translation>%1, cyklus %2 (%3–%4 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="311"/>
+        <location filename="../widgets/timelineview.cpp" line="314"/>
         <source>No behaviour had control: no candidate&apos;s conditions held.</source>
         <translation>Žádné chování neřídilo: podmínky žádného kandidáta neplatily.</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="312"/>
+        <location filename="../widgets/timelineview.cpp" line="315"/>
         <source>No behaviour had control (the robot has finished, or no controller drives it).</source>
         <translation>Žádné chování neřídilo (robot skončil nebo ho neřídí žádný ovladač).</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="314"/>
+        <location filename="../widgets/timelineview.cpp" line="317"/>
         <source>Behaviour: %1 — it fired: its conditions held:</source>
         <translation>Chování: %1 — spustilo se: jeho podmínky platily:</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="319"/>
+        <location filename="../widgets/timelineview.cpp" line="322"/>
         <source>  (the conditions of %1, of higher priority, did not hold)</source>
         <translation>  (podmínky %1 s vyšší prioritou neplatily)</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="321"/>
+        <location filename="../widgets/timelineview.cpp" line="324"/>
         <source>Behaviour: %1 — it kept control from an earlier cycle (a wait, or custom code still running); its conditions were not checked.</source>
         <translation>Chování: %1 — řídilo dál z předchozího cyklu (čekání nebo ještě běžící vlastní kód); jeho podmínky se nekontrolovaly.</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="324"/>
+        <location filename="../widgets/timelineview.cpp" line="327"/>
         <source>This stretch: %1–%2 s, cycles %3–%4.</source>
         <translation>Tento úsek: %1–%2 s, cykly %3–%4.</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="328"/>
+        <location filename="../widgets/timelineview.cpp" line="331"/>
         <source>Click to show the trial at this moment.</source>
         <translation>Kliknutím zobrazíte pokus v tomto okamžiku.</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="354"/>
+        <location filename="../widgets/timelineview.cpp" line="357"/>
         <source>Play the trial: each robot&apos;s behaviours appear here, cycle by cycle.</source>
         <translation>Spusťte pokus: chování každého robota se zde zobrazí cyklus po cyklu.</translation>
     </message>
     <message>
-        <location filename="../widgets/timelineview.cpp" line="387"/>
-        <location filename="../widgets/timelineview.cpp" line="392"/>
+        <location filename="../widgets/timelineview.cpp" line="390"/>
+        <location filename="../widgets/timelineview.cpp" line="395"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
@@ -2866,12 +3556,12 @@
         <translation> · fitness: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/trialstatus.cpp" line="40"/>
+        <location filename="../widgets/trialstatus.cpp" line="41"/>
         <source>Simulated time, blocks delivered (NR_OF_BLOCKS_DROPPED), collisions (COLLISIONS) and what FITNESS %1 gives for the trial so far: the evolution&apos;s score if the trial ended now. Distance travelled: %2 m.</source>
         <translation>Simulovaný čas, doručené kostky (NR_OF_BLOCKS_DROPPED), kolize (COLLISIONS) a hodnota FITNESS %1 pro dosavadní pokus: skóre evoluce, kdyby pokus skončil teď. Ujetá vzdálenost: %2 m.</translation>
     </message>
     <message>
-        <location filename="../widgets/trialstatus.cpp" line="44"/>
+        <location filename="../widgets/trialstatus.cpp" line="45"/>
         <source>Simulated time, blocks delivered (NR_OF_BLOCKS_DROPPED) and collisions (COLLISIONS); the project has no experiment FITNESS to show. Distance travelled: %1 m.</source>
         <translation>Simulovaný čas, doručené kostky (NR_OF_BLOCKS_DROPPED) a kolize (COLLISIONS); projekt nemá FITNESS experimentu k zobrazení. Ujetá vzdálenost: %1 m.</translation>
     </message>

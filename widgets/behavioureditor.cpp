@@ -4,6 +4,7 @@
 #include "widgets/behaviourpalette.h"
 #include "widgets/behaviouredits.h"
 #include "widgets/behaviourtreemodel.h"
+#include "widgets/registrytexts.h"
 #include "widgets/valuedelegate.h"
 #include "widgets/xmlsourceview.h"
 #include "widgets/xmltextedit.h"
@@ -157,7 +158,7 @@ void BehaviourEditor::buildActions()
     for (const SensorInfo& sensor : m_model->catalog().registry().sensors()) {
         for (int form = 0; form < std::max<int>(1, static_cast<int>(sensor.forms.size())); ++form) {
             QAction* a = m_conditionMenu->addAction(SymbolCatalog::formTitle(sensor, form));
-            a->setToolTip(form < sensor.forms.size() ? sensor.forms[form].description : sensor.description);
+            a->setToolTip(RegistryTexts::text(form < sensor.forms.size() ? sensor.forms[form].description : sensor.description));
             const QString name = sensor.name;
             connect(a, &QAction::triggered, this, [this, name, form] { addCondition(name, form); });
         }
@@ -214,7 +215,7 @@ void BehaviourEditor::fillCallMenu()
         QStringList args;
         for (const ArgSpec& a : b.args)
             args << SymbolCatalog::label(a);
-        add(QStringLiteral("%1(%2)").arg(b.name, args.join(QStringLiteral(", "))), b.name, b.description);
+        add(QStringLiteral("%1(%2)").arg(b.name, args.join(QStringLiteral(", "))), b.name, RegistryTexts::text(b.description));
     }
     bool separated = false;
     for (const BehaviourDecl& b : m_model->document().behaviours) {

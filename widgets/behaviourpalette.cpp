@@ -2,6 +2,7 @@
 
 #include "core/control/registry.h"
 #include "widgets/behaviourtreemodel.h"
+#include "widgets/registrytexts.h"
 
 #include <QDrag>
 #include <QMimeData>
@@ -98,13 +99,15 @@ void BehaviourPalette::rebuild()
     QTreeWidgetItem* sensors = addGroup(nullptr, tr("Sensors"));
     for (const SensorInfo& sensor : registry.sensors()) {
         if (sensor.forms.size() <= 1) {
-            addEntry(sensors, {PaletteEntry::Kind::Sensor, sensor.name, 0}, SymbolCatalog::formTitle(sensor, 0), sensor.description);
+            addEntry(sensors, {PaletteEntry::Kind::Sensor, sensor.name, 0}, SymbolCatalog::formTitle(sensor, 0),
+                     RegistryTexts::text(sensor.description));
             continue;
         }
         QTreeWidgetItem* group = addGroup(sensors, sensor.name);
-        group->setToolTip(0, sensor.description);
+        group->setToolTip(0, RegistryTexts::text(sensor.description));
         for (int f = 0; f < sensor.forms.size(); ++f)
-            addEntry(group, {PaletteEntry::Kind::Sensor, sensor.name, f}, SymbolCatalog::formTitle(sensor, f), sensor.forms[f].description);
+            addEntry(group, {PaletteEntry::Kind::Sensor, sensor.name, f}, SymbolCatalog::formTitle(sensor, f),
+                     RegistryTexts::text(sensor.forms[f].description));
     }
 
     QTreeWidgetItem* constants = addGroup(nullptr, tr("Constants"));
@@ -113,7 +116,7 @@ void BehaviourPalette::rebuild()
         QTreeWidgetItem*& group = groups[c.group];
         if (!group)
             group = addGroup(constants, c.group);
-        addEntry(group, {PaletteEntry::Kind::Constant, c.name, 0}, c.name, c.description);
+        addEntry(group, {PaletteEntry::Kind::Constant, c.name, 0}, c.name, RegistryTexts::text(c.description));
     }
 
     QTreeWidgetItem* variables = addGroup(nullptr, tr("Variables"));
@@ -130,7 +133,7 @@ void BehaviourPalette::rebuild()
         for (const ArgSpec& a : b.args)
             args << SymbolCatalog::label(a);
         addEntry(b.custom ? customs : builtins, {PaletteEntry::Kind::Behaviour, b.name, 0},
-                 QStringLiteral("%1(%2)").arg(b.name, args.join(QStringLiteral(", "))), b.description);
+                 QStringLiteral("%1(%2)").arg(b.name, args.join(QStringLiteral(", "))), RegistryTexts::text(b.description));
     }
     QSet<QString> seen;
     for (const BehaviourDecl& b : m_model->document().behaviours) {

@@ -1,6 +1,7 @@
 #include "widgets/itemtext.h"
 
 #include "core/control/validator.h"
+#include "widgets/registrytexts.h"
 #include "widgets/symbolcatalog.h"
 
 namespace bebal {
@@ -101,27 +102,28 @@ QString ItemText::description(const ItemPath& path) const
     case ItemKind::Behaviour:
         if (b.type == kCustom) {
             if (const BehaviourInfo* info = registry.behaviour(b.name))
-                return info->description;
+                return RegistryTexts::text(info->description);
         }
         return b.isCandidate() ? tr("fires when all its conditions hold and no behaviour above it fires")
                                : tr("a procedure: runs its calls when another behaviour calls it");
     case ItemKind::Condition:
         if (const SensorInfo* sensor = registry.sensor(b.conditions[path.child].type))
-            return sensor->description;
+            return RegistryTexts::text(sensor->description);
         return {};
     case ItemKind::Call: {
         const QString& name = b.calls[path.child].behaviour;
         if (m_document.indexOf(name) >= 0)
             return tr("runs the behaviour '%1' of this document").arg(name);
         if (const BehaviourInfo* info = registry.behaviour(name))
-            return info->description;
+            return RegistryTexts::text(info->description);
         return {};
     }
     default:
         break;
     }
     if (const std::optional<ArgSpec> spec = argSpec(path))
-        return spec->unit.isEmpty() ? spec->description : tr("%1 (%2)").arg(spec->description, spec->unit);
+        return spec->unit.isEmpty() ? RegistryTexts::text(spec->description)
+                                    : tr("%1 (%2)").arg(RegistryTexts::text(spec->description), spec->unit);
     return {};
 }
 

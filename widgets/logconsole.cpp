@@ -24,16 +24,16 @@ LevelStyle styleOf(QtMsgType level)
 {
     switch (level) {
     case QtDebugMsg:
-        return {"debug", "#7a7a7a"};
+        return {QT_TRANSLATE_NOOP("bebal::LogConsole", "debug"), "#7a7a7a"};
     case QtInfoMsg:
-        return {"info", "#1f5fa8"};
+        return {QT_TRANSLATE_NOOP("bebal::LogConsole", "info"), "#1f5fa8"};
     case QtWarningMsg:
-        return {"warning", "#a86400"};
+        return {QT_TRANSLATE_NOOP("bebal::LogConsole", "warning"), "#a86400"};
     case QtCriticalMsg:
     case QtFatalMsg:
-        return {"error", "#c0262d"};
+        return {QT_TRANSLATE_NOOP("bebal::LogConsole", "error"), "#c0262d"};
     }
-    return {"info", "#1f5fa8"};
+    return {QT_TRANSLATE_NOOP("bebal::LogConsole", "info"), "#1f5fa8"};
 }
 
 } // namespace
@@ -140,7 +140,7 @@ void LogConsole::show(const Entry& e)
     const QString html = QStringLiteral("<span style=\"color:#8a8a8a\">%1</span>&nbsp;&nbsp;"
                                         "<span style=\"color:%2;font-weight:600\">%3</span>&nbsp;&nbsp;%4")
                              .arg(e.time.toString(QStringLiteral("HH:mm:ss")), QLatin1String(style.colour),
-                                  QString::fromLatin1(style.name).leftJustified(7, u' ').replace(u' ', QStringLiteral("&nbsp;")),
+                                  tr(style.name).leftJustified(7, u' ').replace(u' ', QStringLiteral("&nbsp;")),
                                   e.text.toHtmlEscaped().replace(u'\n', QStringLiteral("<br>")));
     QScrollBar* bar = m_text->verticalScrollBar();
     const bool atEnd = bar->value() >= bar->maximum() - 2;

@@ -1,6 +1,7 @@
 #include "widgets/robotinspector.h"
 
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFormLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -18,10 +19,14 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
+/// The sonar group's name as the inspector shows it: the compass names of SONAR_DIRECTION_*
+/// as they are, the words translated.
 QString groupName(int group)
 {
-    static const char* const names[] = {"front", "NE", "E", "SE", "back", "SW", "W", "NW", "all"};
-    return group >= 0 && group < 9 ? QString::fromLatin1(names[group]) : QString();
+    static const char* const names[] = {QT_TRANSLATE_NOOP("bebal::RobotInspector", "front"), "NE", "E", "SE",
+                                        QT_TRANSLATE_NOOP("bebal::RobotInspector", "back"), "SW", "W", "NW",
+                                        QT_TRANSLATE_NOOP("bebal::RobotInspector", "all")};
+    return group >= 0 && group < 9 ? QCoreApplication::translate("bebal::RobotInspector", names[group]) : QString();
 }
 
 /// Fixed-point text without a "-0".

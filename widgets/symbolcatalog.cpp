@@ -1,6 +1,9 @@
 #include "widgets/symbolcatalog.h"
 
 #include "core/formats/varfile.h"
+#include "widgets/registrytexts.h"
+
+#include <QCoreApplication>
 
 #include <algorithm>
 
@@ -138,9 +141,10 @@ QString SymbolCatalog::defaultValue(const ArgSpec& spec, const Validator::Option
 
 QString SymbolCatalog::label(const ArgSpec& spec)
 {
+    const QString name = RegistryTexts::text(spec.name);
     if (spec.unit.isEmpty())
-        return spec.name;
-    return QStringLiteral("%1 [%2]").arg(spec.name, spec.unit);
+        return name;
+    return QStringLiteral("%1 [%2]").arg(name, spec.unit);
 }
 
 ConditionDecl SymbolCatalog::newCondition(const QString& sensor, int form, const Validator::Options& options) const
@@ -173,9 +177,9 @@ QString SymbolCatalog::formTitle(const SensorInfo& sensor, int form)
         return sensor.name;
     QStringList names;
     for (const ArgSpec& a : sensor.forms[form].args)
-        names << a.name;
+        names << RegistryTexts::text(a.name);
     if (names.isEmpty())
-        return QStringLiteral("%1 (no constraints)").arg(sensor.name);
+        return QCoreApplication::translate("bebal::SymbolCatalog", "%1 (no constraints)").arg(sensor.name);
     return QStringLiteral("%1 (%2)").arg(sensor.name, names.join(QStringLiteral(", ")));
 }
 

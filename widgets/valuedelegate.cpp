@@ -1,6 +1,7 @@
 #include "widgets/valuedelegate.h"
 
 #include "widgets/behaviourtreemodel.h"
+#include "widgets/registrytexts.h"
 
 #include <QCompleter>
 #include <QLineEdit>
@@ -23,7 +24,7 @@ QWidget* ValueDelegate::createEditor(QWidget* parent, const QStyleOptionViewItem
     edit->setCompleter(completer);
     if (const std::optional<ArgSpec> spec = m_model->argSpec(index)) {
         edit->setPlaceholderText(SymbolCatalog::label(*spec));
-        edit->setToolTip(spec->description);
+        edit->setToolTip(RegistryTexts::text(spec->description));
     }
     return edit;
 }

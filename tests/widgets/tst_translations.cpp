@@ -1,10 +1,17 @@
 // The Slovak and Czech translations (translations/bebal_<lang>.ts, compiled into bebal_studio's
 // resources as :/i18n/bebal_<lang>.qm): they load, they translate what the classes ask for, and
-// they are complete for every tr() string of widgets/ and app/studio/.
+// they are complete for every tr() string of widgets/, app/studio/ and the core files the studio
+// shows text from (the live session's log lines, the registry's texts through RegistryTexts).
 #include "app/studio/mainwindow.h"
 #include "app/studio/uilanguage.h"
+#include "core/control/registry.h"
+#include "core/experiment/livesession.h"
+#include "core/formats/behaviourdocument.h"
 #include "widgets/behaviouredits.h"
+#include "widgets/behaviourtreemodel.h"
 #include "widgets/itemtext.h"
+#include "widgets/registrytexts.h"
+#include "widgets/symbolcatalog.h"
 #include "widgets/simcontrols.h"
 #include "widgets/variabletablemodel.h"
 
@@ -16,6 +23,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTranslator>
+#include <QUndoStack>
 #include <QXmlStreamReader>
 #include <algorithm>
 
@@ -149,6 +157,8 @@ private Q_SLOTS:
     void knownStrings_data();
     void knownStrings();
     void classContexts();
+    void registryTextsCatalogued();
+    void registryAndSessionTexts();
     void plurals_data();
     void plurals();
     void chooseLanguage_data();
@@ -238,6 +248,84 @@ void TestTranslations::classContexts()
     QCOMPARE(bebal::ItemText::tr("priority %1").arg(3), QStringLiteral("priorita 3"));
     QCOMPARE(bebal::BehaviourEdits::tr("%1 cannot be empty").arg(bebal::BehaviourEdits::tr("a behaviour name")),
              QStringLiteral("chýba názov správania"));
+}
+
+void TestTranslations::registryTextsCatalogued()
+{
+    // RegistryTexts' catalogue (what lupdate sees) lists exactly the built-ins' texts: a changed
+    // description fails here, and the list to copy is written next to the test.
+    const QStringList expected = bebal::RegistryTexts::of(*bebal::Registry::createDefault());
+    QVERIFY(expected.contains(QStringLiteral("colour")));
+    QVERIFY(expected.contains(QStringLiteral("the differential drive")));
+    if (bebal::RegistryTexts::catalogue() != expected) {
+        const QString out = QCoreApplication::applicationDirPath() + QStringLiteral("/registrytexts_catalogue.h");
+        QFile f(out);
+        if (f.open(QIODevice::WriteOnly))
+            f.write(bebal::RegistryTexts::catalogueSource(expected).toUtf8());
+        QFAIL(qPrintable(QStringLiteral("widgets/registrytexts_catalogue.h is out of date: copy %1 over it, then update "
+                                        "the .ts files (translations/README.md)").arg(out)));
+    }
+}
+
+void TestTranslations::registryAndSessionTexts()
+{
+    // English: the registry's own words; Slovak: the tree's Detail column, tooltips and the live
+    // session's log lines are translated, while names and units stay as the files write them.
+    const auto registry = std::shared_ptr<const bebal::Registry>(bebal::Registry::createDefault());
+    const QString xml = QStringLiteral(R"(<bbl><Robots><Robot name="r" host="localhost" port="6665"/></Robots><Behaviours>
+<Behaviour name="grab"><Conditions><Condition type="blob"><Constraint value="COLOR_GREEN"/></Condition>
+<Condition type="gripper"><Constraint value="GRIPPER_IS_OPEN"/></Condition></Conditions>
+<Calls><Call behaviour="gripper"><Argument value="GRIPPER_CLOSE"/></Call><Call behaviour="move"><Argument value="0.1"/><Argument value="0"/></Call></Calls>
+</Behaviour></Behaviours></bbl>)");
+    const auto doc = bebal::BehaviourDocument::parse(xml, QStringLiteral("g.xml"));
+    QVERIFY(doc.has_value());
+    QUndoStack stack;
+    bebal::BehaviourTreeModel model(registry, &stack);
+    model.setDocument(*doc, xml);
+    const QModelIndex grab = model.index(0, 0);
+    const QModelIndex colour = model.index(0, bebal::BehaviourTreeModel::DetailColumn, model.index(0, 0, grab));
+    const QModelIndex state = model.index(0, bebal::BehaviourTreeModel::DetailColumn, model.index(1, 0, grab));
+    const QModelIndex command = model.index(0, bebal::BehaviourTreeModel::DetailColumn, model.index(2, 0, grab));
+    const QModelIndex speed = model.index(0, bebal::BehaviourTreeModel::DetailColumn, model.index(3, 0, grab));
+    const QModelIndex gripper = model.index(1, 0, grab);
+    QCOMPARE(colour.data().toString(), QStringLiteral("colour"));
+    QCOMPARE(state.data().toString(), QStringLiteral("state"));
+    QCOMPARE(command.data().toString(), QStringLiteral("command"));
+    QCOMPARE(speed.data().toString(), QStringLiteral("speed [m/s]"));
+    QCOMPARE(gripper.data(Qt::ToolTipRole).toString(), QStringLiteral("two-paddle gripper at the front, with a break-beam"));
+    {
+        const ScopedTranslator translator(QStringLiteral("sk"));
+        QVERIFY(translator.loaded());
+        QCOMPARE(colour.data().toString(), QStringLiteral("farba"));
+        QCOMPARE(state.data().toString(), QStringLiteral("stav"));
+        QCOMPARE(command.data().toString(), QStringLiteral("príkaz"));
+        QCOMPARE(speed.data().toString(), QStringLiteral("rýchlosť [m/s]"));
+        QCOMPARE(gripper.data(Qt::ToolTipRole).toString(), QStringLiteral("dvojčeľusťové chápadlo vpredu so svetelnou závorou"));
+        QCOMPARE(bebal::SymbolCatalog::formTitle(*registry->sensor(QStringLiteral("blob")), 0),
+                 QStringLiteral("blob (bez obmedzení)"));
+        QCOMPARE(bebal::LiveSession::tr("pause the simulation to move robots and blocks"),
+                 QStringLiteral("ak chcete presúvať roboty a kocky, pozastavte simuláciu"));
+    }
+    {
+        const ScopedTranslator translator(QStringLiteral("cs"));
+        QVERIFY(translator.loaded());
+        QCOMPARE(colour.data().toString(), QStringLiteral("barva"));
+        QCOMPARE(command.data().toString(), QStringLiteral("příkaz"));
+        QCOMPARE(bebal::LiveSession::tr("the trial is over at %1 s").arg(12), QStringLiteral("pokus skončil v čase 12 s"));
+    }
+    // Every text of the default registry is translated in both languages (identifiers such as
+    // SIM_TIME_GREATER_THAN and the abbreviations min and max read the same).
+    static const QRegularExpression identifier(QStringLiteral("^([A-Z0-9_]+|min|max)$"));
+    for (const QString& language : {QStringLiteral("sk"), QStringLiteral("cs")}) {
+        const ScopedTranslator translator(language);
+        QVERIFY(translator.loaded());
+        QStringList untranslated;
+        for (const QString& text : bebal::RegistryTexts::catalogue()) {
+            if (bebal::RegistryTexts::text(text) == text && !identifier.match(text).hasMatch())
+                untranslated << text;
+        }
+        QVERIFY2(untranslated.isEmpty(), qPrintable(language + u": "_qs + untranslated.join(u" | "_qs)));
+    }
 }
 
 void TestTranslations::plurals_data()
