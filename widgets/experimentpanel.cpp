@@ -131,6 +131,8 @@ int ExperimentPanel::comfortableHeight() const
     // The content's minimum: the buttons' rows, the margins and the splitter row, which is as
     // low as the chart allows (the form and the table scroll).
     const auto* scroll = findChild<QScrollArea*>(QStringLiteral("experimentScroll"));
+    if (!scroll || !scroll->widget() || !scroll->widget()->layout())
+        return kMinChartHeight;
     return scroll->widget()->layout()->minimumSize().height();
 }
 
