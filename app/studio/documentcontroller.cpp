@@ -488,7 +488,7 @@ bool DocumentController::saveAs(const QString& path)
     // An existing project saved into another folder takes a copy of its world along (the
     // includes and bitmaps beside it copied, shared ones re-linked); a new controller, or a
     // copy in the world's own folder, names the world where it is.
-    const bool copyWorld = !wasNew && QFileInfo(f.world).absoluteDir() != dir;
+    const bool copyWorld = !wasNew && !f.world.isEmpty() && QFileInfo(f.world).absoluteDir() != dir;
     // The world with the poses moved in the view.
     QString worldText;
     if (!m_poses.isEmpty() || copyWorld) {
