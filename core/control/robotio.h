@@ -20,6 +20,12 @@ struct Blob {
     double area = 0;          ///< pixels
     double range = 0;         ///< metres from the camera to the nearest visible point
     double bearing = 0;       ///< degrees, positive = left of the heading
+    /// Bounding box in image pixels (inclusive, 0 = left / top edge), as Stage's blobfinder
+    /// reports it; the default camera model gives the box of the object's angular width.
+    int left = 0;
+    int right = 0;
+    int top = 0;
+    int bottom = 0;
 };
 
 /// What a controller sees of its robot: lazily computed sensor readings and the actuators.

@@ -12,6 +12,9 @@ add_library(bebal_sim STATIC
   scenesummary.h scenesummary.cpp
   bodygrid.h bodygrid.cpp
   simrobot.h simrobot.cpp
+  sonarcone.h sonarcone.cpp
+  stageblobfinder.h stageblobfinder.cpp
+  wallline.h wallline.cpp
   world.h world.cpp
   snapshot.h snapshot.cpp
 )

@@ -14,9 +14,11 @@ namespace bebal {
 struct Beam {
     Vec2 origin;       ///< metres, robot frame (x forward, y left)
     double angle = 0;  ///< radians, relative to the heading, positive = left
+    double fov = 0;    ///< radians: a sonar transducer's field of view (Stage's `sview`/`fov`); 0 = a ray
 };
 
-/// Ranges and noise of a ring of sonar transducers (one ray each).
+/// Ranges and noise of a ring of sonar transducers (one ray each, or a cone of
+/// Scene::sonarRays rays over each transducer's fov: core/sim/sonarcone.h).
 struct SonarSpec {
     bool present = false;
     QString model; ///< the Stage name of the world-file model that provides it (e.g. "r0.ranger:1")
@@ -104,6 +106,12 @@ struct ZoneSpec {
     Vec2 size;
     double heading = 0;
     std::uint32_t colour = 0xFFFF00;
+    /// `bebal_wall_line [ d ]` or `[ d link ]` (core/sim/wallline.h): a block released in this
+    /// zone counts only with its centre within `wallLine` m of the line through the block that
+    /// began in it (the seed) along the zone's longer side, and, if `wallLink` > 0, within
+    /// `wallLink` m (centre to centre) of the seed or of a block that counts. 0 = off.
+    double wallLine = 0;
+    double wallLink = 0;
 };
 
 /// A `map`/`floorplan` bitmap as the world uses it.
@@ -149,6 +157,14 @@ struct Scene {
     /// as far as asked. Slower; readings and outcomes are otherwise the same kind. Set by the
     /// world key `bebal_all_sensors 1` (so also for an .exp that names the world) or `bebal run --all-sensors`.
     bool allSensors = false;
+    /// Rays per sonar transducer, spread over its fov as Stage 2.x's ranger does (`sraycount`,
+    /// model_ranger.c); the reading is the nearest. World key `bebal_sonar_rays N`; 1 = one ray
+    /// along the transducer's axis (the default).
+    int sonarRays = 1;
+    /// Blobfinders compute Stage 2.x's image (world key `bebal_blobfinder "stage"`,
+    /// core/sim/stageblobfinder.h): one ray per image column, blobs as bounding boxes of runs of
+    /// columns of one channel colour. Default ("bebal"): one blob per object seen.
+    bool stageBlobfinder = false;
 
     /// Index of the robot called `name` (its `name`, or else the name Stage generates for it,
     /// as Stage 3/4 register both), -1 if absent.

@@ -35,7 +35,8 @@ const QSet<QString>& simulatedProperties()
         QStringLiteral("max_speed"), QStringLiteral("max_turn"), QStringLiteral("velocity_bounds"), QStringLiteral("acceleration_bounds"),
         QStringLiteral("ranger_return"), QStringLiteral("laser_return"), QStringLiteral("center"), QStringLiteral("scale"),
         QStringLiteral("interval_sim"), QStringLiteral("interval_real"), QStringLiteral("quit_time"), QStringLiteral("drive"),
-        QStringLiteral("bebal_all_sensors"),
+        QStringLiteral("bebal_all_sensors"), QStringLiteral("bebal_sonar_rays"), QStringLiteral("bebal_blobfinder"),
+        QStringLiteral("bebal_wall_line"),
     };
     return names;
 }
@@ -207,6 +208,26 @@ private:
                                       QStringLiteral("bebal_all_sensors must be 0 (sensors computed when read) or 1 (every sensor every step), got %1")
                                           .arg(p->values.isEmpty() ? QString() : p->values.first().text));
             m_scene.allSensors = on == 1;
+        }
+        if (const WorldProperty* p = root.property(QStringLiteral("bebal_sonar_rays"))) {
+            const double rays = num(root, QStringLiteral("bebal_sonar_rays"), 0, 1);
+            if (!(rays >= 1 && rays <= 64) || rays != std::floor(rays))
+                m_errors << makeError(p->file, p->line, p->column,
+                                      QStringLiteral("bebal_sonar_rays must be a whole number of rays per sonar transducer from 1 to 64 "
+                                                     "(Stage 2.x casts 3 over each transducer's fov), got %1")
+                                          .arg(p->values.isEmpty() ? QString() : p->values.first().text));
+            else
+                m_scene.sonarRays = static_cast<int>(rays);
+        }
+        if (const WorldProperty* p = root.property(QStringLiteral("bebal_blobfinder"))) {
+            const QString model = p->values.isEmpty() ? QString() : p->values.first().text;
+            if (model == u"stage" || model == u"bebal")
+                m_scene.stageBlobfinder = model == u"stage";
+            else
+                m_errors << makeError(p->values.isEmpty() ? p->file : p->values.first().file, p->values.isEmpty() ? p->line : p->values.first().line,
+                                      p->values.isEmpty() ? p->column : p->values.first().column,
+                                      QStringLiteral("bebal_blobfinder must be \"bebal\" (one blob per object seen) or \"stage\" (Stage 2.x's "
+                                                     "column image and bounding boxes), got '%1'").arg(model));
         }
         warnUnused(root, {});
     }
@@ -428,6 +449,19 @@ private:
             z.heading = heading;
             z.size = size(e, Vec2{1, 1});
             z.colour = colour(e, 0xFFFF00, z.name);
+            if (const WorldProperty* p = e.property(QStringLiteral("bebal_wall_line"))) {
+                z.wallLine = num(e, QStringLiteral("bebal_wall_line"), 0, 0);
+                z.wallLink = num(e, QStringLiteral("bebal_wall_line"), 1, 0);
+                if (p->values.size() < 1 || p->values.size() > 2 || !(z.wallLine > 0 && z.wallLine <= 100)
+                    || (p->values.size() == 2 && !(z.wallLink > 0 && z.wallLink <= 100))) {
+                    m_errors << makeError(p->file, p->line, p->column,
+                                          QStringLiteral("bebal_wall_line needs [ d ] or [ d link ]: d = how far (m) a block's centre may lie "
+                                                         "from the line through the seed block, link = how near (m, centre to centre) it "
+                                                         "must be to the seed or a counted block, each above 0 and at most 100, e.g. "
+                                                         "bebal_wall_line [ 0.15 ] or [ 0.15 0.35 ]"));
+                    z.wallLine = z.wallLink = 0;
+                }
+            }
             m_scene.zones << z;
             return;
         }
@@ -550,11 +584,12 @@ private:
             r.sonar.present = true;
             r.sonar.minRange = num(ranger, QStringLiteral("sview"), 0, 0);
             r.sonar.maxRange = num(ranger, QStringLiteral("sview"), 1, 5);
+            const double sviewFov = std::clamp(num(ranger, QStringLiteral("sview"), 2, 0), 0.0, 360.0) * kDeg;
             for (int i = 0; i < n && i < 256; ++i) {
                 const QString key = QStringLiteral("spose[%1]").arg(i);
                 const Vec2 local{num(ranger, key, 0, 0), num(ranger, key, 1, 0)};
                 const double a = num(ranger, key, 2, 0);
-                r.sonar.beams.push_back(Beam{toWorld(local, rangerPos, rangerHeading), rangerHeading + a * kDeg});
+                r.sonar.beams.push_back(Beam{toWorld(local, rangerPos, rangerHeading), rangerHeading + a * kDeg, sviewFov});
                 r.sonar.groups.push_back(sonarGroupOf((rangerHeading + a * kDeg) / kDeg));
             }
             r.sonar.noise = std::max(0.0, num(ranger, QStringLiteral("noise"), 0, 0));
@@ -579,7 +614,7 @@ private:
             r.sonar.minRange = mn;
             r.sonar.maxRange = mx;
             r.sonar.noise = std::max(r.sonar.noise, num(s, QStringLiteral("noise"), 0, 0));
-            r.sonar.beams.push_back(Beam{p, h});
+            r.sonar.beams.push_back(Beam{p, h, std::clamp(num(s, QStringLiteral("fov"), 0, 0), 0.0, 360.0) * kDeg});
             r.sonar.groups.push_back(sonarGroupOf(h / kDeg));
         }
         if (any)

@@ -1,5 +1,7 @@
 #include "core/sim/simrobot.h"
 
+#include "core/sim/sonarcone.h"
+#include "core/sim/stageblobfinder.h"
 #include "core/sim/world.h"
 
 #include <box2d/box2d.h>
@@ -66,8 +68,9 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
             m_laserBeams.push_back(Beam{l.origin, a});
         }
     }
-    for (const Beam& b : spec.sonar.beams)
-        m_sonarDir.push_back(Vec2{std::cos(b.angle), std::sin(b.angle)});
+    // Per beam its cone's rays (one, along the beam, unless the world asks for more).
+    m_sonarRays = sonarConeRays(world.scene().sonarRays);
+    m_sonarDir = sonarConeDirections(spec.sonar, m_sonarRays);
     for (const Beam& b : m_laserBeams)
         m_laserDir.push_back(Vec2{std::cos(b.angle), std::sin(b.angle)});
     // Sector index ranges [first, last) over the angle-sorted beams. Sectors split the scan
@@ -97,6 +100,8 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
         m_laserOffset = m_spec.laser.origin.length();
         m_maxReach = std::max(m_maxReach, m_laserOffset + m_spec.laser.maxRange);
     }
+    if (m_spec.camera.present && world.scene().stageBlobfinder)
+        m_stageBlobs = std::make_unique<StageBlobfinder>(m_spec.camera);
     m_camHalfCos = std::cos(m_spec.camera.fov / 2);
     m_camHalfSin = std::sin(m_spec.camera.fov / 2);
     m_nearReach = m_maxReach;
@@ -105,6 +110,8 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
     readBody();
     updateReach();
 }
+
+SimRobot::~SimRobot() = default;
 
 void SimRobot::updateReach()
 {
@@ -261,7 +268,10 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
             // SMALLER_THAN test on the same beams asked for, and then finds the beam cached.
             const double reach = std::nextafter(limit + margin, kInf);
             const double castTo = reach >= s.maxRange ? s.maxRange : reach;
-            double d = castBeam(s.beams[k], m_sonarDir[k], m_sonarOffset[k], s.maxRange, castTo, nullptr);
+            const size_t ray0 = k * static_cast<size_t>(m_sonarRays);
+            double d = castBeam(s.beams[k], m_sonarDir[ray0], m_sonarOffset[k], s.maxRange, castTo, nullptr);
+            for (int r = 1; r < m_sonarRays; ++r) // a cone: the nearest of its rays
+                d = std::min(d, castBeam(s.beams[k], m_sonarDir[ray0 + static_cast<size_t>(r)], m_sonarOffset[k], s.maxRange, castTo, nullptr));
             // Decided before noise: a noisy miss must not pass for an exact reading.
             const bool hit = d < castTo;
             if (s.noise > 0)
@@ -382,6 +392,10 @@ void SimRobot::computeBlobs()
     const CameraSpec& cam = m_spec.camera;
     if (!cam.present)
         return;
+    if (m_stageBlobs) {
+        m_stageBlobs->compute(m_world, m_index, toWorld(cam.origin), m_heading + cam.heading, m_blobs);
+        return;
+    }
     const Vec2 origin = toWorld(cam.origin);
     const double camOffset = cam.origin.length();
     double camClear = std::nan(""); // lower bound on the walls' distance from the camera, once asked
@@ -442,6 +456,10 @@ void SimRobot::computeBlobs()
         b.y = (cam.height - 1) / 2.0;
         const double widthPx = std::min<double>(cam.width, 2 * angular / cam.fov * cam.width);
         b.area = std::max(1.0, widthPx * widthPx);
+        b.left = std::clamp(static_cast<int>(std::lround(b.x - widthPx / 2)), 0, cam.width - 1);
+        b.right = std::clamp(static_cast<int>(std::lround(b.x + widthPx / 2)), b.left, cam.width - 1);
+        b.top = std::clamp(static_cast<int>(std::lround(b.y - widthPx / 2)), 0, cam.height - 1);
+        b.bottom = std::clamp(static_cast<int>(std::lround(b.y + widthPx / 2)), b.top, cam.height - 1);
         b.range = cam.noise > 0 ? std::max(0.0, range + cam.noise * m_noise.gaussian()) : range;
         m_blobs.push_back(b);
     };

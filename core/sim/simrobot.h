@@ -5,12 +5,14 @@
 #include "core/sim/scene.h"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 class b2Body;
 
 namespace bebal {
 
+class StageBlobfinder;
 class World;
 
 /// A robot of a World: a Box2D body with a differential drive and its devices. Implements the
@@ -19,6 +21,9 @@ class World;
 class SimRobot : public RobotIO {
 public:
     SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* body, std::uint64_t noiseSeed);
+    ~SimRobot() override;
+    SimRobot(const SimRobot&) = delete;
+    SimRobot& operator=(const SimRobot&) = delete;
 
     // RobotIO
     double sonarMin(SonarGroup group, double limit) override;
@@ -179,6 +184,8 @@ private:
     double m_nearReach = 0;             ///< how far from the origin a beam or the camera looks, m
     double m_camHalfCos = 1, m_camHalfSin = 0; ///< of half the camera's field of view
     std::uint64_t m_readings = 0;
+    int m_sonarRays = 1;                ///< rays per sonar transducer (Scene::sonarRays); m_sonarDir holds beams × rays
+    std::unique_ptr<StageBlobfinder> m_stageBlobs; ///< the camera in Stage's model (Scene::stageBlobfinder), else null
 
     // The body's state as Box2D keeps it (floats), mirrored so that a robot can fly free.
     float m_cx = 0, m_cy = 0;   ///< centre of mass (b2Sweep::c)

@@ -3,6 +3,7 @@
 #include "core/sim/clearancemap.h"
 #include "core/sim/raycaster.h"
 #include "core/sim/simrobot.h"
+#include "core/sim/wallline.h"
 
 #include <box2d/box2d.h>
 
@@ -140,6 +141,7 @@ World::World(const Scene& scene, std::uint64_t seed)
 {
     setInterval(scene.intervalSim);
     m_allSensors = scene.allSensors;
+    m_wallLine = hasWallLine(scene);
     m_contacts = std::make_unique<ContactCounter>(*this);
     for (const ZoneSpec& z : m_scene.zones) {
         m_zoneCos.push_back(std::cos(z.heading));
@@ -581,6 +583,10 @@ bool World::delivered(int index) const
 {
     if (index < 0 || index >= objectCount())
         return false;
+    if (m_wallLine) { // a zone with bebal_wall_line: core/sim/wallline.h
+        deliveredObjects(m_scene, m_objects, m_delivered);
+        return m_delivered[static_cast<size_t>(index)] != 0;
+    }
     const ObjectState& o = m_objects[static_cast<size_t>(index)];
     // droppedInZone is never set for a block that started in a zone (see release()).
     return o.heldBy < 0 && o.droppedInZone && inAnyZone(o.position);
@@ -588,6 +594,10 @@ bool World::delivered(int index) const
 
 int World::blocksDropped() const
 {
+    if (m_wallLine) {
+        deliveredObjects(m_scene, m_objects, m_delivered);
+        return static_cast<int>(std::count(m_delivered.begin(), m_delivered.end(), char{1}));
+    }
     int n = 0;
     for (int i = 0; i < objectCount(); ++i)
         n += delivered(i) ? 1 : 0;

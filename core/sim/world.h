@@ -159,6 +159,8 @@ private:
     std::vector<Polygon> m_objectShapes; ///< per object: physical outline, object frame
     std::vector<b2Body*> m_objectBodies;
     std::vector<ObjectState> m_objects;
+    bool m_wallLine = false;                  ///< a zone has a wall line (core/sim/wallline.h)
+    mutable std::vector<char> m_delivered;    ///< deliveredObjects()'s scratch
     std::vector<Vec2> m_heldOffset; ///< per object: position in the holder's frame
     std::vector<double> m_heldAngle;
     std::vector<b2Fixture*> m_heldFixture; ///< per robot: the carried object's shape on its body, or null
