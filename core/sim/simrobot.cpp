@@ -270,8 +270,10 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
             const double castTo = reach >= s.maxRange ? s.maxRange : reach;
             const size_t ray0 = k * static_cast<size_t>(m_sonarRays);
             double d = castBeam(s.beams[k], m_sonarDir[ray0], m_sonarOffset[k], s.maxRange, castTo, nullptr);
-            for (int r = 1; r < m_sonarRays; ++r) // a cone: the nearest of its rays
-                d = std::min(d, castBeam(s.beams[k], m_sonarDir[ray0 + static_cast<size_t>(r)], m_sonarOffset[k], s.maxRange, castTo, nullptr));
+            // A cone: the nearest of its rays. Each further ray is cast only as far as the
+            // nearest so far (beyond it, it cannot change the reading).
+            for (int r = 1; r < m_sonarRays; ++r)
+                d = castBeam(s.beams[k], m_sonarDir[ray0 + static_cast<size_t>(r)], m_sonarOffset[k], s.maxRange, d, nullptr);
             // Decided before noise: a noisy miss must not pass for an exact reading.
             const bool hit = d < castTo;
             if (s.noise > 0)

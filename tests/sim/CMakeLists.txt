@@ -3,3 +3,4 @@ bebal_add_test(tst_mapbuilder SOURCES tst_mapbuilder.cpp LIBS opencv_core opencv
 bebal_add_test(tst_world SOURCES tst_world.cpp)
 bebal_add_test(tst_scenebuilder SOURCES tst_scenebuilder.cpp)
 bebal_add_test(tst_stagenames SOURCES tst_stagenames.cpp)
+bebal_add_test(tst_stagesensors SOURCES tst_stagesensors.cpp)

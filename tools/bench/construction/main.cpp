@@ -1,62 +1,74 @@
-// Runs the thesis's construction experiment (1, 2 and 4 robots) at full scale and prints a
-// table in the shape of thesis Table 6.1 beside the thesis's numbers, the blocks the best
-// individual delivers, and each experiment's wall time; draws the fitness chart of each run.
-//   bench_construction [--robots 1,2,4] [--threads N] [--generations N] [--out DIR]
-#include "resultschart.h"
-
+// The thesis's construction experiment (chapter 6) at full scale, over many seeds, in two variants:
+// "ours" (examples/construction/construction-N.exp) and "stage" (construction-N-stage.exp: Stage's
+// sensors, Pioneer limits and the wall-line rule). One sweep (core/evolve/sweeprunner) runs every
+// robot count × variant × seed; then, per variant, thesis Table 6.1's cells as mean ± sd across the
+// runs beside the thesis's single-run numbers, the first-10 → last-10 change with its 95 %
+// confidence interval and the Mann–Whitney p (core/evolve/summary, statistics), the best
+// individual of each setting, the band charts (core/evolve/summarychart) and the wall times.
+//   bench_construction [--seeds 1-20] [--variants ours,stage] [--robots 1,2,4] [--jobs N]
+//                      [--threads N] [--generations N] [--out DIR]
 #include "core/control/registry.h"
-#include "core/evolve/evolution.h"
+#include "core/evolve/checkpoint.h"
 #include "core/evolve/geneticoperators.h"
+#include "core/evolve/summary.h"
+#include "core/evolve/summarychart.h"
+#include "core/evolve/sweeprunner.h"
 #include "core/evolve/trialevaluator.h"
 
-#include <QGuiApplication>
+#include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <cmath>
 #include <cstdio>
+#include <map>
+#include <mutex>
+#include <thread>
 
 using namespace bebal;
 
 namespace {
 
-struct ThesisRow { double min, avg, max; };
-struct Thesis { int robots; ThesisRow first, last; };
-// Thesis Table 6.1: average fitness over the first and the last ten generations.
-constexpr Thesis kThesis[] = {{1, {79.2, 180.17, 237.6}, {135.0, 253.8, 368.64}},
-                              {2, {198.0, 350.34, 475.2}, {108.0, 340.71, 531.0}},
-                              {4, {261.1, 665.56, 1098.3}, {378.0, 802.04, 1254.64}}};
-
-ThesisRow average(const std::vector<GenerationStats>& h, size_t from, size_t to)
-{
-    ThesisRow r{0, 0, 0};
-    const size_t n = to - from;
-    for (size_t g = from; g < to; ++g) {
-        r.min += h[g].minFitness / n;
-        r.avg += h[g].avgFitness / n;
-        r.max += h[g].maxFitness / n;
-    }
-    return r;
-}
+// Thesis Table 6.1: average fitness over the first and the last ten generations, one GA run each.
+constexpr FitnessTriple kThesisFirst[] = {{79.2, 180.17, 237.6}, {198.0, 350.34, 475.2}, {261.1, 665.56, 1098.3}};
+constexpr FitnessTriple kThesisLast[] = {{135.0, 253.8, 368.64}, {108.0, 340.71, 531.0}, {378.0, 802.04, 1254.64}};
+int thesisRow(int robots) { return robots == 1 ? 0 : robots == 2 ? 1 : 2; }
 
 void print(const char* text) { std::fputs(text, stdout); std::fflush(stdout); }
 void print(const QString& text) { print(text.toUtf8().constData()); }
+
+QString signedNumber(double v, int decimals = 1) { return (v >= 0 ? QStringLiteral("+") : QString()) + QString::number(v, 'f', decimals); }
+
+QString variantTitle(const QString& v)
+{
+    return v == u"stage" ? QStringLiteral("Stage-faithful (construction-N-stage.exp: Stage 2.1 sonar cones and blobfinder, "
+                                          "Pioneer 0.5 m/s and 90 deg/s, sensor noise, a block counts on the wall line)")
+                         : QStringLiteral("Bebal Studio's own (construction-N.exp: single-ray sonar, one blob per object, "
+                                          "1 m/s, no noise, a block counts while it lies in the site)");
+}
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-    // Charts are drawn with QPainter, which needs a QGuiApplication; no display is needed.
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    QGuiApplication app(argc, argv);
+    // The band charts are drawn with OpenCV: no Qt Gui and no display needed.
+    QCoreApplication app(argc, argv);
     QStringList args = app.arguments().mid(1);
     QList<int> robots{1, 2, 4};
-    int threads = 0, generations = 0;
+    QStringList variants{QStringLiteral("ours"), QStringLiteral("stage")};
+    QString seedText = QStringLiteral("1");
+    int jobs = 0, threads = 0, generations = 0;
     QString outDir = QDir::current().filePath(QStringLiteral("construction-results"));
-    const QString usage = QStringLiteral("usage: bench_construction [--robots 1,2,4] [--threads N] [--generations N] [--out DIR]\n"
-                                         "  --robots       robot counts, each 1, 2 or 4 (examples/construction/construction-N.exp)\n"
-                                         "  --threads      evaluation threads (default: the .exp's THREADS, else all cores)\n"
-                                         "  --generations  generations per run (default: the .exp's 50)\n"
-                                         "  --out          folder for the charts (default ./construction-results)\n");
+    const QString usage = QStringLiteral(
+        "usage: bench_construction [--seeds 1-20] [--variants ours,stage] [--robots 1,2,4] [--jobs N]\n"
+        "                          [--threads N] [--generations N] [--out DIR]\n"
+        "  --seeds        GA seeds, e.g. 1-20 or 1,5,9 (default 1: one run per setting, as the thesis)\n"
+        "  --variants     ours (construction-N.exp), stage (construction-N-stage.exp) or both (default)\n"
+        "  --robots       robot counts, each 1, 2 or 4\n"
+        "  --jobs         runs at once (default: one per core)\n"
+        "  --threads      evaluation threads per run (default 1)\n"
+        "  --generations  generations per run (default: the .exp's 50)\n"
+        "  --out          folder for the sweep (DIR/sweep) and the charts (default ./construction-results);\n"
+        "                 runs already done there are reused: give a new folder to time a full study\n");
     auto positive = [](const QString& text, int* out) {
         bool ok = false;
         *out = text.toInt(&ok);
@@ -78,9 +90,23 @@ int main(int argc, char** argv)
             robots.clear();
             for (const QString& r : value.split(u',')) {
                 int n = 0;
-                ok = ok && positive(r, &n) && (n == 1 || n == 2 || n == 4);
+                ok = ok && positive(r, &n) && (n == 1 || n == 2 || n == 4) && !robots.contains(n);
                 robots << n;
             }
+        } else if (option == QStringLiteral("--variants")) {
+            variants.clear();
+            for (const QString& v : value.split(u',')) {
+                ok = ok && (v == u"ours" || v == u"stage") && !variants.contains(v);
+                variants << v;
+            }
+        } else if (option == QStringLiteral("--seeds")) {
+            seedText = value;
+            if (auto seeds = parseSeedList(value); !seeds) {
+                print(QStringLiteral("bench_construction: --seeds %1: %2\n").arg(value, seeds.error()) + usage);
+                return 2;
+            }
+        } else if (option == QStringLiteral("--jobs")) {
+            ok = positive(value, &jobs);
         } else if (option == QStringLiteral("--threads")) {
             ok = positive(value, &threads);
         } else if (option == QStringLiteral("--generations")) {
@@ -96,71 +122,168 @@ int main(int argc, char** argv)
             return 2;
         }
     }
-    QDir().mkpath(outDir);
-    auto registry = Registry::createDefault();
-    QString table;
-    for (int n : robots) {
-        const QString exp = QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-%1.exp").arg(n);
-        auto loaded = loadExperiment(exp, registry);
-        if (!loaded) {
-            for (const Diagnostic& d : loaded.error())
-                print(d.toString() + u'\n');
-            return 2;
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    if (threads == 0)
+        threads = 1;
+    if (jobs == 0)
+        jobs = std::max(1, cores / threads);
+
+    // The sweep: variant (ours first) × robot count × seed, in that order.
+    SweepSpec spec;
+    spec.seeds = *parseSeedList(seedText);
+    struct Setting {
+        QString variant;
+        int robots = 0;
+    };
+    std::vector<Setting> settings;
+    for (const QString& v : variants)
+        for (int n : robots) {
+            spec.experiments << QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-%1%2.exp")
+                                    .arg(n).arg(v == u"stage" ? QStringLiteral("-stage") : QString());
+            settings.push_back({v, n});
         }
-        loaded->settings.logFolder = QDir(outDir).filePath(QStringLiteral("construction-%1").arg(n));
-        if (threads > 0)
-            loaded->settings.threads = threads;
-        if (generations > 0)
-            loaded->settings.generations = generations;
-        auto evaluator = TrialEvaluator::create(*loaded);
-        if (!evaluator) {
-            print(QStringLiteral("cannot evaluate %1\n").arg(exp));
-            return 2;
-        }
-        auto evolution = Evolution::create(loaded->settings, loaded->run.variables, *evaluator);
-        if (!evolution) {
-            print(evolution.error() + u'\n');
-            return 2;
-        }
-        print(QStringLiteral("%1 robot(s): %2 generations × %3 individuals on %4 thread(s) … ")
-                  .arg(n).arg(loaded->settings.generations).arg(loaded->settings.populationSize).arg(evolution->threadCount()));
-        QElapsedTimer clock;
-        clock.start();
-        auto outcome = evolution->run();
-        const double wall = clock.nsecsElapsed() / 1e9;
-        if (!outcome) {
-            print(outcome.error() + u'\n');
-            return 1;
-        }
-        const auto& h = evolution->history();
-        print(QStringLiteral("%1 s wall\n").arg(wall, 0, 'f', 1));
-        const BestIndividual& best = evolution->best();
-        TrialMetrics m;
-        (void)(*evaluator)->evaluate(best.genes, trialSeed(loaded->settings.seed, best.generation, best.individual, 0), &m);
-        const size_t k = std::min<size_t>(10, h.size());
-        const ThesisRow first = average(h, 0, k), last = average(h, h.size() - k, h.size());
-        const Thesis* thesis = nullptr;
-        for (const Thesis& t : kThesis)
-            if (t.robots == n)
-                thesis = &t;
-        auto row = [&](const char* name, double ThesisRow::*f) {
-            table += QStringLiteral("%1  %2  %3 %4   %5 %6\n")
-                         .arg(n, 2).arg(QString::fromLatin1(name), -4)
-                         .arg(first.*f, 9, 'f', 1).arg(thesis ? QString::number(thesis->first.*f, 'f', 1) : QStringLiteral("-"), 9)
-                         .arg(last.*f, 9, 'f', 1).arg(thesis ? QString::number(thesis->last.*f, 'f', 1) : QStringLiteral("-"), 9);
-        };
-        row("min", &ThesisRow::min);
-        row("avg", &ThesisRow::avg);
-        row("max", &ThesisRow::max);
-        table += QStringLiteral("    best: fitness %1, %2 block(s) in %3 s simulated; experiment %4 s wall (thesis ≈ 30 h)\n")
-                     .arg(best.fitness, 0, 'f', 1).arg(m.blocksDropped).arg(m.actualRuntime, 0, 'f', 0).arg(wall, 0, 'f', 1);
-        const QString png = QDir(outDir).filePath(QStringLiteral("construction-%1.png").arg(n));
-        bench::drawFitnessChart(h, QStringLiteral("Construction, %1 robot(s): fitness per generation").arg(n), png);
-        table += QStringLiteral("    chart: %1\n").arg(png);
+    if (generations > 0)
+        spec.axes << SweepAxis{QStringLiteral("GENERATIONS"), {QString::number(generations)}};
+    spec.output = QDir(outDir).filePath(QStringLiteral("sweep"));
+    const SweepPlan plan = SweepPlan::expand(spec);
+    auto runner = SweepRunner::open(plan, spec.output, Registry::createDefault());
+    if (!runner) {
+        for (const Diagnostic& d : runner.error())
+            print(d.toString() + u'\n');
+        return 2;
     }
-    print(QStringLiteral("\nAverage fitness (thesis Table 6.1 shape): Bebal Studio vs thesis\n"
-                         "robots     first 10 gen.        last 10 gen.\n"
-                         "           bebal    thesis      bebal    thesis\n"));
-    print(table);
+    int already = 0;
+    for (const SweepRun& r : plan.runs)
+        already += runner->status(r.index).state == SweepRunStatus::State::Done;
+    const int total = static_cast<int>(plan.runs.size());
+    print(QStringLiteral("%1 run(s): %2 variant(s) × %3 robot count(s) × %4 seed(s), %5 at a time × %6 thread(s), in %7%8\n")
+              .arg(total).arg(variants.size()).arg(robots.size()).arg(spec.seeds.size()).arg(jobs).arg(threads).arg(spec.output)
+              .arg(already ? QStringLiteral(" (%1 done already: reused)").arg(already) : QString()));
+
+    // Run everything, timing each run and each setting's runs (the sum of their wall times).
+    std::mutex lock;
+    std::map<int, QElapsedTimer> started;
+    std::vector<double> settingSeconds(plan.settings.size(), 0.0);
+    int finished = already;
+    QElapsedTimer clock;
+    clock.start();
+    const int failures = runLocally(*runner, jobs, threads, [&](const SweepRunEvent& e) {
+        std::lock_guard guard(lock);
+        const SweepRun& r = plan.runs[e.run - 1];
+        if (e.kind == SweepRunEvent::Kind::Started) {
+            started[e.run].start();
+            return;
+        }
+        if (e.kind == SweepRunEvent::Kind::Failed) {
+            print(QStringLiteral("run %1 failed: %2\n").arg(e.run).arg(e.message));
+            return;
+        }
+        if (e.kind != SweepRunEvent::Kind::Finished)
+            return;
+        const double seconds = started.contains(e.run) ? started[e.run].nsecsElapsed() / 1e9 : 0.0;
+        settingSeconds[static_cast<size_t>(r.setting)] += seconds;
+        ++finished;
+        print(QStringLiteral("[%1/%2] %3 seed %4: %5 s\n").arg(finished).arg(total).arg(plan.settings[r.setting].label()).arg(r.seed)
+                  .arg(seconds, 0, 'f', 1));
+    });
+    const double wall = clock.nsecsElapsed() / 1e9;
+    if (failures > 0) {
+        print(QStringLiteral("%1 run(s) failed\n").arg(failures));
+        return 1;
+    }
+    if (auto error = runner->writeCsv())
+        print(*error + u'\n');
+
+    // Per setting: the runs' fitness per generation, summarised; the best individual of all its runs.
+    QString report;
+    for (const QString& v : variants) {
+        std::vector<SettingSummary> summaries;
+        QString table;
+        for (size_t s = 0; s < settings.size(); ++s) {
+            if (settings[s].variant != v)
+                continue;
+            std::vector<RunFitness> runs;
+            int bestRun = -1;
+            BestIndividual best;
+            for (const SweepRun& r : plan.runs) {
+                if (r.setting != static_cast<int>(s))
+                    continue;
+                auto fitness = RunFitness::read(runner->runFolder(r.index));
+                if (!fitness) {
+                    print(fitness.error() + u'\n');
+                    return 1;
+                }
+                runs.push_back(*fitness);
+                auto checkpoint = Checkpoint::load(runner->runFolder(r.index));
+                if (checkpoint && checkpoint->best.generation > 0 && (bestRun < 0 || checkpoint->best.fitness > best.fitness)) {
+                    best = checkpoint->best;
+                    bestRun = r.index;
+                }
+            }
+            const int n = settings[s].robots;
+            auto summary = SettingSummary::of(QStringLiteral("%1 robot(s)").arg(n), runs);
+            if (!summary) {
+                print(summary.error() + u'\n');
+                return 1;
+            }
+            summaries.push_back(*summary);
+            const SettingSummary& sum = summaries.back();
+            const FitnessTriple tf = kThesisFirst[thesisRow(n)], tl = kThesisLast[thesisRow(n)];
+            const double FitnessTriple::* fields[3] = {&FitnessTriple::min, &FitnessTriple::avg, &FitnessTriple::max};
+            const char* names[3] = {"min", "avg", "max"};
+            for (size_t k = 0; k < 3; ++k) {
+                const MeanSd& f = sum.first[k];
+                const MeanSd& l = sum.last[k];
+                const stats::MeanChange& c = sum.change[k];
+                const QString ci = std::isnan(c.low) ? QStringLiteral("(one run)") : QStringLiteral("[%1, %2]").arg(signedNumber(c.low), signedNumber(c.high));
+                const QString rel = std::abs(f.mean) > 1e-9 && !std::isnan(c.low)
+                                        ? QStringLiteral("%1 % [%2, %3]").arg(signedNumber(100 * c.mean / f.mean, 0), signedNumber(100 * c.low / f.mean, 0),
+                                                                              signedNumber(100 * c.high / f.mean, 0))
+                                        : QStringLiteral("-");
+                const double p = sum.test[k].p;
+                table += QStringLiteral("%1 %2  %3 %4   %5 %6   %7 %8  %9  %10\n")
+                             .arg(k == 0 ? QString::number(n) : QString(), 2)
+                             .arg(QString::fromLatin1(names[k]), -3)
+                             .arg(QStringLiteral("%1 ± %2").arg(f.mean, 0, 'f', 1).arg(f.sd, 0, 'f', 1), 16)
+                             .arg(tf.*fields[k], 8, 'f', 1)
+                             .arg(QStringLiteral("%1 ± %2").arg(l.mean, 0, 'f', 1).arg(l.sd, 0, 'f', 1), 16)
+                             .arg(tl.*fields[k], 8, 'f', 1)
+                             .arg(signedNumber(c.mean), 7)
+                             .arg(ci, -17)
+                             .arg(rel, -20)
+                             .arg(p >= 0.001 ? QString::number(p, 'f', 3) : QString::number(p, 'e', 1));
+            }
+            if (bestRun > 0) {
+                const SweepRun& r = plan.runs[bestRun - 1];
+                const LoadedExperiment& loaded = runner->experiment(r.setting);
+                QString blocks = QStringLiteral("?");
+                if (auto evaluator = TrialEvaluator::create(loaded)) {
+                    TrialMetrics m;
+                    (void)(*evaluator)->evaluate(best.genes, trialSeed(r.seed, best.generation, best.individual, 0), &m);
+                    blocks = QStringLiteral("%1 block(s) in %2 s simulated").arg(m.blocksDropped).arg(m.actualRuntime, 0, 'f', 0);
+                }
+                table += QStringLiteral("    best: %1 (seed %2, generation %3, individual %4): fitness %5, %6\n"
+                                        "          replay: bebal replay %7 --generation %3 --individual %4\n")
+                             .arg(r.runFolderName()).arg(r.seed).arg(best.generation).arg(best.individual).arg(best.fitness, 0, 'f', 1)
+                             .arg(blocks, runner->runFolder(bestRun));
+            }
+            table += QStringLiteral("    wall: %1 s over %2 run(s) run now (%3 s each on average)\n")
+                         .arg(settingSeconds[s], 0, 'f', 1).arg(sum.runs)
+                         .arg(settingSeconds[s] / std::max(1, sum.runs), 0, 'f', 1);
+        }
+        const QString png = QDir(outDir).filePath(QStringLiteral("construction-%1.png").arg(v));
+        if (auto error = writeBandChartPng(summaries, png))
+            print(*error + u'\n');
+        report += QStringLiteral("\n%1\n%2 seed(s) per robot count; cells: mean ± sd across the runs of the per-run mean over the first / "
+                                 "last 10 generations;\nthesis: its one run (Table 6.1). change: last − first, mean with 95 % CI "
+                                 "(Student's t, paired by run), relative to the first-10 mean;\np: two-sided Mann–Whitney U, "
+                                 "last-10 against first-10 values of the runs.\n"
+                                 "robots   first 10 gen.    thesis      last 10 gen.    thesis    change [95 % CI]          relative [95 % CI]    p\n")
+                      .arg(variantTitle(v)).arg(spec.seeds.size())
+                  + table + QStringLiteral("    chart: %1\n").arg(png);
+    }
+    print(report);
+    print(QStringLiteral("\nwhole study: %1 s wall (%2 run(s) run now, %3 reused) with %4 run(s) at a time × %5 thread(s) on %6 core(s)\n")
+              .arg(wall, 0, 'f', 1).arg(total - already).arg(already).arg(jobs).arg(threads).arg(cores));
     return 0;
 }
