@@ -1,5 +1,5 @@
 # Bebal Studio: a Pioneer 2DX as Stage 2.1 models it, for the Stage-faithful construction worlds
-# (construction-N-stage.world). Written for Bebal Studio in Stage 4 syntax; the values are
+# (construction-stage-N.world). Written for Bebal Studio in Stage 4 syntax; the values are
 # Stage's own, each with the Stage file and version it comes from (github.com/rtv/Stage).
 include "../../resources/worlds/bebal-devices.inc"
 

@@ -473,7 +473,7 @@ private Q_SLOTS:
     {
         for (const int n : {1, 2, 4}) {
             Diagnostics warnings;
-            auto scene = SceneBuilder::load(QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-%1-stage.world").arg(n), &warnings);
+            auto scene = SceneBuilder::load(QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-stage-%1.world").arg(n), &warnings);
             QVERIFY2(scene, scene ? "" : qPrintable(messages(scene.error()).join(u'\n')));
             QVERIFY2(warnings.isEmpty(), qPrintable(messages(warnings).join(u'\n')));
             QCOMPARE(scene->robots.size(), n);

@@ -1,5 +1,5 @@
 // The thesis's construction experiment (chapter 6) at full scale, over many seeds, in two variants:
-// "ours" (examples/construction/construction-N.exp) and "stage" (construction-N-stage.exp: Stage's
+// "ours" (examples/construction/construction-N.exp) and "stage" (construction-stage-N.exp: Stage's
 // sensors, Pioneer limits and the wall-line rule). One sweep (core/evolve/sweeprunner) runs every
 // robot count × variant × seed; then, per variant, thesis Table 6.1's cells as mean ± sd across the
 // runs beside the thesis's single-run numbers, the first-10 → last-10 change with its 95 %
@@ -40,7 +40,7 @@ QString signedNumber(double v, int decimals = 1) { return (v >= 0 ? QStringLiter
 
 QString variantTitle(const QString& v)
 {
-    return v == u"stage" ? QStringLiteral("Stage-faithful (construction-N-stage.exp: Stage 2.1 sonar cones and blobfinder, "
+    return v == u"stage" ? QStringLiteral("Stage-faithful (construction-stage-N.exp: Stage 2.1 sonar cones and blobfinder, "
                                           "Pioneer 0.5 m/s and 90 deg/s, sensor noise, a block counts on the wall line)")
                          : QStringLiteral("Bebal Studio's own (construction-N.exp: single-ray sonar, one blob per object, "
                                           "1 m/s, no noise, a block counts while it lies in the site)");
@@ -62,7 +62,7 @@ int main(int argc, char** argv)
         "usage: bench_construction [--seeds 1-20] [--variants ours,stage] [--robots 1,2,4] [--jobs N]\n"
         "                          [--threads N] [--generations N] [--out DIR]\n"
         "  --seeds        GA seeds, e.g. 1-20 or 1,5,9 (default 1: one run per setting, as the thesis)\n"
-        "  --variants     ours (construction-N.exp), stage (construction-N-stage.exp) or both (default)\n"
+        "  --variants     ours (construction-N.exp), stage (construction-stage-N.exp) or both (default)\n"
         "  --robots       robot counts, each 1, 2 or 4\n"
         "  --jobs         runs at once (default: one per core)\n"
         "  --threads      evaluation threads per run (default 1)\n"
@@ -139,7 +139,7 @@ int main(int argc, char** argv)
     for (const QString& v : variants)
         for (int n : robots) {
             spec.experiments << QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-%1%2.exp")
-                                    .arg(n).arg(v == u"stage" ? QStringLiteral("-stage") : QString());
+                                    .arg(v == u"stage" ? QStringLiteral("stage-") : QString()).arg(n);
             settings.push_back({v, n});
         }
     if (generations > 0)

@@ -15,7 +15,7 @@ for line in open(os.path.join(exdir, 'construction.var')):
         line = '%s %s\n' % (parts[0], genes[parts[0]])
     var.append(line)
 open(out + '.var', 'w').write(''.join(var))
-world = os.path.join(exdir, 'construction-%d%s.world' % (n, '-stage' if variant == 'stage' else ''))
+world = os.path.join(exdir, ('construction-stage-%d.world' if variant == 'stage' else 'construction-%d.world') % n)
 xml = os.path.join(exdir, 'construction-%d.xml' % n)
 res = subprocess.run([os.environ.get('BEBAL', 'build/bin/bebal'), 'run', '-w', world, '-b', xml, '-v', out + '.var', '--time', '900',
                       '--seed', seed, '--trail', out + '.csv'], capture_output=True, text=True)
