@@ -1,5 +1,7 @@
 #include "core/sim/simrobot.h"
 
+#include "core/sim/sonarcone.h"
+#include "core/sim/stageblobfinder.h"
 #include "core/sim/world.h"
 
 #include <box2d/box2d.h>
@@ -72,8 +74,9 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
             m_laserBeams.push_back(Beam{l.origin, a});
         }
     }
-    for (const Beam& b : spec.sonar.beams)
-        m_sonarDir.push_back(Vec2{std::cos(b.angle), std::sin(b.angle)});
+    // Per beam its cone's rays (one, along the beam, unless the world asks for more).
+    m_sonarRays = sonarConeRays(world.scene().sonarRays);
+    m_sonarDir = sonarConeDirections(spec.sonar, m_sonarRays);
     for (const Beam& b : m_laserBeams)
         m_laserDir.push_back(Vec2{std::cos(b.angle), std::sin(b.angle)});
     // Sector index ranges [first, last) over the angle-sorted beams. Sectors split the scan
@@ -104,6 +107,8 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
         m_laserOffset = m_spec.laser.origin.length();
         m_maxReach = std::max(m_maxReach, m_laserOffset + m_spec.laser.maxRange);
     }
+    if (m_spec.camera.present && world.scene().stageBlobfinder)
+        m_stageBlobs = std::make_unique<StageBlobfinder>(m_spec.camera);
     m_camHalfCos = std::cos(m_spec.camera.fov / 2);
     m_camHalfSin = std::sin(m_spec.camera.fov / 2);
     m_nearReach = m_maxReach;
@@ -113,6 +118,8 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
     readBody();
     updateReach();
 }
+
+SimRobot::~SimRobot() = default;
 
 void SimRobot::updateReach()
 {
@@ -302,7 +309,12 @@ double SimRobot::sonarMin(SonarGroup group, double limit)
         // maximum range; otherwise it is only known to read at least its cast limit.
         const bool exact = m_sonarLimit[k] == kInf;
         if (!exact && m_sonarLimit[k] < limit) {
-            double d = castBeam(s.beams[k], m_sonarDir[k], m_sonarOffset[k], s.maxRange, castTo, nullptr);
+            const size_t ray0 = k * static_cast<size_t>(m_sonarRays);
+            double d = castBeam(s.beams[k], m_sonarDir[ray0], m_sonarOffset[k], s.maxRange, castTo, nullptr);
+            // A cone: the nearest of its rays. Each further ray is cast only as far as the
+            // nearest so far (beyond it, it cannot change the reading).
+            for (int r = 1; r < m_sonarRays; ++r)
+                d = castBeam(s.beams[k], m_sonarDir[ray0 + static_cast<size_t>(r)], m_sonarOffset[k], s.maxRange, d, nullptr);
             // Decided before noise: a noisy miss must not pass for an exact reading.
             const bool hit = d < castTo;
             if (s.noise > 0)
@@ -426,6 +438,10 @@ void SimRobot::computeBlobs()
     const CameraSpec& cam = m_spec.camera;
     if (!cam.present)
         return;
+    if (m_stageBlobs) {
+        m_stageBlobs->compute(m_world, m_index, toWorld(cam.origin), m_heading + cam.heading, m_blobs);
+        return;
+    }
     const Vec2 origin = toWorld(cam.origin);
     const double camOffset = cam.origin.length();
     double camClear = std::nan(""); // lower bound on the walls' distance from the camera, once asked
@@ -486,6 +502,10 @@ void SimRobot::computeBlobs()
         b.y = (cam.height - 1) / 2.0;
         const double widthPx = std::min<double>(cam.width, 2 * angular / cam.fov * cam.width);
         b.area = std::max(1.0, widthPx * widthPx);
+        b.left = std::clamp(static_cast<int>(std::lround(b.x - widthPx / 2)), 0, cam.width - 1);
+        b.right = std::clamp(static_cast<int>(std::lround(b.x + widthPx / 2)), b.left, cam.width - 1);
+        b.top = std::clamp(static_cast<int>(std::lround(b.y - widthPx / 2)), 0, cam.height - 1);
+        b.bottom = std::clamp(static_cast<int>(std::lround(b.y + widthPx / 2)), b.top, cam.height - 1);
         b.range = cam.noise > 0 ? std::max(0.0, range + cam.noise * m_noise.gaussian()) : range;
         m_blobs.push_back(b);
     };
