@@ -7,6 +7,7 @@
 #include "widgets/populationmodel.h"
 #include "widgets/populationtable.h"
 
+#include <QCheckBox>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -53,7 +54,7 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
       m_resume(button(tr("Resume…"), QStringLiteral("resume"), tr("Continue a stopped or killed run from its folder's checkpoint"), this)),
       m_exportBest(button(tr("Export Best .var…"), QStringLiteral("exportBest"), tr("Save the variables with the best individual's genes"), this)),
       m_exportCsv(button(tr("Export Results CSV…"), QStringLiteral("exportCsv"), tr("Save a copy of the run's results.csv"), this)),
-      m_exportChart(button(tr("Export Chart…"), QStringLiteral("exportChart"), tr("Save the fitness chart as a PNG image or an SVG drawing"), this)),
+      m_exportChart(button(tr("Export Chart…"), QStringLiteral("exportChart"), tr("Save the fitness chart as a PNG image, an SVG drawing or a CSV table"), this)),
       m_progress(new QProgressBar(this)), m_counters(new QLabel(this)), m_status(new QLabel(this))
 {
     setObjectName(QStringLiteral("experimentPanel"));
@@ -88,6 +89,7 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     controls->addWidget(m_counters);
     auto* exports = new QHBoxLayout;
     exports->addWidget(m_status, 1);
+    addAnalysisControls(exports);
     for (QPushButton* b : {m_exportBest, m_exportCsv, m_exportChart})
         exports->addWidget(b);
     // Everything scrolls inside the panel, so that a dock tabbed with the log can be as low as the log.
@@ -120,6 +122,23 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     updateProgress();
 }
 
+void ExperimentPanel::addAnalysisControls(QHBoxLayout* row)
+{
+    m_trends = new QCheckBox(tr("Trends"), this);
+    m_trends->setObjectName(QStringLiteral("trends"));
+    m_trends->setToolTip(tr("Linear trend lines (least squares over the generations) on min, avg and max"));
+    m_trends->setChecked(m_chart->trendsVisible());
+    connect(m_trends, &QCheckBox::toggled, m_chart, &FitnessChart::setTrendsVisible);
+    auto* compare = button(tr("Compare Runs…"), QStringLiteral("compareRuns"),
+                           tr("Overlay several runs' fitness, or show mean ± sd bands over seeds"), this);
+    connect(compare, &QPushButton::clicked, this, [this] { Q_EMIT compareRequested(m_info.runDirectory); });
+    auto* heat = button(tr("Heat Map…"), QStringLiteral("heatMap"), tr("Where the robots of a run or a generation spent their time"), this);
+    connect(heat, &QPushButton::clicked, this, [this] { Q_EMIT heatMapRequested(m_info.runDirectory); });
+    row->insertWidget(0, heat);
+    row->insertWidget(0, compare);
+    row->insertWidget(0, m_trends);
+}
+
 void ExperimentPanel::setExperiment(const std::optional<ExperimentFile>& experiment, const QStringList& variableNames)
 {
     m_form->setExperiment(experiment, variableNames);
@@ -149,6 +168,7 @@ void ExperimentPanel::runStarted(const EvolutionRunInfo& info)
     m_chart->setGenerationCount(info.generations);
     m_chart->setHistory(info.history);
     m_population->setGeneNames(info.geneNames);
+    m_population->setFitnessBreakdown(info.fitnessExpression, info.fitnessParts, info.fitnessPartsAreSum);
     showStatus(info.history.empty() ? tr("Evolving into %1").arg(QDir::toNativeSeparators(info.runDirectory))
                                     : tr("Resumed %1 after generation %2").arg(QDir::toNativeSeparators(info.runDirectory)).arg(m_firstGeneration - 1));
     updateButtons();
@@ -324,11 +344,12 @@ void ExperimentPanel::exportChartDialog()
     QString filter = tr("PNG images (*.png)");
     const QString start = QDir(m_info.runDirectory).filePath(QStringLiteral("fitness.png"));
     QString path = QFileDialog::getSaveFileName(this, tr("Export Chart"), start,
-                                                tr("PNG images (*.png);;SVG drawings (*.svg)"), &filter);
+                                                tr("PNG images (*.png);;SVG drawings (*.svg);;CSV tables (*.csv)"), &filter);
     if (path.isEmpty())
         return;
     if (QFileInfo(path).suffix().isEmpty())
-        path += filter.contains(QStringLiteral("svg")) ? QStringLiteral(".svg") : QStringLiteral(".png");
+        path += filter.contains(QStringLiteral("svg")) ? QStringLiteral(".svg")
+                : filter.contains(QStringLiteral("csv")) ? QStringLiteral(".csv") : QStringLiteral(".png");
     report(m_chart->exportTo(path), tr("exported the chart to %1").arg(path));
 }
 

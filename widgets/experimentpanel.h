@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+class QCheckBox;
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -31,6 +33,9 @@ struct EvolutionRunInfo {
     int populationSize = 1;                ///< POPULATION_SIZE of the run
     std::vector<GenerationStats> history;  ///< generations already completed (a resumed run), else empty
     VarFile variables;                     ///< the run's `.var`: the template of an exported best .var
+    QString fitnessExpression;             ///< FITNESS, for the population table's breakdown ("" = none)
+    QStringList fitnessParts;              ///< its FitnessBreakdown's part labels
+    bool fitnessPartsAreSum = false;       ///< FitnessBreakdown::Kind::Sum
 };
 
 /// The experiment panel (SPEC §11): the GA settings form, Start / Pause / Stop / Resume
@@ -99,6 +104,10 @@ Q_SIGNALS:
     void replayRequested(int generation, int individual, const bebal::Genome& genes);
     /// For the log console.
     void message(QtMsgType level, const QString& text);
+    /// Open the run comparison, starting with `runDirectory` (the current or last run; may be empty).
+    void compareRequested(const QString& runDirectory);
+    /// Open the trajectory heat map of `runDirectory` (may be empty).
+    void heatMapRequested(const QString& runDirectory);
 
 private:
     void updateButtons();
@@ -108,6 +117,8 @@ private:
     void exportCsvDialog();
     void exportChartDialog();
     void report(const std::optional<QString>& error, const QString& done);
+    /// The Trends check box, Compare Runs… and Heat Map… (issue 14), at the start of `row`.
+    void addAnalysisControls(QHBoxLayout* row);
 
     ExperimentSettingsForm* m_form;
     FitnessChart* m_chart;
@@ -120,6 +131,7 @@ private:
     QPushButton* m_exportBest;
     QPushButton* m_exportCsv;
     QPushButton* m_exportChart;
+    QCheckBox* m_trends = nullptr;
     QProgressBar* m_progress;
     QLabel* m_counters;
     QLabel* m_status;

@@ -1,6 +1,8 @@
 #include "widgets/fitnesschart.h"
 
+#include "core/evolve/statistics.h"
 #include "core/formats/textfile.h"
+#include "widgets/chartexport.h"
 
 #include <QBuffer>
 #include <QChart>
@@ -30,12 +32,6 @@ QLineSeries* makeSeries(const QString& name, const QColor& colour, qreal width)
     return s;
 }
 
-std::optional<QString> writeAtomically(const QString& path, const QByteArray& bytes)
-{
-    if (auto saved = saveBytes(path, bytes); !saved)
-        return saved.error();
-    return std::nullopt;
-}
 
 /// A "nice" upper bound for the fitness axis: 1, 2 or 5 × 10^k at or above `v`.
 double niceCeiling(double v)
@@ -76,6 +72,24 @@ FitnessChart::FitnessChart(QWidget* parent) : QChartView(parent)
         s->attachAxis(m_x);
         s->attachAxis(m_y);
     }
+    const QLineSeries* lines[3] = {m_min, m_avg, m_max};
+    for (int i = 0; i < 3; ++i) {
+        auto* t = new QLineSeries;
+        t->setName(tr("%1 trend").arg(lines[i]->name()));
+        QPen pen(lines[i]->pen().color());
+        pen.setWidthF(1.0);
+        pen.setStyle(Qt::DashLine);
+        t->setPen(pen);
+        chart->addSeries(t);
+        t->attachAxis(m_x);
+        t->attachAxis(m_y);
+        m_trend[i] = t;
+    }
+    // One legend entry for the three trends: the avg trend's, named "linear trend".
+    m_trend[1]->setName(tr("linear trend"));
+    for (int i : {0, 2})
+        for (QLegendMarker* marker : chart->legend()->markers(m_trend[i]))
+            marker->setVisible(false);
     setChart(chart);
     setRenderHint(QPainter::Antialiasing);
     setMinimumSize(240, 160);
@@ -87,17 +101,57 @@ int FitnessChart::pointCount() const
     return static_cast<int>(m_avg->count());
 }
 
-QList<QPointF> FitnessChart::points(Line line) const
+QLineSeries* FitnessChart::series(Line line) const
 {
     switch (line) {
     case Line::Min:
-        return m_min->points();
+        return m_min;
     case Line::Avg:
-        return m_avg->points();
+        return m_avg;
     case Line::Max:
-        return m_max->points();
+        return m_max;
     }
-    return {};
+    return m_avg;
+}
+
+QList<QPointF> FitnessChart::points(Line line) const
+{
+    return series(line)->points();
+}
+
+QList<QPointF> FitnessChart::trendPoints(Line line) const
+{
+    return m_trend[static_cast<int>(line)]->points();
+}
+
+void FitnessChart::setTrendsVisible(bool visible)
+{
+    m_trendsVisible = visible;
+    updateTrends();
+}
+
+void FitnessChart::updateTrends()
+{
+    const QLineSeries* lines[3] = {m_min, m_avg, m_max};
+    for (int i = 0; i < 3; ++i) {
+        QList<QPointF> ends;
+        const QList<QPointF> pts = lines[i]->points();
+        if (m_trendsVisible && pts.size() >= 2) {
+            std::vector<double> x, y;
+            for (const QPointF& p : pts) {
+                x.push_back(p.x());
+                y.push_back(p.y());
+            }
+            // Over the generations shown (a resumed run's too), at their numbers.
+            const stats::LinearFit fit = stats::linearFit(x, y);
+            ends = {{pts.front().x(), fit.at(pts.front().x())}, {pts.back().x(), fit.at(pts.back().x())}};
+        }
+        m_trend[i]->replace(ends);
+        m_trend[i]->setVisible(m_trendsVisible);
+    }
+    if (chart()->legend())
+        for (QLegendMarker* marker : chart()->legend()->markers(m_trend[1]))
+            marker->setVisible(m_trendsVisible);
 }
 
 void FitnessChart::setGenerationCount(int generations)
@@ -154,6 +208,7 @@ void FitnessChart::rescale()
     m_x->setTickInterval(std::max(1, step));
     m_y->setRange(0, niceCeiling(m_highest * 1.05));
     m_y->setTickCount(6);
+    updateTrends();
 }
 
 QSize FitnessChart::exportSize(QSize requested) const
@@ -165,63 +220,48 @@ QSize FitnessChart::exportSize(QSize requested) const
     return kExportSize;
 }
 
-void FitnessChart::paintChart(QPainter& painter, QSize size)
-{
-    // Lay the chart out at the export size, paint it through the scene, then give it back the
-    // view's size: the image does not depend on whether or how large the widget is on screen.
-    const QSizeF shown = chart()->size();
-    chart()->resize(size);
-    chart()->layout()->activate();
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.fillRect(QRectF(QPointF(0, 0), size), Qt::white);
-    scene()->render(&painter, QRectF(QPointF(0, 0), size), QRectF(chart()->pos(), size));
-    chart()->resize(shown);
-    chart()->layout()->activate();
-}
-
 std::optional<QString> FitnessChart::exportPng(const QString& path, QSize requested)
 {
-    const QSize size = exportSize(requested);
-    QImage image(size, QImage::Format_ARGB32_Premultiplied);
-    image.fill(Qt::white);
-    {
-        QPainter painter(&image);
-        paintChart(painter, size);
-    }
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    if (!image.save(&buffer, "PNG"))
-        return tr("cannot encode the chart as PNG for '%1'").arg(path);
-    return writeAtomically(path, bytes);
+    return exportChartImage(*this, path, ChartFormat::Png, exportSize(requested), tr("Minimum, average and maximum fitness per generation (Bebal Studio)"));
 }
 
 std::optional<QString> FitnessChart::exportSvg(const QString& path, QSize requested)
 {
-    const QSize size = exportSize(requested);
-    QByteArray bytes;
-    QBuffer buffer(&bytes);
-    buffer.open(QIODevice::WriteOnly);
-    QSvgGenerator svg;
-    svg.setOutputDevice(&buffer);
-    svg.setSize(size);
-    svg.setViewBox(QRect(QPoint(0, 0), size));
-    svg.setTitle(chart()->title());
-    svg.setDescription(tr("Minimum, average and maximum fitness per generation (Bebal Studio)"));
-    {
-        QPainter painter;
-        if (!painter.begin(&svg))
-            return tr("cannot draw the chart as SVG for '%1'").arg(path);
-        paintChart(painter, size);
-    }
-    return writeAtomically(path, bytes);
+    return exportChartImage(*this, path, ChartFormat::Svg, exportSize(requested), tr("Minimum, average and maximum fitness per generation (Bebal Studio)"));
 }
 
 std::optional<QString> FitnessChart::exportTo(const QString& path)
 {
-    if (QFileInfo(path).suffix().compare(QStringLiteral("svg"), Qt::CaseInsensitive) == 0)
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == u"csv")
+        return exportCsv(path);
+    if (suffix == u"svg")
         return exportSvg(path);
     return exportPng(path);
+}
+
+std::optional<QString> FitnessChart::exportCsv(const QString& path) const
+{
+    QString text = QStringLiteral("generation,min_fitness,avg_fitness,max_fitness,min_trend,avg_trend,max_trend\n");
+    const QLineSeries* lines[3] = {m_min, m_avg, m_max};
+    stats::LinearFit fits[3];
+    for (int i = 0; i < 3; ++i) {
+        std::vector<double> x, y;
+        for (const QPointF& p : lines[i]->points()) {
+            x.push_back(p.x());
+            y.push_back(p.y());
+        }
+        fits[i] = stats::linearFit(x, y);
+    }
+    auto number = [](double v) { return QString::number(v, 'g', 17); };
+    for (qsizetype g = 0; g < m_avg->count(); ++g) {
+        const double x = m_avg->at(g).x();
+        text += QString::number(static_cast<int>(x)) + u',' + number(m_min->at(g).y()) + u',' + number(m_avg->at(g).y()) + u',' +
+                number(m_max->at(g).y()) + u',' + number(fits[0].at(x)) + u',' + number(fits[1].at(x)) + u',' + number(fits[2].at(x)) + u'\n';
+    }
+    if (auto saved = saveText(path, text); !saved)
+        return saved.error();
+    return std::nullopt;
 }
 
 } // namespace bebal

@@ -1,5 +1,6 @@
 #include "widgets/populationmodel.h"
 
+#include "core/experiment/fitnessexpression.h"
 #include "core/formats/varfile.h"
 
 #include <QBrush>
@@ -19,6 +20,38 @@ void PopulationModel::setGeneNames(const QStringList& names)
     m_pendingGeneration = 0;
     m_pendingGenomes.clear();
     endResetModel();
+}
+
+void PopulationModel::setFitnessBreakdown(const QString& expression, const QStringList& partLabels, bool sum)
+{
+    beginResetModel();
+    m_fitnessExpression = expression;
+    m_partLabels = partLabels;
+    m_partsAreSum = sum;
+    m_rows.clear();
+    m_generation = 0;
+    endResetModel();
+}
+
+QString PopulationModel::breakdownText(int row) const
+{
+    const Row* r = rowAt(row);
+    if (!r || m_fitnessExpression.isEmpty())
+        return {};
+    const Evaluation& e = r->evaluation;
+    QStringList lines{tr("FITNESS %1 = %2").arg(m_fitnessExpression, e.failed ? tr("failed") : QString::number(e.fitness, 'g', 6))};
+    if (e.terms.size() == static_cast<size_t>(m_partLabels.size())) {
+        lines << (m_partsAreSum ? tr("terms (they add up to the fitness):") : tr("linearised contribution of each metric (m · ∂f/∂m):"));
+        for (qsizetype i = 0; i < m_partLabels.size(); ++i)
+            lines << QStringLiteral("  %1: %2").arg(m_partLabels[i], QString::number(e.terms[static_cast<size_t>(i)], 'g', 6));
+    }
+    const QStringList metrics = FitnessExpression::metricNames();
+    if (e.metrics.size() == static_cast<size_t>(metrics.size())) {
+        lines << tr("metrics (mean over the trials):");
+        for (qsizetype i = 0; i < metrics.size(); ++i)
+            lines << QStringLiteral("  %1 = %2").arg(metrics[i], QString::number(e.metrics[static_cast<size_t>(i)], 'g', 6));
+    }
+    return lines.join(u'\n');
 }
 
 void PopulationModel::startGeneration(int generation, const Population& genomes)
@@ -85,7 +118,7 @@ int PopulationModel::rowCount(const QModelIndex& parent) const
 
 int PopulationModel::columnCount(const QModelIndex& parent) const
 {
-    return parent.isValid() ? 0 : FirstGeneColumn + static_cast<int>(m_geneNames.size());
+    return parent.isValid() ? 0 : firstPartColumn() + static_cast<int>(m_partLabels.size());
 }
 
 QVariant PopulationModel::data(const QModelIndex& index, int role) const
@@ -108,6 +141,10 @@ QVariant PopulationModel::data(const QModelIndex& index, int role) const
         case SimTimeColumn:
             return e.simTime;
         default: {
+            if (column >= firstPartColumn()) {
+                const auto part = static_cast<size_t>(column - firstPartColumn());
+                return part < e.terms.size() ? QVariant(e.terms[part]) : QVariant();
+            }
             const auto gene = static_cast<size_t>(column - FirstGeneColumn);
             return gene < r->genes.size() ? QVariant(r->genes[gene]) : QVariant();
         }
@@ -124,6 +161,10 @@ QVariant PopulationModel::data(const QModelIndex& index, int role) const
         case SimTimeColumn:
             return QString::number(e.simTime, 'f', 1);
         default: {
+            if (column >= firstPartColumn()) {
+                const auto part = static_cast<size_t>(column - firstPartColumn());
+                return part < e.terms.size() ? QString::number(e.terms[part], 'g', 6) : QString();
+            }
             const auto gene = static_cast<size_t>(column - FirstGeneColumn);
             return gene < r->genes.size() ? QString::number(r->genes[gene], 'g', 6) : QString();
         }
@@ -132,6 +173,8 @@ QVariant PopulationModel::data(const QModelIndex& index, int role) const
     if (role == Qt::ToolTipRole) {
         if (e.failed)
             return tr("failed: %1 (fitness 0)").arg(e.failure);
+        if ((column == FitnessColumn || column >= firstPartColumn()) && !m_fitnessExpression.isEmpty())
+            return breakdownText(index.row());
         if (column >= FirstGeneColumn) {
             const auto gene = static_cast<size_t>(column - FirstGeneColumn);
             if (gene < r->genes.size())
@@ -161,6 +204,8 @@ QVariant PopulationModel::headerData(int section, Qt::Orientation orientation, i
         case SimTimeColumn:
             return tr("sim (s)");
         default:
+            if (section >= firstPartColumn())
+                return m_partLabels[section - firstPartColumn()];
             return m_geneNames[section - FirstGeneColumn];
         }
     }
@@ -175,6 +220,12 @@ QVariant PopulationModel::headerData(int section, Qt::Orientation orientation, i
         case SimTimeColumn:
             return tr("Simulated time of the individual's trials, seconds");
         default:
+            if (section >= firstPartColumn())
+                return m_partsAreSum ? tr("The term '%1' of FITNESS for this individual (the terms add up to its fitness)")
+                                           .arg(m_partLabels[section - firstPartColumn()])
+                                     : tr("The linearised contribution of %1 to this individual's fitness, m · ∂f/∂m (what 1 % more "
+                                          "of it would add, × 100)")
+                                           .arg(m_partLabels[section - firstPartColumn()]);
             return tr("Gene %1").arg(m_geneNames[section - FirstGeneColumn]);
         }
     }

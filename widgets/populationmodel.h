@@ -11,7 +11,9 @@ namespace bebal {
 
 /// The individuals of the generation being evaluated (SPEC §11 "population table"): one row
 /// per finished individual, in individual order, with columns individual, fitness, wall time
-/// (ms, all trials), simulated time (s) and one column per gene. A generation announced with
+/// (ms, all trials), simulated time (s), one column per gene, then one column per part of the
+/// fitness breakdown (FitnessBreakdown: a top-level term of FITNESS, or a metric's partial
+/// contribution), whose values the evaluations carry (Evaluation::terms). A generation announced with
 /// startGeneration() replaces the rows shown only when its first individual finishes, so the
 /// last completed generation stays visible in between (and after the run). Read-only.
 /// GUI thread only.
@@ -36,6 +38,15 @@ public:
     /// Gene names, in chromosome order (one column each). Clears the rows.
     void setGeneNames(const QStringList& names);
     [[nodiscard]] const QStringList& geneNames() const { return m_geneNames; }
+    /// The FITNESS expression and its breakdown's part labels (FitnessBreakdown::Part::label;
+    /// `sum`: the parts are top-level terms that add up to the fitness). One column per part
+    /// after the genes; the fitness cell's tooltip lists them with the metrics. Clears the rows.
+    void setFitnessBreakdown(const QString& expression, const QStringList& partLabels, bool sum);
+    [[nodiscard]] const QStringList& fitnessParts() const { return m_partLabels; }
+    /// The first breakdown column (after the genes).
+    [[nodiscard]] int firstPartColumn() const { return FirstGeneColumn + static_cast<int>(m_geneNames.size()); }
+    /// The breakdown of the row at `row` as the fitness cell's tooltip shows it ("" if none).
+    [[nodiscard]] QString breakdownText(int row) const;
     /// Announces `generation` (1-based) with its genomes (index = individual, 0-based). Rows of an older
     /// generation stay until the first result of this one arrives.
     void startGeneration(int generation, const Population& genomes);
@@ -60,6 +71,9 @@ public:
 
 private:
     QStringList m_geneNames;
+    QString m_fitnessExpression;
+    QStringList m_partLabels;
+    bool m_partsAreSum = false;
     std::vector<Row> m_rows;      ///< sorted by individual
     int m_generation = 0;         ///< of m_rows, 0 = none
     int m_pendingGeneration = 0;  ///< announced by startGeneration(), 0 = none

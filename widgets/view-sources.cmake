@@ -12,4 +12,6 @@ set(BEBAL_WIDGETS_VIEW_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/timelinepanel.h ${CMAKE_CURRENT_LIST_DIR}/timelinepanel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/breakpointpanel.h ${CMAKE_CURRENT_LIST_DIR}/breakpointpanel.cpp
   ${CMAKE_CURRENT_LIST_DIR}/watchpanel.h ${CMAKE_CURRENT_LIST_DIR}/watchpanel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trialvideo.h ${CMAKE_CURRENT_LIST_DIR}/trialvideo.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/videoexportdialog.h ${CMAKE_CURRENT_LIST_DIR}/videoexportdialog.cpp
 )

@@ -72,6 +72,11 @@ double niceStep(double scale, double minPixels)
 
 } // namespace
 
+QTransform WorldPainter::worldToScreen(const View& view)
+{
+    return worldTransform(QSizeF(view.size), view.scale, view.centre);
+}
+
 void WorldPainter::paint(QPainter& p, const Snapshot& snapshot, const std::vector<TrailBuffer>& trails, const View& view,
                          const std::optional<Moved>& moved)
 {

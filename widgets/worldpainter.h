@@ -11,6 +11,7 @@
 #include <QPixmap>
 #include <QPointF>
 #include <QSize>
+#include <QTransform>
 #include <optional>
 #include <vector>
 
@@ -48,6 +49,8 @@ public:
         double heading = 0;
     };
 
+    /// The world (metres, y up) → screen (pixels) transform of `view`.
+    [[nodiscard]] static QTransform worldToScreen(const View& view);
     /// Paints `snapshot` (and `trails`, one per robot) over `view.size` pixels.
     void paint(QPainter& painter, const Snapshot& snapshot, const std::vector<TrailBuffer>& trails, const View& view,
                const std::optional<Moved>& moved);

@@ -10,6 +10,12 @@ add_executable(bebal
   summarizecommand.cpp
 )
 target_link_libraries(bebal PRIVATE bebal::core)
+# `bebal run --video` paints with the studio's world painter (widgets/trialvideo): only when
+# the studio is built; a headless build's bebal says so.
+if(BEBAL_BUILD_STUDIO)
+  target_link_libraries(bebal PRIVATE bebal::widgets)
+  target_compile_definitions(bebal PRIVATE BEBAL_WITH_VIDEO=1)
+endif()
 if(BEBAL_WITH_MPI)
   target_sources(bebal PRIVATE mpicommands.h mpicommands.cpp)
   target_link_libraries(bebal PRIVATE bebal::mpi)

@@ -2,6 +2,11 @@
 #include "app/cli/console.h"
 
 #include <QCoreApplication>
+#ifdef BEBAL_WITH_VIDEO
+#include <QGuiApplication>
+#endif
+#include <cstring>
+#include <memory>
 
 using namespace bebal::cli;
 
@@ -27,7 +32,21 @@ exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
 
 int main(int argc, char** argv)
 {
-    QCoreApplication app(argc, argv);
+    // `bebal run --video` paints frames (fonts, QImage): that needs a QGuiApplication, on the
+    // offscreen platform unless QT_QPA_PLATFORM says otherwise (the CLI never shows a window).
+    bool video = false;
+    for (int i = 2; i < argc && argc > 1 && std::strcmp(argv[1], "run") == 0; ++i)
+        video = video || std::strcmp(argv[i], "--video") == 0;
+    std::unique_ptr<QCoreApplication> app;
+#ifdef BEBAL_WITH_VIDEO
+    if (video) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        app = std::make_unique<QGuiApplication>(argc, argv);
+    }
+#endif
+    if (!app)
+        app = std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("bebal"));
     QCoreApplication::setApplicationVersion(QStringLiteral(BEBAL_VERSION));
     QStringList args = QCoreApplication::arguments().mid(1);

@@ -10,7 +10,14 @@
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
 
+#include "core/experiment/videofile.h"
+#ifdef BEBAL_WITH_VIDEO
+#include "widgets/trialvideo.h"
+#endif
+
 #include <QElapsedTimer>
+#include <QFileInfo>
+#include <QSize>
 #include <memory>
 #include <optional>
 
@@ -20,7 +27,8 @@ namespace {
 
 const char* kHelp = R"(usage: bebal run [-c player.cfg | -w file.world] -b behaviours.xml [-v vars.var]
                  [-d [LEVEL]] [--time S] [--seed N] [--trail out.csv] [--log-dir DIR]
-                 [--all-sensors]
+                 [--all-sensors] [--video out.mp4 [--video-size WxH] [--video-fps N]
+                 [--video-speed X]]
 
 Runs the controller in the embedded simulator, headless and as fast as possible.
   -c FILE        Player config: its worldfile is simulated, Robot@port maps to its models
@@ -37,8 +45,61 @@ Runs the controller in the embedded simulator, headless and as fast as possible.
   --all-sensors  compute every sensor of every robot every step to its full range, noise
                  as configured (as Stage and Enki do), not only what the controller reads;
                  slower; the world key bebal_all_sensors 1 does the same
+  --video FILE   film the run as .mp4 (H.264 avc1, else mp4v) or .avi (MJPG, else XVID),
+                 whichever this machine's OpenCV can encode, as the studio's world view
+                 draws it: trails, behaviour labels, clock (re-runs the trial: the same run)
+  --video-size WxH   frame size in pixels, even numbers (default 1280x720)
+  --video-fps N      frames per second (default 25)
+  --video-speed X    simulated seconds per second of video (default 4)
   -h HOST, -p PORT  accepted for compatibility with the thesis's programs, ignored
 exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
+
+#ifndef BEBAL_WITH_VIDEO
+/// What --video's options say (the studio's TrialVideoSettings, which this build lacks).
+struct TrialVideoSettings {
+    QString path;
+    QSize size{1280, 720};
+    double fps = 25;
+    double speed = 1;
+};
+#endif
+
+/// `bebal run --video`: films the same trial again (it is deterministic) with the studio's
+/// painter; says which codec was used or why none works.
+int filmRun(std::shared_ptr<const TrialSetup> setup, const std::vector<double>& variables, quint64 seed, TrialVideoSettings video,
+            double seconds)
+{
+#ifdef BEBAL_WITH_VIDEO
+    video.seconds = seconds;
+    video.title = QFileInfo(setup->scene->fileName).fileName();
+    const int frames = TrialVideo::frameCount(seconds, video.fps, video.speed);
+    int lastPercent = -1;
+    auto result = TrialVideo::render(std::move(setup), variables, seed, video, [&](int frame, int total) {
+        const int percent = frame * 100 / std::max(1, total);
+        if (percent / 10 != lastPercent / 10)
+            err(QStringLiteral("video: %1 % (%2 of %3 frames)").arg(percent).arg(frame).arg(total));
+        lastPercent = percent;
+        return true;
+    });
+    if (!result) {
+        err(QStringLiteral("bebal run: --video: %1").arg(result.error()));
+        return kExitRuntime;
+    }
+    out(QStringLiteral("video: %1, %2 frames (%3 expected) of %4x%5 at %6 frames/s, %7 simulated s per video s, codec %8")
+            .arg(video.path).arg(result->frames).arg(frames).arg(video.size.width()).arg(video.size.height()).arg(video.fps).arg(video.speed)
+            .arg(result->codec));
+    return kExitOk;
+#else
+    Q_UNUSED(setup);
+    Q_UNUSED(variables);
+    Q_UNUSED(seed);
+    Q_UNUSED(seconds);
+    err(QStringLiteral("bebal run: --video needs the studio's painter, and this bebal was built without the studio "
+                       "(BEBAL_BUILD_STUDIO=OFF, the headless preset): build the default preset (cmake --preset release)"));
+    Q_UNUSED(video);
+    return kExitBadInput;
+#endif
+}
 
 /// `bebal run`'s length when neither --time, a robot's timeout nor the world's quit_time sets one.
 constexpr double kDefaultRunSeconds = 60.0;
@@ -53,6 +114,8 @@ int runCommand(const QStringList& args)
     quint64 seed = 1;
     bool debug = false;
     bool allSensors = false;
+    TrialVideoSettings video;
+    video.speed = 4;
     for (qsizetype i = 0; i < args.size(); ++i) {
         const QString& a = args[i];
         auto value = [&](QString* out) {
@@ -81,6 +144,29 @@ int runCommand(const QStringList& args)
             if (!value(&logDir)) return kExitBadInput;
         } else if (a == QStringLiteral("-h") || a == QStringLiteral("-p")) {
             if (!value(&v)) return kExitBadInput; // Player host/port: nothing to connect to
+        } else if (a == QStringLiteral("--video")) {
+            if (!value(&video.path)) return kExitBadInput;
+        } else if (a == QStringLiteral("--video-size")) {
+            if (!value(&v)) return kExitBadInput;
+            const QStringList wh = v.toLower().split(u'x');
+            bool okW = false, okH = false;
+            const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0, h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
+            if (!okW || !okH || w < 16 || h < 16 || w % 2 || h % 2 || w > 7680 || h > 4320) {
+                err(QStringLiteral("bebal run: --video-size must be WIDTHxHEIGHT in even pixels from 16x16 to 7680x4320, e.g. 1280x720, not '%1'").arg(v));
+                return kExitBadInput;
+            }
+            video.size = QSize(w, h);
+        } else if (a == QStringLiteral("--video-fps") || a == QStringLiteral("--video-speed")) {
+            if (!value(&v)) return kExitBadInput;
+            bool ok = false;
+            const double x = v.toDouble(&ok);
+            const bool fps = a == QStringLiteral("--video-fps");
+            if (!ok || !(x > 0) || x > (fps ? 240 : 1000)) {
+                err(fps ? QStringLiteral("bebal run: --video-fps must be a number of frames per second from 0.1 to 240, not '%1'").arg(v)
+                        : QStringLiteral("bebal run: --video-speed must be simulated seconds per video second, more than 0 and at most 1000, not '%1'").arg(v));
+                return kExitBadInput;
+            }
+            (fps ? video.fps : video.speed) = x;
         } else if (a == QStringLiteral("--all-sensors")) {
             allSensors = true;
         } else if (a == QStringLiteral("-d")) {
@@ -113,6 +199,16 @@ int runCommand(const QStringList& args)
         err(QStringLiteral("bebal run: need -b behaviours.xml and -c player.cfg or -w file.world"));
         err(QString::fromUtf8(kHelp));
         return kExitBadInput;
+    }
+
+    if (!video.path.isEmpty()) {
+#ifndef BEBAL_WITH_VIDEO
+        return filmRun(nullptr, {}, seed, video, 0);
+#endif
+        if (VideoFile::codecsFor(video.path).isEmpty()) {
+            err(QStringLiteral("bebal run: --video writes .mp4 or .avi, not '%1'").arg(video.path));
+            return kExitBadInput;
+        }
     }
 
     auto loaded = loadRun(files, Registry::createDefault());
@@ -200,6 +296,8 @@ int runCommand(const QStringList& args)
                 out(QStringLiteral("  %1: %2 cycle(s)").arg(program.behaviours[b].name, -24).arg(c.activeCounts()[b]));
     }
     out(QStringLiteral("blocks dropped in a zone: %1, held: %2").arg(m.blocksDropped).arg(m.blocksHeld));
+    if (!video.path.isEmpty())
+        return filmRun(loaded->setup, program.variableValues, seed, video, m.actualRuntime);
     return kExitOk;
 }
 

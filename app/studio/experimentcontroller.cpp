@@ -5,6 +5,7 @@
 #include "app/studio/evolutionhost.h"
 #include "app/studio/simulationhost.h"
 #include "core/control/threadhandoff.h"
+#include "core/experiment/fitnessbreakdown.h"
 #include "core/formats/behaviourdocument.h"
 #include "widgets/experimentpanel.h"
 #include "widgets/experimentsettingsform.h"
@@ -35,6 +36,24 @@ ExperimentPanel::RunState panelState(EvolutionHost::State s)
     return ExperimentPanel::RunState::Idle;
 }
 
+/// The population table's fitness breakdown: FITNESS's parts (FitnessBreakdown), as the
+/// evaluator splits it (the same expression over the same names).
+void describeFitness(const QString& fitness, const QStringList& variables, EvolutionRunInfo& info)
+{
+    QStringList names = FitnessExpression::metricNames();
+    for (const QString& v : variables)
+        if (!names.contains(v))
+            names << v;
+    auto compiled = FitnessExpression::compile(fitness, names);
+    if (fitness.isEmpty() || !compiled)
+        return;
+    const FitnessBreakdown breakdown = FitnessBreakdown::of(*compiled);
+    info.fitnessExpression = fitness.simplified();
+    for (const FitnessBreakdown::Part& p : breakdown.parts())
+        info.fitnessParts << p.label;
+    info.fitnessPartsAreSum = breakdown.kind() == FitnessBreakdown::Kind::Sum;
+}
+
 QString number(double v)
 {
     return QString::number(v, 'g', 6);
@@ -62,7 +81,15 @@ ExperimentController::ExperimentController(std::shared_ptr<const Registry> regis
     connect(m_host, &EvolutionHost::stateChanged, m_panel, [this](EvolutionHost::State s) { m_panel->setRunState(panelState(s)); });
     connect(m_host, &EvolutionHost::runStarted, m_panel,
             [this](const QString& runDirectory, const ExperimentFile& settings, const std::vector<GenerationStats>& history) {
-                m_panel->runStarted({runDirectory, settings.genes, settings.generations, settings.populationSize, history, m_runVariables});
+                EvolutionRunInfo info;
+                info.runDirectory = runDirectory;
+                info.geneNames = settings.genes;
+                info.generations = settings.generations;
+                info.populationSize = settings.populationSize;
+                info.history = history;
+                info.variables = m_runVariables;
+                describeFitness(settings.fitness, m_runVariables.names(), info);
+                m_panel->runStarted(info);
             });
     connect(m_host, &EvolutionHost::generationStarted, m_panel, &ExperimentPanel::generationStarted);
     connect(m_host, &EvolutionHost::individualDone, m_panel, &ExperimentPanel::individualDone);

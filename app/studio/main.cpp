@@ -1,7 +1,9 @@
 // bebal-studio: the Bebal Studio GUI (SPEC §11).
-//   bebal-studio [--language sk|cs|en] [--tab tree|xml|variables|timeline] [--screenshot FILE] [--sim-seconds S]
-//                [--evolve-generations N] [--break EXPR] [PATH]
+//   bebal-studio [--language sk|cs|en] [--tab tree|xml|variables|timeline|compare|heatmap] [--run DIR]… [--generation G]
+//                [--screenshot FILE] [--sim-seconds S] [--evolve-generations N] [--break EXPR] [PATH]
 #include "app/studio/documentcontroller.h"
+#include "widgets/comparisondialog.h"
+#include "widgets/heatmapdialog.h"
 #include "app/studio/mainwindow.h"
 #include "app/studio/screenshotrunner.h"
 #include "app/studio/uilanguage.h"
@@ -42,8 +44,16 @@ void configure(QCommandLineParser& parser)
     parser.addOption({QStringLiteral("tab"),
                       QStringLiteral("Show this part of the editor: tree (the behaviour tree, default), xml (the behaviours' "
                                      "XML source, in a wider dock), variables (the variable table) or timeline (the behaviour timeline, "
-                                     "below the world)."),
+                                     "below the world); compare (the run comparison of the --run folders) or heatmap (the trajectory "
+                                     "heat map of the first --run folder over the world; with --screenshot the picture is that window)."),
                       QStringLiteral("TAB")});
+    parser.addOption({QStringLiteral("run"),
+                      QStringLiteral("For --tab compare or heatmap: a run folder (LOG_FOLDER/run_NNNN; for compare also a LOG_FOLDER "
+                                     "or a sweep folder). Repeat it to compare several."),
+                      QStringLiteral("DIR")});
+    parser.addOption({QStringLiteral("generation"),
+                      QStringLiteral("For --tab heatmap: the generation whose movement logs to count (default 0: every generation)."),
+                      QStringLiteral("G"), QStringLiteral("0")});
     parser.addOption({QStringLiteral("break"),
                       QStringLiteral("With --screenshot: stop at the first cycle in which EXPR (FITNESS syntax over the trial's "
                                      "metrics and the variables, e.g. \"NR_OF_BLOCKS_DROPPED >= 1\") becomes true, and grab "
@@ -108,7 +118,15 @@ int main(int argc, char* argv[])
     if (parser.isSet(QStringLiteral("language")) && !bebal::UiLanguage::known().contains(language.toLower()))
         return fail(QStringLiteral("unknown --language '%1' (choose %2)").arg(language, bebal::UiLanguage::known().join(QStringLiteral(", "))));
     const QString tab = parser.value(QStringLiteral("tab")).toLower();
-    static const QStringList kTabs = {QStringLiteral("tree"), QStringLiteral("xml"), QStringLiteral("variables"), QStringLiteral("timeline")};
+    static const QStringList kTabs = {QStringLiteral("tree"), QStringLiteral("xml"), QStringLiteral("variables"), QStringLiteral("timeline"),
+                                      QStringLiteral("compare"), QStringLiteral("heatmap")};
+    const QStringList runs = parser.values(QStringLiteral("run"));
+    bool generationOk = false;
+    const int generation = parser.value(QStringLiteral("generation")).toInt(&generationOk);
+    if (!generationOk || generation < 0)
+        return fail(QStringLiteral("--generation needs a generation number >= 1, or 0 for the whole run, not '%1'").arg(parser.value(QStringLiteral("generation"))));
+    if ((tab == u"compare" || tab == u"heatmap") && runs.isEmpty())
+        return fail(QStringLiteral("--tab %1 needs --run DIR (a run folder%2)").arg(tab, tab == u"compare" ? QStringLiteral(", its LOG_FOLDER or a sweep folder; repeat it to compare several") : QString()));
     if (parser.isSet(QStringLiteral("tab")) && !kTabs.contains(tab))
         return fail(QStringLiteral("unknown --tab '%1' (choose %2)").arg(parser.value(QStringLiteral("tab")), kTabs.join(QStringLiteral(", "))));
     const QString breakExpression = parser.value(QStringLiteral("break"));
@@ -148,6 +166,10 @@ int main(int argc, char* argv[])
         }
         bebal::ScreenshotRunner runner(&window, parser.value(QStringLiteral("screenshot")), simSeconds);
         runner.setEvolveGenerations(evolveGenerations);
+        if (tab == u"compare")
+            runner.setGrabTarget([&window, runs]() -> QWidget* { return window.openComparison(runs); });
+        else if (tab == u"heatmap")
+            runner.setGrabTarget([&window, runs, generation]() -> QWidget* { return window.openHeatMap(runs.front(), generation); });
         QObject::connect(&runner, &bebal::ScreenshotRunner::finished, &app, [](int code) { QCoreApplication::exit(code); });
         runner.start();
         return app.exec();
@@ -156,6 +178,12 @@ int main(int argc, char* argv[])
     window.show();
     if (!tab.isEmpty())
         window.showEditorTab(tab);
-    QTimer::singleShot(0, &window, [&window, path] { window.startUp(path); });
+    QTimer::singleShot(0, &window, [&window, path, tab, runs, generation] {
+        window.startUp(path);
+        if (tab == u"compare")
+            window.openComparison(runs);
+        else if (tab == u"heatmap")
+            QTimer::singleShot(500, &window, [&window, runs, generation] { window.openHeatMap(runs.front(), generation); });
+    });
     return app.exec();
 }

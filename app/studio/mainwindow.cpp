@@ -1,5 +1,11 @@
 #include "app/studio/mainwindow.h"
 
+#include "widgets/comparisondialog.h"
+#include "widgets/heatmapdialog.h"
+#include "widgets/heatmapview.h"
+#include "widgets/variabletablemodel.h"
+#include "widgets/videoexportdialog.h"
+
 #include "app/studio/documentcontroller.h"
 #include "app/studio/editorpanels.h"
 #include "app/studio/evolutionhost.h"
@@ -196,6 +202,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addActions({m_saveAction, m_saveAsAction});
     file->addSeparator();
+    createAnalysisMenu(file);
     file->addActions({m_closeAction, m_quitAction});
     rebuildRecentMenu();
 
@@ -644,6 +651,103 @@ void MainWindow::closeEvent(QCloseEvent* event)
     m_documents->discardRecovery(); // a clean end: nothing to recover next time
     saveSettings();
     event->accept();
+}
+
+void MainWindow::createAnalysisMenu(QMenu* file)
+{
+    m_exportVideoAction = new QAction(tr("Export &Video…"), this);
+    m_exportVideoAction->setObjectName(QStringLiteral("exportVideo"));
+    m_exportVideoAction->setToolTip(tr("Film the trial as the world view shows it (.mp4 or .avi)"));
+    connect(m_exportVideoAction, &QAction::triggered, this, [this] { openVideoExport(); });
+    file->addAction(m_exportVideoAction);
+    file->addSeparator();
+
+    auto* analysis = new QMenu(tr("&Analysis"), this);
+    QAction* compare = analysis->addAction(tr("&Compare Runs…"));
+    compare->setObjectName(QStringLiteral("compareRuns"));
+    connect(compare, &QAction::triggered, this, [this] {
+        const QString run = m_experimentPanel->runDirectory();
+        openComparison(run.isEmpty() ? QStringList() : QStringList{run});
+    });
+    QAction* heat = analysis->addAction(tr("Trajectory &Heat Map…"));
+    heat->setObjectName(QStringLiteral("heatMap"));
+    connect(heat, &QAction::triggered, this, [this] { openHeatMap(m_experimentPanel->runDirectory()); });
+    // Before Help, the last menu.
+    const QList<QAction*> menus = menuBar()->actions();
+    menuBar()->insertMenu(menus.isEmpty() ? nullptr : menus.back(), analysis);
+
+    connect(m_experimentPanel, &ExperimentPanel::compareRequested, this,
+            [this](const QString& run) { openComparison(run.isEmpty() ? QStringList() : QStringList{run}); });
+    connect(m_experimentPanel, &ExperimentPanel::heatMapRequested, this, [this](const QString& run) { openHeatMap(run); });
+}
+
+ComparisonDialog* MainWindow::openComparison(const QStringList& folders, bool show)
+{
+    if (!m_comparison)
+        m_comparison = new ComparisonDialog(this);
+    for (const QString& f : folders)
+        if (auto error = m_comparison->addFolder(f))
+            m_log->append(QtWarningMsg, tr("compare runs: %1").arg(*error));
+    if (show) {
+        m_comparison->show();
+        m_comparison->raise();
+    }
+    return m_comparison;
+}
+
+HeatMapDialog* MainWindow::openHeatMap(const QString& runDirectory, int generation, double cell, bool show)
+{
+    if (!m_heatMap)
+        m_heatMap = new HeatMapDialog(m_view->snapshot(), this);
+    else
+        m_heatMap->view()->setWorld(m_view->snapshot());
+    if (!runDirectory.isEmpty())
+        if (auto error = m_heatMap->load(runDirectory, generation, cell))
+            m_log->append(QtWarningMsg, tr("heat map: %1").arg(*error));
+    if (show) {
+        m_heatMap->show();
+        m_heatMap->raise();
+    }
+    return m_heatMap;
+}
+
+VideoExportDialog* MainWindow::openVideoExport(bool show)
+{
+    if (!m_documents->hasProject()) {
+        m_log->append(QtWarningMsg, tr("export video: open a world or an experiment first"));
+        return nullptr;
+    }
+    if (m_videoExport && m_videoExport->isRendering()) {
+        m_videoExport->show();
+        m_videoExport->raise();
+        return m_videoExport;
+    }
+    // The trial the world view runs after Reset: the edited behaviours (what the session was
+    // last sent), the Variables table's values, the project's seed.
+    const Project& project = m_documents->project();
+    std::shared_ptr<const TrialSetup> setup = m_programUpdater->lastSent();
+    if (!setup)
+        setup = project.run.setup;
+    std::vector<double> variables = setup->program->variableValues;
+    const VarFile& table = m_editors->variableModel()->varFile();
+    for (qsizetype i = 0; i < setup->program->variableNames.size(); ++i)
+        if (const auto v = table.value(setup->program->variableNames[i]))
+            variables[static_cast<size_t>(i)] = *v;
+    const QFileInfo named(project.files.experiment.isEmpty() ? project.files.world : project.files.experiment);
+    const QString path = named.dir().filePath(named.completeBaseName() + QStringLiteral(".mp4"));
+    delete m_videoExport;
+    m_videoExport = new VideoExportDialog(setup, std::move(variables), project.seed, named.fileName(), path, this);
+    connect(m_videoExport, &VideoExportDialog::finished, this, [this](const QString& error, const TrialVideoResult& result) {
+        if (error.isEmpty())
+            m_log->append(QtInfoMsg, tr("export video: %1 frames, codec %2").arg(result.frames).arg(result.codec));
+        else
+            m_log->append(QtWarningMsg, tr("export video: %1").arg(error));
+    });
+    if (show) {
+        m_videoExport->show();
+        m_videoExport->raise();
+    }
+    return m_videoExport;
 }
 
 } // namespace bebal

@@ -14,6 +14,8 @@ namespace bebal {
 
 class BehaviourDocument;
 class BreakpointPanel;
+class ComparisonDialog;
+class HeatMapDialog;
 class DocumentController;
 class EditorPanels;
 class ExperimentController;
@@ -86,6 +88,16 @@ public:
     /// source lines fit. False for an unknown name.
     bool showEditorTab(const QString& name);
 
+    /// Analysis ▸ Compare Runs…: the run comparison (made on first use), with the runs of
+    /// `folders` added (run folders, LOG_FOLDERs, sweep folders); shown unless `show` is false.
+    ComparisonDialog* openComparison(const QStringList& folders, bool show = true);
+    /// Analysis ▸ Trajectory Heat Map…: the heat map over the open world (made on first use),
+    /// of `runDirectory`'s generation `generation` (0 = all) if given.
+    HeatMapDialog* openHeatMap(const QString& runDirectory, int generation = 0, double cell = 0.25, bool show = true);
+    /// File ▸ Export Video…: the dialog filming the open project's trial (nullptr without one).
+    class VideoExportDialog* openVideoExport(bool show = true);
+    [[nodiscard]] QAction* exportVideoAction() const { return m_exportVideoAction; }
+
 protected:
     void closeEvent(QCloseEvent* event) override;
 
@@ -114,6 +126,9 @@ private:
     void onBreakpointHit(int robot);
     /// Selects a robot everywhere (view, inspector, timeline, session).
     void selectRobot(int robot);
+    /// File ▸ Export Video… and the Analysis menu (issue 14), before Help; the experiment
+    /// panel's Compare Runs… and Heat Map… buttons.
+    void createAnalysisMenu(QMenu* file);
 
     bool m_persistent = true;
     bool m_interactive = true;
@@ -156,6 +171,10 @@ private:
     QAction* m_shortcutsAction = nullptr;
     QAction* m_aboutAction = nullptr;
     QAction* m_aboutQtAction = nullptr;
+    QAction* m_exportVideoAction = nullptr;
+    ComparisonDialog* m_comparison = nullptr;
+    HeatMapDialog* m_heatMap = nullptr;
+    class VideoExportDialog* m_videoExport = nullptr;
 };
 
 } // namespace bebal

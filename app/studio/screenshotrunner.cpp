@@ -9,7 +9,9 @@
 #include "widgets/simcontrols.h"
 #include "widgets/worldview.h"
 
+#include <QCoreApplication>
 #include <QDir>
+#include <QWidget>
 #include <QFileInfo>
 #include <QPixmap>
 #include <cstdio>
@@ -79,7 +81,18 @@ void ScreenshotRunner::grab()
         return;
     m_done = true;
     m_timeout.stop();
-    const QPixmap image = m_window->grab();
+    QWidget* target = m_window;
+    if (m_target) {
+        target = m_target();
+        if (!target) {
+            m_done = false;
+            fail(tr("nothing to grab: the window asked for could not be made (see the messages above)"));
+            return;
+        }
+        target->show();
+        QCoreApplication::processEvents(); // lay out and paint the window just shown
+    }
+    const QPixmap image = target->grab();
     QDir().mkpath(QFileInfo(m_file).absolutePath());
     if (image.isNull() || !image.save(m_file, "PNG")) {
         m_done = false;

@@ -5,6 +5,9 @@
 #include <QObject>
 #include <QString>
 #include <QTimer>
+#include <functional>
+
+class QWidget;
 
 namespace bebal {
 
@@ -26,6 +29,9 @@ public:
     /// Before start(): first evolve the experiment for `generations` generations (0 = not) on
     /// the Experiment dock, then simulate and grab as usual.
     void setEvolveGenerations(int generations) { m_evolveGenerations = generations; }
+    /// Before start(): grab the widget `target()` returns at grab time (e.g. the run comparison
+    /// or the heat map, made then over the world as simulated) instead of the main window.
+    void setGrabTarget(std::function<QWidget*()> target) { m_target = std::move(target); }
 
     /// Starts the run (call once the project is open).
     void start();
@@ -49,6 +55,7 @@ private:
     bool m_done = false;
     bool m_breakpointHit = false; ///< a breakpoint paused the trial: grab its frame
     QTimer m_timeout;
+    std::function<QWidget*()> m_target;
 };
 
 } // namespace bebal

@@ -18,6 +18,25 @@ QString problemOf(const Evaluation& e)
     return {};
 }
 
+/// The element-wise mean of `field` over the trials (summed in trial order), or empty if a
+/// trial lacks it or the lengths differ.
+std::vector<double> meanOf(std::span<const Evaluation> trials, std::vector<double> Evaluation::* field)
+{
+    const size_t n = (trials.front().*field).size();
+    if (n == 0)
+        return {};
+    std::vector<double> sum(n, 0.0);
+    for (const Evaluation& e : trials) {
+        if ((e.*field).size() != n)
+            return {};
+        for (size_t i = 0; i < n; ++i)
+            sum[i] += (e.*field)[i];
+    }
+    for (double& v : sum)
+        v /= static_cast<double>(trials.size());
+    return sum;
+}
+
 } // namespace
 
 Evaluation combineTrials(std::span<const Evaluation> trials)
@@ -49,6 +68,8 @@ Evaluation combineTrials(std::span<const Evaluation> trials)
         out.failure = QStringLiteral("the mean fitness overflows");
         out.fitness = 0;
     }
+    out.metrics = meanOf(trials, &Evaluation::metrics);
+    out.terms = meanOf(trials, &Evaluation::terms);
     return out;
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace bebal {
 
@@ -14,6 +15,12 @@ struct Evaluation {
     QString failure;     ///< why, for run.log (lower-case start, no trailing period)
     double simTime = 0;  ///< seconds of simulated time the trial ran (informational)
     double wallMs = 0;   ///< wall time of the evaluate() call in ms; measured and set by EvaluatorPool
+    /// The trial's metrics in FitnessExpression::metricNames() order (combined: the mean over the
+    /// trials); empty when the evaluator does not report them (an MPI worker, a custom Evaluator).
+    std::vector<double> metrics;
+    /// The FITNESS expression's breakdown (FitnessBreakdown::parts() order; combined: the mean
+    /// over the trials); empty when unknown. Informational: never logged, never bred on.
+    std::vector<double> terms;
 };
 
 /// Scores a genome: one trial of an experiment (SPEC §8). The GA engine knows nothing else
@@ -39,7 +46,8 @@ public:
 };
 
 /// Folds the trials of one individual into its evaluation: fitness = mean over the trials,
-/// wallMs and simTime = sums. A negative fitness counts like any other. Any failed trial, or
+/// wallMs and simTime = sums; metrics and terms = means when every trial has them (same
+/// length), else empty. A negative fitness counts like any other. Any failed trial, or
 /// a trial fitness that is NaN or infinite, fails the individual: `failed` set, fitness 0 (which
 /// means nothing then), and `failure` names the first bad trial, e.g. "trial 1: fitness is nan".
 /// An empty span is a failure ("no trials").

@@ -228,4 +228,12 @@ LinearFit linearFit(const std::vector<double>& x, const std::vector<double>& y)
     return f;
 }
 
+LinearFit generationTrend(const std::vector<double>& perGeneration)
+{
+    std::vector<double> generations(perGeneration.size());
+    for (size_t g = 0; g < generations.size(); ++g)
+        generations[g] = static_cast<double>(g) + 1;
+    return linearFit(generations, perGeneration);
+}
+
 } // namespace bebal::stats

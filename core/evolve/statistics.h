@@ -47,5 +47,9 @@ struct LinearFit {
     [[nodiscard]] double at(double x) const { return intercept + slope * x; }
 };
 [[nodiscard]] LinearFit linearFit(const std::vector<double>& x, const std::vector<double>& y);
+/// The linear trend of one value per generation (`perGeneration[0]` is generation 1): the
+/// least-squares line over x = 1 … n, as `bebal summarize`'s band chart and the studio's
+/// fitness and comparison charts draw it.
+[[nodiscard]] LinearFit generationTrend(const std::vector<double>& perGeneration);
 
 } // namespace bebal::stats

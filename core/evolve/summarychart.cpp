@@ -50,12 +50,10 @@ QString number(double v)
 /// The least-squares line through series `i`'s (0 min, 1 avg, 2 max) mean per generation.
 stats::LinearFit trendOf(const SettingSummary& s, int i)
 {
-    std::vector<double> generations, means;
-    for (size_t g = 0; g < s.perGeneration.size(); ++g) {
-        generations.push_back(static_cast<double>(g) + 1);
-        means.push_back(s.perGeneration[g][static_cast<size_t>(i)].mean);
-    }
-    return stats::linearFit(generations, means);
+    std::vector<double> means;
+    for (const auto& g : s.perGeneration)
+        means.push_back(g[static_cast<size_t>(i)].mean);
+    return stats::generationTrend(means);
 }
 
 void draw(Canvas& canvas, const std::vector<SettingSummary>& summaries)

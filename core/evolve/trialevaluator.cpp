@@ -2,6 +2,7 @@
 
 #include "core/control/program.h"
 #include "core/control/registry.h"
+#include "core/experiment/fitnessbreakdown.h"
 #include "core/experiment/fitnessexpression.h"
 #include "core/experiment/runlength.h"
 #include "core/experiment/trial.h"
@@ -142,6 +143,7 @@ TrialEvaluator::create(const LoadedExperiment& experiment, FitnessFunction fitne
         if (!f)
             return std::unexpected(Diagnostics{f.error()});
         e->m_fitnessExpression = std::make_unique<FitnessExpression>(std::move(*f));
+        e->m_breakdown = std::make_unique<FitnessBreakdown>(FitnessBreakdown::of(*e->m_fitnessExpression));
     }
     if (!e->m_abort && !exp.abort.isEmpty()) {
         auto a = FitnessExpression::compile(exp.abort, names, exp.fileName(), exp.lineOf(QStringLiteral("ABORT")),
@@ -277,6 +279,8 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
     if (metricsOut)
         *metricsOut = m;
     e.simTime = m.actualRuntime;
+    e.metrics.resize(metricCount);
+    m.writeValues(e.metrics.data());
     if (m_fitness) {
         e.fitness = m_fitness(m, trial.variables());
         if (!std::isfinite(e.fitness)) {
@@ -287,6 +291,7 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
         FitnessExpression f = m_fitnessExpression->clone();
         fill(m);
         e.fitness = f.evaluate(values);
+        e.terms = m_breakdown->clone().evaluate(values);
         if (!std::isfinite(e.fitness)) {
             e.failed = true;
             const QString read = valuesRead(f, values);

@@ -13,6 +13,7 @@
 
 namespace bebal {
 
+class FitnessBreakdown;
 class FitnessExpression;
 class Registry;
 class Trial;
@@ -84,6 +85,7 @@ private:
     std::vector<double> m_baseValues;
     std::unique_ptr<FitnessExpression> m_fitnessExpression; ///< prototype, cloned per trial
     std::unique_ptr<FitnessExpression> m_abortExpression;
+    std::unique_ptr<FitnessBreakdown> m_breakdown; ///< of m_fitnessExpression; prototype, cloned per trial
     FitnessFunction m_fitness;
     AbortFunction m_abort;
     mutable std::mutex m_runningMutex;

@@ -1,9 +1,12 @@
 # Trial runner, metrics and fitness expressions (sits on sim, below evolve).
 set(BEBAL_EXPERIMENT_SOURCES
   fitnessexpression.h fitnessexpression.cpp
+  fitnessbreakdown.h fitnessbreakdown.cpp
   trial.h trial.cpp
   runlength.h runlength.cpp
   movementlog.h movementlog.cpp
+  heatmap.h heatmap.cpp
+  videofile.h videofile.cpp
   trialmovementlog.h trialmovementlog.cpp
   setup.h setup.cpp
   startposes.h startposes.cpp
@@ -19,3 +22,5 @@ set(BEBAL_EXPERIMENT_SOURCES
 add_library(bebal_experiment STATIC ${BEBAL_EXPERIMENT_SOURCES})
 add_library(bebal::experiment ALIAS bebal_experiment)
 target_link_libraries(bebal_experiment PUBLIC bebal::control bebal::sim Qt6::Core PRIVATE muparser::muparser)
+# VideoFile writes videos through OpenCV's videoio (FFmpeg/GStreamer backends; Debian's libopencv-dev has it).
+target_link_libraries(bebal_experiment PRIVATE opencv_core opencv_imgproc opencv_videoio)

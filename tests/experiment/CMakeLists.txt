@@ -9,3 +9,5 @@ bebal_add_test(tst_controllertemplate SOURCES tst_controllertemplate.cpp)
 bebal_add_test(tst_startposes SOURCES tst_startposes.cpp)
 # The session's timeline, live fitness, seeking and breakpoints (issue 14), against headless trials.
 bebal_add_test(tst_livedebug SOURCES tst_livedebug.cpp sessionfixture.h)
+bebal_add_test(tst_fitnessbreakdown SOURCES tst_fitnessbreakdown.cpp)
+bebal_add_test(tst_heatmap SOURCES tst_heatmap.cpp)
