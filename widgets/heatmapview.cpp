@@ -41,7 +41,8 @@ QColor HeatMapView::colourFor(qint64 count, qint64 max)
 {
     if (count <= 0 || max <= 0)
         return QColor(0, 0, 0, 0);
-    const double t = std::sqrt(std::clamp(static_cast<double>(count) / static_cast<double>(max), 0.0, 1.0));
+    // Logarithmic: a corner where robots sat for minutes must not wash out the paths they took.
+    const double t = std::clamp(std::log1p(static_cast<double>(count)) / std::log1p(static_cast<double>(max)), 0.0, 1.0);
     // Pale yellow → orange → dark red, more opaque as it gets hotter.
     const QColor a(255, 240, 120), b(240, 120, 20), c(150, 0, 20);
     auto mix = [](const QColor& x, const QColor& y, double f) {
@@ -59,6 +60,7 @@ void HeatMapView::paintAll(QPainter& p, QSize size)
     view.size = size;
     view.trails = false;
     view.rays = false;
+    view.labels = false;
     view.font = font();
     if (m_snapshot.scene) {
         const FittedView fit = fitView(*m_snapshot.scene, QSizeF(size));
@@ -80,19 +82,29 @@ void HeatMapView::paintAll(QPainter& p, QSize size)
                 p.drawRect(QRectF(g.minX() + c * g.cellSize(), g.minY() + r * g.cellSize(), g.cellSize(), g.cellSize()));
             }
     p.restore();
-    // The colour scale, bottom right: 0 … max control cycles.
-    const QRectF bar(size.width() - 190, size.height() - 44, 150, 12);
-    for (int i = 0; i < 150; ++i) {
-        const double f = (i + 1) / 150.0;
-        QColor col = colourFor(std::max<qint64>(1, std::llround(f * f * 1000)), 1000);
+    // The colour scale, bottom right, on a white card: 1 … max control cycles (log scale).
+    const QString caption = tr("control cycles per %1 m cell (log scale)").arg(g.cellSize());
+    const QFontMetricsF fm(font());
+    const double width = std::max(180.0, fm.horizontalAdvance(caption) + 16);
+    const QRectF card(size.width() - width - 10, size.height() - 3 * fm.height() - 22, width, 3 * fm.height() + 12);
+    p.setPen(QColor(200, 200, 200));
+    p.setBrush(QColor(255, 255, 255, 235));
+    p.drawRoundedRect(card, 4, 4);
+    const QRectF bar(card.left() + 8, card.top() + 6 + fm.height(), card.width() - 16, 10);
+    const int steps = static_cast<int>(bar.width());
+    for (int i = 0; i < steps; ++i) {
+        // Colour of the count at this fraction of the log scale.
+        const double f = (i + 1.0) / steps;
+        QColor col = colourFor(std::max<qint64>(1, std::llround(std::expm1(f * std::log1p(static_cast<double>(max))))), max);
         col.setAlpha(255);
         p.fillRect(QRectF(bar.left() + i, bar.top(), 1, bar.height()), col);
     }
     p.setPen(Qt::black);
     p.setBrush(Qt::NoBrush);
     p.drawRect(bar);
-    p.drawText(QRectF(bar.left() - 60, bar.bottom() + 2, 270, 18), Qt::AlignHCenter,
-               tr("control cycles per %1 m cell: 1 … %2").arg(g.cellSize()).arg(max));
+    p.drawText(QRectF(card.left() + 8, card.top() + 4, card.width() - 16, fm.height()), Qt::AlignLeft, caption);
+    p.drawText(QRectF(bar.left(), bar.bottom() + 2, bar.width(), fm.height()), Qt::AlignLeft, QStringLiteral("1"));
+    p.drawText(QRectF(bar.left(), bar.bottom() + 2, bar.width(), fm.height()), Qt::AlignRight, QString::number(max));
 }
 
 void HeatMapView::paintEvent(QPaintEvent* event)

@@ -12,10 +12,10 @@ namespace bebal {
 
 /// A trajectory heat map drawn over the world (issue 14): the world as the world view paints
 /// it (WorldPainter: floor, zones, walls, blocks and robots of `snapshot`, no trails or rays),
-/// fitted to the widget, and over it each cell of a HeatMapGrid with a count, coloured from
-/// pale yellow (few cycles) to dark red (the most), translucent, with a colour scale. The
-/// shade follows the square root of count / maxCount, so that the rarely visited cells still
-/// show beside a robot's resting place. GUI thread only.
+/// fitted to the widget (robots at their start poses, without labels), and over it each cell
+/// of a HeatMapGrid with a count, coloured from pale yellow (one cycle) to dark red (the most),
+/// translucent, with a colour scale. The shade follows log(1 + count) / log(1 + maxCount), so
+/// that the paths robots took still show beside a corner where one sat for minutes. GUI thread only.
 class HeatMapView : public QWidget {
     Q_OBJECT
 public:

@@ -117,7 +117,8 @@ void WorldPainter::paint(QPainter& p, const Snapshot& snapshot, const std::vecto
     paintRobots(p);
     paintObjects(p, true);
     p.resetTransform();
-    paintLabels(p);
+    if (view.labels)
+        paintLabels(p);
     paintScaleBar(p);
     m_snapshot = nullptr;
 }

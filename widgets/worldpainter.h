@@ -39,6 +39,7 @@ public:
         int hovered = -1;    ///< robot under the cursor (gets its label and rays in a crowd too)
         bool trails = true;
         bool rays = true;
+        bool labels = true;  ///< the robots' behaviour labels (off: e.g. under a heat map)
         QFont font;
     };
     /// A body the user is dragging: painted here instead of where the snapshot has it.

@@ -225,6 +225,7 @@ void MainWindow::createMenus()
     sim->addActions({m_simControls->fasterAction(), m_simControls->slowerAction()});
     addActions({m_simControls->fasterAction(), m_simControls->slowerAction()});
 
+    menuBar()->addMenu(m_analysisMenu);
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addActions({m_shortcutsAction, m_aboutAction, m_aboutQtAction});
 }
@@ -662,7 +663,7 @@ void MainWindow::createAnalysisMenu(QMenu* file)
     file->addAction(m_exportVideoAction);
     file->addSeparator();
 
-    auto* analysis = new QMenu(tr("&Analysis"), this);
+    auto* analysis = m_analysisMenu = new QMenu(tr("&Analysis"), this);
     QAction* compare = analysis->addAction(tr("&Compare Runs…"));
     compare->setObjectName(QStringLiteral("compareRuns"));
     connect(compare, &QAction::triggered, this, [this] {
@@ -672,9 +673,6 @@ void MainWindow::createAnalysisMenu(QMenu* file)
     QAction* heat = analysis->addAction(tr("Trajectory &Heat Map…"));
     heat->setObjectName(QStringLiteral("heatMap"));
     connect(heat, &QAction::triggered, this, [this] { openHeatMap(m_experimentPanel->runDirectory()); });
-    // Before Help, the last menu.
-    const QList<QAction*> menus = menuBar()->actions();
-    menuBar()->insertMenu(menus.isEmpty() ? nullptr : menus.back(), analysis);
 
     connect(m_experimentPanel, &ExperimentPanel::compareRequested, this,
             [this](const QString& run) { openComparison(run.isEmpty() ? QStringList() : QStringList{run}); });

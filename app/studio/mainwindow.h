@@ -172,6 +172,7 @@ private:
     QAction* m_aboutAction = nullptr;
     QAction* m_aboutQtAction = nullptr;
     QAction* m_exportVideoAction = nullptr;
+    QMenu* m_analysisMenu = nullptr; ///< made by createAnalysisMenu(), added before Help
     ComparisonDialog* m_comparison = nullptr;
     HeatMapDialog* m_heatMap = nullptr;
     class VideoExportDialog* m_videoExport = nullptr;

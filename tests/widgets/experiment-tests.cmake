@@ -4,3 +4,5 @@ bebal_add_test(tst_experimentpanel SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_exper
 # Issue 14's analysis views: trends, run comparison, heat map, fitness breakdown; trial videos.
 bebal_add_test(tst_analysis SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_analysis.cpp LIBS bebal::widgets)
 bebal_add_test(tst_trialvideo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_trialvideo.cpp LIBS bebal::widgets)
+add_dependencies(tst_trialvideo bebal)
+bebal_add_test(tst_studioanalysis SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_studioanalysis.cpp LIBS bebal_studio)

@@ -1,0 +1,168 @@
+// Issue 14's analysis in the studio, on the construction example: a short evolution fills the
+// population table's fitness breakdown and the movement logs; the run's heat map, its
+// comparison, the chart's Trends box, and File ▸ Export Video… filming the open trial.
+#include "app/studio/documentcontroller.h"
+#include "app/studio/evolutionhost.h"
+#include "app/studio/experimentcontroller.h"
+#include "app/studio/mainwindow.h"
+#include "core/control/registry.h"
+#include "core/experiment/heatmap.h"
+#include "core/experiment/videofile.h"
+#include "widgets/comparisonchart.h"
+#include "widgets/comparisondialog.h"
+#include "widgets/experimentpanel.h"
+#include "widgets/fitnesschart.h"
+#include "widgets/heatmapdialog.h"
+#include "widgets/heatmapview.h"
+#include "widgets/populationmodel.h"
+#include "widgets/videoexportdialog.h"
+#include "widgets/worldview.h"
+
+#include <QCheckBox>
+#include <QDir>
+#include <QFile>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+using namespace bebal;
+
+namespace {
+
+/// examples/construction and resources/worlds copied into `root` (the worlds' includes
+/// resolve), with every robot of construction-4 logging its movement.
+QString constructionCopy(const QTemporaryDir& root)
+{
+    QDir(root.path()).mkpath(u"examples/construction"_qs);
+    QDir(root.path()).mkpath(u"resources/worlds"_qs);
+    for (const auto& [from, to] : {std::pair{u"examples/construction"_qs, u"examples/construction"_qs}, {u"resources/worlds"_qs, u"resources/worlds"_qs}}) {
+        const QDir d(QStringLiteral(BEBAL_SOURCE_DIR "/") + from);
+        for (const QString& f : d.entryList(QDir::Files))
+            QFile::copy(d.filePath(f), root.filePath(to + u'/' + f));
+    }
+    const QString xml = root.filePath(u"examples/construction/construction-4.xml"_qs);
+    QFile f(xml);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    QByteArray text = f.readAll();
+    f.close();
+    text.replace("<Robot name=", "<Robot log_movement=\"true\" name=");
+    QFile::remove(xml);
+    QFile out(xml);
+    if (!out.open(QIODevice::WriteOnly))
+        return {};
+    out.write(text);
+    return root.filePath(u"examples/construction/construction-4.exp"_qs);
+}
+
+} // namespace
+
+class TestStudioAnalysis : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void analysisOnTheConstructionExample();
+};
+
+void TestStudioAnalysis::analysisOnTheConstructionExample()
+{
+    QTemporaryDir root;
+    const QString exp = constructionCopy(root);
+    QVERIFY(!exp.isEmpty());
+    MainWindow w(Registry::createDefault(), false, false);
+    w.show();
+    QVERIFY(w.documents()->open(exp));
+    QTRY_VERIFY_WITH_TIMEOUT(w.worldView()->snapshot().scene != nullptr, 20000);
+
+    // The menus: File ▸ Export Video…, Analysis ▸ Compare Runs… and Trajectory Heat Map….
+    QVERIFY(w.exportVideoAction());
+    QStringList menus;
+    for (QAction* a : w.menuBar()->actions())
+        menus << a->text();
+    QVERIFY2(menus.indexOf(u"&Analysis"_qs) == menus.size() - 2, qPrintable(menus.join(u", "_qs)));
+
+    // Two generations: the table's breakdown of construction-4's product (every factor ± f).
+    QSignalSpy finished(w.experiments()->host(), &EvolutionHost::finished);
+    QVERIFY(w.experiments()->startGenerations(2));
+    QVERIFY(finished.wait(120000));
+    PopulationModel* model = w.experimentPanel()->populationModel();
+    QCOMPARE(model->fitnessParts(), (QStringList{u"MAXIMAL_RUNTIME"_qs, u"ACTUAL_RUNTIME"_qs, u"NR_OF_BLOCKS_DROPPED"_qs}));
+    QCOMPARE(model->rowCount(), 12);
+    int scored = 0;
+    for (int r = 0; r < model->rowCount(); ++r) {
+        const Evaluation& e = model->rowAt(r)->evaluation;
+        QCOMPARE(e.terms.size(), size_t(3));
+        QCOMPARE(e.metrics.size(), size_t(9));
+        if (e.fitness > 0) {
+            ++scored;
+            QVERIFY(std::abs(e.terms[0] - e.fitness) < 1e-6 * e.fitness);
+            QVERIFY(std::abs(e.terms[1] + e.fitness) < 1e-6 * e.fitness);
+            QVERIFY(std::abs(e.terms[2] - e.fitness) < 1e-6 * e.fitness);
+        }
+    }
+    QVERIFY(scored > 0);
+    QVERIFY(model->breakdownText(0).startsWith(u"FITNESS MAXIMAL_RUNTIME / ACTUAL_RUNTIME * 100 * NR_OF_BLOCKS_DROPPED = "_qs));
+
+    // The chart's Trends box.
+    auto* trends = w.experimentPanel()->findChild<QCheckBox*>(u"trends"_qs);
+    QVERIFY(trends && trends->isChecked());
+    QCOMPARE(w.experimentPanel()->chart()->trendPoints(FitnessChart::Line::Max).size(), 2);
+    trends->click();
+    QVERIFY(w.experimentPanel()->chart()->trendPoints(FitnessChart::Line::Max).isEmpty());
+
+    // The heat map of generation 1: the movement logs of its best individual, over the world.
+    const QString run = w.experimentPanel()->runDirectory();
+    QSignalSpy heatAsked(w.experimentPanel(), &ExperimentPanel::heatMapRequested);
+    w.experimentPanel()->findChild<QPushButton*>(u"heatMap"_qs)->click();
+    QCOMPARE(heatAsked.size(), 1);
+    QCOMPARE(heatAsked.first().at(0).toString(), run);
+    HeatMapDialog* heat = w.openHeatMap(run, 1, 0.5, false);
+    QVERIFY(heat->view()->grid().has_value());
+    HeatMapGrid byHand = HeatMapGrid::forArena(w.worldView()->snapshot().scene->size.x, w.worldView()->snapshot().scene->size.y, 0.5);
+    const auto logs = HeatMapGrid::movementLogsOf(run, 1);
+    QVERIFY(logs);
+    QCOMPARE(logs->size(), 4); // the best individual's four robots
+    for (const QString& f : *logs)
+        QCOMPARE(byHand.addMovementLog(f), std::nullopt);
+    QCOMPARE(heat->view()->grid()->total(), byHand.total());
+    // Every row of the logs is counted, in a cell or outside the arena.
+    qint64 rows = 0;
+    for (const QString& path : *logs) {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        rows += QString::fromUtf8(f.readAll()).count(u'\n') - 1;
+    }
+    QVERIFY(rows > 0);
+    QCOMPARE(heat->view()->grid()->total() + heat->view()->grid()->outside(), rows);
+
+    // The comparison with the run: two generations, mean ± sd of one run (sd 0).
+    ComparisonDialog* compare = w.openComparison({run}, false);
+    QCOMPARE(compare->chart()->runs().size(), size_t(1));
+    QCOMPARE(compare->chart()->summary()->generations, 2);
+    QCOMPARE(compare->chart()->summary()->perGeneration[1][2].sd, 0.0);
+
+    // File ▸ Export Video…: the open trial, filmed on a worker thread.
+    VideoExportDialog* video = w.openVideoExport(false);
+    QVERIFY(video);
+    TrialVideoSettings s = video->settings();
+    QCOMPARE(s.seconds, 900.0); // MAX_SIM_TIME
+    QVERIFY(s.path.endsWith(u"examples/construction/construction-4.mp4"_qs));
+    s.seconds = 20;
+    s.size = QSize(320, 180);
+    s.fps = 5;
+    s.speed = 4;
+    video->setSettings(s);
+    QSignalSpy filmed(video, &VideoExportDialog::finished);
+    QVERIFY(video->start());
+    QVERIFY(filmed.wait(60000));
+    QCOMPARE(filmed.first().at(0).toString(), QString());
+    const auto probe = VideoFile::probe(s.path);
+    QVERIFY(probe);
+    QCOMPARE(probe->frames, 26); // 20 · 5 / 4 + 1
+    QCOMPARE(probe->size, QSize(320, 180));
+}
+
+QTEST_MAIN(TestStudioAnalysis)
+#include "tst_studioanalysis.moc"
