@@ -6,3 +6,4 @@ bebal_add_test(tst_analysis SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_analysis.cpp
 bebal_add_test(tst_trialvideo SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_trialvideo.cpp LIBS bebal::widgets)
 add_dependencies(tst_trialvideo bebal)
 bebal_add_test(tst_studioanalysis SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_studioanalysis.cpp LIBS bebal_studio)
+add_dependencies(tst_studioanalysis bebal-studio)

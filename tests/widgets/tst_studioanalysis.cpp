@@ -21,7 +21,9 @@
 #include <QCheckBox>
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QMenuBar>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -64,6 +66,7 @@ class TestStudioAnalysis : public QObject {
     Q_OBJECT
 private Q_SLOTS:
     void analysisOnTheConstructionExample();
+    void screenshotsOfTheComparisonAndTheHeatMap();
 };
 
 void TestStudioAnalysis::analysisOnTheConstructionExample()
@@ -162,6 +165,44 @@ void TestStudioAnalysis::analysisOnTheConstructionExample()
     QVERIFY(probe);
     QCOMPARE(probe->frames, 26); // 20 · 5 / 4 + 1
     QCOMPARE(probe->size, QSize(320, 180));
+}
+
+/// `--screenshot F --tab compare|heatmap --run DIR` grabs that window, for the docs.
+void TestStudioAnalysis::screenshotsOfTheComparisonAndTheHeatMap()
+{
+    QTemporaryDir root;
+    const QString exp = constructionCopy(root);
+    const QString log = root.filePath(u"examples/construction/log/construction-4"_qs);
+    for (int r = 1; r <= 2; ++r) {
+        QDir().mkpath(log + u"/run_000%1/movement"_qs.arg(r));
+        QFile results(log + u"/run_000%1/results.csv"_qs.arg(r));
+        QVERIFY(results.open(QIODevice::WriteOnly));
+        results.write(r == 1 ? "generation,min_fitness,avg_fitness,max_fitness,time\n1,0,10,20,1\n2,5,15,30,1\n"
+                             : "generation,min_fitness,avg_fitness,max_fitness,time\n1,0,20,40,1\n2,5,25,50,1\n");
+        QFile movement(log + u"/run_000%1/movement/0001_robot1.csv"_qs.arg(r));
+        QVERIFY(movement.open(QIODevice::WriteOnly));
+        movement.write("time,robot,x,y,heading,behaviour\n0.1,robot1,1.0,1.0,0,wander\n");
+    }
+    auto studio = [](const QStringList& args) {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(u"QT_QPA_PLATFORM"_qs, u"offscreen"_qs);
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(BEBAL_BINARY_DIR "/bin/bebal-studio"), args);
+        p.waitForFinished(120000);
+        return std::pair{p.exitCode(), QString::fromLocal8Bit(p.readAllStandardError())};
+    };
+    const QString compare = root.filePath(u"compare.png"_qs), heat = root.filePath(u"heat.png"_qs);
+    auto [code, err] = studio({u"--screenshot"_qs, compare, u"--tab"_qs, u"compare"_qs, u"--run"_qs, log, u"--sim-seconds"_qs, u"0.5"_qs, exp});
+    QVERIFY2(code == 0, qPrintable(err));
+    QCOMPARE(QImage(compare).size(), QSize(1100, 640));
+    std::tie(code, err) = studio({u"--screenshot"_qs, heat, u"--tab"_qs, u"heatmap"_qs, u"--run"_qs, log + u"/run_0001"_qs,
+                                  u"--generation"_qs, u"1"_qs, u"--sim-seconds"_qs, u"0.5"_qs, exp});
+    QVERIFY2(code == 0, qPrintable(err));
+    QCOMPARE(QImage(heat).size(), QSize(1000, 720));
+    std::tie(code, err) = studio({u"--screenshot"_qs, heat, u"--tab"_qs, u"heatmap"_qs, exp});
+    QCOMPARE(code, 2);
+    QVERIFY2(err.contains(u"--tab heatmap needs --run DIR"_qs), qPrintable(err));
 }
 
 QTEST_MAIN(TestStudioAnalysis)
