@@ -17,8 +17,6 @@ namespace bebal {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("bebal::ChartExport", text); }
-
 void paintChart(QChartView& view, QPainter& painter, QSize size)
 {
     QChart* chart = view.chart();
@@ -53,7 +51,7 @@ std::optional<QString> exportChartImage(QChartView& view, const QString& path, C
         svg.setDescription(description);
         QPainter painter;
         if (!painter.begin(&svg))
-            return tr("cannot draw the chart as SVG for '%1'").arg(path);
+            return QCoreApplication::translate("bebal::ChartExport", "cannot draw the chart as SVG for '%1'").arg(path);
         paintChart(view, painter, size);
     } else {
         QImage image(size, QImage::Format_ARGB32_Premultiplied);
@@ -63,7 +61,7 @@ std::optional<QString> exportChartImage(QChartView& view, const QString& path, C
             paintChart(view, painter, size);
         }
         if (!image.save(&buffer, "PNG"))
-            return tr("cannot encode the chart as PNG for '%1'").arg(path);
+            return QCoreApplication::translate("bebal::ChartExport", "cannot encode the chart as PNG for '%1'").arg(path);
     }
     if (auto saved = saveBytes(path, bytes); !saved)
         return saved.error();
