@@ -12,7 +12,7 @@ namespace bebal {
 
 /// A trajectory heat map drawn over the world (issue 14): the world as the world view paints
 /// it (WorldPainter: floor, zones, walls, blocks and robots of `snapshot`, no trails or rays),
-/// fitted to the widget (robots at their start poses, without labels), and over it each cell
+/// fitted to the widget (robots where the snapshot has them, without labels), and over it each cell
 /// of a HeatMapGrid with a count, coloured from pale yellow (one cycle) to dark red (the most),
 /// translucent, with a colour scale. The shade follows log(1 + count) / log(1 + maxCount), so
 /// that the paths robots took still show beside a corner where one sat for minutes. GUI thread only.
