@@ -53,13 +53,13 @@ public:
     Evaluation evaluate(std::span<const double> genes, std::uint64_t seed) const override
     {
         if (genes[0] > 5)
-            return Evaluation{std::numeric_limits<double>::quiet_NaN(), false, {}, 0, 0};
+            return Evaluation{std::numeric_limits<double>::quiet_NaN(), false, {}, 0, 0, {}, {}};
         if (genes[0] < -5)
             throw std::runtime_error("robot left the world");
         if (genes[1] > 6)
-            return Evaluation{0, true, QStringLiteral("world file missing"), 0, 0};
+            return Evaluation{0, true, QStringLiteral("world file missing"), 0, 0, {}, {}};
         if (genes[1] < -6)
-            return Evaluation{-2.5, false, {}, 0, 0};
+            return Evaluation{-2.5, false, {}, 0, 0, {}, {}};
         return QuadraticEvaluator::evaluate(genes, seed);
     }
 };

@@ -31,7 +31,7 @@ public:
             throw std::runtime_error("unlucky");
         if (seed == 14)
             throw 14;
-        return Evaluation{static_cast<double>(seed), false, {}, 0, 0};
+        return Evaluation{static_cast<double>(seed), false, {}, 0, 0, {}, {}};
     }
     void setOpen(bool o)
     {

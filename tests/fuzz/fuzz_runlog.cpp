@@ -48,7 +48,7 @@ void feedRunLog(QByteArrayView input)
     next.generation = checkpoint->generation + 1;
     std::vector<Evaluation> evaluations;
     for (const double f : checkpoint->fitness)
-        evaluations.push_back(Evaluation{f, false, {}, 0, 1});
+        evaluations.push_back(Evaluation{f, false, {}, 0, 1, {}, {}});
     require(!log->writeGeneration(next, checkpoint->population, evaluations).has_value(), "the next generation is logged");
 }
 

@@ -202,7 +202,7 @@ void TestStudioWindow::xmlTabOption()
     QCOMPARE(QImage(png).size(), QSize(1280, 800));
     const Run bad = studio({QStringLiteral("--tab"), QStringLiteral("graph"), example("avoid")});
     QCOMPARE(bad.exitCode, 2);
-    QCOMPARE(bad.err, QStringLiteral("bebal-studio: unknown --tab 'graph' (choose tree, xml, variables, timeline)\n"));
+    QCOMPARE(bad.err, QStringLiteral("bebal-studio: unknown --tab 'graph' (choose tree, xml, variables, timeline, compare, heatmap)\n"));
 }
 
 QTEST_MAIN(TestStudioWindow)
