@@ -57,30 +57,30 @@ class TestEvolution : public QObject {
 private Q_SLOTS:
     void combineTrialsAveragesAndFails()
     {
-        const Evaluation ok[] = {{10, false, {}, 1, 2}, {20, false, {}, 3, 4}};
+        const Evaluation ok[] = {{10, false, {}, 1, 2, {}, {}}, {20, false, {}, 3, 4, {}, {}}};
         const Evaluation c = combineTrials(ok);
         QCOMPARE(c.fitness, 15.0);
         QVERIFY(!c.failed);
         QCOMPARE(c.simTime, 4.0);
         QCOMPARE(c.wallMs, 6.0);
-        const Evaluation bad[] = {{10, false, {}, 0, 1}, {-1, false, {}, 0, 1}, {qInf(), false, {}, 0, 1}};
+        const Evaluation bad[] = {{10, false, {}, 0, 1, {}, {}}, {-1, false, {}, 0, 1, {}, {}}, {qInf(), false, {}, 0, 1, {}, {}}};
         const Evaluation b = combineTrials(bad);
         QVERIFY(b.failed);
         QCOMPARE(b.fitness, 0.0);
         QCOMPARE(b.failure, u"trial 2: fitness is inf"_qs); // a negative fitness is a fitness
-        const Evaluation negative[] = {{10, false, {}, 0, 1}, {-1, false, {}, 0, 1}};
+        const Evaluation negative[] = {{10, false, {}, 0, 1, {}, {}}, {-1, false, {}, 0, 1, {}, {}}};
         QVERIFY(!combineTrials(negative).failed);
         QCOMPARE(combineTrials(negative).fitness, 4.5);
         QCOMPARE(b.wallMs, 3.0);
-        const Evaluation one[] = {{qQNaN(), false, {}, 0, 0}};
+        const Evaluation one[] = {{qQNaN(), false, {}, 0, 0, {}, {}}};
         QCOMPARE(combineTrials(one).failure, u"fitness is nan"_qs);
-        const Evaluation inf[] = {{qInf(), false, {}, 0, 0}};
+        const Evaluation inf[] = {{qInf(), false, {}, 0, 0, {}, {}}};
         QCOMPARE(combineTrials(inf).failure, u"fitness is inf"_qs);
-        const Evaluation failed[] = {{5, false, {}, 0, 0}, {5, true, u"no world"_qs, 0, 0}};
+        const Evaluation failed[] = {{5, false, {}, 0, 0, {}, {}}, {5, true, u"no world"_qs, 0, 0, {}, {}}};
         QCOMPARE(combineTrials(failed).failure, u"trial 1: no world"_qs);
         QCOMPARE(combineTrials({}).failure, u"no trials"_qs);
         const double big = std::numeric_limits<double>::max();
-        const Evaluation huge[] = {{big, false, {}, 0, 0}, {big, false, {}, 0, 0}};
+        const Evaluation huge[] = {{big, false, {}, 0, 0, {}, {}}, {big, false, {}, 0, 0, {}, {}}};
         QCOMPARE(combineTrials(huge).failure, u"the mean fitness overflows"_qs);
     }
     void writesTheRunFolder()

@@ -44,7 +44,7 @@ public:
         double f = 100 + std::fmod(std::abs(x), 1.0);
         for (double g : genes)
             f -= (g - 1) * (g - 1);
-        return Evaluation{std::max(f, 0.0), false, {}, 0, 0};
+        return Evaluation{std::max(f, 0.0), false, {}, 0, 0, {}, {}};
     }
 
 private:
