@@ -11,6 +11,7 @@
 #include <QPixmap>
 #include <QPointF>
 #include <QSize>
+#include <QTransform>
 #include <optional>
 #include <vector>
 
@@ -38,6 +39,7 @@ public:
         int hovered = -1;    ///< robot under the cursor (gets its label and rays in a crowd too)
         bool trails = true;
         bool rays = true;
+        bool labels = true;  ///< the robots' behaviour labels (off: e.g. under a heat map)
         QFont font;
     };
     /// A body the user is dragging: painted here instead of where the snapshot has it.
@@ -48,6 +50,8 @@ public:
         double heading = 0;
     };
 
+    /// The world (metres, y up) → screen (pixels) transform of `view`.
+    [[nodiscard]] static QTransform worldToScreen(const View& view);
     /// Paints `snapshot` (and `trails`, one per robot) over `view.size` pixels.
     void paint(QPainter& painter, const Snapshot& snapshot, const std::vector<TrailBuffer>& trails, const View& view,
                const std::optional<Moved>& moved);
