@@ -778,6 +778,243 @@
     </message>
 </context>
 <context>
+    <name>bebal::ChartExport</name>
+    <message>
+        <location filename="../widgets/chartexport.cpp" line="54"/>
+        <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
+        <translation type="unfinished">graf sa nedá vykresliť ako SVG pre &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/chartexport.cpp" line="64"/>
+        <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
+        <translation type="unfinished">graf sa nedá zakódovať ako PNG pre &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ComparisonChart</name>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="77"/>
+        <source>generation</source>
+        <translation type="unfinished">generácia</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="80"/>
+        <source>fitness</source>
+        <translation type="unfinished">fitness</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="94"/>
+        <source>%1: no such folder (choose run folders, e.g. log/construction-4/run_0001, their LOG_FOLDER, or a sweep folder)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="110"/>
+        <source>%1 holds no run (no results.csv in it or in the folders below it): choose a run folder, its LOG_FOLDER or a sweep folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="178"/>
+        <source>no runs: add run folders</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/comparisonchart.cpp" line="179"/>
+        <source>%n run(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="210"/>
+        <location filename="../widgets/comparisonchart.cpp" line="216"/>
+        <source>min</source>
+        <translation type="unfinished">min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="210"/>
+        <location filename="../widgets/comparisonchart.cpp" line="216"/>
+        <source>avg</source>
+        <translation type="unfinished">priemer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="210"/>
+        <location filename="../widgets/comparisonchart.cpp" line="216"/>
+        <source>max</source>
+        <translation type="unfinished">max</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/comparisonchart.cpp" line="211"/>
+        <source>%1 fitness per generation, %n run(s) overlaid</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="221"/>
+        <source>%1 mean</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="238"/>
+        <source>%1 ± sd</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="250"/>
+        <source>linear trend</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/comparisonchart.cpp" line="260"/>
+        <source>Fitness per generation over %n run(s): mean ± sd</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="270"/>
+        <source>Compare runs: add run folders</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="281"/>
+        <source>No bands: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="327"/>
+        <source>Fitness of several GA runs compared (Bebal Studio)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="332"/>
+        <source>cannot export the bands: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisonchart.cpp" line="336"/>
+        <source>no runs to export: add run folders</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bebal::ComparisonDialog</name>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="22"/>
+        <source>Trends</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="25"/>
+        <source>Compare Runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="29"/>
+        <source>Mean ± sd over the runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="30"/>
+        <source>Overlay the runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="32"/>
+        <source>min</source>
+        <translation type="unfinished">min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="32"/>
+        <source>avg</source>
+        <translation type="unfinished">priemer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="32"/>
+        <source>max</source>
+        <translation type="unfinished">max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="35"/>
+        <source>The line each run shows when overlaid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="42"/>
+        <source>Add Folders…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="44"/>
+        <source>A run folder (LOG_FOLDER/run_NNNN), a LOG_FOLDER with its runs, or a sweep folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="45"/>
+        <source>Remove</source>
+        <translation type="unfinished">Odstrániť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="46"/>
+        <source>Export…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="48"/>
+        <source>Save the chart as PNG or SVG, or its numbers as CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/comparisondialog.cpp" line="106"/>
+        <source>%n run(s) added from %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="119"/>
+        <source>Add Run Folders</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="126"/>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished">Obrázky PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="127"/>
+        <source>Export Comparison</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="128"/>
+        <source>PNG images (*.png);;SVG drawings (*.svg);;CSV tables (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/comparisondialog.cpp" line="137"/>
+        <source>exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/comparisondialog.cpp" line="145"/>
+        <source>%1: %n generation(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>bebal::DocumentController</name>
     <message>
         <location filename="../app/studio/documentcontroller.cpp" line="101"/>
@@ -1004,116 +1241,116 @@
 <context>
     <name>bebal::ExperimentController</name>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="71"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="98"/>
         <source>evolution: %1</source>
         <translation>evolúcia: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="113"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
         <source>open an experiment (.exp) to evolve</source>
         <translation>na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="130"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="157"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evolúcia už beží: najprv ju zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="134"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="161"/>
         <source>fix the experiment settings first: %1</source>
         <translation>najprv opravte nastavenia experimentu: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="139"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="166"/>
         <source>Evolve Unsaved Changes?</source>
         <translation>Vyvíjať s neuloženými zmenami?</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="167"/>
         <source>The project has unsaved changes (%1).</source>
         <translation>Projekt má neuložené zmeny (%1).</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="142"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
         <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
         <translation>Beh použije dokumenty tak, ako sú v editoroch. Jeho záznam a kontrolný bod odkazujú na súbor experimentu na disku, preto ho najprv uložte, aby ste mohli v behu neskôr pokračovať.</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="144"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="171"/>
         <source>Save and Evolve</source>
         <translation>Uložiť a vyvíjať</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="145"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="172"/>
         <source>Evolve Without Saving</source>
         <translation>Vyvíjať bez uloženia</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="170"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
         <source>cannot evolve:
 %1</source>
         <translation>evolúcia sa nedá spustiť:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="177"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
         <source>cannot evolve: %1</source>
         <translation>evolúcia sa nedá spustiť: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="180"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="207"/>
         <source>evolving into %1</source>
         <translation>evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="190"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="217"/>
         <source>cannot resume:
 %1</source>
         <translation>v behu sa nedá pokračovať:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="198"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="225"/>
         <source>resuming %1</source>
         <translation>pokračovanie behu %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="205"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
         <source>Evolution paused (running trials finish first)</source>
         <translation>Evolúcia pozastavená (bežiace pokusy sa najprv dokončia)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="205"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
         <source>Evolution continues</source>
         <translation>Evolúcia pokračuje</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="211"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="238"/>
         <source>Stopping the evolution after the running trials…</source>
         <translation>Evolúcia sa zastaví po bežiacich pokusoch…</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="218"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="245"/>
         <source>nothing to replay: run an evolution first</source>
         <translation>nie je čo prehrať: najprv spustite evolúciu</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="226"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="253"/>
         <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
         <translation>prehráva sa generácia %1, jedinec %2 (semienko pokusu %3) v zobrazení sveta</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="240"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="267"/>
         <source>best fitness %1 (generation %2, individual %3)</source>
         <translation>najlepšia fitness %1 (generácia %2, jedinec %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="246"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="273"/>
         <source>the evolution failed: %1; the last checkpoint is intact</source>
         <translation>evolúcia zlyhala: %1; posledný kontrolný bod je neporušený</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/experimentcontroller.cpp" line="250"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="277"/>
         <source>finished after %n generation(s): %1</source>
         <translation>
             <numerusform>dokončené po %n generácii: %1</numerusform>
@@ -1122,17 +1359,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="253"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="280"/>
         <source>target fitness reached in generation %1: %2</source>
         <translation>cieľová fitness dosiahnutá v generácii %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="283"/>
         <source>stopped before the first generation was completed (no checkpoint yet)</source>
         <translation>zastavené pred dokončením prvej generácie (zatiaľ bez kontrolného bodu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="257"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="284"/>
         <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
         <translation>zastavené; kontrolný bod obsahuje generáciu %1 (tlačidlo Pokračovať… v nej pokračuje): %2</translation>
     </message>
@@ -1140,209 +1377,239 @@
 <context>
     <name>bebal::ExperimentPanel</name>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="31"/>
+        <location filename="../widgets/experimentpanel.cpp" line="32"/>
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="34"/>
+        <location filename="../widgets/experimentpanel.cpp" line="35"/>
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="35"/>
+        <location filename="../widgets/experimentpanel.cpp" line="36"/>
         <source>%1 h %2 min</source>
         <translation>%1 h %2 min</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
         <source>Start</source>
         <translation>Spustiť</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="51"/>
-        <location filename="../widgets/experimentpanel.cpp" line="259"/>
+        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="281"/>
         <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
         <translation>Vyvíjať gény experimentu: nový beh v LOG_FOLDER/run_NNNN</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
-        <location filename="../widgets/experimentpanel.cpp" line="265"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="287"/>
         <source>Pause</source>
         <translation>Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="52"/>
+        <location filename="../widgets/experimentpanel.cpp" line="53"/>
         <source>Pause the evolution after the running trials (again to continue)</source>
         <translation>Pozastaviť evolúciu po bežiacich pokusoch (opätovným stlačením pokračovať)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Stop</source>
         <translation>Zastaviť</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="53"/>
+        <location filename="../widgets/experimentpanel.cpp" line="54"/>
         <source>Stop after the running trials; the checkpoint keeps the last completed generation</source>
         <translation>Zastaviť po bežiacich pokusoch; kontrolný bod uchová poslednú dokončenú generáciu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Resume…</source>
         <translation>Pokračovať…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="54"/>
+        <location filename="../widgets/experimentpanel.cpp" line="55"/>
         <source>Continue a stopped or killed run from its folder&apos;s checkpoint</source>
         <translation>Pokračovať v zastavenom alebo prerušenom behu od kontrolného bodu v jeho priečinku</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Export Best .var…</source>
         <translation>Exportovať najlepší .var…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="55"/>
+        <location filename="../widgets/experimentpanel.cpp" line="56"/>
         <source>Save the variables with the best individual&apos;s genes</source>
         <translation>Uložiť premenné s génmi najlepšieho jedinca</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="56"/>
+        <location filename="../widgets/experimentpanel.cpp" line="57"/>
         <source>Export Results CSV…</source>
         <translation>Exportovať výsledky CSV…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="56"/>
+        <location filename="../widgets/experimentpanel.cpp" line="57"/>
         <source>Save a copy of the run&apos;s results.csv</source>
         <translation>Uložiť kópiu súboru results.csv behu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="57"/>
+        <location filename="../widgets/experimentpanel.cpp" line="58"/>
         <source>Export Chart…</source>
         <translation>Exportovať graf…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="57"/>
-        <source>Save the fitness chart as a PNG image or an SVG drawing</source>
-        <translation>Uložiť graf fitness ako obrázok PNG alebo kresbu SVG</translation>
+        <location filename="../widgets/experimentpanel.cpp" line="58"/>
+        <source>Save the fitness chart as a PNG image, an SVG drawing or a CSV table</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="166"/>
+        <location filename="../widgets/experimentpanel.cpp" line="143"/>
+        <source>Trends</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="145"/>
+        <source>Linear trend lines (least squares over the generations) on min, avg and max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="148"/>
+        <source>Compare Runs…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="149"/>
+        <source>Overlay several runs&apos; fitness, or show mean ± sd bands over seeds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="151"/>
+        <source>Heat Map…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="151"/>
+        <source>Where the robots of a run or a generation spent their time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="188"/>
         <source>Evolving into %1</source>
         <translation>Evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="167"/>
+        <location filename="../widgets/experimentpanel.cpp" line="189"/>
         <source>Resumed %1 after generation %2</source>
         <translation>Pokračovanie behu %1 po generácii %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="232"/>
+        <location filename="../widgets/experimentpanel.cpp" line="254"/>
         <source>no run yet</source>
         <translation>zatiaľ žiadny beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="238"/>
+        <location filename="../widgets/experimentpanel.cpp" line="260"/>
         <source>generation %1/%2 · individual %3/%4</source>
         <translation>generácia %1/%2 · jedinec %3/%4</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="245"/>
+        <location filename="../widgets/experimentpanel.cpp" line="267"/>
         <source> · ETA %1</source>
         <translation> · zostáva %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="247"/>
+        <location filename="../widgets/experimentpanel.cpp" line="269"/>
         <source> · paused</source>
         <translation> · pozastavené</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="249"/>
+        <location filename="../widgets/experimentpanel.cpp" line="271"/>
         <source> · stopping</source>
         <translation> · zastavuje sa</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="260"/>
+        <location filename="../widgets/experimentpanel.cpp" line="282"/>
         <source>Open an experiment (.exp) to evolve</source>
         <translation>Na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="261"/>
+        <location filename="../widgets/experimentpanel.cpp" line="283"/>
         <source>Fix the settings first: %1</source>
         <translation>Najprv opravte nastavenia: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="265"/>
+        <location filename="../widgets/experimentpanel.cpp" line="287"/>
         <source>Continue</source>
         <translation>Pokračovať</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="276"/>
+        <location filename="../widgets/experimentpanel.cpp" line="298"/>
         <source>no generation has been evaluated yet: start a run first</source>
         <translation>zatiaľ nebola vyhodnotená žiadna generácia: najprv spustite beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="286"/>
+        <location filename="../widgets/experimentpanel.cpp" line="308"/>
         <source>there is no run yet: start one first</source>
         <translation>zatiaľ neexistuje žiadny beh: najprv nejaký spustite</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="290"/>
+        <location filename="../widgets/experimentpanel.cpp" line="312"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="315"/>
+        <location filename="../widgets/experimentpanel.cpp" line="337"/>
         <source>Resume Run</source>
         <translation>Pokračovať v behu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="323"/>
+        <location filename="../widgets/experimentpanel.cpp" line="345"/>
         <source>Export Best Individual</source>
         <translation>Exportovať najlepšieho jedinca</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="323"/>
+        <location filename="../widgets/experimentpanel.cpp" line="345"/>
         <source>Variables (*.var)</source>
         <translation>Premenné (*.var)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="325"/>
+        <location filename="../widgets/experimentpanel.cpp" line="347"/>
         <source>exported the best individual (fitness %1) to %2</source>
         <translation>najlepší jedinec (fitness %1) exportovaný do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="331"/>
+        <location filename="../widgets/experimentpanel.cpp" line="353"/>
         <source>Export Results</source>
         <translation>Exportovať výsledky</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="331"/>
+        <location filename="../widgets/experimentpanel.cpp" line="353"/>
         <source>CSV files (*.csv)</source>
         <translation>Súbory CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="333"/>
+        <location filename="../widgets/experimentpanel.cpp" line="355"/>
         <source>exported the results to %1</source>
         <translation>výsledky exportované do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="338"/>
+        <location filename="../widgets/experimentpanel.cpp" line="360"/>
         <source>PNG images (*.png)</source>
         <translation>Obrázky PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="340"/>
+        <location filename="../widgets/experimentpanel.cpp" line="362"/>
         <source>Export Chart</source>
         <translation>Exportovať graf</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="341"/>
-        <source>PNG images (*.png);;SVG drawings (*.svg)</source>
-        <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg)</translation>
+        <location filename="../widgets/experimentpanel.cpp" line="363"/>
+        <source>PNG images (*.png);;SVG drawings (*.svg);;CSV tables (*.csv)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="346"/>
+        <location filename="../widgets/experimentpanel.cpp" line="369"/>
         <source>exported the chart to %1</source>
         <translation>graf exportovaný do %1</translation>
     </message>
@@ -1564,49 +1831,165 @@
 <context>
     <name>bebal::FitnessChart</name>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="58"/>
+        <location filename="../widgets/fitnesschart.cpp" line="54"/>
         <source>Fitness per generation</source>
         <translation>Fitness podľa generácií</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="63"/>
+        <location filename="../widgets/fitnesschart.cpp" line="59"/>
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="64"/>
+        <location filename="../widgets/fitnesschart.cpp" line="60"/>
         <source>avg</source>
         <translation>priemer</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="65"/>
+        <location filename="../widgets/fitnesschart.cpp" line="61"/>
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="67"/>
+        <location filename="../widgets/fitnesschart.cpp" line="63"/>
         <source>generation</source>
         <translation>generácia</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="70"/>
+        <location filename="../widgets/fitnesschart.cpp" line="66"/>
         <source>fitness</source>
         <translation>fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="195"/>
-        <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
-        <translation>graf sa nedá zakódovať ako PNG pre &apos;%1&apos;</translation>
+        <location filename="../widgets/fitnesschart.cpp" line="78"/>
+        <source>%1 trend</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="210"/>
+        <location filename="../widgets/fitnesschart.cpp" line="89"/>
+        <source>linear trend</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/fitnesschart.cpp" line="225"/>
+        <location filename="../widgets/fitnesschart.cpp" line="230"/>
         <source>Minimum, average and maximum fitness per generation (Bebal Studio)</source>
         <translation>Minimálna, priemerná a maximálna fitness podľa generácií (Bebal Studio)</translation>
     </message>
+</context>
+<context>
+    <name>bebal::HeatMapDialog</name>
     <message>
-        <location filename="../widgets/fitnesschart.cpp" line="214"/>
-        <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
-        <translation>graf sa nedá vykresliť ako SVG pre &apos;%1&apos;</translation>
+        <location filename="../widgets/heatmapdialog.cpp" line="25"/>
+        <source>Trajectory Heat Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="28"/>
+        <source>run folder (LOG_FOLDER/run_NNNN)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="31"/>
+        <source>all generations</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="32"/>
+        <source>generation </source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="38"/>
+        <source> m cells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="43"/>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="44"/>
+        <source>Show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="46"/>
+        <source>Export PNG…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="47"/>
+        <source>Export CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="68"/>
+        <source>Run Folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="87"/>
+        <source>open the experiment&apos;s world first: the heat map is drawn over it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/heatmapdialog.cpp" line="102"/>
+        <source>%n movement log(s), %1 positions (%2 robot-seconds at %3 s per cycle)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="107"/>
+        <source>; %1 outside the arena, not drawn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="126"/>
+        <source>nothing to export: show a run&apos;s heat map first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="132"/>
+        <source>Export Heat Map Grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="132"/>
+        <source>Export Heat Map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="133"/>
+        <source>CSV tables (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="133"/>
+        <source>PNG images (*.png)</source>
+        <translation type="unfinished">Obrázky PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapdialog.cpp" line="142"/>
+        <source>exported to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>bebal::HeatMapView</name>
+    <message>
+        <location filename="../widgets/heatmapview.cpp" line="86"/>
+        <source>control cycles per %1 m cell (log scale)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/heatmapview.cpp" line="134"/>
+        <source>cannot encode the heat map as PNG for &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1789,252 +2172,252 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="96"/>
+        <location filename="../app/studio/mainwindow.cpp" line="102"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;riadiaci systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="97"/>
+        <location filename="../app/studio/mainwindow.cpp" line="103"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začať nový riadiaci systém zo šablóny pre otvorený svet (alebo pre svet, ktorý vyberiete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="98"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="99"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvoriť nový priečinok experimentu pre svet: roboty, počiatočný riadiaci systém a nastavenia GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="100"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="101"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="102"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="103"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="111"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="112"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="111"/>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="111"/>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="112"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="121"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="124"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="124"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="119"/>
+        <location filename="../app/studio/mainwindow.cpp" line="125"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="119"/>
+        <location filename="../app/studio/mainwindow.cpp" line="125"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="120"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="120"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="125"/>
+        <location filename="../app/studio/mainwindow.cpp" line="131"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="143"/>
+        <location filename="../app/studio/mainwindow.cpp" line="149"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="144"/>
+        <location filename="../app/studio/mainwindow.cpp" line="150"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="147"/>
+        <location filename="../app/studio/mainwindow.cpp" line="153"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <location filename="../app/studio/mainwindow.cpp" line="158"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="153"/>
+        <location filename="../app/studio/mainwindow.cpp" line="159"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="154"/>
+        <location filename="../app/studio/mainwindow.cpp" line="160"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="165"/>
+        <location filename="../app/studio/mainwindow.cpp" line="171"/>
         <source>Timeline</source>
         <translation>Časová os</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="168"/>
+        <location filename="../app/studio/mainwindow.cpp" line="174"/>
         <source>Breakpoints</source>
         <translation>Body prerušenia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="171"/>
+        <location filename="../app/studio/mainwindow.cpp" line="177"/>
         <source>Watches</source>
         <translation>Sledovanie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="179"/>
+        <location filename="../app/studio/mainwindow.cpp" line="185"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="185"/>
+        <location filename="../app/studio/mainwindow.cpp" line="191"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="202"/>
+        <location filename="../app/studio/mainwindow.cpp" line="208"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="206"/>
+        <location filename="../app/studio/mainwindow.cpp" line="212"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="214"/>
+        <location filename="../app/studio/mainwindow.cpp" line="221"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="219"/>
+        <location filename="../app/studio/mainwindow.cpp" line="226"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="227"/>
+        <location filename="../app/studio/mainwindow.cpp" line="234"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="233"/>
+        <location filename="../app/studio/mainwindow.cpp" line="241"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="273"/>
+        <location filename="../app/studio/mainwindow.cpp" line="281"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="294"/>
+        <location filename="../app/studio/mainwindow.cpp" line="302"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="323"/>
+        <location filename="../app/studio/mainwindow.cpp" line="331"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="327"/>
+        <location filename="../app/studio/mainwindow.cpp" line="335"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="328"/>
+        <location filename="../app/studio/mainwindow.cpp" line="336"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="328"/>
+        <location filename="../app/studio/mainwindow.cpp" line="336"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -2043,117 +2426,167 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="359"/>
+        <location filename="../app/studio/mainwindow.cpp" line="367"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="384"/>
+        <location filename="../app/studio/mainwindow.cpp" line="392"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="389"/>
+        <location filename="../app/studio/mainwindow.cpp" line="397"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <location filename="../app/studio/mainwindow.cpp" line="404"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="396"/>
+        <location filename="../app/studio/mainwindow.cpp" line="404"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="399"/>
+        <location filename="../app/studio/mainwindow.cpp" line="407"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="406"/>
+        <location filename="../app/studio/mainwindow.cpp" line="414"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="413"/>
+        <location filename="../app/studio/mainwindow.cpp" line="421"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="424"/>
+        <location filename="../app/studio/mainwindow.cpp" line="432"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="424"/>
-        <location filename="../app/studio/mainwindow.cpp" line="448"/>
+        <location filename="../app/studio/mainwindow.cpp" line="432"/>
+        <location filename="../app/studio/mainwindow.cpp" line="456"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="448"/>
+        <location filename="../app/studio/mainwindow.cpp" line="456"/>
         <source>Save the New Controller As</source>
         <translation>Uložiť nový riadiaci systém ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="459"/>
+        <location filename="../app/studio/mainwindow.cpp" line="467"/>
         <source>New Controller for a World</source>
         <translation>Nový riadiaci systém pre svet</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="460"/>
+        <location filename="../app/studio/mainwindow.cpp" line="468"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="491"/>
+        <location filename="../app/studio/mainwindow.cpp" line="499"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="603"/>
+        <location filename="../app/studio/mainwindow.cpp" line="611"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="603"/>
+        <location filename="../app/studio/mainwindow.cpp" line="611"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="623"/>
+        <location filename="../app/studio/mainwindow.cpp" line="631"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="624"/>
+        <location filename="../app/studio/mainwindow.cpp" line="632"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="631"/>
+        <location filename="../app/studio/mainwindow.cpp" line="639"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="632"/>
+        <location filename="../app/studio/mainwindow.cpp" line="640"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="663"/>
+        <location filename="../app/studio/mainwindow.cpp" line="671"/>
         <source>Evolution Running</source>
         <translation>Evolúcia beží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="664"/>
+        <location filename="../app/studio/mainwindow.cpp" line="672"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="689"/>
+        <source>Export &amp;Video…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="691"/>
+        <source>Film the trial as the world view shows it (.mp4 or .avi)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="696"/>
+        <source>&amp;Analysis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="697"/>
+        <source>&amp;Compare Runs…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="703"/>
+        <source>Trajectory &amp;Heat Map…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="718"/>
+        <source>compare runs: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="734"/>
+        <source>heat map: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="745"/>
+        <source>export video: open a world or an experiment first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="770"/>
+        <source>export video: %1 frames, codec %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="772"/>
+        <source>export video: %1</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2371,62 +2804,93 @@
 <context>
     <name>bebal::PopulationModel</name>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="121"/>
+        <location filename="../widgets/populationmodel.cpp" line="42"/>
+        <location filename="../widgets/populationmodel.cpp" line="158"/>
         <source>failed</source>
         <translation>zlyhal</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="134"/>
+        <location filename="../widgets/populationmodel.cpp" line="42"/>
+        <source>FITNESS %1 = %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="44"/>
+        <source>terms (they add up to the fitness):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="44"/>
+        <source>linearised contribution of each metric (m · ∂f/∂m):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="50"/>
+        <source>metrics (mean over the trials):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="175"/>
         <source>failed: %1 (fitness 0)</source>
         <translation>zlyhal: %1 (fitness 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="140"/>
+        <location filename="../widgets/populationmodel.cpp" line="183"/>
         <source>double-click to replay individual %1 of generation %2 in the world view</source>
         <translation>dvojitým kliknutím prehráte jedinca %1 z generácie %2 v zobrazení sveta</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="156"/>
+        <location filename="../widgets/populationmodel.cpp" line="199"/>
         <source>#</source>
         <translation>#</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="158"/>
+        <location filename="../widgets/populationmodel.cpp" line="201"/>
         <source>fitness</source>
         <translation>fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="160"/>
+        <location filename="../widgets/populationmodel.cpp" line="203"/>
         <source>time (ms)</source>
         <translation>čas (ms)</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="162"/>
+        <location filename="../widgets/populationmodel.cpp" line="205"/>
         <source>sim (s)</source>
         <translation>sim. (s)</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="170"/>
+        <location filename="../widgets/populationmodel.cpp" line="215"/>
         <source>The individual&apos;s index in its generation</source>
         <translation>Poradie jedinca v jeho generácii</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="172"/>
+        <location filename="../widgets/populationmodel.cpp" line="217"/>
         <source>Fitness, averaged over the trials (0 if a trial failed)</source>
         <translation>Fitness, priemer cez pokusy (0, ak niektorý pokus zlyhal)</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="174"/>
+        <location filename="../widgets/populationmodel.cpp" line="219"/>
         <source>Wall time of the individual&apos;s trials, milliseconds</source>
         <translation>Reálny čas pokusov jedinca v milisekundách</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="176"/>
+        <location filename="../widgets/populationmodel.cpp" line="221"/>
         <source>Simulated time of the individual&apos;s trials, seconds</source>
         <translation>Simulovaný čas pokusov jedinca v sekundách</translation>
     </message>
     <message>
-        <location filename="../widgets/populationmodel.cpp" line="178"/>
+        <location filename="../widgets/populationmodel.cpp" line="224"/>
+        <source>The term &apos;%1&apos; of FITNESS for this individual (the terms add up to its fitness)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="226"/>
+        <source>The linearised contribution of %1 to this individual&apos;s fitness, m · ∂f/∂m (what 1 % more of it would add, × 100)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/populationmodel.cpp" line="229"/>
         <source>Gene %1</source>
         <translation>Gén %1</translation>
     </message>
@@ -3308,27 +3772,32 @@
 <context>
     <name>bebal::ScreenshotRunner</name>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="24"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="26"/>
         <source>the simulation did not reach %1 s within %2 s of wall time</source>
         <translation>simulácia nedosiahla %1 s počas %2 s reálneho času</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="38"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="40"/>
         <source>the evolution failed: %1</source>
         <translation>evolúcia zlyhala: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="43"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="45"/>
         <source>cannot evolve for the screenshot: %1</source>
         <translation>evolúcia pre snímku obrazovky sa nedá spustiť: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="86"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="89"/>
+        <source>nothing to grab: the window asked for could not be made (see the messages above)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../app/studio/screenshotrunner.cpp" line="99"/>
         <source>cannot write the screenshot &apos;%1&apos;</source>
         <translation>snímku obrazovky &apos;%1&apos; sa nedá zapísať</translation>
     </message>
     <message>
-        <location filename="../app/studio/screenshotrunner.cpp" line="89"/>
+        <location filename="../app/studio/screenshotrunner.cpp" line="102"/>
         <source>screenshot of %1 s written to %2 (%3 x %4)</source>
         <translation>snímka obrazovky v čase %1 s zapísaná do %2 (%3 x %4)</translation>
     </message>
@@ -3567,6 +4036,39 @@
     </message>
 </context>
 <context>
+    <name>bebal::TrialVideo</name>
+    <message>
+        <location filename="../widgets/trialvideo.cpp" line="32"/>
+        <source>nothing to film: no trial is loaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialvideo.cpp" line="34"/>
+        <source>the speed must be more than 0 and at most 1000 simulated seconds per video second, not %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialvideo.cpp" line="37"/>
+        <source>say how many simulated seconds to film: the trial has no time limit (MAX_SIM_TIME or --time)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialvideo.cpp" line="92"/>
+        <source>the controller failed at %1 s: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialvideo.cpp" line="108"/>
+        <source>%1 s · blocks delivered: %2 · collisions: %3</source>
+        <translation type="unfinished">%1 s · doručené kocky: %2 · zrážky: %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/trialvideo.cpp" line="123"/>
+        <source>cancelled after %1 of %2 frames; %3 was removed</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bebal::VariableTable</name>
     <message>
         <location filename="../widgets/variabletable.cpp" line="24"/>
@@ -3668,6 +4170,140 @@
     </message>
 </context>
 <context>
+    <name>bebal::VideoExportDialog</name>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="26"/>
+        <source>Trails</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="27"/>
+        <source>Sonar and laser rays</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="28"/>
+        <source>Export</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="28"/>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="31"/>
+        <location filename="../widgets/videoexportdialog.cpp" line="188"/>
+        <source>Export Video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="36"/>
+        <source> px</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="44"/>
+        <source> frames/s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="47"/>
+        <source> × real time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="48"/>
+        <source>Simulated seconds per second of video</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="52"/>
+        <source> s simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="60"/>
+        <source>.mp4 is written with H.264 (avc1) or MPEG-4 (mp4v), .avi with Motion JPEG (MJPG) or Xvid: the first this machine&apos;s OpenCV can encode.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="63"/>
+        <source>Browse…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="73"/>
+        <source>File:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="74"/>
+        <source>Size:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="75"/>
+        <source>Frame rate:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="76"/>
+        <source>Speed:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="77"/>
+        <source>Length:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="136"/>
+        <source>the width and height must be even numbers of pixels (the encoders need them so)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="143"/>
+        <source>rendering %1 frames to %2 …</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="179"/>
+        <source>cancelling …</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="187"/>
+        <source>AVI videos (*.avi)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="187"/>
+        <source>MP4 videos (*.mp4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="188"/>
+        <source>MP4 videos (*.mp4);;AVI videos (*.avi)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="205"/>
+        <source>wrote %1: %2 frames of %3 × %4 at %5 frames/s, codec %6, %7 s simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="223"/>
+        <source>Stop</source>
+        <translation type="unfinished">Zastaviť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/videoexportdialog.cpp" line="223"/>
+        <source>Close</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>bebal::WatchPanel</name>
     <message>
         <location filename="../widgets/watchpanel.cpp" line="23"/>
@@ -3753,29 +4389,29 @@
 <context>
     <name>bebal::WorldPainter</name>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="191"/>
+        <location filename="../widgets/worldpainter.cpp" line="197"/>
         <source>No world loaded
 Open an experiment folder, .exp, .xml, .world or .cfg file (Ctrl+O)</source>
         <translation>Nie je načítaný žiadny svet
 Otvorte priečinok experimentu alebo súbor .exp, .xml, .world či .cfg (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="513"/>
+        <location filename="../widgets/worldpainter.cpp" line="519"/>
         <source>(idle)</source>
         <translation>(nečinný)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="514"/>
+        <location filename="../widgets/worldpainter.cpp" line="520"/>
         <source>%1 (uncontrolled)</source>
         <translation>%1 (neriadený)</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="586"/>
+        <location filename="../widgets/worldpainter.cpp" line="592"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../widgets/worldpainter.cpp" line="586"/>
+        <location filename="../widgets/worldpainter.cpp" line="592"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
