@@ -782,12 +782,12 @@
     <message>
         <location filename="../widgets/chartexport.cpp" line="54"/>
         <source>cannot draw the chart as SVG for &apos;%1&apos;</source>
-        <translation type="unfinished">graf nelze vykreslit jako SVG pro &apos;%1&apos;</translation>
+        <translation>graf nelze vykreslit jako SVG pro &apos;%1&apos;</translation>
     </message>
     <message>
         <location filename="../widgets/chartexport.cpp" line="64"/>
         <source>cannot encode the chart as PNG for &apos;%1&apos;</source>
-        <translation type="unfinished">graf nelze zakódovat jako PNG pro &apos;%1&apos;</translation>
+        <translation>graf nelze zakódovat jako PNG pro &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -795,112 +795,112 @@
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="77"/>
         <source>generation</source>
-        <translation type="unfinished">generace</translation>
+        <translation>generace</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="80"/>
         <source>fitness</source>
-        <translation type="unfinished">fitness</translation>
+        <translation>fitness</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="94"/>
         <source>%1: no such folder (choose run folders, e.g. log/construction-4/run_0001, their LOG_FOLDER, or a sweep folder)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: taková složka neexistuje (vyberte složky běhů, např. log/construction-4/run_0001, jejich LOG_FOLDER nebo složku příkazu sweep)</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="110"/>
         <source>%1 holds no run (no results.csv in it or in the folders below it): choose a run folder, its LOG_FOLDER or a sweep folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 neobsahuje žádný běh (není v ní ani ve složkách pod ní žádný results.csv): vyberte složku běhu, její LOG_FOLDER nebo složku příkazu sweep</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="178"/>
         <source>no runs: add run folders</source>
-        <translation type="unfinished"></translation>
+        <translation>žádné běhy: přidejte složky běhů</translation>
     </message>
     <message numerus="yes">
         <location filename="../widgets/comparisonchart.cpp" line="179"/>
         <source>%n run(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n běh</numerusform>
+            <numerusform>%n běhy</numerusform>
+            <numerusform>%n běhů</numerusform>
         </translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="210"/>
         <location filename="../widgets/comparisonchart.cpp" line="216"/>
         <source>min</source>
-        <translation type="unfinished">min</translation>
+        <translation>min</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="210"/>
         <location filename="../widgets/comparisonchart.cpp" line="216"/>
         <source>avg</source>
-        <translation type="unfinished">průměr</translation>
+        <translation>průměr</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="210"/>
         <location filename="../widgets/comparisonchart.cpp" line="216"/>
         <source>max</source>
-        <translation type="unfinished">max</translation>
+        <translation>max</translation>
     </message>
     <message numerus="yes">
         <location filename="../widgets/comparisonchart.cpp" line="211"/>
         <source>%1 fitness per generation, %n run(s) overlaid</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 fitness podle generací, %n překrytý běh</numerusform>
+            <numerusform>%1 fitness podle generací, %n překryté běhy</numerusform>
+            <numerusform>%1 fitness podle generací, %n překrytých běhů</numerusform>
         </translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="221"/>
         <source>%1 mean</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, průměr</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="238"/>
         <source>%1 ± sd</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ± sd</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="250"/>
         <source>linear trend</source>
-        <translation type="unfinished"></translation>
+        <translation>lineární trend</translation>
     </message>
     <message numerus="yes">
         <location filename="../widgets/comparisonchart.cpp" line="260"/>
         <source>Fitness per generation over %n run(s): mean ± sd</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Fitness podle generací z %n běhu: průměr ± sd</numerusform>
+            <numerusform>Fitness podle generací z %n běhů: průměr ± sd</numerusform>
+            <numerusform>Fitness podle generací z %n běhů: průměr ± sd</numerusform>
         </translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="270"/>
         <source>Compare runs: add run folders</source>
-        <translation type="unfinished"></translation>
+        <translation>Porovnání běhů: přidejte složky běhů</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="281"/>
         <source>No bands: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Žádná pásma: %1</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="327"/>
         <source>Fitness of several GA runs compared (Bebal Studio)</source>
-        <translation type="unfinished"></translation>
+        <translation>Porovnání fitness několika běhů GA (Bebal Studio)</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="332"/>
         <source>cannot export the bands: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pásma nelze exportovat: %1</translation>
     </message>
     <message>
         <location filename="../widgets/comparisonchart.cpp" line="336"/>
         <source>no runs to export: add run folders</source>
-        <translation type="unfinished"></translation>
+        <translation>nejsou žádné běhy k exportu: přidejte složky běhů</translation>
     </message>
 </context>
 <context>
@@ -908,109 +908,109 @@
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="22"/>
         <source>Trends</source>
-        <translation type="unfinished"></translation>
+        <translation>Trendy</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="25"/>
         <source>Compare Runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Porovnat běhy</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="29"/>
         <source>Mean ± sd over the runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Průměr ± sd přes běhy</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="30"/>
         <source>Overlay the runs</source>
-        <translation type="unfinished"></translation>
+        <translation>Překrýt běhy</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="32"/>
         <source>min</source>
-        <translation type="unfinished">min</translation>
+        <translation>min</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="32"/>
         <source>avg</source>
-        <translation type="unfinished">průměr</translation>
+        <translation>průměr</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="32"/>
         <source>max</source>
-        <translation type="unfinished">max</translation>
+        <translation>max</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="35"/>
         <source>The line each run shows when overlaid</source>
-        <translation type="unfinished"></translation>
+        <translation>Čára, kterou každý běh zobrazí při překrytí</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="42"/>
         <source>Add Folders…</source>
-        <translation type="unfinished"></translation>
+        <translation>Přidat složky…</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="44"/>
         <source>A run folder (LOG_FOLDER/run_NNNN), a LOG_FOLDER with its runs, or a sweep folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Složka běhu (LOG_FOLDER/run_NNNN), LOG_FOLDER s jeho běhy nebo složka příkazu sweep</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="45"/>
         <source>Remove</source>
-        <translation type="unfinished">Odstranit</translation>
+        <translation>Odstranit</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="46"/>
         <source>Export…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat…</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="48"/>
         <source>Save the chart as PNG or SVG, or its numbers as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Uložit graf jako PNG nebo SVG, nebo jeho čísla jako CSV</translation>
     </message>
     <message numerus="yes">
         <location filename="../widgets/comparisondialog.cpp" line="106"/>
         <source>%n run(s) added from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n běh přidán z %1</numerusform>
+            <numerusform>%n běhy přidány z %1</numerusform>
+            <numerusform>%n běhů přidáno z %1</numerusform>
         </translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="119"/>
         <source>Add Run Folders</source>
-        <translation type="unfinished"></translation>
+        <translation>Přidat složky běhů</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="126"/>
         <source>PNG images (*.png)</source>
-        <translation type="unfinished">Obrázky PNG (*.png)</translation>
+        <translation>Obrázky PNG (*.png)</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="127"/>
         <source>Export Comparison</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat porovnání</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="128"/>
         <source>PNG images (*.png);;SVG drawings (*.svg);;CSV tables (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg);;Tabulky CSV (*.csv)</translation>
     </message>
     <message>
         <location filename="../widgets/comparisondialog.cpp" line="137"/>
         <source>exported to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>exportováno do %1</translation>
     </message>
     <message numerus="yes">
         <location filename="../widgets/comparisondialog.cpp" line="145"/>
         <source>%1: %n generation(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n generace</numerusform>
+            <numerusform>%1: %n generace</numerusform>
+            <numerusform>%1: %n generací</numerusform>
         </translation>
     </message>
 </context>
@@ -1461,37 +1461,37 @@
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="58"/>
         <source>Save the fitness chart as a PNG image, an SVG drawing or a CSV table</source>
-        <translation type="unfinished"></translation>
+        <translation>Uložit graf fitness jako obrázek PNG, kresbu SVG nebo tabulku CSV</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="143"/>
         <source>Trends</source>
-        <translation type="unfinished"></translation>
+        <translation>Trendy</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="145"/>
         <source>Linear trend lines (least squares over the generations) on min, avg and max</source>
-        <translation type="unfinished"></translation>
+        <translation>Lineární trendové čáry (metoda nejmenších čtverců přes generace) pro min, průměr a max</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="148"/>
         <source>Compare Runs…</source>
-        <translation type="unfinished"></translation>
+        <translation>Porovnat běhy…</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="149"/>
         <source>Overlay several runs&apos; fitness, or show mean ± sd bands over seeds</source>
-        <translation type="unfinished"></translation>
+        <translation>Překrýt fitness několika běhů nebo zobrazit pásma průměr ± sd přes semínka</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="151"/>
         <source>Heat Map…</source>
-        <translation type="unfinished"></translation>
+        <translation>Tepelná mapa…</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="151"/>
         <source>Where the robots of a run or a generation spent their time</source>
-        <translation type="unfinished"></translation>
+        <translation>Kde roboti běhu nebo generace trávili čas</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="188"/>
@@ -1606,7 +1606,7 @@
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="363"/>
         <source>PNG images (*.png);;SVG drawings (*.svg);;CSV tables (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg);;Tabulky CSV (*.csv)</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="369"/>
@@ -1863,12 +1863,12 @@
     <message>
         <location filename="../widgets/fitnesschart.cpp" line="78"/>
         <source>%1 trend</source>
-        <translation type="unfinished"></translation>
+        <translation>trend %1</translation>
     </message>
     <message>
         <location filename="../widgets/fitnesschart.cpp" line="89"/>
         <source>linear trend</source>
-        <translation type="unfinished"></translation>
+        <translation>lineární trend</translation>
     </message>
     <message>
         <location filename="../widgets/fitnesschart.cpp" line="225"/>
@@ -1882,101 +1882,101 @@
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="25"/>
         <source>Trajectory Heat Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Tepelná mapa trajektorií</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="28"/>
         <source>run folder (LOG_FOLDER/run_NNNN)</source>
-        <translation type="unfinished"></translation>
+        <translation>složka běhu (LOG_FOLDER/run_NNNN)</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="31"/>
         <source>all generations</source>
-        <translation type="unfinished"></translation>
+        <translation>všechny generace</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="32"/>
         <source>generation </source>
-        <translation type="unfinished"></translation>
+        <translation>generace </translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="38"/>
         <source> m cells</source>
-        <translation type="unfinished"></translation>
+        <translation> m buňky</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="43"/>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Procházet…</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="44"/>
         <source>Show</source>
-        <translation type="unfinished"></translation>
+        <translation>Zobrazit</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="46"/>
         <source>Export PNG…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat PNG…</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="47"/>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat CSV…</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="68"/>
         <source>Run Folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Složka běhu</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="87"/>
         <source>open the experiment&apos;s world first: the heat map is drawn over it</source>
-        <translation type="unfinished"></translation>
+        <translation>nejprve otevřete svět experimentu: tepelná mapa se kreslí přes něj</translation>
     </message>
     <message numerus="yes">
         <location filename="../widgets/heatmapdialog.cpp" line="102"/>
         <source>%n movement log(s), %1 positions (%2 robot-seconds at %3 s per cycle)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n záznam pohybu, %1 poloh (%2 robotosekund při %3 s na cyklus)</numerusform>
+            <numerusform>%n záznamy pohybu, %1 poloh (%2 robotosekund při %3 s na cyklus)</numerusform>
+            <numerusform>%n záznamů pohybu, %1 poloh (%2 robotosekund při %3 s na cyklus)</numerusform>
         </translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="107"/>
         <source>; %1 outside the arena, not drawn</source>
-        <translation type="unfinished"></translation>
+        <translation>; %1 mimo arénu, nevykresleno</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="126"/>
         <source>nothing to export: show a run&apos;s heat map first</source>
-        <translation type="unfinished"></translation>
+        <translation>není co exportovat: nejprve zobrazte tepelnou mapu běhu</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="132"/>
         <source>Export Heat Map Grid</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat mřížku tepelné mapy</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="132"/>
         <source>Export Heat Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat tepelnou mapu</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="133"/>
         <source>CSV tables (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tabulky CSV (*.csv)</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="133"/>
         <source>PNG images (*.png)</source>
-        <translation type="unfinished">Obrázky PNG (*.png)</translation>
+        <translation>Obrázky PNG (*.png)</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapdialog.cpp" line="142"/>
         <source>exported to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>exportováno do %1</translation>
     </message>
 </context>
 <context>
@@ -1984,12 +1984,12 @@
     <message>
         <location filename="../widgets/heatmapview.cpp" line="86"/>
         <source>control cycles per %1 m cell (log scale)</source>
-        <translation type="unfinished"></translation>
+        <translation>řídicí cykly na buňku %1 m (logaritmické měřítko)</translation>
     </message>
     <message>
         <location filename="../widgets/heatmapview.cpp" line="134"/>
         <source>cannot encode the heat map as PNG for &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>tepelnou mapu nelze zakódovat jako PNG pro &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -2541,52 +2541,52 @@
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="689"/>
         <source>Export &amp;Video…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat &amp;video…</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="691"/>
         <source>Film the trial as the world view shows it (.mp4 or .avi)</source>
-        <translation type="unfinished"></translation>
+        <translation>Natočit pokus tak, jak ho ukazuje zobrazení světa (.mp4 nebo .avi)</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="696"/>
         <source>&amp;Analysis</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Analýza</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="697"/>
         <source>&amp;Compare Runs…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Porovnat běhy…</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="703"/>
         <source>Trajectory &amp;Heat Map…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Tepelná mapa trajektorií…</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="718"/>
         <source>compare runs: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>porovnání běhů: %1</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="734"/>
         <source>heat map: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>tepelná mapa: %1</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="745"/>
         <source>export video: open a world or an experiment first</source>
-        <translation type="unfinished"></translation>
+        <translation>export videa: nejprve otevřete svět nebo experiment</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="770"/>
         <source>export video: %1 frames, codec %2</source>
-        <translation type="unfinished"></translation>
+        <translation>export videa: %1 snímků, kodek %2</translation>
     </message>
     <message>
         <location filename="../app/studio/mainwindow.cpp" line="772"/>
         <source>export video: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>export videa: %1</translation>
     </message>
 </context>
 <context>
@@ -2812,22 +2812,22 @@
     <message>
         <location filename="../widgets/populationmodel.cpp" line="42"/>
         <source>FITNESS %1 = %2</source>
-        <translation type="unfinished"></translation>
+        <translation>FITNESS %1 = %2</translation>
     </message>
     <message>
         <location filename="../widgets/populationmodel.cpp" line="44"/>
         <source>terms (they add up to the fitness):</source>
-        <translation type="unfinished"></translation>
+        <translation>členy (jejich součet je fitness):</translation>
     </message>
     <message>
         <location filename="../widgets/populationmodel.cpp" line="44"/>
         <source>linearised contribution of each metric (m · ∂f/∂m):</source>
-        <translation type="unfinished"></translation>
+        <translation>linearizovaný příspěvek každé metriky (m · ∂f/∂m):</translation>
     </message>
     <message>
         <location filename="../widgets/populationmodel.cpp" line="50"/>
         <source>metrics (mean over the trials):</source>
-        <translation type="unfinished"></translation>
+        <translation>metriky (průměr přes pokusy):</translation>
     </message>
     <message>
         <location filename="../widgets/populationmodel.cpp" line="175"/>
@@ -2882,12 +2882,12 @@
     <message>
         <location filename="../widgets/populationmodel.cpp" line="224"/>
         <source>The term &apos;%1&apos; of FITNESS for this individual (the terms add up to its fitness)</source>
-        <translation type="unfinished"></translation>
+        <translation>Člen &apos;%1&apos; výrazu FITNESS pro tohoto jedince (součet členů je jeho fitness)</translation>
     </message>
     <message>
         <location filename="../widgets/populationmodel.cpp" line="226"/>
         <source>The linearised contribution of %1 to this individual&apos;s fitness, m · ∂f/∂m (what 1 % more of it would add, × 100)</source>
-        <translation type="unfinished"></translation>
+        <translation>Linearizovaný příspěvek %1 k fitness tohoto jedince, m · ∂f/∂m (kolik by přidalo její zvýšení o 1 %, × 100)</translation>
     </message>
     <message>
         <location filename="../widgets/populationmodel.cpp" line="229"/>
@@ -3789,7 +3789,7 @@
     <message>
         <location filename="../app/studio/screenshotrunner.cpp" line="89"/>
         <source>nothing to grab: the window asked for could not be made (see the messages above)</source>
-        <translation type="unfinished"></translation>
+        <translation>není co zachytit: požadované okno se nepodařilo vytvořit (viz zprávy výše)</translation>
     </message>
     <message>
         <location filename="../app/studio/screenshotrunner.cpp" line="99"/>
@@ -4040,32 +4040,32 @@
     <message>
         <location filename="../widgets/trialvideo.cpp" line="32"/>
         <source>nothing to film: no trial is loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>není co natočit: není načten žádný pokus</translation>
     </message>
     <message>
         <location filename="../widgets/trialvideo.cpp" line="34"/>
         <source>the speed must be more than 0 and at most 1000 simulated seconds per video second, not %1</source>
-        <translation type="unfinished"></translation>
+        <translation>rychlost musí být větší než 0 a nejvýše 1000 simulovaných sekund za sekundu videa, ne %1</translation>
     </message>
     <message>
         <location filename="../widgets/trialvideo.cpp" line="37"/>
         <source>say how many simulated seconds to film: the trial has no time limit (MAX_SIM_TIME or --time)</source>
-        <translation type="unfinished"></translation>
+        <translation>zadejte, kolik simulovaných sekund natočit: pokus nemá časový limit (MAX_SIM_TIME nebo --time)</translation>
     </message>
     <message>
         <location filename="../widgets/trialvideo.cpp" line="92"/>
         <source>the controller failed at %1 s: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>řídicí systém selhal v čase %1 s: %2</translation>
     </message>
     <message>
         <location filename="../widgets/trialvideo.cpp" line="108"/>
         <source>%1 s · blocks delivered: %2 · collisions: %3</source>
-        <translation type="unfinished">%1 s · doručené kostky: %2 · kolize: %3</translation>
+        <translation>%1 s · doručené kostky: %2 · kolize: %3</translation>
     </message>
     <message>
         <location filename="../widgets/trialvideo.cpp" line="123"/>
         <source>cancelled after %1 of %2 frames; %3 was removed</source>
-        <translation type="unfinished"></translation>
+        <translation>zrušeno po %1 z %2 snímků; soubor %3 byl odstraněn</translation>
     </message>
 </context>
 <context>
@@ -4174,133 +4174,133 @@
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="26"/>
         <source>Trails</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopy</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="27"/>
         <source>Sonar and laser rays</source>
-        <translation type="unfinished"></translation>
+        <translation>Paprsky sonaru a laseru</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="28"/>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="28"/>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Zrušit</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="31"/>
         <location filename="../widgets/videoexportdialog.cpp" line="188"/>
         <source>Export Video</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportovat video</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="36"/>
         <source> px</source>
-        <translation type="unfinished"></translation>
+        <translation> px</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="44"/>
         <source> frames/s</source>
-        <translation type="unfinished"></translation>
+        <translation> snímků/s</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="47"/>
         <source> × real time</source>
-        <translation type="unfinished"></translation>
+        <translation> × reálný čas</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="48"/>
         <source>Simulated seconds per second of video</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulované sekundy za sekundu videa</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="52"/>
         <source> s simulated</source>
-        <translation type="unfinished"></translation>
+        <translation> s simulovaného času</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="60"/>
         <source>.mp4 is written with H.264 (avc1) or MPEG-4 (mp4v), .avi with Motion JPEG (MJPG) or Xvid: the first this machine&apos;s OpenCV can encode.</source>
-        <translation type="unfinished"></translation>
+        <translation>.mp4 se zapisuje kodekem H.264 (avc1) nebo MPEG-4 (mp4v), .avi kodekem Motion JPEG (MJPG) nebo Xvid: použije se první, který dokáže zakódovat OpenCV na tomto počítači.</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="63"/>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Procházet…</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="73"/>
         <source>File:</source>
-        <translation type="unfinished"></translation>
+        <translation>Soubor:</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="74"/>
         <source>Size:</source>
-        <translation type="unfinished"></translation>
+        <translation>Velikost:</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="75"/>
         <source>Frame rate:</source>
-        <translation type="unfinished"></translation>
+        <translation>Snímková frekvence:</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="76"/>
         <source>Speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Rychlost:</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="77"/>
         <source>Length:</source>
-        <translation type="unfinished"></translation>
+        <translation>Délka:</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="136"/>
         <source>the width and height must be even numbers of pixels (the encoders need them so)</source>
-        <translation type="unfinished"></translation>
+        <translation>šířka a výška musí být sudé počty pixelů (kodéry to vyžadují)</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="143"/>
         <source>rendering %1 frames to %2 …</source>
-        <translation type="unfinished"></translation>
+        <translation>vykresluje se %1 snímků do %2 …</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="179"/>
         <source>cancelling …</source>
-        <translation type="unfinished"></translation>
+        <translation>ruší se …</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="187"/>
         <source>AVI videos (*.avi)</source>
-        <translation type="unfinished"></translation>
+        <translation>Videa AVI (*.avi)</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="187"/>
         <source>MP4 videos (*.mp4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Videa MP4 (*.mp4)</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="188"/>
         <source>MP4 videos (*.mp4);;AVI videos (*.avi)</source>
-        <translation type="unfinished"></translation>
+        <translation>Videa MP4 (*.mp4);;Videa AVI (*.avi)</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="205"/>
         <source>wrote %1: %2 frames of %3 × %4 at %5 frames/s, codec %6, %7 s simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>zapsáno %1: %2 snímků o rozměrech %3 × %4 při %5 snímků/s, kodek %6, %7 s simulovaného času</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="223"/>
         <source>Stop</source>
-        <translation type="unfinished">Zastavit</translation>
+        <translation>Zastavit</translation>
     </message>
     <message>
         <location filename="../widgets/videoexportdialog.cpp" line="223"/>
         <source>Close</source>
-        <translation type="unfinished"></translation>
+        <translation>Zavřít</translation>
     </message>
 </context>
 <context>

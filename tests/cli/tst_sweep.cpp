@@ -212,7 +212,8 @@ private Q_SLOTS:
         QVERIFY2(QFile::exists(third), qPrintable(QString::fromUtf8(p.readAllStandardError())));
         const int at = QString::fromUtf8(readFile(third)).section(QStringLiteral("\"generation\":"), 1).section(u',', 0, 0).trimmed().toInt();
         QVERIFY2(at >= 1 && at < 60, qPrintable(QString::number(at)));
-        QVERIFY(!QFile::exists(killed + QStringLiteral("/0004/run_0001/checkpoint.json")));
+        // Run 4 may have started too (runs 1 and 2 end close together): the resume below handles
+        // whatever state it was killed in.
 
         const Result resumed = bebal({QStringLiteral("sweep"), QStringLiteral("--resume"), killed, QStringLiteral("--jobs"), QStringLiteral("2")});
         QVERIFY2(resumed.exitCode == 0, qPrintable(resumed.err + resumed.out));
