@@ -235,6 +235,9 @@ void ComparisonChart::rebuildBands(const SettingSummary& s, double& lo, double& 
         lower->replace(down);
         mean->replace(mid);
         auto* band = new QAreaSeries(upper, lower);
+        // The area series does not own its edges, and the chart deletes only what was added to it.
+        upper->setParent(band);
+        lower->setParent(band);
         band->setName(tr("%1 ± sd").arg(tr(names[i])));
         QColor fill = kSeries[i];
         fill.setAlphaF(0.18);

@@ -250,7 +250,7 @@ void TestAnalysis::heatMapDrawnOverTheWorld()
     HeatMapDialog dialog(world);
     QCOMPARE(dialog.load(dir.path(), 1, 0.5), std::nullopt);
     QVERIFY2(dialog.statusText().startsWith(u"1 movement log(s), 41 positions"_qs), qPrintable(dialog.statusText()));
-    const HeatMapGrid& grid = *dialog.view()->grid();
+    const HeatMapGrid grid = *dialog.view()->grid(); // a copy: the view drops its grid below
     const Scene& scene = *world.scene;
     const HeatMapGrid expected = HeatMapGrid::forArena(scene.size.x, scene.size.y, 0.5);
     QCOMPARE(grid.columns(), expected.columns());

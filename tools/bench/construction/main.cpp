@@ -64,8 +64,9 @@ int main(int argc, char** argv)
         "  --seeds        GA seeds, e.g. 1-20 or 1,5,9 (default 1: one run per setting, as the thesis)\n"
         "  --variants     ours (construction-N.exp), stage (construction-stage-N.exp) or both (default)\n"
         "  --robots       robot counts, each 1, 2 or 4\n"
-        "  --jobs         runs at once (default: one per core)\n"
-        "  --threads      evaluation threads per run (default 1)\n"
+        "  --jobs         runs at once (default: all cores / --threads)\n"
+        "  --threads      evaluation threads per run (default: all cores / --jobs, so by default\n"
+        "                 one run at a time with a thread per core)\n"
         "  --generations  generations per run (default: the .exp's 50)\n"
         "  --out          folder for the sweep (DIR/sweep) and the charts (default ./construction-results);\n"
         "                 runs already done there are reused: give a new folder to time a full study\n");
@@ -123,8 +124,11 @@ int main(int argc, char** argv)
         }
     }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    // As `bebal sweep`: by default threads inside a run, one run at a time (3-5 % faster than
+    // runs side by side on this experiment, docs/experiments.md "Options"); the construction
+    // generations have 12 trials, more than any thread count this default picks.
     if (threads == 0)
-        threads = 1;
+        threads = jobs == 0 ? cores : std::max(1, cores / jobs);
     if (jobs == 0)
         jobs = std::max(1, cores / threads);
 
