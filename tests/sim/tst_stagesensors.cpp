@@ -8,6 +8,7 @@
 #include "core/sim/stageblobfinder.h"
 #include "core/sim/wallline.h"
 #include "core/sim/world.h"
+#include "testobjects.h"
 
 #include <QTest>
 
@@ -20,14 +21,11 @@ using namespace Qt::StringLiterals;
 
 namespace {
 
+using bebal::testing::block;
+using bebal::testing::rectangle;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-Polygon rectangle(Vec2 half, Vec2 centre = {})
-{
-    return Polygon{{centre + Vec2{-half.x, -half.y}, centre + Vec2{half.x, -half.y}, centre + Vec2{half.x, half.y},
-                    centre + Vec2{-half.x, half.y}}};
-}
 
 Scene arena(double half)
 {
@@ -50,18 +48,6 @@ RobotSpecScene robot(const QString& name, Vec2 position, double heading)
     r.shape = rectangle({0.22, 0.19});
     r.radius = std::hypot(0.22, 0.19);
     return r;
-}
-
-ObjectSpec block(const QString& name, Vec2 position, std::uint32_t colour = 0x00FF00, double half = 0.1)
-{
-    ObjectSpec o;
-    o.name = name;
-    o.position = position;
-    o.shape = rectangle({half, half});
-    o.radius = std::hypot(half, half);
-    o.colour = colour;
-    o.movable = true;
-    return o;
 }
 
 /// Where the unit ray from `o` enters the axis-aligned box [lo, hi], or +inf (slab test,

@@ -12,6 +12,7 @@
 #include "core/sim/scenebuilder.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
+#include "testobjects.h"
 
 #include <QTest>
 
@@ -32,6 +33,9 @@ using namespace bebal;
 // Counts heap allocations through operator new while `g_counting` is set (the step-is-
 // allocation-free test). Box2D allocates with malloc from its own pools, not counted here.
 namespace {
+
+using bebal::testing::block;
+using bebal::testing::rectangle;
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
 } // namespace
@@ -66,12 +70,6 @@ const SonarPose kSonars[16] = {
     {-0.210, 0.025, 170, SonarGroup::Back},  {-0.200, 0.080, 150, SonarGroup::SW},    {-0.195, 0.115, 130, SonarGroup::SW},
     {-0.155, 0.130, 90, SonarGroup::W},
 };
-
-Polygon rectangle(Vec2 half, Vec2 centre = {})
-{
-    return Polygon{{centre + Vec2{-half.x, -half.y}, centre + Vec2{half.x, -half.y}, centre + Vec2{half.x, half.y},
-                    centre + Vec2{-half.x, half.y}}};
-}
 
 /// A Pioneer-2DX-like robot (0.44 × 0.38 m) with every device, as bebal-pioneer.inc and
 /// bebal-devices.inc describe it: sonar ring, laser at (0.05, 0), camera at (0.2, 0), gripper at (0.22, 0).
@@ -121,18 +119,6 @@ Scene arena(double half)
         s.walls.push_back(Segment{p.points[i], p.points[(i + 1) % 4]});
     s.wallPolygons.push_back(p);
     return s;
-}
-
-ObjectSpec block(const QString& name, Vec2 position, std::uint32_t colour = 0x00FF00, double half = 0.1)
-{
-    ObjectSpec o;
-    o.name = name;
-    o.position = position;
-    o.shape = rectangle({half, half});
-    o.radius = std::hypot(half, half);
-    o.colour = colour;
-    o.movable = true;
-    return o;
 }
 
 /// Distance from `o` (inside) along unit `d` to the walls of the arena [-half, half]².
