@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the tests under the sanitizers; CI (.ci/run) runs this after tools/test.sh.
 #   asan  every test, built with AddressSanitizer + UBSan + LeakSanitizer (the asan preset:
-#         optimised, with debug info; UB stops the program), in build-asan/
+#         -O1 with line tables (-g1): about a third less compile time than -O2 -g; UB stops the program), in build-asan/
 #   tsan  the threaded tests (CTest label `threads`: evaluator pool, evolution, resume, live
 #         session, CLI evolve, the studio's evolution and simulation hosts) under
 #         ThreadSanitizer (the tsan preset), in build-tsan/
