@@ -264,6 +264,58 @@ double RayCaster::castList(const std::vector<Item>& items, Vec2 p, Vec2 d, doubl
     return best;
 }
 
+void RayCaster::sortNearestFirst(Vec2 centre, std::vector<Item>& items, std::vector<double>& bounds)
+{
+    bounds.resize(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const Item& it = items[i];
+        const double wx = centre.x - it.ax, wy = centre.y - it.ay;
+        const double len2 = it.ex * it.ex + it.ey * it.ey;
+        const double s = len2 > 0 ? std::clamp((wx * it.ex + wy * it.ey) / len2, 0.0, 1.0) : 0.0;
+        const double qx = wx - s * it.ex, qy = wy - s * it.ey;
+        bounds[i] = std::sqrt(qx * qx + qy * qy);
+    }
+    // Insertion sort of both arrays (short lists; stable, so equal distances keep index order).
+    for (std::size_t i = 1; i < items.size(); ++i) {
+        const Item it = items[i];
+        const double b = bounds[i];
+        std::size_t j = i;
+        for (; j > 0 && bounds[j - 1] > b; --j) {
+            items[j] = items[j - 1];
+            bounds[j] = bounds[j - 1];
+        }
+        items[j] = it;
+        bounds[j] = b;
+    }
+}
+
+double RayCaster::castNearestFirst(const std::vector<Item>& items, const std::vector<double>& bounds, double originOffset,
+                                   Vec2 p, Vec2 d, double maxRange)
+{
+    // castList()'s guards and test per segment.
+    if (!(maxRange > 0))
+        return 0;
+    if (items.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(d.x) || !std::isfinite(d.y))
+        return maxRange;
+    if (d.lengthSquared() < 0.5)
+        return maxRange;
+    const double dx = std::abs(d.x) < kTinyComponent ? 0.0 : d.x;
+    const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;
+    // A hit on segment i lies at least bounds[i] - originOffset from the origin; the margin
+    // covers the rounding of the bounds and the tests' on-line tolerance.
+    const double skip = originOffset + 1e-6;
+    double best = maxRange;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (bounds[i] - skip > best)
+            break; // nearest first: every further segment is farther still
+        const Item& it = items[i];
+        const double t = hitSegment(p.x, p.y, dx, dy, it.ax, it.ay, it.ex, it.ey);
+        if (t >= 0 && t < best)
+            best = t;
+    }
+    return best;
+}
+
 double RayCaster::walk(Vec2 p, Vec2 d, double maxRange, int* segment, double clear) const
 {
     if (segment)

@@ -71,6 +71,15 @@ public:
     /// Every segment such a ray can reach is in the list, so the answer is cast()'s, bit for bit
     /// (the same test per segment, the nearest hit; tst_raycaster localListsEqualTheGridWalk).
     [[nodiscard]] static double castList(const std::vector<Item>& items, Vec2 origin, Vec2 dir, double maxRange);
+    /// Orders a list nearest first: `bounds[i]` becomes the distance from `centre` to the
+    /// segment items[i] (no allocation once `bounds` has room for the list).
+    static void sortNearestFirst(Vec2 centre, std::vector<Item>& items, std::vector<double>& bounds);
+    /// castList() over a list that sortNearestFirst(centre, …) ordered, for a ray whose origin
+    /// lies within `originOffset` metres of that centre: it stops at the first segment too far
+    /// from the origin to be hit before the nearest hit so far. The same answer, bit for bit
+    /// (the nearest hit does not depend on the order; tst_raycaster compares them).
+    [[nodiscard]] static double castNearestFirst(const std::vector<Item>& items, const std::vector<double>& bounds, double originOffset,
+                                                 Vec2 origin, Vec2 dir, double maxRange);
 
     /// Default grid pitch (m).
     static constexpr double kDefaultCellSize = 0.5;

@@ -115,6 +115,9 @@ SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* 
     if (m_spec.camera.present)
         m_nearReach = std::max(m_nearReach, m_spec.camera.origin.length() + m_spec.camera.range);
     m_wallList.reserve(kWallListMax + 1); // rebuilt lists never allocate
+    m_wallBounds.reserve(kWallListMax + 1);
+    // Every body of the scene (its robots and objects) may be near: the list never grows in a step.
+    m_near.reserve(static_cast<size_t>(world.scene().robots.size() + world.scene().objects.size()));
     readBody();
     updateReach();
 }
@@ -248,13 +251,15 @@ double SimRobot::castWalls(Vec2 origin, double offset, Vec2 dir, double maxRange
             m_wallListCentre = m_position;
             m_wallListRadius = m_nearReach + kWallListSlack;
             m_wallListOk = m_world.walls().collectNear(m_wallListCentre, m_wallListRadius, m_wallList, kWallListMax);
+            RayCaster::sortNearestFirst(m_wallListCentre, m_wallList, m_wallBounds);
         }
         if (!fits())
             return m_world.castWalls(origin, dir, maxRange, clear);
     }
     if (!m_wallListOk)
         return m_world.castWalls(origin, dir, maxRange, clear);
-    return RayCaster::castList(m_wallList, origin, dir, maxRange);
+    const double ox = origin.x - m_wallListCentre.x, oy = origin.y - m_wallListCentre.y;
+    return RayCaster::castNearestFirst(m_wallList, m_wallBounds, std::sqrt(ox * ox + oy * oy), origin, dir, maxRange);
 }
 
 double SimRobot::castBeam(const Beam& beam, Vec2 localDir, double offset, double maxRange, double limit, bool* robotHit)

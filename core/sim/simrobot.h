@@ -198,7 +198,8 @@ private:
     bool m_nearValid = false;
     double m_nearReach = 0;             ///< how far from the origin a beam or the camera looks, m
     double m_camHalfCos = 1, m_camHalfSin = 0; ///< of half the camera's field of view
-    std::vector<RayCaster::Item> m_wallList; ///< the wall segments within m_wallListRadius of m_wallListCentre
+    std::vector<RayCaster::Item> m_wallList; ///< the wall segments within m_wallListRadius of m_wallListCentre, nearest first
+    std::vector<double> m_wallBounds;   ///< each m_wallList segment's distance from m_wallListCentre
     Vec2 m_wallListCentre;
     double m_wallListRadius = -1;       ///< -1: no list yet
     bool m_wallListOk = false;          ///< false: too many walls near m_wallListCentre, walk the grid

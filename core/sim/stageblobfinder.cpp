@@ -226,7 +226,15 @@ void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double 
     }
     const size_t first = blobs.size();
     stageBlobsFromColumns(m_columns, cam.height, fov, blobs);
-    std::stable_sort(blobs.begin() + static_cast<std::ptrdiff_t>(first), blobs.end(), [](const Blob& a, const Blob& b) { return a.range < b.range; });
+    // Nearest first, equal ranges in image order: an insertion sort (a handful of blobs; unlike
+    // std::stable_sort it needs no buffer, so a step allocates nothing).
+    for (size_t i = first + 1; i < blobs.size(); ++i) {
+        const Blob b = blobs[i];
+        size_t j = i;
+        for (; j > first && blobs[j - 1].range > b.range; --j)
+            blobs[j] = blobs[j - 1];
+        blobs[j] = b;
+    }
 }
 
 } // namespace bebal

@@ -117,6 +117,7 @@ private Q_SLOTS:
         QTest::newRow("construction-4") << u"examples/construction/construction-4.exp"_qs;
         QTest::newRow("construction-1") << u"examples/construction/construction-1.exp"_qs;
         QTest::newRow("gripper") << u"examples/gripper/gripper.exp"_qs;
+        QTest::newRow("construction-stage-4") << u"examples/construction/construction-stage-4.exp"_qs; // sonar cones, Stage blobfinder, noise
     }
 
     void trialStepsDoNotMalloc()

@@ -166,6 +166,7 @@ private Q_SLOTS:
         for (std::size_t k = 0; k < scenes.size(); ++k) {
             const RayCaster caster(scenes[k]);
             std::vector<RayCaster::Item> list;
+            std::vector<double> bounds;
             for (int c = 0; c < 400; ++c) {
                 const Vec2 centre{random.uniform(-12.5, 12.5), random.uniform(-12.5, 12.5)};
                 const double radius = c % 4 == 0 ? random.uniform(0, 0.5) : random.uniform(0.5, 9);
@@ -174,6 +175,10 @@ private Q_SLOTS:
                 ++lists;
                 partial += list.size() < scenes[k].size() ? 1 : 0;
                 QVERIFY(std::is_sorted(list.begin(), list.end(), [](const RayCaster::Item& a, const RayCaster::Item& b) { return a.index < b.index; }));
+                std::vector<RayCaster::Item> nearest = list;
+                RayCaster::sortNearestFirst(centre, nearest, bounds);
+                QVERIFY(std::is_sorted(bounds.begin(), bounds.end()));
+                QCOMPARE(nearest.size(), list.size());
                 for (int r = 0; r < 60; ++r) {
                     // Origins within the circle, rays that cannot leave it; some grazing the walls,
                     // some along the axes, some exactly to the edge of the circle.
@@ -186,6 +191,10 @@ private Q_SLOTS:
                     const double walked = caster.cast(o, d, range), listed = RayCaster::castList(list, o, d, range);
                     if (walked != listed)
                         QFAIL(qPrintable(QStringLiteral("scene %1: %2 vs %3 from (%4, %5)").arg(k).arg(walked, 0, 'g', 17).arg(listed, 0, 'g', 17).arg(o.x).arg(o.y)));
+                    // Nearest first, stopping early: the same answer.
+                    const double early = RayCaster::castNearestFirst(nearest, bounds, (o - centre).length(), o, d, range);
+                    if (walked != early)
+                        QFAIL(qPrintable(QStringLiteral("scene %1: nearest first %2 vs %3 from (%4, %5)").arg(k).arg(early, 0, 'g', 17).arg(walked, 0, 'g', 17).arg(o.x).arg(o.y)));
                     hits += walked < range ? 1 : 0;
                 }
             }
