@@ -2,6 +2,7 @@ add_executable(bebal
   main.cpp
   commands.h
   console.h console.cpp
+  options.h options.cpp
   validatecommand.cpp
   runcommand.cpp
   evolvecommand.cpp

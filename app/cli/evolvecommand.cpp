@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
+#include "app/cli/options.h"
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/evolution.h"
@@ -21,7 +22,7 @@ namespace bebal::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: bebal evolve -e experiment.exp [--threads N] [--seed N] [--generations N]
+const char* kSynopsis = R"(usage: bebal evolve -e experiment.exp [--threads N] [--seed N] [--generations N]
        bebal evolve --resume RUN_DIR [--threads N]
 
 Evolves the experiment's genes with the genetic algorithm (SPEC §8), evaluating individuals in
@@ -30,14 +31,8 @@ generation), run.log, best.var, and a checkpoint after every generation; robots 
 log_movement="true" get movement/GGGG_<robot>.csv per LOG_MOVEMENT (best, all, none).
 Generations are numbered from 1, individuals from 0: the summary's (generation G, individual I)
 replays with bebal replay RUN_DIR --generation G --individual I. Ctrl-C stops after the last completed
-generation; resume with --resume RUN_DIR. Results are identical for any --threads.
-  -e FILE          the experiment (.exp)
-  --threads N      worker threads (default: THREADS, else all cores)
-  --seed N         overrides SEED
-  --generations N  overrides GENERATIONS
-  --resume DIR     continue a stopped or killed run
-  --quiet          only the final summary
-exit codes: 0 finished, 1 runtime failure or stopped, 2 bad input or usage)";
+generation; resume with --resume RUN_DIR. Results are identical for any --threads.)";
+const char* kFooter = "exit codes: 0 finished, 1 runtime failure or stopped, 2 bad input or usage";
 
 std::atomic<bool> g_interrupted{false};
 
@@ -72,60 +67,25 @@ int evolveCommand(const QStringList& args)
         return mpi.serveEvolve();
 #endif
     QString expPath, resumeDir;
+    std::optional<qlonglong> threadsGiven, generationsGiven, seedGiven;
+    bool quiet = false;
+    Options options(u"evolve"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
+    options.text(u"-e"_qs, u"FILE"_qs, u"the experiment (.exp)"_qs, &expPath)
+        .integer(u"--threads"_qs, u"N"_qs, u"worker threads (default: THREADS, else all cores)"_qs, 0, &threadsGiven)
+        .integer(u"--seed"_qs, u"N"_qs, u"overrides SEED"_qs, 0, &seedGiven)
+        .integer(u"--generations"_qs, u"N"_qs, u"overrides GENERATIONS"_qs, 1, &generationsGiven)
+        .text(u"--resume"_qs, u"DIR"_qs, u"continue a stopped or killed run"_qs, &resumeDir)
+        .flag(u"--quiet"_qs, u"only the final summary"_qs, &quiet);
+    if (const auto exit = options.parse(args))
+        return *exit;
     std::optional<int> threads, generations;
     std::optional<quint64> seed;
-    bool quiet = false;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        auto value = [&]() -> std::optional<QString> {
-            if (i + 1 >= args.size()) {
-                err(QStringLiteral("bebal evolve: option '%1' needs a value").arg(a));
-                return std::nullopt;
-            }
-            return args[++i];
-        };
-        auto integer = [&](qlonglong min) -> std::optional<qlonglong> {
-            auto v = value();
-            if (!v)
-                return std::nullopt;
-            bool ok = false;
-            const qlonglong n = v->toLongLong(&ok);
-            if (!ok || n < min) {
-                err(QStringLiteral("bebal evolve: %1 must be a whole number ≥ %2, not '%3'").arg(a).arg(min).arg(*v));
-                return std::nullopt;
-            }
-            return n;
-        };
-        if (a == QStringLiteral("--help") || a == QStringLiteral("-h")) {
-            out(QString::fromUtf8(kHelp));
-            return kExitOk;
-        } else if (a == QStringLiteral("-e")) {
-            auto v = value();
-            if (!v) return kExitBadInput;
-            expPath = *v;
-        } else if (a == QStringLiteral("--resume")) {
-            auto v = value();
-            if (!v) return kExitBadInput;
-            resumeDir = *v;
-        } else if (a == QStringLiteral("--threads")) {
-            auto n = integer(0);
-            if (!n) return kExitBadInput;
-            threads = static_cast<int>(std::min<qlonglong>(*n, 1024));
-        } else if (a == QStringLiteral("--generations")) {
-            auto n = integer(1);
-            if (!n) return kExitBadInput;
-            generations = static_cast<int>(std::min<qlonglong>(*n, 1000000));
-        } else if (a == QStringLiteral("--seed")) {
-            auto n = integer(0);
-            if (!n) return kExitBadInput;
-            seed = static_cast<quint64>(*n);
-        } else if (a == QStringLiteral("--quiet")) {
-            quiet = true;
-        } else {
-            err(QStringLiteral("bebal evolve: unknown option '%1' (see bebal evolve --help)").arg(a));
-            return kExitBadInput;
-        }
-    }
+    if (threadsGiven)
+        threads = static_cast<int>(std::min<qlonglong>(*threadsGiven, 1024));
+    if (generationsGiven)
+        generations = static_cast<int>(std::min<qlonglong>(*generationsGiven, 1000000));
+    if (seedGiven)
+        seed = static_cast<quint64>(*seedGiven);
     if (!resumeDir.isEmpty()) {
         auto checkpoint = Checkpoint::load(resumeDir);
         if (!checkpoint) {
@@ -137,7 +97,7 @@ int evolveCommand(const QStringList& args)
     }
     if (expPath.isEmpty()) {
         err(QStringLiteral("bebal evolve: need -e experiment.exp or --resume RUN_DIR"));
-        err(QString::fromUtf8(kHelp));
+        err(options.help());
         return kExitBadInput;
     }
 

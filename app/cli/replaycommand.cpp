@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
+#include "app/cli/options.h"
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/geneticoperators.h"
@@ -17,15 +18,15 @@ namespace bebal::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: bebal replay RUN_DIR --generation G --individual I [-e experiment.exp] [--log-dir DIR]
+const char* kSynopsis = R"(usage: bebal replay RUN_DIR --generation G --individual I [-e experiment.exp] [--log-dir DIR]
 
 Re-runs one logged individual of an evolution run with the same seeds and prints its fitness
 next to the logged one (they are equal: runs are deterministic). G is the generation as
 results.csv, NNNN.gen and bebal evolve number it (from 1: 0001.gen is the first), I the
 individual column of NNNN.gen (from 0). The experiment defaults to the run's own.
 Robots with log_movement="true" get GGGG_III_<robot>.csv (trial 0; GGGG_III_tT_<robot>.csv
-for trial T) in RUN_DIR/movement, or in --log-dir DIR.
-exit codes: 0 the fitness matches, 1 it differs or the trial failed, 2 bad input or usage)";
+for trial T) in RUN_DIR/movement, or in --log-dir DIR.)";
+const char* kFooter = "exit codes: 0 the fitness matches, 1 it differs or the trial failed, 2 bad input or usage";
 
 } // namespace
 
@@ -33,44 +34,35 @@ int replayCommand(const QStringList& args)
 {
     QString runDir, expPath, logDir;
     int generation = -1, individual = -1;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        auto number = [&](int* out, int min, const QString& why) {
+    QStringList positionals;
+    // Whole numbers ≥ min; the message says why (and is the same when the value is missing).
+    auto number = [](int* into, int min, const QString& name, const QString& why) {
+        return [=](const QString& v) -> std::optional<QString> {
             bool ok = false;
-            if (i + 1 < args.size())
-                *out = args[++i].toInt(&ok);
-            if (!ok || *out < min)
-                err(QStringLiteral("bebal replay: %1 needs a whole number ≥ %2%3").arg(a).arg(min).arg(why));
-            return ok && *out >= min;
+            *into = v.toInt(&ok);
+            if (!ok || *into < min)
+                return QStringLiteral("%1 needs a whole number ≥ %2%3").arg(name).arg(min).arg(why);
+            return std::nullopt;
         };
-        if (a == QStringLiteral("--help") || a == QStringLiteral("-h")) {
-            out(QString::fromUtf8(kHelp));
-            return kExitOk;
-        } else if (a == QStringLiteral("--generation") || a == QStringLiteral("-g")) {
-            if (!number(&generation, 1, QStringLiteral(" (generations are numbered from 1: 0001.gen is the first)"))) return kExitBadInput;
-        } else if (a == QStringLiteral("--individual") || a == QStringLiteral("-i")) {
-            if (!number(&individual, 0, QStringLiteral(" (the individual column of NNNN.gen)"))) return kExitBadInput;
-        } else if (a == QStringLiteral("-e")) {
-            if (i + 1 >= args.size()) {
-                err(QStringLiteral("bebal replay: -e needs a file"));
-                return kExitBadInput;
-            }
-            expPath = args[++i];
-        } else if (a == QStringLiteral("--log-dir")) {
-            if (i + 1 >= args.size()) {
-                err(QStringLiteral("bebal replay: --log-dir needs a folder"));
-                return kExitBadInput;
-            }
-            logDir = args[++i];
-        } else if (!a.startsWith(u'-') && runDir.isEmpty()) {
-            runDir = a;
-        } else {
-            err(QStringLiteral("bebal replay: unexpected argument '%1' (see bebal replay --help)").arg(a));
-            return kExitBadInput;
-        }
-    }
+    };
+    const QString generationWhy = QStringLiteral(" (generations are numbered from 1: 0001.gen is the first)");
+    const QString individualWhy = QStringLiteral(" (the individual column of NNNN.gen)");
+    Options options(u"replay"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
+    options.value(u"-g, --generation"_qs, u"G"_qs, u"the generation (from 1)"_qs, number(&generation, 1, u"--generation"_qs, generationWhy))
+        .needs(u"--generation needs a whole number ≥ 1"_qs + generationWhy)
+        .value(u"-i, --individual"_qs, u"I"_qs, u"the individual (from 0)"_qs, number(&individual, 0, u"--individual"_qs, individualWhy))
+        .needs(u"--individual needs a whole number ≥ 0"_qs + individualWhy)
+        .text(u"-e"_qs, u"FILE"_qs, u"the experiment (default: the run's own)"_qs, &expPath)
+        .needs(u"-e needs a file"_qs)
+        .text(u"--log-dir"_qs, u"DIR"_qs, u"where the movement logs go (default: RUN_DIR/movement)"_qs, &logDir)
+        .needs(u"--log-dir needs a folder"_qs)
+        .positionals(&positionals, 1);
+    if (const auto exit = options.parse(args))
+        return *exit;
+    if (!positionals.isEmpty())
+        runDir = positionals.front();
     if (runDir.isEmpty() || generation < 0 || individual < 0) {
-        err(QString::fromUtf8(kHelp));
+        err(options.help());
         return kExitBadInput;
     }
     auto checkpoint = Checkpoint::load(runDir);

@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
+#include "app/cli/options.h"
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/experiment/movementlog.h"
@@ -25,34 +26,21 @@ namespace bebal::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: bebal run [-c player.cfg | -w file.world] -b behaviours.xml [-v vars.var]
+const char* kSynopsis = R"(usage: bebal run [-c player.cfg | -w file.world] -b behaviours.xml [-v vars.var]
                  [-d [LEVEL]] [--time S] [--seed N] [--trail out.csv] [--log-dir DIR]
                  [--all-sensors] [--video out.mp4 [--video-size WxH] [--video-fps N]
                  [--video-speed X]]
 
-Runs the controller in the embedded simulator, headless and as fast as possible.
-  -c FILE        Player config: its worldfile is simulated, Robot@port maps to its models
-  -w FILE        a Stage world file (instead of -c)
-  -b FILE        behaviours (.xml)
-  -v FILE        variables (.var)
-  -d [LEVEL]     debug: print every change of active behaviour
-  --time S       simulated seconds to run (default: the longest robot timeout, but
-                 at most the world's quit_time; else quit_time; else 60)
-  --seed N       seed for sensor noise and random_wait (default 1)
-  --trail FILE   write every robot's pose each step: time,robot,x,y,heading,behaviour
-  --log-dir DIR  where log_movement="true" robots write <robot>_movement.csv (default .;
-                 made if missing)
-  --all-sensors  compute every sensor of every robot every step to its full range, noise
-                 as configured (as Stage and Enki do), not only what the controller reads;
-                 slower; the world key bebal_all_sensors 1 does the same
-  --video FILE   film the run as .mp4 (H.264 avc1, else mp4v) or .avi (MJPG, else XVID),
-                 whichever this machine's OpenCV can encode, as the studio's world view
-                 draws it: trails, behaviour labels, clock (re-runs the trial: the same run)
-  --video-size WxH   frame size in pixels, even numbers (default 1280x720)
-  --video-fps N      frames per second (default 25)
-  --video-speed X    simulated seconds per second of video (default 4)
-  -h HOST, -p PORT  accepted for compatibility with the thesis's programs, ignored
-exit codes: 0 ok, 1 runtime failure, 2 bad input or usage)";
+Runs the controller in the embedded simulator, headless and as fast as possible.)";
+const char* kFooter = "exit codes: 0 ok, 1 runtime failure, 2 bad input or usage";
+
+/// A number from `text` in (0, max], else nothing.
+std::optional<double> positive(const QString& text, double max)
+{
+    bool ok = false;
+    const double x = text.toDouble(&ok);
+    return ok && x > 0 && x <= max ? std::optional(x) : std::nullopt;
+}
 
 #ifndef BEBAL_WITH_VIDEO
 /// What --video's options say (the studio's TrialVideoSettings, which this build lacks).
@@ -116,88 +104,72 @@ int runCommand(const QStringList& args)
     bool allSensors = false;
     TrialVideoSettings video;
     video.speed = 4;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        auto value = [&](QString* out) {
-            if (i + 1 >= args.size()) {
-                err(QStringLiteral("bebal run: option '%1' needs a value").arg(a));
-                return false;
-            }
-            *out = args[++i];
-            return true;
-        };
-        QString v;
-        if (a == QStringLiteral("--help")) {
-            out(QString::fromUtf8(kHelp));
-            return kExitOk;
-        } else if (a == QStringLiteral("-c")) {
-            if (!value(&files.playerConfig)) return kExitBadInput;
-        } else if (a == QStringLiteral("-w")) {
-            if (!value(&files.world)) return kExitBadInput;
-        } else if (a == QStringLiteral("-b")) {
-            if (!value(&files.behaviours)) return kExitBadInput;
-        } else if (a == QStringLiteral("-v")) {
-            if (!value(&files.variables)) return kExitBadInput;
-        } else if (a == QStringLiteral("--trail")) {
-            if (!value(&trailPath)) return kExitBadInput;
-        } else if (a == QStringLiteral("--log-dir")) {
-            if (!value(&logDir)) return kExitBadInput;
-        } else if (a == QStringLiteral("-h") || a == QStringLiteral("-p")) {
-            if (!value(&v)) return kExitBadInput; // Player host/port: nothing to connect to
-        } else if (a == QStringLiteral("--video")) {
-            if (!value(&video.path)) return kExitBadInput;
-        } else if (a == QStringLiteral("--video-size")) {
-            if (!value(&v)) return kExitBadInput;
+    QString ignored;
+    Options options(u"run"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
+    options.text(u"-c"_qs, u"FILE"_qs, u"Player config: its worldfile is simulated, Robot@port maps to its models"_qs, &files.playerConfig)
+        .text(u"-w"_qs, u"FILE"_qs, u"a Stage world file (instead of -c)"_qs, &files.world)
+        .text(u"-b"_qs, u"FILE"_qs, u"behaviours (.xml)"_qs, &files.behaviours)
+        .text(u"-v"_qs, u"FILE"_qs, u"variables (.var)"_qs, &files.variables)
+        .optionalValue(u"-d"_qs, u"LEVEL"_qs, u"debug: print every change of active behaviour"_qs, [&](const QString&) -> std::optional<QString> {
+            debug = true;
+            return std::nullopt;
+        })
+        .value(u"--time"_qs, u"S"_qs,
+               u"simulated seconds to run (default: the longest robot timeout, but\nat most the world's quit_time; else quit_time; else 60)"_qs,
+               [&](const QString& v) -> std::optional<QString> {
+                   time = positive(v, 1e7);
+                   if (!time)
+                       return QStringLiteral("--time must be a positive number of seconds, not '%1'").arg(v);
+                   return std::nullopt;
+               })
+        .value(u"--seed"_qs, u"N"_qs, u"seed for sensor noise and random_wait (default 1)"_qs, [&](const QString& v) -> std::optional<QString> {
+            bool ok = false;
+            seed = v.toULongLong(&ok);
+            if (!ok)
+                return QStringLiteral("--seed must be a whole number ≥ 0, not '%1'").arg(v);
+            return std::nullopt;
+        })
+        .text(u"--trail"_qs, u"FILE"_qs, u"write every robot's pose each step: time,robot,x,y,heading,behaviour"_qs, &trailPath)
+        .text(u"--log-dir"_qs, u"DIR"_qs, u"where log_movement=\"true\" robots write <robot>_movement.csv (default .;\nmade if missing)"_qs, &logDir)
+        .flag(u"--all-sensors"_qs,
+              u"compute every sensor of every robot every step to its full range, noise\nas configured (as Stage and Enki do), not only what "
+              u"the controller reads;\nslower; the world key bebal_all_sensors 1 does the same"_qs,
+              &allSensors)
+        .text(u"--video"_qs, u"FILE"_qs,
+              u"film the run as .mp4 (H.264 avc1, else mp4v) or .avi (MJPG, else XVID),\nwhichever this machine's OpenCV can encode, as the "
+              u"studio's world view\ndraws it: trails, behaviour labels, clock (re-runs the trial: the same run)"_qs,
+              &video.path)
+        .value(u"--video-size"_qs, u"WxH"_qs, u"frame size in pixels, even numbers (default 1280x720)"_qs, [&](const QString& v) -> std::optional<QString> {
             const QStringList wh = v.toLower().split(u'x');
             bool okW = false, okH = false;
             const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0, h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
-            if (!okW || !okH || w < 16 || h < 16 || w % 2 || h % 2 || w > 7680 || h > 4320) {
-                err(QStringLiteral("bebal run: --video-size must be WIDTHxHEIGHT in even pixels from 16x16 to 7680x4320, e.g. 1280x720, not '%1'").arg(v));
-                return kExitBadInput;
-            }
+            if (!okW || !okH || w < 16 || h < 16 || w % 2 || h % 2 || w > 7680 || h > 4320)
+                return QStringLiteral("--video-size must be WIDTHxHEIGHT in even pixels from 16x16 to 7680x4320, e.g. 1280x720, not '%1'").arg(v);
             video.size = QSize(w, h);
-        } else if (a == QStringLiteral("--video-fps") || a == QStringLiteral("--video-speed")) {
-            if (!value(&v)) return kExitBadInput;
-            bool ok = false;
-            const double x = v.toDouble(&ok);
-            const bool fps = a == QStringLiteral("--video-fps");
-            if (!ok || !(x > 0) || x > (fps ? 240 : 1000)) {
-                err(fps ? QStringLiteral("bebal run: --video-fps must be a number of frames per second from 0.1 to 240, not '%1'").arg(v)
-                        : QStringLiteral("bebal run: --video-speed must be simulated seconds per video second, more than 0 and at most 1000, not '%1'").arg(v));
-                return kExitBadInput;
-            }
-            (fps ? video.fps : video.speed) = x;
-        } else if (a == QStringLiteral("--all-sensors")) {
-            allSensors = true;
-        } else if (a == QStringLiteral("-d")) {
-            debug = true;
-            if (i + 1 < args.size() && !args[i + 1].startsWith(u'-'))
-                ++i; // the thesis wrote "-d 1"
-        } else if (a == QStringLiteral("--time")) {
-            if (!value(&v)) return kExitBadInput;
-            bool ok = false;
-            const double t = v.toDouble(&ok);
-            if (!ok || !(t > 0) || t > 1e7) {
-                err(QStringLiteral("bebal run: --time must be a positive number of seconds, not '%1'").arg(v));
-                return kExitBadInput;
-            }
-            time = t;
-        } else if (a == QStringLiteral("--seed")) {
-            if (!value(&v)) return kExitBadInput;
-            bool ok = false;
-            seed = v.toULongLong(&ok);
-            if (!ok) {
-                err(QStringLiteral("bebal run: --seed must be a whole number ≥ 0, not '%1'").arg(v));
-                return kExitBadInput;
-            }
-        } else {
-            err(QStringLiteral("bebal run: unknown option '%1' (see bebal run --help)").arg(a));
-            return kExitBadInput;
-        }
-    }
+            return std::nullopt;
+        })
+        .value(u"--video-fps"_qs, u"N"_qs, u"frames per second (default 25)"_qs, [&](const QString& v) -> std::optional<QString> {
+            const auto x = positive(v, 240);
+            if (!x)
+                return QStringLiteral("--video-fps must be a number of frames per second from 0.1 to 240, not '%1'").arg(v);
+            video.fps = *x;
+            return std::nullopt;
+        })
+        .value(u"--video-speed"_qs, u"X"_qs, u"simulated seconds per second of video (default 4)"_qs, [&](const QString& v) -> std::optional<QString> {
+            const auto x = positive(v, 1000);
+            if (!x)
+                return QStringLiteral("--video-speed must be simulated seconds per video second, more than 0 and at most 1000, not '%1'").arg(v);
+            video.speed = *x;
+            return std::nullopt;
+        })
+        // Player's host and port: nothing to connect to. -h is therefore no short --help here.
+        .text(u"-h"_qs, u"HOST"_qs, u"accepted for compatibility with the thesis's programs, ignored"_qs, &ignored)
+        .text(u"-p"_qs, u"PORT"_qs, u"accepted for compatibility with the thesis's programs, ignored"_qs, &ignored);
+    if (const auto exit = options.parse(args))
+        return *exit;
     if (files.behaviours.isEmpty() || (files.world.isEmpty() && files.playerConfig.isEmpty())) {
         err(QStringLiteral("bebal run: need -b behaviours.xml and -c player.cfg or -w file.world"));
-        err(QString::fromUtf8(kHelp));
+        err(options.help());
         return kExitBadInput;
     }
 

@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
+#include "app/cli/options.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/summary.h"
 #include "core/evolve/summarychart.h"
@@ -14,7 +15,7 @@ namespace bebal::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: bebal summarize SWEEP_DIR… | RUN_DIR… [--chart FILE] [--no-chart]
+const char* kSynopsis = R"(usage: bebal summarize SWEEP_DIR… | RUN_DIR… [--chart FILE] [--no-chart]
 
 Summarises runs across seeds, per setting, in the shape of thesis Table 6.1: for each run the
 mean of min/avg/max fitness over its first 10 and its last 10 generations, then mean ± sd
@@ -22,11 +23,8 @@ mean of min/avg/max fitness over its first 10 and its last 10 generations, then 
 of min/avg/max fitness per generation, one panel per setting, to FILE.png and FILE.svg.
 A sweep folder (bebal sweep) gives its finished runs, grouped by its settings. Run folders
 (LOG_FOLDER/run_NNNN) are grouped by their experiment's settings (all but SEED): runs of one
-setting must have the same number of generations.
-  --chart FILE     the chart's file name without extension (default: SWEEP_DIR/summary for
-                   one sweep folder, else ./summary)
-  --no-chart       print the table only
-exit codes: 0 ok, 1 the chart cannot be written, 2 bad input or usage)";
+setting must have the same number of generations.)";
+const char* kFooter = "exit codes: 0 ok, 1 the chart cannot be written, 2 bad input or usage";
 
 struct Group {
     QString label;
@@ -40,28 +38,16 @@ int summarizeCommand(const QStringList& args)
     QStringList folders;
     QString chart;
     bool noChart = false;
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        if (a == u"--help"_qs || a == u"-h"_qs) {
-            out(QString::fromUtf8(kHelp));
-            return kExitOk;
-        } else if (a == u"--chart"_qs) {
-            if (i + 1 >= args.size()) {
-                err(u"bebal summarize: --chart needs a file name (without extension)"_qs);
-                return kExitBadInput;
-            }
-            chart = args[++i];
-            if (chart.endsWith(u".png"_qs, Qt::CaseInsensitive) || chart.endsWith(u".svg"_qs, Qt::CaseInsensitive))
-                chart.chop(4);
-        } else if (a == u"--no-chart"_qs) {
-            noChart = true;
-        } else if (a.startsWith(u'-')) {
-            err(QStringLiteral("bebal summarize: unknown option '%1' (see bebal summarize --help)").arg(a));
-            return kExitBadInput;
-        } else {
-            folders << a;
-        }
-    }
+    Options options(u"summarize"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
+    options.text(u"--chart"_qs, u"FILE"_qs,
+                 u"the chart's file name without extension (default: SWEEP_DIR/summary for\none sweep folder, else ./summary)"_qs, &chart)
+        .needs(u"--chart needs a file name (without extension)"_qs)
+        .flag(u"--no-chart"_qs, u"print the table only"_qs, &noChart)
+        .positionals(&folders);
+    if (const auto exit = options.parse(args))
+        return *exit;
+    if (chart.endsWith(u".png"_qs, Qt::CaseInsensitive) || chart.endsWith(u".svg"_qs, Qt::CaseInsensitive))
+        chart.chop(4);
     if (folders.isEmpty()) {
         err(u"bebal summarize: need run folders or a sweep folder (see bebal summarize --help)"_qs);
         return kExitBadInput;

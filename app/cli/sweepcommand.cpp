@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
+#include "app/cli/options.h"
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/sweeprunner.h"
@@ -21,7 +22,7 @@ namespace bebal::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: bebal sweep SPEC_FILE [--out DIR] [--jobs N] [--threads N] [--quiet]
+const char* kSynopsis = R"(usage: bebal sweep SPEC_FILE [--out DIR] [--jobs N] [--threads N] [--quiet]
        bebal sweep -e x.exp [-e y.exp …] --seeds 1-30 [--set KEY=V1,V2 …] [--out DIR] [--jobs N] [--threads N]
        bebal sweep --resume DIR [--jobs N] [--threads N]
 
@@ -32,18 +33,8 @@ bebal evolve -e x.exp --seed S with the values written into the .exp. DIR/sweep.
 per run (settings, seed, status, best fitness, first-10/last-10 generation means of min/avg/max);
 DIR/sweep.json the plan. A stopped or killed sweep continues where it stopped (finished runs are
 kept, a run in flight resumes from its checkpoint): run the same command again, or --resume DIR.
-Summarise with bebal summarize DIR. The spec file format: docs/experiments.md, "Sweeps".
-  SPEC_FILE        a sweep file: EXPERIMENT, SEEDS, SET, OUT, JOBS, THREADS lines
-  -e FILE          an experiment (.exp); several allowed
-  --seeds LIST     seeds: 1-30, 1,2,7 or 1-3,10
-  --set KEY=V,…    an .exp key and its values (a comma inside a value: \,); several allowed
-  --out DIR        the sweep folder (default: next to SPEC_FILE, named after it; else ./sweep)
-  --jobs N         runs at once (default: all cores / --threads)
-  --threads N      evaluation threads per run (default: all cores, at most a generation's
-                   trials; measured faster than one run per core on the construction experiment)
-  --resume DIR     continue the sweep in DIR
-  --quiet          only the final summary
-exit codes: 0 every run finished, 1 a run failed or the sweep was stopped, 2 bad input or usage)";
+Summarise with bebal summarize DIR. The spec file format: docs/experiments.md, "Sweeps".)";
+const char* kFooter = "exit codes: 0 every run finished, 1 a run failed or the sweep was stopped, 2 bad input or usage";
 
 std::atomic<bool> g_interrupted{false};
 
@@ -68,74 +59,63 @@ int sweepCommand(const QStringList& args)
     QList<SweepAxis> axes;
     std::optional<int> jobs, threads;
     bool quiet = false;
-    auto usage = [](const QString& message) {
-        err(QStringLiteral("bebal sweep: %1").arg(message));
-        return kExitBadInput;
-    };
-    for (qsizetype i = 0; i < args.size(); ++i) {
-        const QString& a = args[i];
-        auto value = [&]() -> std::optional<QString> {
-            if (i + 1 >= args.size())
-                return std::nullopt;
-            return args[++i];
-        };
-        auto count = [&](int min, std::optional<int>& into) -> bool {
-            auto v = value();
-            bool ok = false;
-            const int n = v ? v->toInt(&ok) : 0;
-            if (!ok || n < min || n > 1024) {
-                err(QStringLiteral("bebal sweep: %1 must be a whole number from %2 to 1024, not '%3'").arg(a).arg(min).arg(v ? shownText(*v) : QString()));
-                return false;
-            }
-            into = n;
-            return true;
-        };
-        if (a == u"--help"_qs || a == u"-h"_qs) {
-            out(QString::fromUtf8(kHelp));
-            return kExitOk;
-        } else if (a == u"-e"_qs || a == u"--seeds"_qs || a == u"--set"_qs || a == u"--out"_qs || a == u"--resume"_qs) {
-            auto v = value();
-            if (!v)
-                return usage(QStringLiteral("option '%1' needs a value (see bebal sweep --help)").arg(a));
-            if (a == u"-e"_qs) {
-                experiments << QDir::cleanPath(QDir::current().absoluteFilePath(*v));
-            } else if (a == u"--seeds"_qs) {
-                if (seeds)
-                    return usage(u"--seeds is given twice: give all seeds in one list, e.g. --seeds 1-10,20"_qs);
-                auto s = parseSeedList(*v);
-                if (!s)
-                    return usage(QStringLiteral("--seeds %1: %2").arg(shownText(*v), s.error()));
-                seeds = *s;
-            } else if (a == u"--set"_qs) {
-                auto axis = parseSetOption(*v);
-                if (!axis)
-                    return usage(QStringLiteral("--set %1: %2").arg(shownText(*v), axis.error()));
-                for (const SweepAxis& other : std::as_const(axes))
-                    if (other.key == axis->key)
-                        return usage(QStringLiteral("--set %1 is given twice: give all its values in one --set %1=V1,V2").arg(axis->key));
-                axes << *axis;
-            } else if (a == u"--out"_qs) {
-                outDir = QDir::cleanPath(QDir::current().absoluteFilePath(*v));
-            } else {
-                resumeDir = QDir::cleanPath(QDir::current().absoluteFilePath(*v));
-            }
-        } else if (a == u"--jobs"_qs) {
-            if (!count(1, jobs))
-                return kExitBadInput;
-        } else if (a == u"--threads"_qs) {
-            if (!count(0, threads))
-                return kExitBadInput;
-        } else if (a == u"--quiet"_qs) {
-            quiet = true;
-        } else if (a.startsWith(u'-')) {
-            return usage(QStringLiteral("unknown option '%1' (see bebal sweep --help)").arg(a));
-        } else if (specPath.isEmpty()) {
-            specPath = a;
-        } else {
-            return usage(QStringLiteral("one spec file only ('%1' and '%2'); several experiments go into it as EXPERIMENT lines, or use -e")
-                             .arg(specPath, a));
-        }
-    }
+    QStringList positionals;
+    std::optional<qlonglong> jobsGiven, threadsGiven;
+    Options options(u"sweep"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
+    auto usage = [&options](const QString& message) { return options.fail(message); };
+    auto absolute = [](const QString& path) { return QDir::cleanPath(QDir::current().absoluteFilePath(path)); };
+    options.entry(u"SPEC_FILE"_qs, u"a sweep file: EXPERIMENT, SEEDS, SET, OUT, JOBS, THREADS lines"_qs)
+        .value(u"-e"_qs, u"FILE"_qs, u"an experiment (.exp); several allowed"_qs, [&](const QString& v) -> std::optional<QString> {
+            experiments << absolute(v);
+            return std::nullopt;
+        })
+        .value(u"--seeds"_qs, u"LIST"_qs, u"seeds: 1-30, 1,2,7 or 1-3,10"_qs, [&](const QString& v) -> std::optional<QString> {
+            if (seeds)
+                return u"--seeds is given twice: give all seeds in one list, e.g. --seeds 1-10,20"_qs;
+            auto s = parseSeedList(v);
+            if (!s)
+                return QStringLiteral("--seeds %1: %2").arg(shownText(v), s.error());
+            seeds = *s;
+            return std::nullopt;
+        })
+        .value(u"--set"_qs, u"KEY=V,…"_qs, u"an .exp key and its values (a comma inside a value: \\,); several allowed"_qs,
+               [&](const QString& v) -> std::optional<QString> {
+                   auto axis = parseSetOption(v);
+                   if (!axis)
+                       return QStringLiteral("--set %1: %2").arg(shownText(v), axis.error());
+                   for (const SweepAxis& other : std::as_const(axes))
+                       if (other.key == axis->key)
+                           return QStringLiteral("--set %1 is given twice: give all its values in one --set %1=V1,V2").arg(axis->key);
+                   axes << *axis;
+                   return std::nullopt;
+               })
+        .value(u"--out"_qs, u"DIR"_qs, u"the sweep folder (default: next to SPEC_FILE, named after it; else ./sweep)"_qs,
+               [&](const QString& v) -> std::optional<QString> {
+                   outDir = absolute(v);
+                   return std::nullopt;
+               })
+        .integer(u"--jobs"_qs, u"N"_qs, u"runs at once (default: all cores / --threads)"_qs, 1, 1024, &jobsGiven)
+        .integer(u"--threads"_qs, u"N"_qs,
+                 u"evaluation threads per run (default: all cores, at most a generation's\ntrials; measured faster than one run per core on "
+                 u"the construction experiment)"_qs,
+                 0, 1024, &threadsGiven)
+        .value(u"--resume"_qs, u"DIR"_qs, u"continue the sweep in DIR"_qs, [&](const QString& v) -> std::optional<QString> {
+            resumeDir = absolute(v);
+            return std::nullopt;
+        })
+        .flag(u"--quiet"_qs, u"only the final summary"_qs, &quiet)
+        .positionals(&positionals, 1, [&](const QString& extra) {
+            return QStringLiteral("one spec file only ('%1' and '%2'); several experiments go into it as EXPERIMENT lines, or use -e")
+                .arg(positionals.front(), extra);
+        });
+    if (const auto exit = options.parse(args))
+        return *exit;
+    if (!positionals.isEmpty())
+        specPath = positionals.front();
+    if (jobsGiven)
+        jobs = static_cast<int>(*jobsGiven);
+    if (threadsGiven)
+        threads = static_cast<int>(*threadsGiven);
 
     // The plan: from sweep.json (--resume), a spec file, or the command line.
     SweepPlan plan;

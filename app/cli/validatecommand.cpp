@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
+#include "app/cli/options.h"
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/control/registrymarkdown.h"
@@ -23,7 +24,7 @@ namespace bebal::cli {
 
 namespace {
 
-const char* kHelp = R"(usage: bebal validate FILE…
+const char* kSynopsis = R"(usage: bebal validate FILE…
        bebal validate --list [--markdown]
 
 Checks each file and prints every problem as file:line:column: message.
@@ -34,8 +35,8 @@ Checks each file and prints every problem as file:line:column: message.
         FITNESS/ABORT, exactly as bebal evolve loads them; every error is reported
   .world  a Stage world (2.x to 4.x), with its includes and bitmaps: prints what it holds
   .cfg  a Player config and the world it names: which robot each port drives, and the
-        devices the config provides
-exit codes: 0 all files valid (warnings allowed), 2 errors found or bad usage)";
+        devices the config provides)";
+const char* kFooter = "exit codes: 0 all files valid (warnings allowed), 2 errors found or bad usage";
 
 struct Result {
     Diagnostics diagnostics;
@@ -161,29 +162,31 @@ Result checkCfg(const QString& path)
 
 int validateCommand(const QStringList& args)
 {
+    QStringList paths;
+    bool list = false, markdown = false;
+    Options options(u"validate"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
+    options.flag(u"--list"_qs, u"every sensor, behaviour and constant the controller language knows"_qs, &list)
+        .flag(u"--markdown"_qs, u"with --list: as the Markdown tables of docs/behaviours.md"_qs, &markdown)
+        .positionals(&paths);
     if (args.isEmpty()) {
-        err(QString::fromUtf8(kHelp));
+        err(options.help());
         return kExitBadInput;
     }
-    if (args.contains(QStringLiteral("--help")) || args.contains(QStringLiteral("-h"))) {
-        out(QString::fromUtf8(kHelp));
-        return kExitOk;
-    }
+    if (const auto exit = options.parse(args))
+        return *exit;
     const std::shared_ptr<Registry> registry = Registry::createDefault();
-    if (args.contains(QStringLiteral("--list"))) {
-        out(args.contains(QStringLiteral("--markdown")) ? registryMarkdown(*registry) : registry->describe());
+    if (list) {
+        out(markdown ? registryMarkdown(*registry) : registry->describe());
         return kExitOk;
     }
+    if (paths.isEmpty())
+        return options.fail(u"need files to check, or --list (see bebal validate --help)"_qs);
 
     Diagnostics all;
     QStringList summaries;
     // Variables given on the command line resolve every .xml given with them.
     std::optional<VarFile> sharedVars;
-    for (const QString& path : args) {
-        if (path.startsWith(u'-')) {
-            err(QStringLiteral("bebal validate: unknown option '%1'").arg(path));
-            return kExitBadInput;
-        }
+    for (const QString& path : std::as_const(paths)) {
         if (QFileInfo(path).suffix().toLower() != QStringLiteral("var"))
             continue;
         Diagnostics d;
@@ -199,7 +202,7 @@ int validateCommand(const QStringList& args)
                         sharedVars->setValue(n, *vars->value(n));
         }
     }
-    for (const QString& path : args) {
+    for (const QString& path : std::as_const(paths)) {
         const QString suffix = QFileInfo(path).suffix().toLower();
         Result r;
         if (suffix == QStringLiteral("var")) {

@@ -15,3 +15,5 @@ add_dependencies(tst_clifaults bebal)
 bebal_add_test(tst_sweep SOURCES tst_sweep.cpp clitestsupport.h)
 target_compile_definitions(tst_sweep PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
 add_dependencies(tst_sweep bebal)
+# The CLI's option helper (app/cli/options), in-process: declarations, values, messages, help.
+bebal_add_test(tst_clioptions SOURCES tst_clioptions.cpp ${PROJECT_SOURCE_DIR}/app/cli/options.cpp ${PROJECT_SOURCE_DIR}/app/cli/console.cpp)
