@@ -2,6 +2,8 @@ add_library(bebal_formats STATIC
   diagnostic.h diagnostic.cpp
   nearestname.h nearestname.cpp
   varfile.h varfile.cpp
+  experimentsyntax.h experimentsyntax.cpp
+  experimentkeys.h experimentkeys.cpp
   experimentfile.h experimentfile.cpp
   behaviourdocument.h behaviourdocument.cpp
   worldfile.h worldfile.cpp
