@@ -1,6 +1,6 @@
 #include "widgets/chartexport.h"
 
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 
 #include <QBuffer>
 #include <QChart>

@@ -1,7 +1,7 @@
 #include "widgets/comparisonchart.h"
 
 #include "core/evolve/statistics.h"
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include "widgets/chartexport.h"
 
 #include <QAreaSeries>

@@ -1,6 +1,6 @@
 #include "widgets/experimentpanel.h"
 
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 
 #include "widgets/experimentsettingsform.h"
 #include "widgets/fitnesschart.h"

@@ -1,6 +1,6 @@
 #include "widgets/heatmapview.h"
 
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include "widgets/viewdetail.h"
 
 #include <QBuffer>

@@ -4,7 +4,7 @@
 
 #include "core/control/program.h"
 #include "core/control/registry.h"
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include "widgets/controllertexts.h"
 
 #include <QDateTime>

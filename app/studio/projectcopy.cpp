@@ -1,6 +1,6 @@
 #include "app/studio/projectcopy.h"
 
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include "core/formats/worldfile.h"
 
 #include <QCoreApplication>

@@ -1,6 +1,6 @@
 #include "app/studio/recoverystore.h"
 
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 
 #include <QCryptographicHash>
 #include <QDir>

@@ -4,6 +4,7 @@
 #include "core/control/registry.h"
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/nearestname.h"
+#include "core/formats/textio.h"
 #include "core/formats/varfile.h"
 
 #include <QHash>
@@ -16,21 +17,12 @@ namespace bebal {
 
 bool Validator::parseNumber(const QString& text, double* out)
 {
-    const QString t = text.trimmed();
-    if (t.isEmpty())
-        return false;
-    bool ok = false;
-    if (t.startsWith(QStringLiteral("0x")) || t.startsWith(QStringLiteral("0X"))) {
-        const qulonglong v = t.mid(2).toULongLong(&ok, 16);
-        if (ok && out)
-            *out = static_cast<double>(v);
-        return ok;
-    }
-    const double v = t.toDouble(&ok); // QString::toDouble is C-locale
-    if (!ok || !std::isfinite(v))
+    // XML values may be padded with white space; the number itself is the one grammar of every format.
+    const auto v = bebal::parseNumber(QStringView(text).trimmed());
+    if (!v)
         return false;
     if (out)
-        *out = v;
+        *out = *v;
     return true;
 }
 

@@ -1,7 +1,7 @@
 #include "core/evolve/checkpoint.h"
 
 #include "core/formats/experimentfile.h"
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include "core/formats/varfile.h"
 
 #include <QCryptographicHash>

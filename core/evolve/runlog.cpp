@@ -1,6 +1,6 @@
 #include "core/evolve/runlog.h"
 
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include "core/formats/varfile.h"
 
 #include <QDateTime>

@@ -1,7 +1,7 @@
 #include "core/evolve/summarychart.h"
 
 #include "core/evolve/statistics.h"
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

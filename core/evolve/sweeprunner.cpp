@@ -3,7 +3,7 @@
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/movementrecorder.h"
 #include "core/evolve/summary.h"
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 
 #include <QDir>
 #include <QFile>

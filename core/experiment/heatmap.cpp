@@ -1,7 +1,7 @@
 #include "core/experiment/heatmap.h"
 
 #include "core/experiment/movementlog.h"
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 
 #include <QDir>
 #include <QFile>

@@ -1,5 +1,6 @@
 #include "core/experiment/movementlog.h"
 
+#include "core/formats/textio.h"
 #include "core/sim/simrobot.h"
 
 #include <QSaveFile>
@@ -42,14 +43,8 @@ std::optional<QString> MovementLog::commit()
         return std::nullopt;
     m_committed = true;
     m_out->flush();
-    // QSaveFile::commit() ignores a failed flush (Qt 6.4): flush and check first.
-    if (m_out->status() != QTextStream::Ok || !m_file->flush()) {
-        const QString reason = m_file->errorString();
-        m_file->cancelWriting();
-        return QStringLiteral("cannot write '%1': %2").arg(m_path, reason);
-    }
-    if (!m_file->commit())
-        return QStringLiteral("cannot write '%1': %2").arg(m_path, m_file->errorString());
+    if (auto committed = commitSaveFile(*m_file, m_path, m_out->status() == QTextStream::Ok); !committed)
+        return committed.error();
     return std::nullopt;
 }
 

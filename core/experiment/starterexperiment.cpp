@@ -5,7 +5,7 @@
 
 #include <QDir>
 #include <QFileInfo>
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include <algorithm>
 #include <optional>
 

@@ -8,7 +8,7 @@ add_library(bebal_formats STATIC
   behaviourdocument.h behaviourdocument.cpp
   worldfile.h worldfile.cpp
   playerconfig.h playerconfig.cpp
-  textfile.h textfile.cpp
+  textio.h textio.cpp
 )
 add_library(bebal::formats ALIAS bebal_formats)
 target_link_libraries(bebal_formats PUBLIC bebal::settings Qt6::Core)

@@ -1,4 +1,5 @@
 #include "core/formats/behaviourdocument.h"
+#include "core/formats/textio.h"
 
 #include "core/formats/nearestname.h"
 
@@ -6,7 +7,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
-#include <QSaveFile>
 #include <QStringDecoder>
 #include <QXmlStreamReader>
 #include <QXmlStreamWriter>
@@ -786,18 +786,8 @@ std::optional<QString> BehaviourDocument::save(const QString& path) const
     const auto canonical = bytesFor(path);
     if (!canonical)
         return canonical.error();
-    const QByteArray& bytes = *canonical;
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return QStringLiteral("cannot save '%1': %2").arg(path, file.errorString());
-    // flush() before commit(): commit() ignores a failed flush (Qt 6.4) and keeps a cut-off file.
-    if (file.write(bytes) != bytes.size() || !file.flush()) {
-        const QString reason = file.errorString();
-        file.cancelWriting();
-        return QStringLiteral("cannot save '%1': %2").arg(path, reason);
-    }
-    if (!file.commit())
-        return QStringLiteral("cannot save '%1': %2").arg(path, file.errorString());
+    if (auto saved = saveBytes(path, *canonical); !saved)
+        return saved.error();
     return std::nullopt;
 }
 

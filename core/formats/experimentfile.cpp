@@ -3,7 +3,7 @@
 #include "core/formats/experimentkeys.h"
 #include "core/formats/experimentsyntax.h"
 #include "core/formats/nearestname.h"
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 #include "core/formats/varfile.h"
 
 #include <QDir>
@@ -271,12 +271,10 @@ std::expected<ExperimentFile, Diagnostics> ExperimentFile::parse(const QString& 
 
 std::expected<ExperimentFile, Diagnostics> ExperimentFile::load(const QString& path)
 {
-    if (QFileInfo(path).isDir())
-        return std::unexpected(Diagnostics{makeError(path, 0, 0, QStringLiteral("cannot read file: it is a folder"))});
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return std::unexpected(Diagnostics{makeError(path, 0, 0, QStringLiteral("cannot read file: %1").arg(f.errorString()))});
-    return parse(QString::fromUtf8(f.readAll()), path);
+    const auto text = readTextFile(path);
+    if (!text)
+        return std::unexpected(Diagnostics{readError(path, text.error())});
+    return parse(*text, path);
 }
 
 Diagnostics ExperimentFile::checkGenes(const VarFile& vars) const

@@ -1,5 +1,7 @@
 #include "core/formats/experimentsyntax.h"
 
+#include "core/formats/textio.h"
+
 namespace bebal::experimentsyntax {
 
 namespace {
@@ -25,23 +27,11 @@ QList<ExperimentLine> lines(QStringView text)
 {
     QList<ExperimentLine> result;
     int number = 0;
-    qsizetype pos = 0;
-    while (pos < text.size()) {
+    for (const TextLine& l : splitLines(text)) {
         ExperimentLine line;
         line.number = ++number;
-        const qsizetype newline = text.indexOf(u'\n', pos);
-        qsizetype end = newline < 0 ? text.size() : newline;
-        const qsizetype next = newline < 0 ? text.size() : newline + 1;
-        if (newline >= 0) {
-            if (end > pos && text[end - 1] == u'\r') {
-                --end;
-                line.newline = QStringLiteral("\r\n");
-            } else {
-                line.newline = QStringLiteral("\n");
-            }
-        }
-        line.text = text.sliced(pos, end - pos).toString();
-        pos = next;
+        line.text = l.text.toString();
+        line.newline = l.newline.toString();
         const QStringView t(line.text);
         const qsizetype keyStart = skipSpace(t, 0);
         if (keyStart < t.size() && t[keyStart] != u'#') {

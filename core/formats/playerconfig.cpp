@@ -1,6 +1,7 @@
 #include "core/formats/playerconfig.h"
 
 #include "core/formats/nearestname.h"
+#include "core/formats/textio.h"
 
 #include <QDir>
 #include <QFile>
@@ -178,10 +179,13 @@ std::expected<QString, QString> readText(const QString& path)
         return std::unexpected(QStringLiteral("no such file '%1'").arg(path));
     if (info.isDir())
         return std::unexpected(QStringLiteral("'%1' is a folder, not a file").arg(path));
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return std::unexpected(QStringLiteral("cannot read '%1' (%2)").arg(path, file.errorString()));
-    return QString::fromUtf8(file.readAll());
+    auto text = readTextFile(path);
+    if (!text)
+        return std::unexpected(text.error().kind == TextReadError::Kind::Encoding
+                                   ? QStringLiteral("'%1': %2 at line %3, column %4 (save the file as UTF-8)")
+                                         .arg(path, text.error().reason).arg(text.error().line).arg(text.error().column)
+                                   : QStringLiteral("cannot read '%1' (%2)").arg(path, text.error().reason));
+    return *text;
 }
 
 } // namespace

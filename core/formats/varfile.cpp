@@ -3,7 +3,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QHash>
-#include "core/formats/textfile.h"
+#include "core/formats/textio.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,58 +42,6 @@ QList<Token> tokenize(QStringView line, int maxTokens)
 }
 
 
-bool isAsciiDigit(QChar c)
-{
-    return c >= u'0' && c <= u'9';
-}
-
-// End of the decimal number starting at `pos` ([+-] digits [. digits] [e [+-] digits]),
-// or `pos` if there is none.
-qsizetype scanDecimal(QStringView s, qsizetype pos)
-{
-    qsizetype i = pos;
-    const qsizetype n = s.size();
-    if (i < n && (s[i] == u'+' || s[i] == u'-'))
-        ++i;
-    qsizetype digits = 0;
-    while (i < n && isAsciiDigit(s[i])) {
-        ++i;
-        ++digits;
-    }
-    if (i < n && s[i] == u'.') {
-        ++i;
-        while (i < n && isAsciiDigit(s[i])) {
-            ++i;
-            ++digits;
-        }
-    }
-    if (digits == 0)
-        return pos;
-    if (i < n && (s[i] == u'e' || s[i] == u'E')) {
-        qsizetype j = i + 1;
-        if (j < n && (s[j] == u'+' || s[j] == u'-'))
-            ++j;
-        if (j < n && isAsciiDigit(s[j])) {
-            while (j < n && isAsciiDigit(s[j]))
-                ++j;
-            i = j;
-        }
-    }
-    return i;
-}
-
-int hexDigit(QChar c)
-{
-    const char16_t u = c.unicode();
-    if (u >= u'0' && u <= u'9')
-        return u - u'0';
-    if (u >= u'a' && u <= u'f')
-        return u - u'a' + 10;
-    if (u >= u'A' && u <= u'F')
-        return u - u'A' + 10;
-    return -1;
-}
-
 // The value token of a well-formed variable line.
 std::optional<Token> valueToken(QStringView text)
 {
@@ -107,32 +55,13 @@ std::optional<Token> valueToken(QStringView text)
 
 std::optional<double> VarFile::parseNumber(QStringView token)
 {
-    if (token.isEmpty())
-        return std::nullopt;
-    const bool negative = token[0] == u'-';
-    const QStringView body = (token[0] == u'+' || token[0] == u'-') ? token.mid(1) : token;
-    const double sign = negative ? -1.0 : 1.0;
-
-    if (body.size() > 2 && body[0] == u'0' && (body[1] == u'x' || body[1] == u'X')) {
-        double v = 0;
-        for (qsizetype i = 2; i < body.size(); ++i) {
-            const int d = hexDigit(body[i]);
-            if (d < 0)
-                return std::nullopt;
-            v = v * 16 + d;
-        }
-        return sign * v;
-    }
-    if (body.compare(u"inf", Qt::CaseInsensitive) == 0 || body.compare(u"infinity", Qt::CaseInsensitive) == 0)
-        return sign * std::numeric_limits<double>::infinity();
-    if (body.compare(u"nan", Qt::CaseInsensitive) == 0)
-        return std::numeric_limits<double>::quiet_NaN();
-
-    if (scanDecimal(token, 0) != token.size())
-        return std::nullopt;
-    // A well-formed token that Qt rejects has overflowed (±inf, which the caller reports) or
-    // underflowed (0 or a denormal, which is what the user meant).
-    return token.toDouble();
+    const auto v = bebal::parseNumber(token);
+    if (v)
+        return *v;
+    // inf, nan and overflow are the grammar's too, as values the caller calls not finite.
+    if (v.error().kind == NumberError::Kind::NotFinite)
+        return v.error().value;
+    return std::nullopt;
 }
 
 std::expected<VarFile, Diagnostics> VarFile::parse(const QString& text, const QString& fileName)
@@ -242,12 +171,10 @@ std::expected<VarFile, Diagnostics> VarFile::parse(const QString& text, const QS
 
 std::expected<VarFile, Diagnostics> VarFile::load(const QString& path)
 {
-    if (QFileInfo(path).isDir())
-        return std::unexpected(Diagnostics{makeError(path, 0, 0, QStringLiteral("cannot read file: it is a folder"))});
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return std::unexpected(Diagnostics{makeError(path, 0, 0, QStringLiteral("cannot read file: %1").arg(f.errorString()))});
-    return parse(QString::fromUtf8(f.readAll()), path);
+    const auto text = readTextFile(path);
+    if (!text)
+        return std::unexpected(Diagnostics{readError(path, text.error())});
+    return parse(*text, path);
 }
 
 QString VarFile::toText() const

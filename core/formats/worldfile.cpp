@@ -1,6 +1,7 @@
 #include "core/formats/worldfile.h"
 
 #include "core/formats/nearestname.h"
+#include "core/formats/textio.h"
 
 #include <QDir>
 #include <QFile>
@@ -304,10 +305,13 @@ std::expected<QString, QString> readFromDisk(const QString& path)
         return std::unexpected(QStringLiteral("no such file '%1'").arg(path));
     if (info.isDir())
         return std::unexpected(QStringLiteral("'%1' is a folder, not a file").arg(path));
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return std::unexpected(QStringLiteral("cannot read '%1' (%2)").arg(path, file.errorString()));
-    return QString::fromUtf8(file.readAll());
+    auto text = readTextFile(path);
+    if (!text)
+        return std::unexpected(text.error().kind == TextReadError::Kind::Encoding
+                                   ? QStringLiteral("'%1': %2 at line %3, column %4 (save the file as UTF-8)")
+                                         .arg(path, text.error().reason).arg(text.error().line).arg(text.error().column)
+                                   : QStringLiteral("cannot read '%1' (%2)").arg(path, text.error().reason));
+    return *text;
 }
 
 class Loader {
@@ -588,11 +592,8 @@ std::optional<double> WorldToken::toNumber() const
 {
     if (!isValue())
         return std::nullopt;
-    bool ok = false;
-    const double v = text.toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        return std::nullopt;
-    return v;
+    const auto v = parseNumber(text);
+    return v ? std::optional(*v) : std::nullopt;
 }
 
 QString WorldToken::describe() const
@@ -805,9 +806,7 @@ std::expected<QList<WorldToken>, Diagnostics> WorldFile::tokenize(const QString&
             while (j < n && isNumberChar(text[j]))
                 ++j;
             const QString number = text.mid(i, j - i);
-            bool ok = false;
-            const double v = number.toDouble(&ok);
-            if (ok && std::isfinite(v))
+            if (parseNumber(number))
                 token(WorldToken::Kind::Number, number, start);
             else
                 error(start, QStringLiteral("malformed number '%1'").arg(number));

@@ -1,5 +1,5 @@
 bebal_add_test(tst_diagnostic SOURCES tst_diagnostic.cpp)
-foreach(t tst_varfile tst_experimentfile tst_behaviourdocument tst_worldfile tst_playerconfig)
+foreach(t tst_textio tst_varfile tst_experimentfile tst_behaviourdocument tst_worldfile tst_playerconfig)
   bebal_add_test(${t} SOURCES ${t}.cpp)
 endforeach()
 # Replays tests/data/fuzz/<target>/* through the libFuzzer targets' entry points (tests/fuzz).

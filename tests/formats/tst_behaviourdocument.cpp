@@ -793,7 +793,7 @@ private Q_SLOTS:
         const QString noDir = dir.filePath(u"no/such/dir/out.xml"_qs);
         std::optional<QString> error = doc->save(noDir);
         QVERIFY(error.has_value());
-        QVERIFY2(error->startsWith(u"cannot save '"_qs + noDir + u"': "_qs), qPrintable(*error));
+        QVERIFY2(error->startsWith(u"cannot write '"_qs + noDir + u"': "_qs), qPrintable(*error));
         QVERIFY(!QFile::exists(noDir));
 
         // The target is a directory: nothing replaces it and no temporary file is left behind.
@@ -801,7 +801,7 @@ private Q_SLOTS:
         QVERIFY(QDir(dir.path()).mkdir(u"sub"_qs));
         error = doc->save(sub);
         QVERIFY(error.has_value());
-        QVERIFY(error->startsWith(u"cannot save '"_qs + sub + u"': "_qs));
+        QVERIFY(error->startsWith(u"cannot write '"_qs + sub + u"': "_qs));
         QVERIFY(QFileInfo(sub).isDir());
         QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden),
                  (QStringList{u"out.xml"_qs, u"sub"_qs}));
