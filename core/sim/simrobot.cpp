@@ -2,9 +2,7 @@
 
 #include "core/sim/sonarcone.h"
 #include "core/sim/stageblobfinder.h"
-#include "core/sim/world.h"
-
-#include <box2d/box2d.h>
+#include "core/sim/world_internal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +30,7 @@ constexpr std::size_t kWallListMax = 48;
 
 } // namespace
 
-SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* body, std::uint64_t noiseSeed)
+SimRobot::SimRobot(World& world, int index, const RobotSpecScene& spec, PhysicsBody* body, std::uint64_t noiseSeed)
     : m_world(world), m_index(index), m_spec(spec), m_body(body), m_noise(noiseSeed)
 {
     // A scene built by hand may hold anything: keep the drive and the devices within sane limits.
@@ -124,7 +122,7 @@ SimRobot::~SimRobot() = default;
 void SimRobot::updateReach()
 {
     double r = 0;
-    for (const b2Fixture* f = m_body->GetFixtureList(); f; f = f->GetNext()) {
+    for (const b2Fixture* f = box2dBody(m_body)->GetFixtureList(); f; f = f->GetNext()) {
         if (f->GetType() != b2Shape::e_polygon)
             continue;
         const auto* poly = static_cast<const b2PolygonShape*>(f->GetShape());
@@ -610,7 +608,7 @@ void SimRobot::applyDrive(double dt)
     // elsewhere (Stage's `origin` offset, a carried block): its velocity is the one that brings
     // it to where the turned body puts it after dt.
     const double a = m_angle;
-    const b2Vec2 lc = m_body->GetLocalCenter();
+    const b2Vec2 lc = box2dBody(m_body)->GetLocalCenter();
     const double ca = m_cos, sa = m_sin; // the body's angle, as of the last pose update
     double vx = ca * m_speed, vy = sa * m_speed;
     if (dt > 0 && (std::abs(lc.x) > 1e-7f || std::abs(lc.y) > 1e-7f)) {
@@ -625,7 +623,7 @@ void SimRobot::applyDrive(double dt)
 
 double SimRobot::sweep(float h) const
 {
-    const b2Vec2 lc = m_body->GetLocalCenter();
+    const b2Vec2 lc = box2dBody(m_body)->GetLocalCenter();
     const double lever = m_reach + std::sqrt(static_cast<double>(lc.x) * lc.x + static_cast<double>(lc.y) * lc.y);
     const double vx = m_vx, vy = m_vy;
     return h * (std::sqrt(vx * vx + vy * vy) + std::abs(static_cast<double>(m_w)) * lever) * (1 + 1e-6);
@@ -633,7 +631,7 @@ double SimRobot::sweep(float h) const
 
 bool SimRobot::touching() const
 {
-    for (const b2ContactEdge* e = m_body->GetContactList(); e; e = e->next)
+    for (const b2ContactEdge* e = box2dBody(m_body)->GetContactList(); e; e = e->next)
         if (e->contact->IsTouching())
             return true;
     return false;
@@ -643,11 +641,11 @@ void SimRobot::prepareBox2D()
 {
     syncBody();
     if (m_parked) {
-        m_body->SetAwake(true);
+        box2dBody(m_body)->SetAwake(true);
         m_parked = false;
     }
-    m_body->SetLinearVelocity(b2Vec2(m_vx, m_vy));
-    m_body->SetAngularVelocity(m_w);
+    box2dBody(m_body)->SetLinearVelocity(b2Vec2(m_vx, m_vy));
+    box2dBody(m_body)->SetAngularVelocity(m_w);
 }
 
 void SimRobot::park(bool resync)
@@ -656,7 +654,7 @@ void SimRobot::park(bool resync)
         syncBody();
     // Asleep, the body is neither integrated nor given contact impulses; SetAwake(false) also
     // zeroes its velocities, which prepareBox2D() sets again before it next steps.
-    m_body->SetAwake(false);
+    box2dBody(m_body)->SetAwake(false);
     m_parked = true;
 }
 
@@ -691,7 +689,7 @@ void SimRobot::flyFree(float h)
     c += h * v;
     a += h * w;
     const b2Rot q(a);
-    const b2Vec2 p = c - b2Mul(q, m_body->GetLocalCenter());
+    const b2Vec2 p = c - b2Mul(q, box2dBody(m_body)->GetLocalCenter());
     m_cx = c.x;
     m_cy = c.y;
     m_angle = a;
@@ -710,7 +708,7 @@ void SimRobot::syncBody()
     // (a carried block) may round to a neighbouring float of the centre the free flight holds.
     // Box2D's next step integrates from that centre, so pick the p (within a few ulps) that
     // reproduces it exactly: then the run stays bit for bit what Box2D alone would have done.
-    const b2Vec2 lc = m_body->GetLocalCenter();
+    const b2Vec2 lc = box2dBody(m_body)->GetLocalCenter();
     const b2Rot q(m_angle);
     const float rx = q.c * lc.x - q.s * lc.y, ry = q.s * lc.x + q.c * lc.y;
     auto solve = [](float rotated, float origin, float centre) {
@@ -719,7 +717,7 @@ void SimRobot::syncBody()
             p = std::nextafter(p, rotated + p < centre ? std::numeric_limits<float>::infinity() : -std::numeric_limits<float>::infinity());
         return rotated + p == centre ? p : origin;
     };
-    m_body->SetTransform(b2Vec2(solve(rx, m_px, m_cx), solve(ry, m_py, m_cy)), m_angle);
+    box2dBody(m_body)->SetTransform(b2Vec2(solve(rx, m_px, m_cx), solve(ry, m_py, m_cy)), m_angle);
     const float px = m_px, py = m_py;
     readBody();
     // The robot's pose stays the one Box2D's own transform gives (c - q·lc), not the adjusted p.
@@ -729,15 +727,15 @@ void SimRobot::syncBody()
 
 void SimRobot::readBody()
 {
-    const b2Transform& xf = m_body->GetTransform();
-    const b2Vec2 c = m_body->GetWorldCenter();
+    const b2Transform& xf = box2dBody(m_body)->GetTransform();
+    const b2Vec2 c = box2dBody(m_body)->GetWorldCenter();
     m_px = xf.p.x;
     m_py = xf.p.y;
     m_qc = xf.q.c;
     m_qs = xf.q.s;
     m_cx = c.x;
     m_cy = c.y;
-    m_angle = m_body->GetAngle();
+    m_angle = box2dBody(m_body)->GetAngle();
     m_stale = false;
     m_syncX = m_px;
     m_syncY = m_py;
@@ -749,7 +747,7 @@ void SimRobot::afterStep(double dt)
     if (std::abs(m_angle) > kWrapAngle) {
         // Keep the float angle small, or its resolution decays as the robot keeps turning.
         syncBody();
-        m_body->SetTransform(m_body->GetPosition(), static_cast<float>(std::remainder(m_body->GetAngle(), 2 * std::numbers::pi)));
+        box2dBody(m_body)->SetTransform(box2dBody(m_body)->GetPosition(), static_cast<float>(std::remainder(box2dBody(m_body)->GetAngle(), 2 * std::numbers::pi)));
         readBody();
     }
     m_position = Vec2{m_px, m_py};
@@ -773,18 +771,18 @@ namespace bebal {
 
 void SimRobot::teleport(Vec2 position, double heading)
 {
-    m_body->SetTransform(b2Vec2(static_cast<float>(position.x), static_cast<float>(position.y)), static_cast<float>(heading));
-    m_body->SetLinearVelocity(b2Vec2(0, 0));
-    m_body->SetAngularVelocity(0);
-    m_body->SetAwake(true);
+    box2dBody(m_body)->SetTransform(b2Vec2(static_cast<float>(position.x), static_cast<float>(position.y)), static_cast<float>(heading));
+    box2dBody(m_body)->SetLinearVelocity(b2Vec2(0, 0));
+    box2dBody(m_body)->SetAngularVelocity(0);
+    box2dBody(m_body)->SetAwake(true);
     m_parked = false;
     readBody();
     m_speed = 0;
     m_turn = 0;
     m_vx = m_vy = m_w = 0;
-    const b2Vec2 p = m_body->GetPosition();
+    const b2Vec2 p = box2dBody(m_body)->GetPosition();
     m_position = Vec2{p.x, p.y};
-    m_heading = std::remainder(static_cast<double>(m_body->GetAngle()), 2 * std::numbers::pi);
+    m_heading = std::remainder(static_cast<double>(box2dBody(m_body)->GetAngle()), 2 * std::numbers::pi);
     m_cos = std::cos(m_heading);
     m_sin = std::sin(m_heading);
     m_lastPosition = m_position;

@@ -9,19 +9,19 @@
 #include <memory>
 #include <vector>
 
-class b2Body;
-
 namespace bebal {
 
 class StageBlobfinder;
 class World;
+/// A robot's physics body: opaque outside the simulator (core/sim/world_internal.h).
+struct PhysicsBody;
 
 /// A robot of a World: a Box2D body with a differential drive and its devices. Implements the
 /// controller's RobotIO; readings are computed on demand and cached for the current step, and
 /// each beam is cast only as far as the question needs. Lives and is used on its world's thread.
 class SimRobot : public RobotIO {
 public:
-    SimRobot(World& world, int index, const RobotSpecScene& spec, b2Body* body, std::uint64_t noiseSeed);
+    SimRobot(World& world, int index, const RobotSpecScene& spec, PhysicsBody* body, std::uint64_t noiseSeed);
     ~SimRobot() override;
     SimRobot(const SimRobot&) = delete;
     SimRobot& operator=(const SimRobot&) = delete;
@@ -63,9 +63,9 @@ public:
     [[nodiscard]] int held() const { return m_held; }
     [[nodiscard]] double distance() const { return m_distance; }
     [[nodiscard]] int collisions() const { return m_collisions; }
-    /// The Box2D body. While the robot flies free (World::step) its pose may lag behind the
-    /// robot's; World::physics() brings every body up to date first.
-    [[nodiscard]] b2Body* body() const { return m_body; }
+    /// The physics body (opaque; WorldInternals::body() in core/sim/world_internal.h). While the
+    /// robot flies free (World::step) its pose may lag behind the robot's.
+    [[nodiscard]] PhysicsBody* body() const { return m_body; }
     /// Beam readings computed since construction (sonar and laser, each beam once per step at
     /// most; rays that the clearance test answers without casting count too).
     [[nodiscard]] std::uint64_t beamReadings() const { return m_readings; }
@@ -152,7 +152,7 @@ private:
     World& m_world;
     int m_index;
     RobotSpecScene m_spec;
-    b2Body* m_body;
+    PhysicsBody* m_body;
     Random m_noise;
     std::vector<int> m_zoneMap;
 

@@ -4,6 +4,7 @@
 #include "core/sim/raycaster.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/wallline.h"
+#include "core/sim/world_internal.h"
 
 #include <box2d/box2d.h>
 
@@ -137,7 +138,7 @@ private:
 };
 
 World::World(const Scene& scene, std::uint64_t seed)
-    : m_scene(scene), m_physics(std::make_unique<b2World>(b2Vec2(0, 0)))
+    : m_scene(scene), m_physics(std::make_unique<Physics>())
 {
     setInterval(scene.intervalSim);
     m_allSensors = scene.allSensors;
@@ -147,7 +148,7 @@ World::World(const Scene& scene, std::uint64_t seed)
         m_zoneCos.push_back(std::cos(z.heading));
         m_zoneSin.push_back(std::sin(z.heading));
     }
-    m_physics->SetContactListener(m_contacts.get());
+    m_physics->world.SetContactListener(m_contacts.get());
     buildWalls();
     for (int i = 0; i < m_scene.robots.size(); ++i) {
         const RobotSpecScene& spec = m_scene.robots[i];
@@ -160,7 +161,7 @@ World::World(const Scene& scene, std::uint64_t seed)
         // Not a bullet: continuous collision against the static walls is Box2D's default, and
         // bullet sub-stepping against other dynamic bodies lets a robot squeezed between
         // another and a wall pop through the wall at high speed (tst_world noTunnelling).
-        b2Body* body = m_physics->CreateBody(&def);
+        b2Body* body = m_physics->world.CreateBody(&def);
         Polygon outline;
         b2PolygonShape shape = polygonShape(physicalPolygon(spec.shape), &outline);
         m_robotShapes.push_back(std::move(outline));
@@ -169,9 +170,9 @@ World::World(const Scene& scene, std::uint64_t seed)
         fixture.density = kRobotDensity;
         fixture.friction = 0.3f;
         body->CreateFixture(&fixture);
-        m_robots.push_back(std::make_unique<SimRobot>(*this, i, spec, body, Random::mix(seed, 0x5E45, static_cast<std::uint64_t>(i))));
+        m_robots.push_back(std::make_unique<SimRobot>(*this, i, spec, physicsBody(body), Random::mix(seed, 0x5E45, static_cast<std::uint64_t>(i))));
     }
-    m_heldFixture.assign(m_robots.size(), nullptr);
+    m_physics->heldFixture.assign(m_robots.size(), nullptr);
     buildObjects();
     const size_t bodies = m_robots.size() + m_objects.size();
     m_robotMask.assign(bodies, 0);
@@ -192,7 +193,7 @@ World::World(const Scene& scene, std::uint64_t seed)
 
 World::~World()
 {
-    m_physics->SetContactListener(nullptr);
+    m_physics->world.SetContactListener(nullptr);
 }
 
 void World::setInterval(double seconds)
@@ -207,7 +208,7 @@ void World::buildWalls()
     if (m_scene.walls.empty())
         return;
     b2BodyDef def;
-    b2Body* ground = m_physics->CreateBody(&def);
+    b2Body* ground = m_physics->world.CreateBody(&def);
     for (const Segment& s : m_scene.walls) {
         if (!std::isfinite(s.a.x) || !std::isfinite(s.a.y) || !std::isfinite(s.b.x) || !std::isfinite(s.b.y))
             continue;
@@ -236,7 +237,7 @@ void World::buildObjects()
         // Top-down: no gravity, so floor friction is modelled as damping.
         def.linearDamping = 6.0f;
         def.angularDamping = 6.0f;
-        b2Body* body = m_physics->CreateBody(&def);
+        b2Body* body = m_physics->world.CreateBody(&def);
         Polygon outline;
         b2PolygonShape shape = polygonShape(physicalPolygon(o.shape), &outline);
         m_objectShapes.push_back(std::move(outline));
@@ -245,7 +246,7 @@ void World::buildObjects()
         fixture.density = kObjectDensity;
         fixture.friction = kObjectFriction;
         body->CreateFixture(&fixture);
-        m_objectBodies.push_back(body);
+        m_physics->objectBodies.push_back(body);
         m_objects.push_back(ObjectState{o.position, o.heading, -1, false, inAnyZone(o.position)});
     }
     m_heldOffset.assign(m_objects.size(), Vec2{0, 0});
@@ -312,7 +313,7 @@ int World::markFree(float h)
     bool blocksAtRest = true;
     const int robots = robotCount();
     for (size_t i = 0; i < m_objects.size(); ++i) {
-        const b2Body* b = m_objectBodies[i];
+        const b2Body* b = m_physics->objectBodies[i];
         if (m_objects[i].heldBy >= 0 || !b->IsAwake())
             continue;
         blocksAtRest = false;
@@ -374,9 +375,9 @@ void World::step()
             else
                 r->prepareBox2D();
         }
-        m_physics->SetContinuousPhysics(m_continuous);
+        m_physics->world.SetContinuousPhysics(m_continuous);
         // Robot velocities are set every step, so few solver iterations suffice.
-        m_physics->Step(h, 4, 2);
+        m_physics->world.Step(h, 4, 2);
         ++m_box2dSteps;
         for (auto& r : m_robots) {
             if (perRobot && r->isFree()) {
@@ -395,7 +396,7 @@ void World::step()
         for (size_t i = 0; i < m_objects.size(); ++i) {
             if (m_objects[i].heldBy >= 0)
                 continue;
-            const b2Body* b = m_objectBodies[i];
+            const b2Body* b = m_physics->objectBodies[i];
             m_objects[i].position = Vec2{b->GetPosition().x, b->GetPosition().y};
             m_objects[i].heading = b->GetAngle();
         }
@@ -407,11 +408,10 @@ void World::step()
             r->computeAllSensors();
 }
 
-b2World& World::physics()
+void World::syncBodies()
 {
     for (auto& r : m_robots)
         r->syncBody();
-    return *m_physics;
 }
 
 double World::wallClearance(Vec2 p) const
@@ -465,7 +465,7 @@ bool World::tryGrasp(int robot)
     o.droppedInZone = false;
     m_heldOffset[k] = bestLocal;
     m_heldAngle[k] = o.heading - r.heading();
-    m_objectBodies[k]->SetEnabled(false);
+    m_physics->objectBodies[k]->SetEnabled(false);
     // The carried object becomes part of the robot's body, so it meets walls and robots as the
     // robot does instead of passing through them (and being put down on the far side).
     const double ca = std::cos(m_heldAngle[k]), sa = std::sin(m_heldAngle[k]);
@@ -482,7 +482,7 @@ bool World::tryGrasp(int robot)
     fixture.density = kObjectDensity;
     fixture.friction = kObjectFriction;
     r.syncBody();
-    m_heldFixture[static_cast<size_t>(robot)] = r.body()->CreateFixture(&fixture);
+    m_physics->heldFixture[static_cast<size_t>(robot)] = box2dBody(r.body())->CreateFixture(&fixture);
     r.readBody(); // the centre of mass moved
     r.updateReach();
     r.setHeld(best);
@@ -499,15 +499,15 @@ void World::release(int robot)
     if (held < 0)
         return;
     const auto k = static_cast<size_t>(held);
-    if (b2Fixture*& f = m_heldFixture[static_cast<size_t>(robot)]) {
+    if (b2Fixture*& f = m_physics->heldFixture[static_cast<size_t>(robot)]) {
         r.syncBody();
-        r.body()->DestroyFixture(f);
+        box2dBody(r.body())->DestroyFixture(f);
         f = nullptr;
         r.readBody(); // the centre of mass moved
         r.updateReach();
     }
     ObjectState& o = m_objects[k];
-    b2Body* body = m_objectBodies[k];
+    b2Body* body = m_physics->objectBodies[k];
     body->SetTransform(b2Vec2(static_cast<float>(o.position.x), static_cast<float>(o.position.y)), static_cast<float>(o.heading));
     body->SetLinearVelocity(b2Vec2(0, 0));
     body->SetAngularVelocity(0);
@@ -632,7 +632,7 @@ bool World::moveObject(int index, Vec2 position, double heading)
     ObjectState& o = m_objects[static_cast<size_t>(index)];
     if (o.heldBy >= 0)
         return false;
-    b2Body* body = m_objectBodies[static_cast<size_t>(index)];
+    b2Body* body = m_physics->objectBodies[static_cast<size_t>(index)];
     body->SetTransform(b2Vec2(static_cast<float>(position.x), static_cast<float>(position.y)), static_cast<float>(heading));
     body->SetLinearVelocity(b2Vec2(0, 0));
     body->SetAngularVelocity(0);
@@ -676,6 +676,9 @@ bool World::box2dTimersAreFree()
 #endif
 
 namespace bebal {
+
+bool World::box2dTimersReplaced() { return BEBAL_BOX2D_TIMERS_REPLACED != 0; }
+bool World::box2dToiShortcutReplaced() { return BEBAL_BOX2D_TOI_REPLACED != 0; }
 
 bool World::box2dToiShortcutWorks()
 {

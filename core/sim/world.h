@@ -7,10 +7,6 @@
 #include <utility>
 #include <vector>
 
-class b2World;
-class b2Body;
-class b2Fixture;
-
 namespace bebal {
 
 class ClearanceMap;
@@ -33,7 +29,7 @@ struct ObjectState {
     bool startedInZone = false;   ///< it began the trial inside a zone (a seed block: never delivered)
 };
 
-/// The simulated world of one trial: Box2D bodies for robots and blocks, static walls, a fast
+/// The simulated world of one trial: physics bodies for robots and blocks, static walls, a fast
 /// ray caster for the walls and a grid for the moving bodies. Owns its robots. Not thread-safe:
 /// a world is built, stepped and read on one thread; separate worlds share nothing.
 class World {
@@ -84,11 +80,11 @@ public:
     /// reads its profile (the library's own calls, where the replacement must take effect).
     [[nodiscard]] static bool box2dTimersAreFree();
     /// True when the build put the timer replacement in (its configure-time probe succeeded).
-    [[nodiscard]] static constexpr bool box2dTimersReplaced() { return BEBAL_BOX2D_TIMERS_REPLACED != 0; }
+    [[nodiscard]] static bool box2dTimersReplaced();
     /// True when the build put the time-of-impact shortcut in (core/sim/box2dtoireplacement.h:
     /// its configure-time probe passed). It changes no result, only how fast Box2D finds that a
     /// body clear of the walls has no impact in a step.
-    [[nodiscard]] static constexpr bool box2dToiShortcutReplaced() { return BEBAL_BOX2D_TOI_REPLACED != 0; }
+    [[nodiscard]] static bool box2dToiShortcutReplaced();
     /// True when the shortcut takes effect in this process: steps a small b2World and checks that
     /// Box2D's continuous collision called it, that it found the library's own function and that
     /// a box fired at a wall still stops there. False where the build left it out.
@@ -146,12 +142,15 @@ public:
     bool tryGrasp(int robot);
     /// Puts down what the robot holds, where it is (in front of the robot).
     void release(int robot);
-    /// The Box2D world, every body brought up to date.
-    b2World& physics();
     [[nodiscard]] std::uint64_t stamp() const { return static_cast<std::uint64_t>(m_steps); }
 
 private:
     friend class ContactCounter;
+    friend struct WorldInternals; // core/sim/world_internal.h (the sim floor and its tests)
+    /// Box2D's part (world.cpp): the b2World, the objects' bodies, the carried objects' shapes.
+    struct Physics;
+    /// Brings every Box2D body up to the robots' poses (they lag while the robots fly free).
+    void syncBodies();
     void buildWalls();
     void buildObjects();
     void refreshBodies();
@@ -165,20 +164,18 @@ private:
     [[nodiscard]] bool justReleased(int robot, int object) const;
 
     Scene m_scene;
-    std::unique_ptr<b2World> m_physics;
+    std::unique_ptr<Physics> m_physics;
     std::unique_ptr<RayCaster> m_walls;
     std::shared_ptr<const ClearanceMap> m_wallClearance; ///< shared between worlds on the same walls
     std::unique_ptr<class ContactCounter> m_contacts;
     std::vector<std::unique_ptr<SimRobot>> m_robots;
     std::vector<Polygon> m_robotShapes;  ///< per robot: physical outline, robot frame
     std::vector<Polygon> m_objectShapes; ///< per object: physical outline, object frame
-    std::vector<b2Body*> m_objectBodies;
     std::vector<ObjectState> m_objects;
     bool m_wallLine = false;                  ///< a zone has a wall line (core/sim/wallline.h)
     mutable std::vector<char> m_delivered;    ///< deliveredObjects()'s scratch
     std::vector<Vec2> m_heldOffset; ///< per object: position in the holder's frame
     std::vector<double> m_heldAngle;
-    std::vector<b2Fixture*> m_heldFixture; ///< per robot: the carried object's shape on its body, or null
     std::vector<int> m_releasedBy;         ///< per object: the robot that last put it down, -1 = none
     std::vector<qint64> m_releasedAt;      ///< per object: step count when it was put down
     std::vector<double> m_zoneCos, m_zoneSin; ///< per zone: cos and sin of its heading

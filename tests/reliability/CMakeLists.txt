@@ -37,13 +37,13 @@ endif()
 
 # tst_stepmallocs: trial steps of the real examples make no malloc at all (mallocmeter.cpp
 # replaces malloc & co. for the whole process, shared libraries included).
-bebal_add_test(tst_stepmallocs SOURCES tst_stepmallocs.cpp mallocmeter.cpp mallocmeter.h)
+bebal_add_test(tst_stepmallocs SOURCES tst_stepmallocs.cpp mallocmeter.cpp mallocmeter.h LIBS box2d::box2d)
 set_target_properties(tst_stepmallocs PROPERTIES ENABLE_EXPORTS ON) # names in the backtraces
 
 # soak: consecutive trials with random genes in one process, every step checked
 # (tools/soak runs 10,000 per example; the test a short version).
 add_executable(soak soak.cpp mallocmeter.cpp mallocmeter.h)
-target_link_libraries(soak PRIVATE bebal::core)
+target_link_libraries(soak PRIVATE bebal::core box2d::box2d) # reads Box2D bodies (core/sim/world_internal.h)
 set_target_properties(soak PROPERTIES ENABLE_EXPORTS ON)
 add_dependencies(bebal_tests soak)
 add_test(NAME soak_short

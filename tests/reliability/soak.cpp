@@ -28,6 +28,7 @@
 #include "core/experiment/trial.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
+#include "core/sim/world_internal.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -35,7 +36,6 @@
 #include <QFileInfo>
 #include <QRandomGenerator>
 
-#include <box2d/box2d.h>
 
 #include <cmath>
 #include <cstdio>
@@ -213,8 +213,8 @@ private:
     {
         SimRobot& r = world.robot(i);
         const RobotSpecScene& spec = r.spec();
-        const b2Vec2 v = r.body()->GetLinearVelocity();
-        const double w = r.body()->GetAngularVelocity();
+        const b2Vec2 v = WorldInternals::body(r)->GetLinearVelocity();
+        const double w = WorldInternals::body(r)->GetAngularVelocity();
         if (!finite(r.position()) || !std::isfinite(r.heading()) || !std::isfinite(r.speed()) || !std::isfinite(r.commandedSpeed()) ||
             !std::isfinite(r.commandedTurn()) || !std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(w)) {
             m_v.add("non-finite robot state", QStringLiteral("%1: robot %2").arg(at).arg(i));

@@ -1,6 +1,6 @@
 bebal_add_test(tst_raycaster SOURCES tst_raycaster.cpp)
 bebal_add_test(tst_mapbuilder SOURCES tst_mapbuilder.cpp LIBS opencv_core opencv_imgcodecs)
-bebal_add_test(tst_world SOURCES tst_world.cpp)
+bebal_add_test(tst_world SOURCES tst_world.cpp LIBS box2d::box2d) # reaches into Box2D (core/sim/world_internal.h)
 bebal_add_test(tst_scenebuilder SOURCES tst_scenebuilder.cpp)
 bebal_add_test(tst_stagenames SOURCES tst_stagenames.cpp)
 bebal_add_test(tst_stagesensors SOURCES tst_stagesensors.cpp)

@@ -12,11 +12,11 @@
 #include "core/sim/scenebuilder.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"
+#include "core/sim/world_internal.h"
 #include "testobjects.h"
 
 #include <QTest>
 
-#include <box2d/box2d.h>
 
 #include <algorithm>
 #include <atomic>
@@ -1110,7 +1110,7 @@ private Q_SLOTS:
         QVERIFY(std::abs(signedArea(world.objectOutline(0)) - 0.04) < 1e-6);
         // The degenerate object is a 2 cm box (Box2D's own fallback would be 2 × 2 m).
         QVERIFY(std::abs(signedArea(world.objectOutline(1)) - 0.02 * 0.02) < 1e-9);
-        for (b2Body* b = world.physics().GetBodyList(); b; b = b->GetNext())
+        for (b2Body* b = WorldInternals::physics(world).GetBodyList(); b; b = b->GetNext())
             for (b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
                 if (f->GetType() != b2Shape::e_polygon)
                     continue;
@@ -1125,7 +1125,7 @@ private Q_SLOTS:
         in.p1.Set(static_cast<float>(from.x), static_cast<float>(from.y));
         in.p2.Set(static_cast<float>(from.x + 8), static_cast<float>(from.y));
         in.maxFraction = 1;
-        QVERIFY(world.robot(0).body()->GetFixtureList()->RayCast(&out, in, 0));
+        QVERIFY(WorldInternals::body(world.robot(0))->GetFixtureList()->RayCast(&out, in, 0));
         const double box2d = out.fraction * 8.0;
         const double laser = world.robot(1).laserRanges()[90];
         QVERIFY2(std::abs(laser - box2d) < 1e-5, qPrintable(QStringLiteral("%1 vs %2").arg(laser).arg(box2d)));
@@ -1291,9 +1291,9 @@ private Q_SLOTS:
         QVERIFY2(flying.box2dSteps() < 3900, qPrintable(QString::number(flying.box2dSteps())));
         QVERIFY(flying.box2dSteps() > 100); // it did meet the walls
         // The Box2D bodies are brought up to date when asked for.
-        b2World& physics = flying.physics();
+        b2World& physics = WorldInternals::physics(flying);
         for (b2Body* b = physics.GetBodyList(); b; b = b->GetNext())
-            if (b == flying.robot(0).body())
+            if (b == WorldInternals::body(flying.robot(0)))
                 QCOMPARE(static_cast<double>(b->GetPosition().x), flying.robot(0).position().x);
     }
 
@@ -1399,8 +1399,8 @@ private Q_SLOTS:
         QVERIFY2((flying.robot(1).position() - stepped.robot(1).position()).length() < 0.05,
                  qPrintable(describe(flying.robot(1).position()) + u" vs "_qs + describe(stepped.robot(1).position())));
         // The parked body is brought up to date when asked for.
-        flying.physics();
-        QCOMPARE(static_cast<double>(flying.robot(0).body()->GetPosition().x), flying.robot(0).position().x);
+        WorldInternals::physics(flying);
+        QCOMPARE(static_cast<double>(WorldInternals::body(flying.robot(0))->GetPosition().x), flying.robot(0).position().x);
     }
 
     void allSensorsComputesEveryBeam()
