@@ -1,15 +1,12 @@
 # bebal-studio: the GUI. Everything but main.cpp is a static library so that tests can use it.
 add_library(bebal_studio STATIC
-  project.h
-  projectloader.h projectloader.cpp
-  worldposepatcher.h worldposepatcher.cpp
+  project.h projectloader.h worldposepatcher.h # forwards to core/ (for documentcontroller.h)
   projectcopy.h projectcopy.cpp
   recoverystore.h recoverystore.cpp
   documentcontroller.h documentcontroller.cpp
   simulationhost.h simulationhost.cpp
   liveprogramupdater.h liveprogramupdater.cpp
   editorpanels.h editorpanels.cpp
-  documentexperiment.h documentexperiment.cpp
   evolutionhost.h evolutionhost.cpp
   experimentcontroller.h experimentcontroller.cpp
   mainwindow.h mainwindow.cpp

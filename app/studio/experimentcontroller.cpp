@@ -1,7 +1,7 @@
 #include "app/studio/experimentcontroller.h"
 
 #include "app/studio/documentcontroller.h"
-#include "app/studio/documentexperiment.h"
+#include "core/experiment/experimentloader.h"
 #include "app/studio/evolutionhost.h"
 #include "app/studio/simulationhost.h"
 #include "core/control/threadhandoff.h"

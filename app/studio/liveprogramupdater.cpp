@@ -1,6 +1,6 @@
 #include "app/studio/liveprogramupdater.h"
 
-#include "app/studio/project.h"
+#include "core/experiment/project.h"
 #include "core/control/program.h"
 #include "core/control/threadhandoff.h"
 #include "core/experiment/livesession.h"

@@ -64,6 +64,13 @@ QAction* makeAction(QObject* parent, const QString& text, const QString& icon, c
     return a;
 }
 
+/// The Open dialog's file name filter (QObject's translation context, as before it moved here).
+QString projectFileFilter()
+{
+    return QObject::tr("Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;"
+                       "Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)");
+}
+
 } // namespace
 
 MainWindow::MainWindow(std::shared_ptr<const Registry> registry, bool persistent, bool interactive, QWidget* parent)
@@ -411,7 +418,7 @@ void MainWindow::onOpenFailed(const QString& path, const Diagnostics& diagnostic
 
 void MainWindow::openDialog()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QFileInfo(m_documents->openedPath()).absolutePath(), ProjectLoader::fileFilter());
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QFileInfo(m_documents->openedPath()).absolutePath(), projectFileFilter());
     if (!path.isEmpty())
         m_documents->open(path);
 }

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "app/studio/worldposepatcher.h"
+#include "core/formats/worldposepatcher.h"
 
 #include <QCoreApplication>
 #include <QDateTime>

@@ -1,8 +1,7 @@
 #pragma once
 
 #include "core/evolve/evaluator.h"
-#include "core/experiment/setup.h"
-#include "core/formats/experimentfile.h"
+#include "core/experiment/experimentloader.h"
 
 #include <QStringList>
 #include <expected>
@@ -23,39 +22,6 @@ class Trial;
 using FitnessFunction = std::function<double(const TrialMetrics& metrics, std::span<const double> variables)>;
 using AbortFunction = std::function<bool(const TrialMetrics& metrics, std::span<const double> variables)>;
 
-/// An experiment loaded from its `.exp`: world, controller and variables validated, genes
-/// mapped to variables, FITNESS and ABORT compiled. Everything here is read-only once built.
-struct LoadedExperiment {
-    ExperimentFile settings;
-    LoadedRun run;
-    std::vector<int> geneVariables; ///< per gene: index into Program::variableNames
-    Diagnostics notices;            ///< warnings and notes for the user
-};
-
-/// What the caller brings that the `.exp` then need not say.
-struct ExperimentLoadOptions {
-    bool fitnessInCode = false; ///< a C++ FitnessFunction will be given to TrialEvaluator::create
-};
-
-/// Loads every file an experiment names and checks them together, reporting every error it can
-/// find (a missing key does not hide the errors of the files the others name). File errors come
-/// with file:line:column; nothing half-loaded is returned. `bebal validate` and `bebal evolve`
-/// both call this, so they accept and refuse the same experiments. The trials' length is
-/// MAX_SIM_TIME, or if the .exp has none the longest robot timeout (at most the world's
-/// quit_time), else the world's quit_time (applyExperimentTiming()).
-[[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(const QString& expPath, std::shared_ptr<const Registry> registry,
-                                                                        ExperimentLoadOptions options = {});
-/// The same for an experiment already parsed (fileName() names it and anchors its paths), e.g.
-/// a sweep's `.exp` with some keys set to other values (settingExperiment()).
-[[nodiscard]] std::expected<LoadedExperiment, Diagnostics> loadExperiment(ExperimentFile experiment, std::shared_ptr<const Registry> registry,
-                                                                        ExperimentLoadOptions options = {});
-
-/// Applies the `.exp`'s SIM_INTERVAL_SIM and the trials' length to `setup` (shared by
-/// loadExperiment() and the studio's experiment built from its open documents): the length is
-/// runLength() with MAX_SIM_TIME as the requested length, no fallback. Returns an error if
-/// nothing limits a trial, and a note (at the MAX_SIM_TIME line) naming robots whose timeout a
-/// trial does not reach: "robot1's timeout is 300 s but each trial stops at 60 s (MAX_SIM_TIME)".
-[[nodiscard]] Diagnostics applyExperimentTiming(const ExperimentFile& experiment, TrialSetup& setup);
 /// Evaluates a genome by running one trial of the experiment (Evaluator for the GA).
 class TrialEvaluator : public Evaluator {
 public:

@@ -18,6 +18,8 @@ set(BEBAL_EXPERIMENT_SOURCES
   controllertemplate.h controllertemplate.cpp
   sweep.h sweep.cpp
   starterexperiment.h starterexperiment.cpp
+  experimentloader.h experimentloader.cpp
+  project.h projectloader.h projectloader.cpp
 )
 add_library(bebal_experiment STATIC ${BEBAL_EXPERIMENT_SOURCES})
 add_library(bebal::experiment ALIAS bebal_experiment)

@@ -7,6 +7,7 @@ add_library(bebal_formats STATIC
   worldfile.h worldfile.cpp
   playerconfig.h playerconfig.cpp
   textfile.h textfile.cpp
+  worldposepatcher.h worldposepatcher.cpp
 )
 add_library(bebal::formats ALIAS bebal_formats)
 target_link_libraries(bebal_formats PUBLIC bebal::settings Qt6::Core)

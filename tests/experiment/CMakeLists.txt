@@ -11,3 +11,5 @@ bebal_add_test(tst_startposes SOURCES tst_startposes.cpp)
 bebal_add_test(tst_livedebug SOURCES tst_livedebug.cpp sessionfixture.h)
 bebal_add_test(tst_fitnessbreakdown SOURCES tst_fitnessbreakdown.cpp)
 bebal_add_test(tst_heatmap SOURCES tst_heatmap.cpp)
+# Finding and loading a project's files, and experiments from in-memory documents (issue 10).
+bebal_add_test(tst_projectloader SOURCES tst_projectloader.cpp)

@@ -10,3 +10,5 @@ bebal_add_test(tst_fuzzregressions SOURCES tst_fuzzregressions.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_checkpoint.cpp ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_runlog.cpp
   ${PROJECT_SOURCE_DIR}/tests/fuzz/fuzz_validator.cpp)
 target_compile_definitions(tst_fuzzregressions PRIVATE BEBAL_FUZZ_NO_MAIN)
+# The studio's pose edits written into Stage world text (core/formats/worldposepatcher).
+bebal_add_test(tst_worldposepatcher SOURCES tst_worldposepatcher.cpp)

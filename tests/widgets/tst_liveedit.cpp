@@ -1,7 +1,7 @@
 // Live behaviour edits: compileSetup (core/experiment/setup), Trial::setProgram,
 // LiveSession::setProgram and the studio's LiveProgramUpdater (app/studio).
 #include "app/studio/liveprogramupdater.h"
-#include "app/studio/project.h"
+#include "core/experiment/project.h"
 #include "core/experiment/trial.h"
 #include "core/sim/simrobot.h"
 #include "core/sim/world.h"

@@ -2,8 +2,6 @@
 // writing moved poses back into the .world text, saving and "save as".
 #include "app/studio/documentcontroller.h"
 #include "app/studio/projectcopy.h"
-#include "app/studio/projectloader.h"
-#include "app/studio/worldposepatcher.h"
 #include "core/control/registry.h"
 #include "core/formats/worldfile.h"
 
@@ -63,19 +61,7 @@ QStringList texts(const Diagnostics& d)
 class TestStudioProject : public QObject {
     Q_OBJECT
 private Q_SLOTS:
-    void patcherRewritesOnlyThePoseValues();
-    void patcherKeepsStage2Poses();
-    void patcherAddsAMissingPose();
-    void patcherLeavesDefinesAndNestedBlocksAlone();
-    void patcherReportsUnknownModelsAndBadText();
-    void patcherHandlesCrLfAndByteOrderMark();
-    void patcherOverridesPosesOfModelsDefinedInIncludes();
     void savesPosesOfAModelDefinedInAnInclude();
-    void locatesAFolderByName();
-    void locatesTheExperimentThatNamesAFile();
-    void opensTheThesisAvoidExample();
-    void locateErrors();
-    void aWorldWithoutItsBehavioursIsNew();
     void loadErrorsLeaveNothingLoaded();
     void incompleteExperimentOpensWithWarnings();
     void savesMovedPosesIntoTheWorld();
@@ -85,136 +71,6 @@ private Q_SLOTS:
     void saveAsFailureWritesNothing();
     void fileBatchRestoresWhatItReplaced();
 };
-
-void TestStudioProject::patcherRewritesOnlyThePoseValues()
-{
-    const QString text = QStringLiteral(R"(# a comment with pose [ 9 9 9 9 ]
-include "x.inc"
-bebal_pioneer
-(
-  name "robot1"
-  pose [ 1.6 2.0 0.5 30 ]   # where it starts
-  color "red"
-)
-bebal_block ( name "block1" pose [ 2.5 2.2 0 0 ] )
-)");
-    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
-                                       {ModelPose{QStringLiteral("robot1"), 0.5, -1.25, 90}, ModelPose{QStringLiteral("block1"), -3, 0.125, -45.5}});
-    QVERIFY(out.has_value());
-    QVERIFY(out->warnings.isEmpty());
-    QString expected = text;
-    expected.replace(QStringLiteral("pose [ 1.6 2.0 0.5 30 ]"), QStringLiteral("pose [ 0.5 -1.25 0.5 90 ]"));
-    expected.replace(QStringLiteral("pose [ 2.5 2.2 0 0 ]"), QStringLiteral("pose [ -3 0.125 0 -45.5 ]"));
-    QCOMPARE(out->text, expected);
-    // The last of two poses of one model wins.
-    auto twice = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
-                                         {ModelPose{QStringLiteral("robot1"), 1, 1, 0}, ModelPose{QStringLiteral("robot1"), 2, 2, 10}});
-    QVERIFY(twice->text.contains(QStringLiteral("pose [ 2 2 0.5 10 ]")));
-}
-
-void TestStudioProject::patcherKeepsStage2Poses()
-{
-    const QString text = QStringLiteral("position ( name \"r\" pose [1 2 45] )\nposition ( name \"s\" )\n");
-    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
-                                       {ModelPose{QStringLiteral("r"), 3, 4, 5}, ModelPose{QStringLiteral("s"), 6, 7, 8}});
-    QVERIFY(out.has_value());
-    QCOMPARE(out->text, QStringLiteral("position ( name \"r\" pose [ 3 4 5 ] )\nposition ( name \"s\" pose [ 6 7 8 ] )\n"));
-}
-
-void TestStudioProject::patcherAddsAMissingPose()
-{
-    const QString text = QStringLiteral("builder ( name \"robot2\" color \"blue\" )\nwall ( name \"w\" pose [ 0 0 0 0 ] )\n");
-    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot2"), 1.5, -2, 180}});
-    QVERIFY(out.has_value());
-    QCOMPARE(out->text, QStringLiteral("builder ( name \"robot2\" pose [ 1.5 -2 0 180 ] color \"blue\" )\nwall ( name \"w\" pose [ 0 0 0 0 ] )\n"));
-}
-
-void TestStudioProject::patcherLeavesDefinesAndNestedBlocksAlone()
-{
-    const QString text = QStringLiteral(R"(define builder bebal_pioneer ( name "robot1" pose [ 9 9 0 9 ] )
-builder
-(
-  name "robot1"
-  bebal_camera ( pose [ 0.2 0 0 0 ] )
-  pose [ 1 1 0 0 ]
-)
-)");
-    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot1"), -1, -1, 0}});
-    QVERIFY(out.has_value());
-    QString expected = text;
-    expected.replace(QStringLiteral("pose [ 1 1 0 0 ]"), QStringLiteral("pose [ -1 -1 0 0 ]"));
-    QCOMPARE(out->text, expected);
-}
-
-void TestStudioProject::patcherReportsUnknownModelsAndBadText()
-{
-    const QString text = QStringLiteral("model ( name \"a\" pose [ 0 0 0 0 ] )\n");
-    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot9"), 1, 1, 0}});
-    QVERIFY(out.has_value());
-    QCOMPARE(out->text, text);
-    QCOMPARE(texts(out->warnings),
-             QStringList{QStringLiteral("t.world: warning: model 'robot9' is not a top-level block of this file (it may come from an include): "
-                                        "its new pose was not saved")});
-    auto open = WorldPosePatcher::patch(QStringLiteral("model ( name \"a\"\n"), QStringLiteral("t.world"), {});
-    QVERIFY(!open.has_value());
-    QCOMPARE(texts(open.error()), QStringList{QStringLiteral("t.world:1:14: '(' without a matching ')' before the end of the file")});
-    auto closed = WorldPosePatcher::patch(QStringLiteral("model ( )\n)\n"), QStringLiteral("t.world"), {});
-    QVERIFY(!closed.has_value());
-    QCOMPARE(texts(closed.error()), QStringList{QStringLiteral("t.world:2:1: ')' without a matching '('")});
-    QCOMPARE(WorldPosePatcher::formatNumber(2.0, 3), QStringLiteral("2"));
-    QCOMPARE(WorldPosePatcher::formatNumber(-0.0001, 3), QStringLiteral("0"));
-    QCOMPARE(WorldPosePatcher::formatNumber(1.23456, 3), QStringLiteral("1.235"));
-}
-
-void TestStudioProject::patcherHandlesCrLfAndByteOrderMark()
-{
-    const QString text = QString(QChar(0xFEFF)) + QStringLiteral("size [ 8 8 ]\r\nmodel ( name \"b\"\r\n  pose [ 1 2 0 3 ] )\r\n");
-    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("b"), 4, 5, 6}});
-    QVERIFY(out.has_value());
-    QCOMPARE(out->text, QString(QChar(0xFEFF)) + QStringLiteral("size [ 8 8 ]\r\nmodel ( name \"b\"\r\n  pose [ 4 5 0 6 ] )\r\n"));
-}
-
-void TestStudioProject::patcherOverridesPosesOfModelsDefinedInIncludes()
-{
-    // robots.inc defines robot1 (name and pose) and writes a whole block r2; the world
-    // instantiates robot1 twice over: once bare, once with its own pose.
-    const QString inc = QStringLiteral(R"(define robot1 position ( name "robot1" pose [ 1 2 0.3 45 ] color "red" )
-define robot2 position ( name "robot2" )
-define robot3 position ( name "robot3" pose [ 5 5 0 5 ] )
-position ( name "r2" pose [ 0 0 0 0 ] )
-)");
-    const QString text = QStringLiteral("include \"robots.inc\"\nrobot1( )\nrobot2()\nrobot3 ( pose [ 7 7 0 7 ] color \"blue\" )\n");
-    const auto resolver = [&inc](const QString& path) -> std::expected<QString, QString> {
-        if (path.endsWith(QStringLiteral("robots.inc")))
-            return inc;
-        return std::unexpected(QStringLiteral("no such file '%1'").arg(path));
-    };
-    auto out = WorldPosePatcher::patch(text, QStringLiteral("t.world"),
-                                       {ModelPose{QStringLiteral("robot1"), 3, 4, 90}, ModelPose{QStringLiteral("robot2"), -1, 0.5, 0},
-                                        ModelPose{QStringLiteral("robot3"), 8, 8, 8}, ModelPose{QStringLiteral("r2"), 9, 9, 9}},
-                                       resolver);
-    QVERIFY(out.has_value());
-    // The override goes into the instantiation (keeping the define's z); the own pose is rewritten.
-    QCOMPARE(out->text, QStringLiteral("include \"robots.inc\"\nrobot1( pose [ 3 4 0.3 90 ] )\nrobot2( pose [ -1 0.5 0 0 ] )\n"
-                                       "robot3 ( pose [ 8 8 0 8 ] color \"blue\" )\n"));
-    QCOMPARE(texts(out->warnings),
-             QStringList{QStringLiteral("t.world: warning: model 'r2' is written in the included file 'robots.inc', which the studio does "
-                                        "not edit: its new pose was not saved (instantiate it in this file, e.g. from a define in "
-                                        "'robots.inc', to save its pose here)")});
-    // The patched world loads with the new poses: the instantiation's own pose wins.
-    auto world = WorldFile::parse(out->text, QStringLiteral("t.world"), resolver);
-    QVERIFY(world.has_value());
-    const auto& models = world->root().children;
-    const auto robot1 = std::find_if(models.begin(), models.end(), [](const WorldEntity& e) { return e.name == u"robot1"; });
-    QVERIFY(robot1 != models.end());
-    QCOMPARE(robot1->numbers(QStringLiteral("pose")), (QList<double>{3, 4, 0.3, 90}));
-    // Without the include (it does not load), only names written here are found.
-    auto alone = WorldPosePatcher::patch(text, QStringLiteral("t.world"), {ModelPose{QStringLiteral("robot1"), 3, 4, 90}},
-                                         [](const QString&) -> std::expected<QString, QString> { return std::unexpected(QStringLiteral("gone")); });
-    QVERIFY(alone.has_value());
-    QCOMPARE(alone->text, text);
-    QCOMPARE(alone->warnings.size(), 1);
-}
 
 void TestStudioProject::savesPosesOfAModelDefinedInAnInclude()
 {
@@ -244,122 +100,6 @@ void TestStudioProject::savesPosesOfAModelDefinedInAnInclude()
     QVERIFY(docs.reload());
     QCOMPARE(docs.project().run.setup->scene->robots[0].position.x, -2.5);
     QCOMPARE(docs.project().run.setup->scene->robots[0].position.y, 1.25);
-}
-
-void TestStudioProject::locatesAFolderByName()
-{
-    ProjectLoader loader(Registry::createDefault());
-    auto files = loader.locate(examples() + QStringLiteral("/avoid"));
-    QVERIFY2(files.has_value(), files ? "" : qPrintable(texts(files.error()).join(u'\n')));
-    QCOMPARE(files->experiment, QString());
-    QCOMPARE(files->behaviours, examples() + QStringLiteral("/avoid/avoid.xml"));
-    QCOMPARE(files->variables, examples() + QStringLiteral("/avoid/avoid.var"));
-    QCOMPARE(files->playerConfig, examples() + QStringLiteral("/avoid/avoid.cfg"));
-    QCOMPARE(files->world, examples() + QStringLiteral("/avoid/avoid.world"));
-    // Opening the .world finds the same project.
-    auto byWorld = loader.locate(examples() + QStringLiteral("/avoid/avoid.world"));
-    QVERIFY(byWorld.has_value());
-    QCOMPARE(*byWorld, *files);
-    auto project = loader.load(*files);
-    QVERIFY(project.has_value());
-    QCOMPARE(project->run.setup->scene->robots.size(), qsizetype(1));
-    QVERIFY(!project->experiment.has_value());
-}
-
-void TestStudioProject::opensTheThesisAvoidExample()
-{
-    // §4.3.1's world and cfg and §4.9's controller, typed in as printed (tests/data/thesis).
-    ProjectLoader loader(Registry::createDefault());
-    const QString dir = QStringLiteral(BEBAL_TEST_DATA "/thesis");
-    auto files = loader.locate(dir + QStringLiteral("/avoid_example.cfg"));
-    QVERIFY2(files.has_value(), files ? "" : qPrintable(texts(files.error()).join(u'\n')));
-    QCOMPARE(files->playerConfig, dir + QStringLiteral("/avoid_example.cfg"));
-    QCOMPARE(files->behaviours, dir + QStringLiteral("/avoid_example.xml"));
-    QCOMPARE(files->variables, dir + QStringLiteral("/avoid_example.var"));
-    auto project = loader.load(*files);
-    QVERIFY2(project.has_value(), project ? "" : qPrintable(texts(project.error()).join(u'\n')));
-    // The robot on port 6665 is robot1, not the map driver's model that comes first on that port.
-    QCOMPARE(project->run.setup->robotOfController, std::vector<int>{0});
-    QCOMPARE(project->run.setup->scene->robots.front().name, QStringLiteral("robot1"));
-    QCOMPARE(project->run.setup->scene->stageVersion, 2);
-}
-
-void TestStudioProject::locatesTheExperimentThatNamesAFile()
-{
-    ProjectLoader loader(Registry::createDefault());
-    auto files = loader.locate(examples() + QStringLiteral("/gripper/gripper.xml"));
-    QVERIFY(files.has_value());
-    QCOMPARE(files->experiment, examples() + QStringLiteral("/gripper/gripper.exp"));
-    QCOMPARE(files->world, examples() + QStringLiteral("/gripper/gripper.world"));
-    auto project = loader.load(*files);
-    QVERIFY(project.has_value());
-    QVERIFY(project->evolvable);
-    QCOMPARE(project->intervalReal, 0.02); // SIM_INTERVAL_REAL 20
-    QCOMPARE(project->run.setup->maxSimTime, 120.0);
-    // A .var shared by several experiments opens the first of them.
-    auto shared = loader.locate(examples() + QStringLiteral("/construction/construction.var"));
-    QVERIFY(shared.has_value());
-    QCOMPARE(shared->experiment, examples() + QStringLiteral("/construction/construction-1.exp"));
-}
-
-void TestStudioProject::locateErrors()
-{
-    ProjectLoader loader(Registry::createDefault());
-    // Several experiments are no error: the first in name order opens.
-    auto several = loader.locate(examples() + QStringLiteral("/construction"));
-    QVERIFY(several.has_value());
-    QCOMPARE(several->experiment, examples() + QStringLiteral("/construction/construction-1.exp"));
-    auto missing = loader.locate(QStringLiteral("/no/such/place"));
-    QCOMPARE(texts(missing.error()), QStringList{QStringLiteral("/no/such/place: no such file or folder")});
-    QTemporaryDir dir;
-    writeAll(dir.filePath(QStringLiteral("notes.txt")), QStringLiteral("x"));
-    auto wrongKind = loader.locate(dir.filePath(QStringLiteral("notes.txt")));
-    QCOMPARE(texts(wrongKind.error()),
-             QStringList{dir.filePath(QStringLiteral("notes.txt"))
-                         + QStringLiteral(": cannot open a '.txt' file: open an experiment folder or an .exp, .xml, .var, .world or .cfg file")});
-    // A lone .var is not enough to open anything.
-    writeAll(dir.filePath(QStringLiteral("lonely.var")), QStringLiteral("VAR_X 1\n"));
-    auto noBehaviours = loader.locate(dir.filePath(QStringLiteral("lonely.var")));
-    QCOMPARE(texts(noBehaviours.error()),
-             QStringList{dir.filePath(QStringLiteral("lonely.var")) + QStringLiteral(": no behaviours file (.xml) in '") + dir.path()
-                         + QStringLiteral("': add one, or open an .exp that names it")});
-    writeAll(dir.filePath(QStringLiteral("lonely.xml")), QStringLiteral("<bbl/>"));
-    auto noWorld = loader.locate(dir.filePath(QStringLiteral("lonely.xml")));
-    QCOMPARE(texts(noWorld.error()),
-             QStringList{dir.filePath(QStringLiteral("lonely.xml")) + QStringLiteral(": no world (.world or Player .cfg) in '") + dir.path()
-                         + QStringLiteral("': add one, or open an .exp that names it")});
-}
-
-void TestStudioProject::aWorldWithoutItsBehavioursIsNew()
-{
-    QTemporaryDir root;
-    const QString folder = copyExample(root, QStringLiteral("avoid"));
-    ProjectLoader loader(Registry::createDefault());
-    // avoid.xml goes with avoid.world (same name); a second .xml changes nothing.
-    writeAll(folder + QStringLiteral("/other.xml"), QStringLiteral("<bbl/>"));
-    auto paired = loader.locate(folder + QStringLiteral("/avoid.world"));
-    QVERIFY(paired.has_value());
-    QVERIFY(!paired->isNew());
-    QCOMPARE(paired->behaviours, folder + QStringLiteral("/avoid.xml"));
-    // Renamed, two behaviours files and neither named like the world or the folder: a new controller.
-    QVERIFY(QFile::rename(folder + QStringLiteral("/avoid.xml"), folder + QStringLiteral("/mine.xml")));
-    auto files = loader.locate(folder + QStringLiteral("/avoid.world"));
-    QVERIFY(files.has_value());
-    QVERIFY(files->isNew());
-    QCOMPARE(files->world, folder + QStringLiteral("/avoid.world"));
-    QCOMPARE(files->playerConfig, folder + QStringLiteral("/avoid.cfg")); // the config that simulates it
-    QCOMPARE(files->variables, QString());
-    auto project = loader.load(*files);
-    QVERIFY2(project.has_value(), project ? "" : qPrintable(texts(project.error()).join(u'\n')));
-    QCOMPARE(project->starter, std::optional<ControllerChoice>(ControllerChoice{}));
-    QCOMPARE(project->suggestedExperiment, folder + QStringLiteral("/avoid-2.exp")); // avoid.var is taken
-    QCOMPARE(project->run.document.robots.size(), qsizetype(1));
-    QCOMPARE(project->run.document.robots[0].port, QStringLiteral("6665"));
-    QVERIFY(project->evolvable);
-    // Opening the .xml itself still pairs it with the world.
-    auto byXml = loader.locate(folder + QStringLiteral("/mine.xml"));
-    QVERIFY(byXml.has_value());
-    QVERIFY(!byXml->isNew());
 }
 
 void TestStudioProject::loadErrorsLeaveNothingLoaded()

@@ -1,7 +1,7 @@
-#include "app/studio/projectloader.h"
+#include "core/experiment/projectloader.h"
 
 #include "core/control/registry.h"
-#include "core/evolve/trialevaluator.h"
+#include "core/experiment/experimentloader.h"
 #include "core/experiment/starterexperiment.h"
 #include "core/formats/playerconfig.h"
 #include "core/sim/scenebuilder.h"
@@ -168,12 +168,6 @@ QString freeBaseName(const QDir& folder, const QString& base)
 } // namespace
 
 ProjectLoader::ProjectLoader(std::shared_ptr<const Registry> registry) : m_registry(std::move(registry)) {}
-
-QString ProjectLoader::fileFilter()
-{
-    return QObject::tr("Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;"
-                       "Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)");
-}
 
 std::expected<ProjectFiles, Diagnostics> ProjectLoader::locate(const QString& path) const
 {

@@ -1,4 +1,4 @@
-#include "app/studio/worldposepatcher.h"
+#include "core/formats/worldposepatcher.h"
 
 #include "core/formats/worldfile.h"
 
