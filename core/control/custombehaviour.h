@@ -12,6 +12,7 @@ class RobotIO;
 class VariableView {
 public:
     VariableView() = default;
+    /// A view of `values` (Program::variableNames order) of `program`.
     VariableView(std::span<const double> values, const class Program* program) : m_values(values), m_program(program) {}
     /// Value of the variable `name`, or `fallback` if the program has no such variable.
     /// A linear search without allocation; cache indexOf() in start() for hot paths.
@@ -21,6 +22,7 @@ public:
     /// Value by index; `fallback` for -1.
     [[nodiscard]] double value(int index, double fallback = 0) const
     { return index >= 0 && static_cast<size_t>(index) < m_values.size() ? m_values[static_cast<size_t>(index)] : fallback; }
+    /// Every value, in Program::variableNames order.
     [[nodiscard]] std::span<const double> values() const { return m_values; }
 
 private:
@@ -30,7 +32,9 @@ private:
 
 /// Everything a custom behaviour may use during one cycle.
 struct CustomContext {
+    /// The robot: its sensors and actuators.
     RobotIO& io;
+    /// The trial's variables (live values).
     VariableView variables;
     double dt = 0.1; ///< seconds of simulated time per cycle
 };
@@ -40,6 +44,7 @@ struct CustomContext {
 /// Called on the trial's thread. Exceptions thrown from run() stop the trial and are reported.
 class CustomBehaviour {
 public:
+    /// What run() tells the controller.
     enum class Status {
         Done,    ///< finished: the controller goes on (next call, or arbitration next cycle)
         Running, ///< keep control: run() is called again next cycle, arbitration is suspended

@@ -20,7 +20,9 @@ public:
     /// `robotIndex` selects the Program's RobotSpec (timeout, max_cycles). `seed` feeds random_wait.
     PriorityController(std::shared_ptr<const Program> program, int robotIndex, std::uint64_t seed);
     ~PriorityController();
+    /// Moves the controller (its program, state and behaviours).
     PriorityController(PriorityController&&) noexcept;
+    /// Moves the controller (its program, state and behaviours).
     PriorityController& operator=(PriorityController&&) noexcept;
 
     /// One control cycle: arbitrates (or continues a wait / running custom behaviour) and
@@ -43,6 +45,7 @@ public:
     [[nodiscard]] qint64 cycles() const { return m_cycles; }
     /// True once the robot's timeout or max_cycles is reached: it stands still from then on.
     [[nodiscard]] bool finished() const { return m_finished; }
+    /// The program it runs.
     [[nodiscard]] const Program& program() const { return *m_program; }
 
 private:

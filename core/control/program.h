@@ -12,40 +12,45 @@ namespace bebal {
 
 /// A value in a compiled program: a literal (numbers and constants) or a live variable.
 struct Operand {
-    double literal = 0;
+    double literal = 0; ///< the value when `variable` is -1
     int variable = -1; ///< index into the trial's variable values, -1 = literal
+    /// The operand's value, `variables` being the trial's variable values.
     [[nodiscard]] double value(const double* variables) const { return variable < 0 ? literal : variables[variable]; }
 };
 
+/// A compiled condition: a sensor's evaluator with its constraint values.
 struct CompiledCondition {
     const SensorInfo* sensor = nullptr; ///< owned by the registry
-    bool negate = false;
-    std::vector<Operand> args;
+    bool negate = false; ///< true: the condition holds when the sensor's answer is false
+    std::vector<Operand> args; ///< the constraint values, in the sensor form's order
 };
 
+/// A compiled call of a behaviour's `<Calls>`.
 struct CompiledCall {
+    /// A built-in action, another behaviour of the program, or a C++ custom behaviour.
     enum class Kind { Builtin, Procedure, Custom };
-    Kind kind = Kind::Builtin;
+    Kind kind = Kind::Builtin; ///< what is called
     BuiltinAction action = BuiltinAction::Stop; ///< Kind::Builtin
     int target = -1;                            ///< behaviour index for Procedure / Custom
-    std::vector<Operand> args;
+    std::vector<Operand> args; ///< the call's arguments
 };
 
+/// A behaviour of the program, compiled.
 struct CompiledBehaviour {
-    QString name;
+    QString name; ///< its name in the XML
     bool candidate = false;               ///< has conditions
     const BehaviourInfo* custom = nullptr;///< set for type="custom"
-    std::vector<Operand> arguments;       ///< the behaviour's own <Argument>s (custom behaviours)
-    std::vector<CompiledCondition> conditions;
-    std::vector<CompiledCall> calls;
+    std::vector<Operand> arguments;       ///< the behaviour's own `<Argument>`s (custom behaviours)
+    std::vector<CompiledCondition> conditions; ///< its conditions (all must hold for it to fire)
+    std::vector<CompiledCall> calls; ///< its calls, in order
 };
 
 /// Per-robot settings from `<Robot>`.
 struct RobotSpec {
-    QString name;
-    QString host;
-    int port = 0;
-    bool logMovement = false;
+    QString name; ///< the `<Robot>`'s name (matched to a world robot)
+    QString host; ///< the `<Robot>`'s host attribute, as written
+    int port = 0; ///< the `<Robot>`'s port (matched to a .cfg's position2d port)
+    bool logMovement = false; ///< log this robot's movement (`<Robot log_movement="true">`)
     double timeout = 0;   ///< seconds of simulated time, 0 = none
     qint64 maxCycles = 0; ///< 0 = none
 };
@@ -57,7 +62,7 @@ class Program {
 public:
     std::vector<CompiledBehaviour> behaviours; ///< document order
     std::vector<int> candidates;               ///< indices of candidates, priority order
-    QList<RobotSpec> robots;
+    QList<RobotSpec> robots; ///< the `<Robot>` settings, document order
     QStringList variableNames;                 ///< index = Operand::variable
     std::vector<double> variableValues;        ///< values from the .var file
     QStringList zoneNames;                     ///< index = zone number passed to RobotIO::inZone

@@ -9,6 +9,7 @@ namespace bebal {
 /// Copyable value type: the whole state is four words, so it can be checkpointed.
 class Random {
 public:
+    /// A generator seeded with `seed` (reseed()).
     explicit Random(std::uint64_t seed = 1) { reseed(seed); }
 
     /// Seeds from one value; distinct seeds give unrelated streams.
@@ -56,7 +57,9 @@ public:
     /// Standard normal (Box–Muller; one value per call, deterministic).
     double gaussian();
 
+    /// The four words of the generator's state (for checkpoints).
     [[nodiscard]] const std::uint64_t* state() const { return m_state; }
+    /// Restores a state() saved before.
     void setState(const std::uint64_t s[4])
     {
         for (int i = 0; i < 4; ++i)

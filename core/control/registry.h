@@ -42,10 +42,10 @@ enum class ArgKind {
 /// One argument of a sensor form, built-in behaviour or custom behaviour.
 struct ArgSpec {
     QString name;        ///< e.g. "direction", "range"
-    ArgKind kind = ArgKind::Number;
+    ArgKind kind = ArgKind::Number; ///< what the argument accepts
     QString group;       ///< constant group for ArgKind::Constant
     QString unit;        ///< "m", "s", "m/s", "deg/s", "" …
-    QString description;
+    QString description; ///< one line for listings, palettes and completion
 };
 
 /// Evaluates a condition of a sensor: `args` are the constraint values, resolved to numbers
@@ -54,17 +54,17 @@ using SensorEvaluator = std::function<bool(RobotIO& io, std::span<const double> 
 
 /// One accepted shape of a sensor's constraint list.
 struct ConditionForm {
-    QList<ArgSpec> args;
-    QString description;
+    QList<ArgSpec> args; ///< the constraint values, in order
+    QString description; ///< what the form asks, for listings and completion
 };
 
 /// A sensor: the `type` of a Condition.
 struct SensorInfo {
-    QString name;
+    QString name; ///< the name the XML uses in `<Condition sensor="…">`
     QStringList aliases;      ///< other accepted names (e.g. "blobfinder" for "blob")
-    QString description;
-    QList<ConditionForm> forms;
-    SensorEvaluator evaluate;
+    QString description; ///< one line for listings and palettes
+    QList<ConditionForm> forms; ///< the accepted constraint lists
+    SensorEvaluator evaluate; ///< answers a condition of this sensor
     /// What a robot must carry for a condition on this sensor (none for motor and simulation):
     /// a condition on a robot that lacks one is an error (core/experiment/devicecheck).
     Devices devices;
@@ -72,10 +72,10 @@ struct SensorInfo {
 
 /// A named integer constant usable as a value (directions, comparators, colours, zones …).
 struct ConstantInfo {
-    QString name;
-    double value = 0;
+    QString name; ///< e.g. "SONAR_DIRECTION_NW"
+    double value = 0; ///< the number it stands for
     QString group;       ///< e.g. "SONAR_DIRECTION", "COLOR"
-    QString description;
+    QString description; ///< one line for listings and completion
 };
 
 /// Built-in actions the controller itself executes.
@@ -83,11 +83,11 @@ enum class BuiltinAction { Move, Gripper, Stop, Wait, RandomWait };
 
 /// A behaviour that can be called without being defined in the XML.
 struct BehaviourInfo {
-    QString name;
-    QString description;
-    QList<ArgSpec> args;
+    QString name; ///< the name the XML calls it by
+    QString description; ///< one line for listings and palettes
+    QList<ArgSpec> args; ///< its arguments, in order
     bool custom = false;       ///< C++ custom behaviour (else a built-in action)
-    BuiltinAction action = BuiltinAction::Stop;
+    BuiltinAction action = BuiltinAction::Stop; ///< the built-in action (not custom)
     /// Factory for custom behaviours: a fresh instance per robot.
     std::function<std::unique_ptr<CustomBehaviour>()> create;
     /// What a robot must carry to run it (the gripper for `gripper`, the camera for
@@ -116,21 +116,28 @@ public:
     void registerCustomBehaviour(const QString& name, const QString& description, QList<ArgSpec> args,
                                  std::function<std::unique_ptr<CustomBehaviour>()> factory, Devices devices = {});
 
+    /// The sensor of that name or alias, null if none.
     [[nodiscard]] const SensorInfo* sensor(const QString& nameOrAlias) const;
+    /// The constant of that name, null if none.
     [[nodiscard]] const ConstantInfo* constant(const QString& name) const;
+    /// The behaviour of that name, null if none.
     [[nodiscard]] const BehaviourInfo* behaviour(const QString& name) const;
 
     [[nodiscard]] QStringList sensorNames() const;    ///< names and aliases, registration order
     [[nodiscard]] QStringList constantNames() const;  ///< registration order
     [[nodiscard]] QStringList behaviourNames() const; ///< built-ins then custom, registration order
+    /// The names of the constants of `group`, registration order.
     [[nodiscard]] QStringList constantsOfGroup(const QString& group) const;
     /// The constant of `group` whose value is exactly `value` (the first registered), or null:
     /// a number stands for that constant wherever the group is expected.
     [[nodiscard]] const ConstantInfo* constantOfGroup(const QString& group, double value) const;
     /// "SONAR_DIRECTION_FRONT (0), SONAR_DIRECTION_NE (1), …": the group's constants and their numbers.
     [[nodiscard]] QString describeGroup(const QString& group) const;
+    /// Every sensor, registration order.
     [[nodiscard]] const QList<SensorInfo>& sensors() const { return m_sensors; }
+    /// Every constant, registration order.
     [[nodiscard]] const QList<ConstantInfo>& constants() const { return m_constants; }
+    /// Every behaviour, built-ins then custom, registration order.
     [[nodiscard]] const QList<BehaviourInfo>& behaviours() const { return m_behaviours; }
 
     /// Human-readable listing of everything registered (for `bebal validate --list`).

@@ -23,9 +23,9 @@ struct Blob {
     /// Bounding box in image pixels (inclusive, 0 = left / top edge), as Stage's blobfinder
     /// reports it; the default camera model gives the box of the object's angular width.
     int left = 0;
-    int right = 0;
-    int top = 0;
-    int bottom = 0;
+    int right = 0; ///< right edge of the bounding box, pixels
+    int top = 0; ///< top edge of the bounding box, pixels
+    int bottom = 0; ///< bottom edge of the bounding box, pixels
 };
 
 /// What a controller sees of its robot: lazily computed sensor readings and the actuators.
@@ -49,6 +49,7 @@ public:
     [[nodiscard]] virtual std::span<const Blob> blobs() = 0;
     /// Camera image width in pixels (for custom behaviours that centre a blob).
     [[nodiscard]] virtual int cameraWidth() const = 0;
+    /// Answers a gripper query (GripperQuery) about this cycle's gripper state.
     [[nodiscard]] virtual bool gripper(GripperQuery query) = 0;
     /// Commanded to move but not moving.
     [[nodiscard]] virtual bool motorStalled() = 0;

@@ -17,14 +17,17 @@ class Program;
 /// compiles it into a Program. Diagnostics point into the document (file:line:column).
 class Validator {
 public:
+    /// What the validator knows of the world the document will run in.
     struct Options {
         /// Zone names of the world (upper case, without "ZONE_"). Empty + `zonesKnown` false:
         /// any ZONE_* symbol is accepted (validating an XML without its world).
         QStringList zones;
-        bool zonesKnown = false;
+        bool zonesKnown = false; ///< true: `zones` lists every zone; other zone names are errors
     };
 
+    /// A validator resolving names against `registry`, with `options`.
     Validator(std::shared_ptr<const Registry> registry, Options options);
+    /// A validator resolving names against `registry`, zones unknown.
     explicit Validator(std::shared_ptr<const Registry> registry) : Validator(std::move(registry), Options{}) {}
 
     /// Every error and warning of `document` with variables `vars` (may be null: then every

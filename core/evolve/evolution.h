@@ -33,6 +33,7 @@ namespace bebal {
 /// called from any thread. Everything else: not while run() is running. No QObject.
 class Evolution {
 public:
+    /// How run() ended.
     enum class Outcome {
         Finished,      ///< GENERATIONS generations were evaluated
         TargetReached, ///< a generation's best reached TARGET_FITNESS
@@ -66,12 +67,17 @@ public:
                                                                   std::shared_ptr<const Evaluator> evaluator,
                                                                   QStringList inputFiles = {});
 
+    /// Moves the evolution (not while it runs).
     Evolution(Evolution&& other) noexcept;
+    /// Moves the evolution (not while it runs).
     Evolution& operator=(Evolution&& other) noexcept;
     ~Evolution();
 
+    /// Sets the IndividualCallback (before run()).
     void setOnIndividual(IndividualCallback callback);
+    /// Sets the GenerationCallback (before run()).
     void setOnGeneration(GenerationCallback callback);
+    /// Sets the LogCallback (before run()).
     void setOnLog(LogCallback callback);
 
     /// Runs generations until the run finishes, reaches the target or is stopped. May be called
@@ -86,6 +92,7 @@ public:
     void requestStop();
     /// Pauses or resumes evaluation between jobs (running evaluations finish).
     void setPaused(bool paused);
+    /// True while setPaused(true) holds the evolution.
     [[nodiscard]] bool isPaused() const;
 
     /// The run folder (absolute).
@@ -98,6 +105,7 @@ public:
     [[nodiscard]] const BestIndividual& best() const;
     /// The population of the last completed generation (the initial one if none).
     [[nodiscard]] const Population& population() const;
+    /// The experiment's settings it runs with.
     [[nodiscard]] const ExperimentFile& settings() const;
     /// The number of evaluation threads run() uses (THREADS, 0 = all cores).
     [[nodiscard]] int threadCount() const;

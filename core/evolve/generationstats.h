@@ -12,8 +12,8 @@ namespace bebal {
 struct GenerationStats {
     int generation = 1;      ///< 1-based: 1 is the initial population
     double minFitness = 0;   ///< over all individuals, failed ones counting as 0
-    double avgFitness = 0;
-    double maxFitness = 0;
+    double avgFitness = 0; ///< mean fitness of the generation
+    double maxFitness = 0; ///< best fitness of the generation
     double timeSeconds = 0;  ///< summed wall time of the generation's evaluations (all trials), s
     int bestIndividual = 0;  ///< 0-based index of the fittest (lowest index on a tie)
     Genome best;             ///< its genes
@@ -25,8 +25,8 @@ struct GenerationStats {
 struct BestIndividual {
     int generation = 0;  ///< 1-based; 0 until a generation has been evaluated
     int individual = -1; ///< 0-based; -1 until a generation has been evaluated
-    double fitness = 0;
-    Genome genes;
+    double fitness = 0; ///< its fitness
+    Genome genes; ///< its genes, GENES order
     friend bool operator==(const BestIndividual&, const BestIndividual&) = default;
 };
 

@@ -17,8 +17,8 @@ struct Project;
 /// An experiment loaded from its `.exp`: world, controller and variables validated, genes
 /// mapped to variables, FITNESS and ABORT compiled. Everything here is read-only once built.
 struct LoadedExperiment {
-    ExperimentFile settings;
-    LoadedRun run;
+    ExperimentFile settings; ///< the `.exp` as loaded
+    LoadedRun run; ///< the world, controller and variables, compiled
     std::vector<int> geneVariables; ///< per gene: index into Program::variableNames
     Diagnostics notices;            ///< warnings and notes for the user
 };

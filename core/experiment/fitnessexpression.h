@@ -34,7 +34,9 @@ public:
                                                                               const QString& file = {}, int line = 0,
                                                                               int column = 1);
 
+    /// Moves the expression (its compiled parser).
     FitnessExpression(FitnessExpression&& other) noexcept;
+    /// Moves the expression (its compiled parser).
     FitnessExpression& operator=(FitnessExpression&& other) noexcept;
     FitnessExpression(const FitnessExpression&) = delete;
     FitnessExpression& operator=(const FitnessExpression&) = delete;

@@ -17,7 +17,7 @@ class Registry;
 /// The files of a run: a world (or a Player .cfg naming one), behaviours and variables.
 struct RunFiles {
     QString world;        ///< .world; empty if playerConfig is given
-    QString playerConfig; ///< .cfg (its worldfile is used, and Robot@port maps to its models)
+    QString playerConfig; ///< .cfg (its worldfile is used, and `Robot@port` maps to its models)
     QString behaviours;   ///< .xml
     QString variables;    ///< .var (may be empty: then the XML may use numbers and constants only)
 };
@@ -32,9 +32,9 @@ struct RunBinding {
 
 /// A validated, ready-to-run setup with the documents it came from.
 struct LoadedRun {
-    std::shared_ptr<TrialSetup> setup;
-    BehaviourDocument document;
-    VarFile variables;
+    std::shared_ptr<TrialSetup> setup; ///< what every trial runs (null until loaded)
+    BehaviourDocument document; ///< the behaviours XML as loaded
+    VarFile variables; ///< the .var as loaded
     Diagnostics warnings; ///< world, XML and mapping warnings
     RunBinding binding;   ///< the world the document was compiled against (for compileSetup)
     /// Every file the load read, in this order: the Player .cfg, the world, the files it

@@ -16,8 +16,8 @@ class World;
 /// Everything a trial needs that does not change between trials: shared read-only by every
 /// trial on every thread.
 struct TrialSetup {
-    std::shared_ptr<const Scene> scene;
-    std::shared_ptr<const Program> program;
+    std::shared_ptr<const Scene> scene; ///< the world, shared read-only
+    std::shared_ptr<const Program> program; ///< the compiled controller, shared read-only
     std::vector<int> robotOfController; ///< program robot i → scene robot index
     std::vector<int> zoneMap;           ///< program zone i → scene zone index
     double interval = 0.1;              ///< seconds per step (SIM_INTERVAL_SIM or the world's)
@@ -35,7 +35,7 @@ struct TrialMetrics {
     int collisions = 0;        ///< COLLISIONS, summed over robots
     bool gripperHolding = false; ///< GRIPPER_HOLDING: any robot holds something
 
-    static constexpr int kCount = 9;
+    static constexpr int kCount = 9; ///< the number of metrics (FitnessExpression::metricNames())
     /// Writes the kCount values in FitnessExpression::metricNames() order (no allocation).
     void writeValues(double* out) const;
 };
@@ -59,15 +59,23 @@ public:
     TrialMetrics run(const std::function<bool(const TrialMetrics&)>& abort = {},
                      const std::function<void(const Trial&)>& afterStep = {});
 
+    /// The metrics so far (SPEC §4).
     [[nodiscard]] TrialMetrics metrics() const;
+    /// True once step() found the trial over (time limit, or every controller finished).
     [[nodiscard]] bool over() const { return m_over; }
+    /// The trial's world.
     [[nodiscard]] World& world() { return *m_world; }
+    /// The trial's world (read access: robots, objects, zones).
     [[nodiscard]] const World& world() const { return *m_world; }
+    /// The setup the trial runs.
     [[nodiscard]] const TrialSetup& setup() const { return *m_setup; }
+    /// The number of controllers (controlled robots).
     [[nodiscard]] int controllerCount() const { return static_cast<int>(m_controllers.size()); }
+    /// Controller `i` (Program::robots order).
     [[nodiscard]] const PriorityController& controller(int i) const { return m_controllers[static_cast<size_t>(i)]; }
     /// Live variables (the studio edits them while the trial runs; same thread only).
     [[nodiscard]] std::vector<double>& variables() { return m_variables; }
+    /// The trial's variable values (Program::variableNames order).
     [[nodiscard]] const std::vector<double>& variables() const { return m_variables; }
 
     /// Hot swap (the studio's live edits): takes `compiled`'s program, controller → robot

@@ -12,7 +12,9 @@ namespace bebal {
 
 /// Where something was written in the XML (1-based; 0 = created in memory).
 struct SourcePos {
+    /// 1-based line, 0 = unknown.
     int line = 0;
+    /// 1-based column, 0 = unknown.
     int column = 0;
     friend bool operator==(const SourcePos&, const SourcePos&) = default;
 };
@@ -26,7 +28,7 @@ using Comments = QStringList;
 /// A `value` attribute as written: resolution (number, variable, constant, behaviour name)
 /// happens in control/validator, not here.
 struct ValueRef {
-    QString text;
+    QString text; ///< the value as written
     SourcePos pos; ///< position of the element that carries the value
     Comments comments = {}; ///< before the element (and any inside it)
     friend bool operator==(const ValueRef& a, const ValueRef& b) { return a.text == b.text && a.comments == b.comments; }
@@ -36,8 +38,8 @@ struct ValueRef {
 struct ConditionDecl {
     QString type;          ///< sensor name
     bool negate = false;   ///< extension: the condition holds when the sensor test fails
-    QList<ValueRef> constraints;
-    SourcePos pos;
+    QList<ValueRef> constraints; ///< its `<Constraint>` values
+    SourcePos pos; ///< where it is written
     Comments comments = {};    ///< before `<Condition>`
     Comments endComments = {}; ///< before `</Condition>`
     friend bool operator==(const ConditionDecl& a, const ConditionDecl& b)
@@ -49,9 +51,9 @@ struct ConditionDecl {
 
 /// `<Call behaviour="name">` with its `<Argument value=…/>` list.
 struct CallDecl {
-    QString behaviour;
-    QList<ValueRef> arguments;
-    SourcePos pos;
+    QString behaviour; ///< the called behaviour's name
+    QList<ValueRef> arguments; ///< its `<Argument>` values
+    SourcePos pos; ///< where it is written
     Comments comments = {};    ///< before `<Call>`
     Comments endComments = {}; ///< before `</Call>`
     friend bool operator==(const CallDecl& a, const CallDecl& b)
@@ -63,20 +65,21 @@ struct CallDecl {
 
 /// `<Behaviour name type>`: a candidate if it has conditions, a procedure otherwise.
 struct BehaviourDecl {
-    QString name;
+    QString name; ///< its `name` attribute
     QString type;                  ///< "" or "custom" (any other value is kept and reported by the validator)
     QList<ValueRef> arguments;     ///< `<Argument>` children directly under the behaviour
     bool hasConditionsElement = false; ///< `<Conditions>` present (even if empty): keeps round-trips exact
-    bool hasCallsElement = false;
-    QList<ConditionDecl> conditions;
-    QList<CallDecl> calls;
-    SourcePos pos;
+    bool hasCallsElement = false; ///< written with a `<Calls>` element (kept on save)
+    QList<ConditionDecl> conditions; ///< its conditions, in order
+    QList<CallDecl> calls; ///< its calls, in order
+    SourcePos pos; ///< where it is written
     Comments comments = {};              ///< before `<Behaviour>`
     Comments conditionsComments = {};    ///< before `<Conditions>`
     Comments conditionsEndComments = {}; ///< before `</Conditions>`
     Comments callsComments = {};         ///< before `<Calls>`
     Comments callsEndComments = {};      ///< before `</Calls>`
     Comments endComments = {};           ///< before `</Behaviour>`
+    /// True if it has conditions (it competes for control).
     [[nodiscard]] bool isCandidate() const { return !conditions.isEmpty(); }
     friend bool operator==(const BehaviourDecl& a, const BehaviourDecl& b)
     {
@@ -90,13 +93,13 @@ struct BehaviourDecl {
 
 /// `<Robot name host port [log_movement] [timeout] [max_cycles]>`, values as written.
 struct RobotDecl {
-    QString name;
-    QString host;
-    QString port;
+    QString name; ///< its `name` attribute
+    QString host; ///< its `host` attribute
+    QString port; ///< its `port` attribute, as written
     QString logMovement; ///< "" = not set; "true"/"false"/"1"/"0"
     QString timeout;     ///< seconds of simulated time, "" = not set
     QString maxCycles;   ///< "" = not set
-    SourcePos pos;
+    SourcePos pos; ///< where it is written
     Comments comments = {};   ///< before `<Robot>` (and any inside it)
     friend bool operator==(const RobotDecl& a, const RobotDecl& b)
     {
@@ -109,7 +112,7 @@ struct RobotDecl {
 /// Syntax and structure only; symbols are resolved by control/validator.
 class BehaviourDocument {
 public:
-    QList<RobotDecl> robots;
+    QList<RobotDecl> robots; ///< the `<Robot>` elements, document order
     QList<BehaviourDecl> behaviours; ///< document order = priority
     Comments leadingComments = {};        ///< before `<bbl>`
     Comments robotsComments = {};         ///< in `bbl`, before `<Robots>`
@@ -126,6 +129,7 @@ public:
     /// in UTF-16 code units: an element is reported at the '<' of its start tag, an attribute at
     /// the first character of its name, a syntax error where the XML reader stopped.
     [[nodiscard]] static std::expected<BehaviourDocument, Diagnostics> parse(const QString& text, const QString& fileName);
+    /// Reads and parses the file at `path` (errors with file:line:column).
     [[nodiscard]] static std::expected<BehaviourDocument, Diagnostics> load(const QString& path);
 
     /// Canonical XML (UTF-8 declaration, 2-space indent, DTD element order, attributes in DTD order),
@@ -142,7 +146,9 @@ public:
 
     /// Index of the behaviour with that name, or -1.
     [[nodiscard]] int indexOf(const QString& behaviourName) const;
+    /// The file it was loaded from or will be saved to.
     [[nodiscard]] const QString& fileName() const { return m_fileName; }
+    /// Sets fileName().
     void setFileName(const QString& f) { m_fileName = f; }
 
     friend bool operator==(const BehaviourDocument& a, const BehaviourDocument& b)

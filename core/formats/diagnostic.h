@@ -8,13 +8,14 @@ namespace bebal {
 /// One problem found in a user-supplied file or field: where it is and what to do about it.
 /// Lines and columns are 1-based; 0 means "unknown" (e.g. a file that cannot be opened).
 struct Diagnostic {
+    /// How bad it is.
     enum class Severity { Error, Warning, Note };
 
     QString file;    ///< path as the user gave it (shown verbatim)
     int line = 0;    ///< 1-based, 0 = whole file
     int column = 0;  ///< 1-based, 0 = whole line
     QString message; ///< lower-case start, no trailing period; may end with "(did you mean 'X'?)"
-    Severity severity = Severity::Error;
+    Severity severity = Severity::Error; ///< how bad it is
 
     /// `file:line:column: message`, with `warning: ` before the message for warnings.
     [[nodiscard]] QString toString() const;

@@ -38,8 +38,11 @@ public:
 
     /// Centre and bounding radius of a body (for quick angular tests by sensors).
     [[nodiscard]] Vec2 centre(int index) const { return m_bodies[static_cast<size_t>(index)].centre; }
+    /// Body `index`'s bounding radius around its position, m.
     [[nodiscard]] double radius(int index) const { return m_bodies[static_cast<size_t>(index)].radius; }
+    /// True if body `index` takes part in casts and distance queries.
     [[nodiscard]] bool enabled(int index) const { return m_bodies[static_cast<size_t>(index)].enabled; }
+    /// The number of bodies.
     [[nodiscard]] int count() const { return static_cast<int>(m_bodies.size()); }
     /// Distance from `origin` along `dir` to body `index`, or maxRange if the ray misses it.
     [[nodiscard]] double castOne(int index, Vec2 origin, Vec2 dir, double maxRange) const;

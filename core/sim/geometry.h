@@ -9,8 +9,8 @@ namespace bebal {
 
 /// A 2D point or vector in world coordinates (metres, x right, y up). Plain value type.
 struct Vec2 {
-    double x = 0;
-    double y = 0;
+    double x = 0; ///< metres (or any unit)
+    double y = 0; ///< metres (or any unit)
 
     constexpr Vec2& operator+=(Vec2 o)
     {
@@ -76,8 +76,8 @@ struct Vec2 {
 
 /// A straight line segment from `a` to `b` (metres). May have zero length (a point).
 struct Segment {
-    Vec2 a;
-    Vec2 b;
+    Vec2 a; ///< one end
+    Vec2 b; ///< the other end
     friend constexpr bool operator==(const Segment&, const Segment&) = default;
 };
 
@@ -85,7 +85,7 @@ struct Segment {
 /// metres. Counter-clockwise unless stated otherwise where it is used (MapGeometry's holes
 /// run clockwise); may be concave.
 struct Polygon {
-    std::vector<Vec2> points;
+    std::vector<Vec2> points; ///< the vertices, in order
     friend bool operator==(const Polygon&, const Polygon&) = default;
 };
 
@@ -101,8 +101,8 @@ struct Polygon {
 
 /// An axis-aligned rectangle [min.x, max.x] × [min.y, max.y] in metres.
 struct Bounds {
-    Vec2 min;
-    Vec2 max;
+    Vec2 min; ///< the lower-left corner
+    Vec2 max; ///< the upper-right corner
     friend constexpr bool operator==(const Bounds&, const Bounds&) = default;
 
     /// Width and height (zero or negative when empty).

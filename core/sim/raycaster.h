@@ -58,9 +58,11 @@ public:
 
     /// A segment as a cast tests it (its start point and extent), with its index in segments().
     struct Item {
-        double ax, ay; ///< start point
-        double ex, ey; ///< b - a
-        std::int32_t index;
+        double ax; ///< start point, x
+        double ay; ///< start point, y
+        double ex; ///< extent (b - a), x
+        double ey; ///< extent (b - a), y
+        std::int32_t index; ///< the segment's index in segments()
     };
     /// Replaces `out` with the (finite) segments that pass within `radius` metres of `centre`, in
     /// index order: a local wall list for casts that start near `centre` (SimRobot's sensors).

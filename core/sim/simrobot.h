@@ -21,6 +21,7 @@ struct PhysicsBody;
 /// each beam is cast only as far as the question needs. Lives and is used on its world's thread.
 class SimRobot : public RobotIO {
 public:
+    /// A robot of `world` (World builds its robots; `index` in the scene, `spec` its devices).
     SimRobot(World& world, int index, const RobotSpecScene& spec, PhysicsBody* body, std::uint64_t noiseSeed);
     ~SimRobot() override;
     SimRobot(const SimRobot&) = delete;
@@ -31,6 +32,7 @@ public:
     double laserMin(LaserSector sector, double limit, bool robotsOnly) override;
     std::span<const Blob> blobs() override;
     int cameraWidth() const override { return m_spec.camera.width; }
+    /// Answers a gripper query about the gripper's state this step.
     bool gripper(GripperQuery query) override;
     bool motorStalled() override { return m_stalled; }
     double simTime() const override;
@@ -49,19 +51,30 @@ public:
     /// Maps zone numbers of the controller's program to scene zone indices (-1 = not in this world).
     void setZoneMap(std::vector<int> map) { m_zoneMap = std::move(map); }
 
+    /// The robot's scene description (devices, shape, limits).
     [[nodiscard]] const RobotSpecScene& spec() const { return m_spec; }
+    /// The robot's index in the scene.
     [[nodiscard]] int index() const { return m_index; }
+    /// The robot's position, metres.
     [[nodiscard]] Vec2 position() const { return m_position; }
+    /// The robot's heading, radians, counter-clockwise from +x.
     [[nodiscard]] double heading() const { return m_heading; }
     /// cos and sin of heading(), computed once per pose update.
     [[nodiscard]] double cosHeading() const { return m_cos; }
-    [[nodiscard]] double sinHeading() const { return m_sin; }
+    [[nodiscard]] double sinHeading() const { return m_sin; } ///< sin of heading().
+    /// The current forward speed, m/s.
     [[nodiscard]] double speed() const { return m_speed; }
+    /// The commanded forward speed, m/s.
     [[nodiscard]] double commandedSpeed() const { return m_cmdSpeed; }
+    /// The commanded turn rate, rad/s.
     [[nodiscard]] double commandedTurn() const { return m_cmdTurn; }
+    /// True if the gripper is open.
     [[nodiscard]] bool gripperOpen() const { return m_gripperOpen; }
+    /// The object it holds, -1 if none.
     [[nodiscard]] int held() const { return m_held; }
+    /// The distance it travelled, m.
     [[nodiscard]] double distance() const { return m_distance; }
+    /// The collisions it had.
     [[nodiscard]] int collisions() const { return m_collisions; }
     /// The physics body (opaque; WorldInternals::body() in core/sim/world_internal.h). While the
     /// robot flies free (World::step) its pose may lag behind the robot's.
@@ -93,6 +106,7 @@ public:
     /// How far (m) any point of the body (with what it carries) can move in a step of `h` s at
     /// the velocities applyDrive() set, and the body's reach around its origin (m).
     [[nodiscard]] double sweep(float h) const;
+    /// The body's (and its load's) radius around its origin, m.
     [[nodiscard]] double reach() const { return m_reach; }
     /// True if Box2D holds a touching contact of this body (it must then step it).
     [[nodiscard]] bool touching() const;
@@ -109,7 +123,9 @@ public:
         m_free = free;
         m_resync = resync;
     }
+    /// True if it flies free this step.
     [[nodiscard]] bool isFree() const { return m_free; }
+    /// True if its Box2D body is synced before it flies free.
     [[nodiscard]] bool needsResync() const { return m_resync; }
     /// How far (m) any point of the Box2D body may lie from where the robot is (0 unless it flew
     /// free since its last sync): the stale body must stay clear of everything as well.
@@ -121,11 +137,15 @@ public:
     void syncBody();
     /// Reads the pose back from Box2D after a Box2D step.
     void readBody();
+    /// After a step of `dt` s: takes the pose, adds the distance travelled, decides the stall state, drops the sensor caches.
     void afterStep(double dt);
     /// Recomputes reach() from the body's fixtures (after a grasp or a release).
     void updateReach();
+    /// Records the object it holds (-1 = none).
     void setHeld(int object) { m_held = object; }
+    /// Counts a collision.
     void addCollision() { ++m_collisions; }
+    /// Drops this step's sensor caches (the robot or something near it moved).
     void invalidate();
 
 private:

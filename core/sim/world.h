@@ -22,8 +22,8 @@ struct RayHit {
 
 /// One movable object's state.
 struct ObjectState {
-    Vec2 position;
-    double heading = 0;
+    Vec2 position; ///< metres
+    double heading = 0; ///< radians
     int heldBy = -1;              ///< robot index holding it, -1 = free
     bool droppedInZone = false;   ///< its last release was inside a zone
     bool startedInZone = false;   ///< it began the trial inside a zone (a seed block: never delivered)
@@ -43,11 +43,15 @@ public:
     /// Advances one step of `interval()` seconds: drives, physics, grasped objects, sensors' caches.
     void step();
 
+    /// Simulated time, seconds.
     [[nodiscard]] double time() const { return m_time; }
+    /// Seconds per step.
     [[nodiscard]] double interval() const { return m_interval; }
     /// Changes the step length (e.g. SIM_INTERVAL_SIM), seconds, clamped to [0.001, 1].
     void setInterval(double seconds);
+    /// Steps so far.
     [[nodiscard]] qint64 steps() const { return m_steps; }
+    /// The scene the world was built from.
     [[nodiscard]] const Scene& scene() const { return m_scene; }
 
     /// Free flight (on by default): in a step where no robot is near anything (nothing within
@@ -55,6 +59,7 @@ public:
     /// touches anything in Box2D and every block is at rest, the robots move exactly as Box2D
     /// moves a body that touches nothing, without stepping Box2D. Off: Box2D steps every step.
     void setFreeFlight(bool on) { m_freeFlight = on; }
+    /// True if free flight is on.
     [[nodiscard]] bool freeFlight() const { return m_freeFlight; }
     /// Per-robot free flight (on by default, with free flight): in a step where not everything
     /// may fly free, the robots that are clear of everything (as above, and their Box2D bodies
@@ -63,11 +68,13 @@ public:
     /// from a run without it in the last bits (Box2D's broad phase then sees the parked bodies'
     /// proxies move at other times, which changes the order of its contacts). Off: all-or-nothing.
     void setPerRobotFreeFlight(bool on) { m_perRobot = on; }
+    /// True if per-robot free flight is on.
     [[nodiscard]] bool perRobotFreeFlight() const { return m_perRobot; }
     /// Box2D's continuous collision (time of impact against the walls), on by default. Off only
     /// for experiments (tst_world freeFlightDivergesOnlyThroughContinuousCollision): without it a
     /// robot driving into a wall sinks into it for a step and is pushed back.
     void setContinuousCollision(bool on) { m_continuous = on; }
+    /// True if continuous collision is on.
     [[nodiscard]] bool continuousCollision() const { return m_continuous; }
     /// Steps in which Box2D was stepped (in the others everything flew free).
     [[nodiscard]] qint64 box2dSteps() const { return m_box2dSteps; }
@@ -75,6 +82,7 @@ public:
     [[nodiscard]] qint64 freeRobotSteps() const { return m_freeRobotSteps; }
     /// All-sensors mode (Scene::allSensors): every sensor of every robot computed every step.
     void setAllSensors(bool on) { m_allSensors = on; }
+    /// True in all-sensors mode.
     [[nodiscard]] bool allSensors() const { return m_allSensors; }
     /// True when Box2D's per-phase profiling timers cost nothing: steps a throwaway b2World and
     /// reads its profile (the library's own calls, where the replacement must take effect).
@@ -96,10 +104,15 @@ public:
     /// A lower bound (m) on the distance from `p` to the walls.
     [[nodiscard]] double wallClearance(Vec2 p) const;
 
+    /// The number of robots.
     [[nodiscard]] int robotCount() const { return static_cast<int>(m_robots.size()); }
+    /// Robot `index` (scene order).
     [[nodiscard]] SimRobot& robot(int index) { return *m_robots[static_cast<size_t>(index)]; }
+    /// Robot `index` (scene order), read access.
     [[nodiscard]] const SimRobot& robot(int index) const { return *m_robots[static_cast<size_t>(index)]; }
+    /// The number of objects (static and movable).
     [[nodiscard]] int objectCount() const { return static_cast<int>(m_objects.size()); }
+    /// Object `index`'s state (scene order).
     [[nodiscard]] const ObjectState& object(int index) const { return m_objects[static_cast<size_t>(index)]; }
 
     /// Nearest thing along a ray (unit `dir`): walls, robots other than `selfRobot` and objects
@@ -116,6 +129,7 @@ public:
     [[nodiscard]] bool inZone(int zone, Vec2 p) const;
     /// cos and sin of zone `zone`'s heading (a valid scene index).
     [[nodiscard]] double zoneCos(int zone) const { return m_zoneCos[static_cast<size_t>(zone)]; }
+    /// Sin of zone `zone`'s heading.
     [[nodiscard]] double zoneSin(int zone) const { return m_zoneSin[static_cast<size_t>(zone)]; }
     /// True if `p` is inside any zone.
     [[nodiscard]] bool inAnyZone(Vec2 p) const;
@@ -135,6 +149,7 @@ public:
     [[nodiscard]] const Polygon& objectOutline(int index) const { return m_objectShapes[static_cast<size_t>(index)]; }
 
     // Used by SimRobot.
+    /// The moving bodies' grid (robots first, then objects).
     [[nodiscard]] const BodyGrid& bodies() const { return m_bodies; }
     /// The walls' ray caster (SimRobot keeps a local list of the walls near it from it).
     [[nodiscard]] const RayCaster& walls() const { return *m_walls; }
@@ -142,6 +157,7 @@ public:
     bool tryGrasp(int robot);
     /// Puts down what the robot holds, where it is (in front of the robot).
     void release(int robot);
+    /// Changes with every step (sensor caches compare it).
     [[nodiscard]] std::uint64_t stamp() const { return static_cast<std::uint64_t>(m_steps); }
 
 private:
