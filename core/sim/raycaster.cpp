@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace bebal {
 
@@ -244,15 +245,26 @@ bool RayCaster::collectNear(Vec2 centre, double radius, std::vector<Item>& out, 
     return true;
 }
 
+namespace {
+
+/// A list cast's answer without looking at the list: 0 for no range; the whole range for an
+/// empty list, a non-finite ray or no direction (walk()'s guards). Nothing otherwise.
+std::optional<double> trivialListCast(bool empty, Vec2 p, Vec2 d, double maxRange)
+{
+    if (!(maxRange > 0))
+        return 0.0;
+    if (empty || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(d.x) || !std::isfinite(d.y) || d.lengthSquared() < 0.5)
+        return maxRange;
+    return std::nullopt;
+}
+
+} // namespace
+
 double RayCaster::castList(const std::vector<Item>& items, Vec2 p, Vec2 d, double maxRange)
 {
     // walk()'s guards and its direct scan, over the list.
-    if (!(maxRange > 0))
-        return 0;
-    if (items.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(d.x) || !std::isfinite(d.y))
-        return maxRange;
-    if (d.lengthSquared() < 0.5)
-        return maxRange;
+    if (const auto trivial = trivialListCast(items.empty(), p, d, maxRange))
+        return *trivial;
     const double dx = std::abs(d.x) < kTinyComponent ? 0.0 : d.x;
     const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;
     double best = maxRange;
@@ -293,12 +305,8 @@ double RayCaster::castNearestFirst(const std::vector<Item>& items, const std::ve
                                    Vec2 p, Vec2 d, double maxRange)
 {
     // castList()'s guards and test per segment.
-    if (!(maxRange > 0))
-        return 0;
-    if (items.empty() || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(d.x) || !std::isfinite(d.y))
-        return maxRange;
-    if (d.lengthSquared() < 0.5)
-        return maxRange;
+    if (const auto trivial = trivialListCast(items.empty(), p, d, maxRange))
+        return *trivial;
     const double dx = std::abs(d.x) < kTinyComponent ? 0.0 : d.x;
     const double dy = std::abs(d.y) < kTinyComponent ? 0.0 : d.y;
     // A hit on segment i lies at least bounds[i] - originOffset from the origin; the margin
