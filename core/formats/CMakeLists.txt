@@ -6,6 +6,9 @@ add_library(bebal_formats STATIC
   experimentkeys.h experimentkeys.cpp
   experimentfile.h experimentfile.cpp
   behaviourdocument.h behaviourdocument.cpp
+  stagetokenizer.h stagetokenizer.cpp
+  worldparser.h worldparser.cpp
+  worldloader.h worldloader.cpp
   worldfile.h worldfile.cpp
   playerconfig.h playerconfig.cpp
   textio.h textio.cpp

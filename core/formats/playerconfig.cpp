@@ -1,7 +1,7 @@
 #include "core/formats/playerconfig.h"
 
 #include "core/formats/nearestname.h"
-#include "core/formats/textio.h"
+#include "core/formats/stagetokenizer.h"
 
 #include <QDir>
 #include <QFile>
@@ -17,10 +17,7 @@ namespace bebal {
 
 namespace {
 
-Diagnostic errorAt(const WorldToken& t, const QString& message)
-{
-    return makeError(t.file, t.line, t.column, message);
-}
+using stage::errorAt;
 
 Diagnostic errorAt(const WorldProperty& p, const QString& message)
 {
@@ -83,18 +80,9 @@ private:
 
     static QString unexpected(const WorldToken& t, const QString& expected)
     {
-        switch (t.kind) {
-        case WorldToken::Kind::CloseParen:
-            return QStringLiteral("unexpected ')' (no matching '(')");
-        case WorldToken::Kind::CloseBracket:
-            return QStringLiteral("unexpected ']' (no matching '[')");
-        case WorldToken::Kind::OpenParen:
-            return QStringLiteral("unexpected '(' (a section needs a name before it, e.g. driver ( … ))");
-        case WorldToken::Kind::OpenBracket:
-            return QStringLiteral("unexpected '[' (a tuple needs an option name before it, e.g. provides [ \"position2d:0\" ])");
-        default:
-            return QStringLiteral("unexpected %1 (%2)").arg(t.describe(), expected);
-        }
+        return stage::unexpected(t, expected,
+                                 {QStringLiteral("a section needs a name before it, e.g. driver ( … )"),
+                                  QStringLiteral("a tuple needs an option name before it, e.g. provides [ \"position2d:0\" ]")});
     }
 
     bool parseSection(Section& s)
@@ -172,21 +160,6 @@ bool isDigits(const QString& s)
     return !s.isEmpty() && std::all_of(s.cbegin(), s.cend(), [](QChar c) { return c >= u'0' && c <= u'9'; });
 }
 
-std::expected<QString, QString> readText(const QString& path)
-{
-    const QFileInfo info(path);
-    if (!info.exists())
-        return std::unexpected(QStringLiteral("no such file '%1'").arg(path));
-    if (info.isDir())
-        return std::unexpected(QStringLiteral("'%1' is a folder, not a file").arg(path));
-    auto text = readTextFile(path);
-    if (!text)
-        return std::unexpected(text.error().kind == TextReadError::Kind::Encoding
-                                   ? QStringLiteral("'%1': %2 at line %3, column %4 (save the file as UTF-8)")
-                                         .arg(path, text.error().reason).arg(text.error().line).arg(text.error().column)
-                                   : QStringLiteral("cannot read '%1' (%2)").arg(path, text.error().reason));
-    return *text;
-}
 
 } // namespace
 
@@ -226,7 +199,7 @@ std::expected<PlayerConfig::Interface, QString> PlayerConfig::parseAddress(const
 
 std::expected<PlayerConfig, Diagnostics> PlayerConfig::parse(const QString& text, const QString& fileName)
 {
-    auto tokens = WorldFile::tokenize(text, fileName);
+    auto tokens = stage::tokenize(text, fileName);
     if (!tokens)
         return std::unexpected(tokens.error());
     CfgParser parser(*tokens);
@@ -368,7 +341,7 @@ std::expected<PlayerConfig, Diagnostics> PlayerConfig::parse(const QString& text
 
 std::expected<PlayerConfig, Diagnostics> PlayerConfig::load(const QString& path)
 {
-    auto text = readText(path);
+    auto text = stage::readFile(path);
     if (!text)
         return std::unexpected(Diagnostics{makeError(path, 0, 0, QStringLiteral("cannot open player config: %1").arg(text.error()))});
     auto config = parse(*text, path);

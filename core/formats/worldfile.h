@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/formats/diagnostic.h"
+#include "core/formats/stagetokenizer.h"
 
 #include <QList>
 #include <QString>
@@ -10,27 +11,6 @@
 #include <optional>
 
 namespace bebal {
-
-/// One lexical token of a Stage world file (also used for Player `.cfg` files, same family).
-/// Lines and columns are 1-based; a column counts UTF-16 code units, a tab counts as one.
-struct WorldToken {
-    enum class Kind { Word, Number, String, OpenParen, CloseParen, OpenBracket, CloseBracket };
-
-    Kind kind = Kind::Word;
-    QString text;        ///< word or number as written, string contents without quotes, or the bracket
-    bool quoted = false; ///< true for Kind::String
-    int line = 0;
-    int column = 0;
-    QString file;        ///< the file name used in diagnostics
-
-    /// True for tokens that can be a property value: words, numbers and strings.
-    [[nodiscard]] bool isValue() const;
-    /// The text as a finite number (C locale), whatever the kind (Stage reads "1.5" like 1.5);
-    /// std::nullopt if it is not one.
-    [[nodiscard]] std::optional<double> toNumber() const;
-    /// How the token reads in a message: `number '2'`, `string "a b"`, `word 'x'`, `')'`.
-    [[nodiscard]] QString describe() const;
-};
 
 /// `name value` or `name [ v v v ]`. Indexed names are kept as one name, normalised to
 /// `point[3]` (Stage 2.x compound names like `polygon[0].point[1]` likewise).
