@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(BebalStudio VERSION 0.1.0 LANGUAGES CXX
+project(BebalStudio VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Design and evolve behaviour-based robot controllers")
 
 option(BEBAL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
@@ -24,10 +24,18 @@ endif()
 find_package(box2d 2.4 REQUIRED CONFIG)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(muparser REQUIRED CONFIG)
+find_package(Threads REQUIRED)
 if(BEBAL_WITH_MPI)
   find_package(MPI 3.0 REQUIRED COMPONENTS CXX)
 endif()
 qt_standard_project_setup()
+include(GNUInstallDirs)
+# The core floors are static libraries linked whole into one shared library (core/CMakeLists.txt).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Installed programs find libbebal beside them ($ORIGIN/../lib) and their resources in
+# ../share/bebal: the installed tree can be moved anywhere (docs/extending.md).
+file(RELATIVE_PATH BEBAL_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${BEBAL_BIN_TO_LIB}")
 
 # Settings every bebal target shares.
 add_library(bebal_settings INTERFACE)
@@ -53,6 +61,7 @@ if(BEBAL_BUILD_STUDIO)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+include(cmake/BebalInstall.cmake)
 
 # Fuzzing (tests/fuzz, tools/fuzz): every core target is built with coverage instrumentation
 # and ASan + UBSan, and the libFuzzer targets link libFuzzer's main. Clang only; a build

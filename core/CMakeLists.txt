@@ -6,9 +6,34 @@ add_subdirectory(sim)
 add_subdirectory(experiment)
 add_subdirectory(evolve)
 
-add_library(bebal_core INTERFACE)
+# bebal::core is one shared library, libbebal.so (SONAME libbebal.so.MAJOR.MINOR: within 0.x a
+# minor version may change the ABI), made of every floor whole. Everything in the tree links it,
+# never a floor next to it (that would be two copies of the floor); only self-contained programs
+# (benchmarks that wrap symbols, evolve_child) link floors alone. Box2D, OpenCV and muparser are
+# the library's private dependencies; its users need Qt 6 Core.
+set(BEBAL_FLOORS bebal_formats bebal_control bebal_sim bebal_experiment bebal_evolve)
+add_library(bebal_core SHARED libraryversion.h libraryversion.cpp)
 add_library(bebal::core ALIAS bebal_core)
-target_link_libraries(bebal_core INTERFACE bebal::formats bebal::control bebal::sim bebal::experiment bebal::evolve)
+add_library(Bebal::core ALIAS bebal_core)
+set(bebal_whole)
+foreach(floor IN LISTS BEBAL_FLOORS)
+  list(APPEND bebal_whole $<TARGET_FILE:${floor}>)
+endforeach()
+target_link_libraries(bebal_core
+  PRIVATE -Wl,--whole-archive ${bebal_whole} -Wl,--no-whole-archive ${BEBAL_FLOORS}
+  PUBLIC $<BUILD_INTERFACE:bebal::settings> Qt6::Core Threads::Threads)
+target_link_options(bebal_core PRIVATE -Wl,--no-undefined)
+target_compile_features(bebal_core PUBLIC cxx_std_23)
+target_include_directories(bebal_core INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bebal>)
+set_target_properties(bebal_core PROPERTIES
+  OUTPUT_NAME bebal EXPORT_NAME core
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+# The library calls its own functions directly, as when it was static (-fPIC alone would let
+# another library interpose them, which keeps the compiler from inlining them).
+foreach(t IN LISTS BEBAL_FLOORS ITEMS bebal_core)
+  target_compile_options(${t} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
+endforeach()
 
 # The SDK's public headers (docs/extending.md): what a plugin or an out-of-tree program includes,
 # installed as include/bebal/core/… (the package's include directory is include/bebal, so the
@@ -17,6 +42,7 @@ target_link_libraries(bebal_core INTERFACE bebal::formats bebal::control bebal::
 # experiment loading and running) and every core header they include; none names a Box2D,
 # OpenCV or muparser type (tests/sdk compiles them alone, from a copy of just this set).
 set(BEBAL_PUBLIC_HEADERS
+  libraryversion.h
   # control: the registry, the controller's view of a robot, custom behaviours, validation
   control/registry.h control/robotio.h control/custombehaviour.h control/builtins.h
   control/program.h control/random.h control/validator.h control/prioritycontroller.h

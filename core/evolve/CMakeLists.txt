@@ -16,7 +16,6 @@ add_library(bebal_evolve STATIC
   sweeprunner.h sweeprunner.cpp
 )
 add_library(bebal::evolve ALIAS bebal_evolve)
-find_package(Threads REQUIRED)
 target_link_libraries(bebal_evolve PUBLIC bebal::formats bebal::control bebal::experiment Qt6::Core Threads::Threads)
 # The summary's PNG chart is drawn with OpenCV, so the headless build needs no Qt Gui.
 target_link_libraries(bebal_evolve PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
@@ -31,7 +30,8 @@ if(BEBAL_WITH_MPI)
     mpisweep.h mpisweep.cpp
   )
   add_library(bebal::mpi ALIAS bebal_mpi)
-  target_link_libraries(bebal_mpi PUBLIC bebal_evolve PRIVATE MPI::MPI_CXX)
+  # On the shared core (never the evolve floor beside it: two copies).
+  target_link_libraries(bebal_mpi PUBLIC bebal::core PRIVATE MPI::MPI_CXX)
   # The C API only: the deprecated C++ bindings are neither needed nor warning-free.
   target_compile_definitions(bebal_mpi PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 endif()

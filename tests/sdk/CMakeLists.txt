@@ -24,3 +24,23 @@ if(BEBAL_DOXYFILE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(sdk_api_documented PROPERTIES LABELS sdk TIMEOUT 300)
 endif()
+
+# sdk_install: `cmake --install` into a temporary prefix; checks the tree (lib with SONAME,
+# headers, CMake package, .pc, resources, RUNPATH) and runs the installed `bebal validate` on an
+# installed example from another working directory.
+set(BEBAL_TEST_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/install-prefix)
+add_test(NAME sdk_install
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${BEBAL_TEST_PREFIX} -DVERSION=${PROJECT_VERSION}
+                 "-DHEADERS=${bebal_public_joined}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+set_tests_properties(sdk_install PROPERTIES LABELS "install;sdk" TIMEOUT 120 FIXTURES_SETUP bebal_installed
+                     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+# sdk_consumer: a program built against the installed tree with find_package(Bebal 0.2) and with
+# pkg-config loads an installed example and runs a trial. Not in the sanitizer or fuzz builds
+# (a consumer would have to be built with their flags too).
+if(NOT BEBAL_SANITIZE AND NOT BEBAL_SANITIZE_THREAD AND NOT BEBAL_FUZZ)
+  add_test(NAME sdk_consumer
+           COMMAND ${CMAKE_COMMAND} -DPREFIX=${BEBAL_TEST_PREFIX} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                   -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)
+  set_tests_properties(sdk_consumer PROPERTIES LABELS "install;sdk" TIMEOUT 300 FIXTURES_REQUIRED bebal_installed)
+endif()

@@ -1,0 +1,45 @@
+# cmake -DPREFIX=… -DWORK=… -DSOURCE=… -DGENERATOR=… -DCXX=… -P check_consumer.cmake
+# Builds a small program against the installed SDK twice, with find_package(Bebal 0.2 CONFIG)
+# and with pkg-config, and runs both: they load an installed example and run a short trial.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/cmake -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX}
+                        -DCMAKE_PREFIX_PATH=${PREFIX} -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "configuring the consumer with find_package(Bebal) failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/cmake RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "building the consumer against the installed Bebal::core failed:\n${out}\n${err}")
+endif()
+set(example ${PREFIX}/share/bebal/examples/gripper/gripper.exp)
+execute_process(COMMAND ${WORK}/cmake/sdk_consumer ${example} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the consumer built with find_package failed (exit ${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "find_package(Bebal): ${out}")
+
+# pkg-config, with the .pc found through PKG_CONFIG_PATH only.
+find_program(PKG_CONFIG pkg-config)
+if(NOT PKG_CONFIG)
+  message(STATUS "pkg-config not found: its half of the check skipped")
+  return()
+endif()
+set(ENV{PKG_CONFIG_PATH} ${PREFIX}/lib/pkgconfig)
+execute_process(COMMAND ${PKG_CONFIG} --cflags --libs bebal RESULT_VARIABLE rc OUTPUT_VARIABLE flags ERROR_VARIABLE err
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "pkg-config --cflags --libs bebal failed:\n${err}")
+endif()
+separate_arguments(flags UNIX_COMMAND "${flags}")
+execute_process(COMMAND ${CXX} -O1 ${SOURCE}/main.cpp -o ${WORK}/sdk_consumer_pc ${flags} -Wl,-rpath,${PREFIX}/lib
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "building the consumer with pkg-config's flags (${flags}) failed:\n${err}")
+endif()
+execute_process(COMMAND ${WORK}/sdk_consumer_pc ${example} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "the consumer built with pkg-config failed (exit ${rc}):\n${out}\n${err}")
+endif()
+message(STATUS "pkg-config bebal: ${out}")
