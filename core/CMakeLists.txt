@@ -22,7 +22,11 @@ endforeach()
 target_link_libraries(bebal_core
   PRIVATE -Wl,--whole-archive ${bebal_whole} -Wl,--no-whole-archive ${BEBAL_FLOORS}
   PUBLIC $<BUILD_INTERFACE:bebal::settings> Qt6::Core Threads::Threads)
-target_link_options(bebal_core PRIVATE -Wl,--no-undefined)
+# Every symbol resolved at link time (not in the sanitizer and fuzz builds: their runtimes may
+# live in the executable).
+if(NOT BEBAL_SANITIZE AND NOT BEBAL_SANITIZE_THREAD AND NOT BEBAL_FUZZ)
+  target_link_options(bebal_core PRIVATE -Wl,--no-undefined)
+endif()
 target_compile_features(bebal_core PUBLIC cxx_std_23)
 target_include_directories(bebal_core INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bebal>)
 set_target_properties(bebal_core PROPERTIES
