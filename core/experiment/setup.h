@@ -48,11 +48,6 @@ struct LoadedRun {
 /// loads, or the diagnostics say what is wrong; nothing half-loaded is returned.
 [[nodiscard]] std::expected<LoadedRun, Diagnostics> loadRun(const RunFiles& files, std::shared_ptr<const Registry> registry);
 
-/// Compiles in-memory documents (e.g. the studio's edited behaviours) against an already loaded
-/// world, with the same checks and messages as loadRun(). `variables` may be null (numbers and
-/// constants only). The setup shares `binding.scene`; its interval and time limit are the
-/// world's (callers that take them from an .exp set them again). Warnings are appended to
-/// `warnings` if given. Nothing is returned unless everything compiles.
 /// Matches every `<Robot>` of `document` to a robot of `binding.scene` and fills
 /// `setup.robotOfController`: through the Player config when there is one (the model whose
 /// `position2d` is on the Robot's port; of several on one port, the one named like the Robot,
@@ -73,6 +68,11 @@ void limitToProvided(RobotSpecScene& robot, const PlayerConfig& config, Diagnost
 /// limitToProvided() for every robot of `scene` (the warnings go to `warnings`).
 void applyPlayerConfig(Scene& scene, const PlayerConfig& config, Diagnostics& warnings);
 
+/// Compiles in-memory documents (e.g. the studio's edited behaviours) against an already loaded
+/// world, with the same checks and messages as loadRun(). `variables` may be null (numbers and
+/// constants only). The setup shares `binding.scene`; its interval and time limit are the
+/// world's (callers that take them from an .exp set them again). Warnings are appended to
+/// `warnings` if given. Nothing is returned unless everything compiles.
 [[nodiscard]] std::expected<std::shared_ptr<TrialSetup>, Diagnostics>
 compileSetup(const BehaviourDocument& document, const VarFile* variables, const RunBinding& binding,
              std::shared_ptr<const Registry> registry, Diagnostics* warnings = nullptr);
