@@ -36,12 +36,8 @@ set(BEBAL_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/bebal)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/worlds/ DESTINATION ${BEBAL_SHARE_DIR}/worlds)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/behaviours.dtd DESTINATION ${BEBAL_SHARE_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/examples/ DESTINATION ${BEBAL_SHARE_DIR}/examples)
-# Until the examples include the shipped devices by name through the world search path (issue
-# 10, `include "bebal/pioneer.inc"`), they include ../../resources/worlds/…: from
-# share/bebal/examples/X that is share/bebal/resources/worlds, a link to share/bebal/worlds.
-# Remove this once no example includes ../../resources/.
-install(CODE "file(MAKE_DIRECTORY \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${BEBAL_SHARE_DIR}/resources\")
-file(CREATE_LINK ../worlds \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${BEBAL_SHARE_DIR}/resources/worlds\" SYMBOLIC)")
+# The examples include the shipped devices by name (`include "bebal/pioneer.inc"`): an
+# installed program finds them in <its folder>/../share/bebal/worlds (core/formats/worldsearchpath).
 
 # Debian package: cpack -G DEB (in the build folder).
 set(CPACK_PACKAGE_NAME bebal)

@@ -2,6 +2,7 @@
 
 #include "core/formats/textio.h"
 #include "core/formats/worldfile.h"
+#include "core/formats/worldsearchpath.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -241,15 +242,14 @@ std::expected<WorldCopy, QString> planWorldCopy(const QString& world, const QStr
         for (const Reference& r : *refs) {
             if (QDir::isAbsolutePath(r.path))
                 continue; // found from anywhere
-            // As WorldFile and the scene builder look: beside the file, then beside the world.
-            QString resolved = QDir::cleanPath(QFileInfo(file).absoluteDir().filePath(r.path));
-            if (!QFileInfo::exists(resolved) && file != source) {
-                const QString fromWorld = QDir::cleanPath(QDir(sourceDir).filePath(r.path));
-                if (QFileInfo::exists(fromWorld))
-                    resolved = fromWorld;
-            }
-            if (!QFileInfo::exists(resolved))
+            // As WorldFile and the scene builder look: beside the file, then beside the world;
+            // an include also in BEBAL_WORLD_PATH and the shipped worlds.
+            const IncludeLookup lookup = findInclude(file, source, r.path, [](const QString& p) { return QFileInfo(p).isFile(); });
+            if (!lookup.found || (!r.include && lookup.fromSearchPath)) // bitmaps: no search path
                 return fail(ProjectCopy::tr("'%1' names '%2', which does not exist").arg(file, r.path));
+            if (r.include && lookup.fromSearchPath)
+                continue; // found by name from anywhere (e.g. include "bebal/pioneer.inc"): stays as written
+            const QString resolved = QDir::cleanPath(QFileInfo(lookup.path).absoluteFilePath());
             if (isWithin(resolved, sourceDir) && QDir::cleanPath(destDir + u'/' + r.path) == destinationOf(resolved)) {
                 // Copied to the same place relative to the copy: the path stays as written.
                 if (!seen.contains(resolved)) {

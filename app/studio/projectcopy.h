@@ -33,8 +33,9 @@ struct WorldCopy {
     /// The files to write: the world, the .cfg and the includes and bitmaps that live in the
     /// world's folder (or below it), at the same places relative to the copy.
     QList<std::pair<QString, QByteArray>> files;
-    /// Includes and bitmaps outside the world's folder (shared ones such as resources/worlds):
-    /// not copied, the copy names them where they are, by a path relative to itself.
+    /// Includes and bitmaps outside the world's folder: not copied, the copy names them where
+    /// they are, by a path relative to itself. (Includes found through the search path, such as
+    /// "bebal/pioneer.inc", are neither copied nor renamed: the copy finds them by name.)
     QStringList linked;
 };
 

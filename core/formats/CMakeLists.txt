@@ -8,6 +8,7 @@ add_library(bebal_formats STATIC
   behaviourdocument.h behaviourdocument.cpp
   stagetokenizer.h stagetokenizer.cpp
   worldparser.h worldparser.cpp
+  worldsearchpath.h worldsearchpath.cpp
   worldloader.h worldloader.cpp
   worldfile.h worldfile.cpp
   playerconfig.h playerconfig.cpp
@@ -16,3 +17,6 @@ add_library(bebal_formats STATIC
 )
 add_library(bebal::formats ALIAS bebal_formats)
 target_link_libraries(bebal_formats PUBLIC bebal::settings Qt6::Core)
+# The shipped world includes of a build tree (worldsearchpath.cpp; an installed Bebal finds its
+# own relative to the program).
+set_source_files_properties(worldsearchpath.cpp PROPERTIES COMPILE_DEFINITIONS "BEBAL_SOURCE_WORLDS=\"${PROJECT_SOURCE_DIR}/resources/worlds\"")

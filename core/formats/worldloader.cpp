@@ -2,6 +2,7 @@
 
 #include "core/formats/nearestname.h"
 #include "core/formats/worldparser.h"
+#include "core/formats/worldsearchpath.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -46,14 +47,6 @@ QString identityOf(const QString& path)
 }
 
 namespace {
-
-QString joinPath(const QString& includer, const QString& name)
-{
-    if (QDir::isAbsolutePath(name))
-        return QDir::cleanPath(name);
-    return QDir::cleanPath(QFileInfo(includer).path() + u'/' + name);
-}
-
 
 class Loader {
 public:
@@ -139,14 +132,26 @@ private:
     bool include(const Statement& st)
     {
         const QString name = st.argument.text;
-        QString path = joinPath(m_stack.last().display, name);
-        // Stage resolves every include against the main world file's folder; we look beside the
-        // including file first (SPEC §5) and fall back to Stage's rule.
-        if (m_stack.size() > 1 && !QDir::isAbsolutePath(name)) {
-            const QString fromTop = joinPath(m_stack.first().display, name);
-            const auto exists = [&](const QString& p) { return m_resolver ? m_resolver(p).has_value() : QFileInfo(p).isFile(); };
-            if (fromTop != path && !exists(path) && exists(fromTop))
-                path = fromTop;
+        // Beside the including file, beside the main world (Stage's rule), then the search path.
+        const auto exists = [&](const QString& p) { return m_resolver ? m_resolver(p).has_value() : QFileInfo(p).isFile(); };
+        const IncludeLookup lookup = findInclude(m_stack.last().display, m_stack.first().display, name, exists);
+        const QString path = lookup.path;
+        if (!lookup.found && !QDir::isAbsolutePath(name)) {
+            QStringList where{QStringLiteral("beside %1").arg(relative(m_stack.last().display))};
+            if (m_stack.size() > 1)
+                where << QStringLiteral("beside %1").arg(relative(m_stack.first().display));
+            const QStringList env = worldPathFolders();
+            where << (env.isEmpty() ? QStringLiteral("in BEBAL_WORLD_PATH (not set)")
+                                    : QStringLiteral("in BEBAL_WORLD_PATH (%1)").arg(env.join(u", "_qs)));
+            const QStringList shipped = shippedWorldFolders();
+            where << (shipped.isEmpty() ? QStringLiteral("in Bebal's shipped worlds (none found)")
+                                        : QStringLiteral("in Bebal's shipped worlds (%1)").arg(shipped.join(u", "_qs)));
+            diagnostics.append(errorAt(st.keyword, QStringLiteral("cannot include '%1': no such file %2 (Bebal's own are "
+                                                                 "\"bebal/pioneer.inc\", \"bebal/devices.inc\" and "
+                                                                 "\"bebal/map.inc\"; a folder of your own includes can go "
+                                                                 "in BEBAL_WORLD_PATH)")
+                                                      .arg(name, where.join(u", nor "_qs))));
+            return false;
         }
         const QString identity = identityOf(path);
         for (qsizetype i = 0; i < m_stack.size(); ++i) {

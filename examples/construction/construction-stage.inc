@@ -1,7 +1,7 @@
 # Bebal Studio: a Pioneer 2DX as Stage 2.1 models it, for the Stage-faithful construction worlds
 # (construction-stage-N.world). Written for Bebal Studio in Stage 4 syntax; the values are
 # Stage's own, each with the Stage file and version it comes from (github.com/rtv/Stage).
-include "../../resources/worlds/bebal-devices.inc"
+include "bebal/devices.inc"
 
 # One sonar transducer. Stage 2.1.0 worlds/pioneer.inc (p2dx_sonar): sview [0 5.0 15] (0-5 m,
 # 15 degree field of view), ssize [0.01 0.05]. Stage 2.1.0 src/model_ranger.c casts

@@ -45,8 +45,8 @@ inline void write(const QString& path, const QByteArray& text)
     f.write(text);
 }
 
-/// Copies an example folder (examples/NAME) and the resources its worlds include into `dir`,
-/// keeping their relative places, so a test can write logs beside it.
+/// Copies an example folder (examples/NAME) into `dir` (as dir/examples/NAME), so a test can
+/// write logs beside it; its worlds find Bebal's own includes by name (the search path).
 inline void copyExample(const QString& dir, const char* example)
 {
     const QString from = source("examples/") + QLatin1String(example);
@@ -54,9 +54,6 @@ inline void copyExample(const QString& dir, const char* example)
     QDir().mkpath(to);
     for (const QString& f : QDir(from).entryList(QDir::Files))
         QVERIFY(QFile::copy(from + u'/' + f, to + u'/' + f));
-    QDir().mkpath(dir + QStringLiteral("/resources/worlds"));
-    for (const QString& f : QDir(source("resources/worlds")).entryList(QDir::Files))
-        QFile::copy(source("resources/worlds/") + f, dir + QStringLiteral("/resources/worlds/") + f);
 }
 
 } // namespace clitest

@@ -57,6 +57,43 @@ private Q_SLOTS:
             QVERIFY2(e.exitCode == 0, qPrintable(e.err));
         }
     }
+    void anExampleFolderCopiedAnywhereRuns()
+    {
+        // Only the example's own files: Bebal's includes ("bebal/pioneer.inc" …) are found by
+        // name through the search path, wherever the folder is.
+        QTemporaryDir tmp;
+        const QString dir = tmp.path() + QStringLiteral("/somewhere/else");
+        QDir().mkpath(dir);
+        for (const QString& f : QDir(source("examples/construction")).entryList(QDir::Files))
+            QVERIFY(QFile::copy(source("examples/construction/") + f, dir + u'/' + f));
+        for (const char* exp : {"construction-1.exp", "construction-stage-4.exp"}) {
+            const Result v = bebal({QStringLiteral("validate"), QLatin1String(exp)}, dir);
+            QVERIFY2(v.exitCode == 0, qPrintable(v.err));
+        }
+        const Result r = bebal({QStringLiteral("run"), QStringLiteral("-w"), QStringLiteral("construction-4.world"), QStringLiteral("-b"),
+                                QStringLiteral("construction-4.xml"), QStringLiteral("-v"), QStringLiteral("construction.var"),
+                                QStringLiteral("--time"), QStringLiteral("20")},
+                               dir);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        // An include found nowhere names where it was looked for.
+        write(dir + QStringLiteral("/lost.world"), "include \"bebal/pioneer.inc\"\ninclude \"mine/robots.inc\"\n");
+        const Result lost = bebal({QStringLiteral("validate"), QStringLiteral("lost.world")}, dir);
+        QCOMPARE(lost.exitCode, 2);
+        QVERIFY2(lost.err.contains(QStringLiteral("lost.world:2:1: error: cannot include 'mine/robots.inc': no such file beside lost.world, "
+                                                  "nor in BEBAL_WORLD_PATH (not set), nor in Bebal's shipped worlds (")),
+                 qPrintable(lost.err));
+        // BEBAL_WORLD_PATH: a folder of the user's own includes, found after the world's folder.
+        QDir().mkpath(tmp.path() + QStringLiteral("/lib/mine"));
+        write(tmp.path() + QStringLiteral("/lib/mine/robots.inc"), "# my robots\n");
+        QProcess p;
+        p.setWorkingDirectory(dir);
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("BEBAL_WORLD_PATH"), tmp.path() + QStringLiteral("/nothing:") + tmp.path() + QStringLiteral("/lib"));
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(BEBAL_CLI), {QStringLiteral("validate"), QStringLiteral("lost.world")});
+        QVERIFY(p.waitForFinished(60000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    }
     void validateRejectsEveryBrokenFileWithPositions()
     {
         QTemporaryDir dir;

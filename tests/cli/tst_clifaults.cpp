@@ -259,13 +259,13 @@ private Q_SLOTS:
     {
         QTemporaryDir tmp;
         const QString exp = gripperExperiment(tmp.path());
-        // The gripper world includes resources/worlds/*.inc: a copy of it whose include we may edit.
-        QDir().mkpath(tmp.path() + QStringLiteral("/g/examples/gripper"));
-        QDir().mkpath(tmp.path() + QStringLiteral("/g/resources/worlds"));
+        // The gripper world includes "bebal/pioneer.inc" and "bebal/devices.inc": copies of them
+        // beside a copy of the world, which are found before the shipped ones, and may be edited.
+        QDir().mkpath(tmp.path() + QStringLiteral("/g/examples/gripper/bebal"));
         for (const char* f : {"gripper.cfg", "gripper.world", "gripper.xml", "gripper.var"})
             QVERIFY(QFile::copy(source("examples/gripper/") + QLatin1String(f), tmp.path() + QStringLiteral("/g/examples/gripper/") + QLatin1String(f)));
-        for (const QString& f : QDir(source("resources/worlds")).entryList(QDir::Files))
-            QVERIFY(QFile::copy(source("resources/worlds/") + f, tmp.path() + QStringLiteral("/g/resources/worlds/") + f));
+        for (const QString& f : QDir(source("resources/worlds/bebal")).entryList(QDir::Files))
+            QVERIFY(QFile::copy(source("resources/worlds/bebal/") + f, tmp.path() + QStringLiteral("/g/examples/gripper/bebal/") + f));
         QByteArray text = readFile(exp);
         text.replace(source("examples/gripper/").toUtf8(), (tmp.path() + QStringLiteral("/g/examples/gripper/")).toUtf8());
         write(exp, text);
@@ -274,7 +274,7 @@ private Q_SLOTS:
                                     tmp.path());
         QVERIFY2(evolve.exitCode == 0, qPrintable(evolve.err));
         const QString runDir = tmp.path() + QStringLiteral("/log/run_0001");
-        const QString inc = tmp.path() + QStringLiteral("/g/resources/worlds/bebal-devices.inc");
+        const QString inc = tmp.path() + QStringLiteral("/g/examples/gripper/bebal/devices.inc");
         QFile f(inc);
         QVERIFY(f.open(QIODevice::Append));
         f.write("\n# edited after the run\n");
@@ -284,7 +284,7 @@ private Q_SLOTS:
                                     tmp.path());
         QCOMPARE(replay.exitCode, 2);
         QVERIFY2(replay.err.contains(QStringLiteral("bebal replay: %1 differs from the run's experiment in contents of "
-                                                    "g/resources/worlds/bebal-devices.inc: the replay would not be of the run "
+                                                    "g/examples/gripper/bebal/devices.inc: the replay would not be of the run "
                                                     "(restore the files as they were when the run started)")
                                          .arg(exp)),
                  qPrintable(replay.err));
@@ -292,7 +292,7 @@ private Q_SLOTS:
                                      QStringLiteral("2")},
                                     tmp.path());
         QCOMPARE(resume.exitCode, 2);
-        QVERIFY2(resume.err.contains(u"the experiment changed since the run started (contents of g/resources/worlds/bebal-devices.inc)"_qs),
+        QVERIFY2(resume.err.contains(u"the experiment changed since the run started (contents of g/examples/gripper/bebal/devices.inc)"_qs),
                  qPrintable(resume.err));
     }
 };

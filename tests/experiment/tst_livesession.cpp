@@ -421,7 +421,7 @@ void TestLiveSession::exceptionInABehaviourPausesWithAMessage()
         QVERIFY(file.open(QIODevice::WriteOnly));
         file.write(text.toUtf8());
     };
-    write("boom.world", QStringLiteral(R"(include "%1/resources/worlds/bebal-pioneer.inc"
+    write("boom.world", QStringLiteral(R"(include "%1/resources/worlds/bebal/pioneer.inc"
 size [ 8 8 ]
 bebal_pioneer ( name "robot1" pose [ 0 0 0 0 ] )
 )").arg(QStringLiteral(BEBAL_SOURCE_DIR)));

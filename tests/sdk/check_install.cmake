@@ -53,6 +53,7 @@ endforeach()
 # Resources and programs.
 expect(share/bebal/behaviours.dtd)
 expect(share/bebal/examples/gripper/gripper.exp)
+expect(share/bebal/worlds/bebal/pioneer.inc)
 file(GLOB incs ${PREFIX}/share/bebal/worlds/*.inc ${PREFIX}/share/bebal/worlds/*/*.inc)
 if(NOT incs)
   list(APPEND problems "no world include files in share/bebal/worlds")

@@ -438,7 +438,7 @@ block( pose [ 0 0 0 0 ] )
     void zonesRegistered()
     {
         Diagnostics warnings;
-        auto scene = buildText(QStringLiteral(R"(include "%1bebal-map.inc"
+        auto scene = buildText(QStringLiteral(R"(include "%1bebal/map.inc"
 zone( name "build_site" color "yellow" size [ 3 1 0.01 ] pose [ 5 -5 0 90 ] )
 zone( name "Home" pose [ -4 4 0 0 ] )
 )").arg(kResources), &warnings);
@@ -509,8 +509,8 @@ zone( name "Home" pose [ -4 4 0 0 ] )
     void resourceIncludesBuildTheSpecRobot()
     {
         Diagnostics warnings;
-        auto scene = buildText(QStringLiteral(R"(include "%1bebal-pioneer.inc"
-include "%1bebal-devices.inc"
+        auto scene = buildText(QStringLiteral(R"(include "%1bebal/pioneer.inc"
+include "%1bebal/devices.inc"
 bebal_pioneer( name "r" pose [ 1 2 0 30 ] bebal_sick( pose [ 0.05 0 0 0 ] ) bebal_camera( pose [ 0.2 0 0 0 ] colors [ "green" "red" ] ) bebal_gripper( pose [ 0.22 0 0 0 ] ) )
 bebal_block( pose [ 3 3 0 0 ] )
 )").arg(kResources), &warnings);

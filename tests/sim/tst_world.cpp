@@ -71,8 +71,8 @@ const SonarPose kSonars[16] = {
     {-0.155, 0.130, 90, SonarGroup::W},
 };
 
-/// A Pioneer-2DX-like robot (0.44 × 0.38 m) with every device, as bebal-pioneer.inc and
-/// bebal-devices.inc describe it: sonar ring, laser at (0.05, 0), camera at (0.2, 0), gripper at (0.22, 0).
+/// A Pioneer-2DX-like robot (0.44 × 0.38 m) with every device, as bebal/pioneer.inc and
+/// bebal/devices.inc describe it: sonar ring, laser at (0.05, 0), camera at (0.2, 0), gripper at (0.22, 0).
 RobotSpecScene pioneer(const QString& name, Vec2 position, double heading)
 {
     RobotSpecScene r;

@@ -33,18 +33,14 @@ void writeAll(const QString& path, const QString& text)
     f.write(text.toUtf8());
 }
 
-/// Copies an example folder and the shared include files into `root`, keeping their relative
-/// layout (examples/X, resources/worlds), so the worlds' includes still resolve.
+/// Copies an example folder into `root` (examples/X): its worlds find Bebal's own includes
+/// ("bebal/pioneer.inc" …) through the search path from anywhere.
 QString copyExample(const QTemporaryDir& root, const QString& name)
 {
     QDir(root.path()).mkpath(QStringLiteral("examples/") + name);
-    QDir(root.path()).mkpath(QStringLiteral("resources/worlds"));
     const QDir from(examples() + u'/' + name);
     for (const QString& f : from.entryList(QDir::Files))
         QFile::copy(from.filePath(f), root.filePath(QStringLiteral("examples/%1/%2").arg(name, f)));
-    const QDir inc(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds"));
-    for (const QString& f : inc.entryList(QDir::Files))
-        QFile::copy(inc.filePath(f), root.filePath(QStringLiteral("resources/worlds/") + f));
     return root.filePath(QStringLiteral("examples/") + name);
 }
 
@@ -203,6 +199,10 @@ void TestStudioProject::saveAsWritesACopyThatOpens()
 {
     QTemporaryDir root;
     const QString folder = copyExample(root, QStringLiteral("avoid"));
+    // An include of the user's own outside the world's folder, found relative to the world.
+    QDir(root.path()).mkpath(QStringLiteral("shared"));
+    writeAll(root.filePath(QStringLiteral("shared/extra.inc")), QStringLiteral("# shared by several worlds\n"));
+    writeAll(folder + QStringLiteral("/avoid.world"), readAll(folder + QStringLiteral("/avoid.world")) + QStringLiteral("include \"../../shared/extra.inc\"\n"));
     const QString worldBefore = readAll(folder + QStringLiteral("/avoid.world"));
     DocumentController docs(Registry::createDefault(), nullptr, false);
     QVERIFY(docs.open(folder));
@@ -228,10 +228,13 @@ void TestStudioProject::saveAsWritesACopyThatOpens()
     QCOMPARE(exp->varFile, QStringLiteral("cave.var"));
     QVERIFY(exp->world.isEmpty());
     QVERIFY(readAll(mine + QStringLiteral("/cave.cfg")).contains(QStringLiteral("worldfile \"cave.world\"")));
-    // The shared includes are re-linked where they are; the bitmap keeps its name beside the copy.
+    // Bebal's own includes are found by name (the search path): kept as written, not copied;
+    // the bitmap keeps its name beside the copy.
     const QString world = readAll(mine + QStringLiteral("/cave.world"));
-    QVERIFY(world.contains(QStringLiteral("include \"../resources/worlds/bebal-pioneer.inc\"")));
-    QVERIFY(world.contains(QStringLiteral("include \"../resources/worlds/bebal-map.inc\"")));
+    QVERIFY(world.contains(QStringLiteral("include \"bebal/pioneer.inc\"")));
+    QVERIFY(world.contains(QStringLiteral("include \"bebal/map.inc\"")));
+    // The user's own shared include is named where it is, relative to the copy; not copied.
+    QVERIFY(world.contains(QStringLiteral("include \"../shared/extra.inc\"")));
     QVERIFY(world.contains(QStringLiteral("bitmap \"cave.png\"")));
     QVERIFY(world.contains(QStringLiteral("pose [ -2.5 1.25 0 90 ]")));
     QCOMPARE(QFile(mine + QStringLiteral("/cave.png")).size(), QFile(folder + QStringLiteral("/cave.png")).size());
