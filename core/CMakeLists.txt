@@ -52,7 +52,7 @@ set(BEBAL_PUBLIC_HEADERS
   control/program.h control/random.h control/validator.h control/prioritycontroller.h
   # formats: the files and their diagnostics
   formats/diagnostic.h formats/behaviourdocument.h formats/varfile.h formats/experimentfile.h
-  formats/worldfile.h formats/playerconfig.h
+  formats/worldfile.h formats/stagetokenizer.h formats/playerconfig.h
   # sim: the scene a world is built from, the world and its robots (read access)
   sim/geometry.h sim/scene.h sim/scenebuilder.h sim/bodygrid.h sim/raycaster.h sim/world.h sim/simrobot.h
   # experiment: loading an experiment, running trials, their metrics and fitness

@@ -1,6 +1,5 @@
 # bebal-studio: the GUI. Everything but main.cpp is a static library so that tests can use it.
 add_library(bebal_studio STATIC
-  project.h projectloader.h worldposepatcher.h # forwards to core/ (for documentcontroller.h)
   projectcopy.h projectcopy.cpp
   recoverystore.h recoverystore.cpp
   documentcontroller.h documentcontroller.cpp

@@ -1,9 +1,9 @@
 #pragma once
 
-#include "app/studio/project.h"
-#include "app/studio/projectloader.h"
 #include "app/studio/recoverystore.h"
-#include "app/studio/worldposepatcher.h"
+#include "core/experiment/project.h"
+#include "core/experiment/projectloader.h"
+#include "core/formats/worldposepatcher.h"
 #include "core/sim/snapshot.h"
 
 #include <QObject>
