@@ -39,7 +39,7 @@ endfunction()
 
 # Every area unconditionally: a missing or renamed file is a configure error, never a test
 # silently dropped.
-foreach(area formats control sim experiment evolve cli reliability)
+foreach(area formats control sim experiment evolve plugin cli reliability)
   add_subdirectory(${area})
 endforeach()
 # The studio's tests only when the studio is built (not in the headless preset).

@@ -1,9 +1,10 @@
 add_library(bebal_control STATIC
   registry.h registry.cpp
+  worldreader.h
   registrymarkdown.h registrymarkdown.cpp
   robotio.h
   program.h
-  random.h random.cpp
+  random.h
   custombehaviour.h
   validator.h validator.cpp
   builtins.h builtins.cpp

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <QStringList>
 #include <QStringView>
 #include <memory>
 #include <span>
@@ -12,12 +13,21 @@ class RobotIO;
 class VariableView {
 public:
     VariableView() = default;
-    VariableView(std::span<const double> values, const class Program* program) : m_values(values), m_program(program) {}
+    /// `names`: the program's variable names (Program::variableNames), index = position in `values`.
+    VariableView(std::span<const double> values, const QStringList* names) : m_values(values), m_names(names) {}
     /// Value of the variable `name`, or `fallback` if the program has no such variable.
     /// A linear search without allocation; cache indexOf() in start() for hot paths.
-    [[nodiscard]] double value(QStringView name, double fallback = 0) const;
+    [[nodiscard]] double value(QStringView name, double fallback = 0) const { return value(indexOf(name), fallback); }
     /// Index of a variable for value(int), -1 if absent.
-    [[nodiscard]] int indexOf(QStringView name) const;
+    [[nodiscard]] int indexOf(QStringView name) const
+    {
+        if (!m_names)
+            return -1;
+        for (qsizetype i = 0; i < m_names->size(); ++i)
+            if ((*m_names)[i] == name)
+                return static_cast<int>(i);
+        return -1;
+    }
     /// Value by index; `fallback` for -1.
     [[nodiscard]] double value(int index, double fallback = 0) const
     { return index >= 0 && static_cast<size_t>(index) < m_values.size() ? m_values[static_cast<size_t>(index)] : fallback; }
@@ -25,7 +35,7 @@ public:
 
 private:
     std::span<const double> m_values;
-    const class Program* m_program = nullptr;
+    const QStringList* m_names = nullptr;
 };
 
 /// Everything a custom behaviour may use during one cycle.

@@ -7,22 +7,6 @@
 
 namespace bebal {
 
-double VariableView::value(QStringView name, double fallback) const
-{
-    return value(indexOf(name), fallback);
-}
-
-int VariableView::indexOf(QStringView name) const
-{
-    if (!m_program)
-        return -1;
-    const QStringList& names = m_program->variableNames;
-    for (qsizetype i = 0; i < names.size(); ++i)
-        if (names[i] == name)
-            return static_cast<int>(i);
-    return -1;
-}
-
 PriorityController::PriorityController(std::shared_ptr<const Program> program, int robotIndex, std::uint64_t seed)
     : m_program(std::move(program)), m_robot(robotIndex), m_random(seed)
 {
@@ -88,7 +72,7 @@ PriorityController::Outcome PriorityController::startCustom(int behaviour, const
     if (!custom)
         return Outcome::Completed;
     custom->start();
-    CustomContext context{io, VariableView(std::span<const double>(variables, m_program->variableNames.size()), m_program.get()), dt};
+    CustomContext context{io, VariableView(std::span<const double>(variables, m_program->variableNames.size()), &m_program->variableNames), dt};
     if (custom->run(context, m_runningArgs) == CustomBehaviour::Status::Running) {
         m_runningCustom = behaviour;
         return Outcome::Suspended;
@@ -174,7 +158,7 @@ void PriorityController::cycle(RobotIO& io, const double* variables, double dt)
                 return;
             m_waitUntil = -1;
         } else if (m_runningCustom >= 0) {
-            CustomContext context{io, VariableView(std::span<const double>(variables, m_program->variableNames.size()), m_program.get()), dt};
+            CustomContext context{io, VariableView(std::span<const double>(variables, m_program->variableNames.size()), &m_program->variableNames), dt};
             CustomBehaviour* custom = m_custom[static_cast<size_t>(m_runningCustom)].get();
             if (custom->run(context, m_runningArgs) == CustomBehaviour::Status::Running)
                 return;

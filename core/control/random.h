@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace bebal {
 
@@ -54,7 +56,13 @@ public:
         return static_cast<std::uint64_t>((static_cast<Wide>(next()) * n) >> 64);
     }
     /// Standard normal (Box–Muller; one value per call, deterministic).
-    double gaussian();
+    double gaussian()
+    {
+        // 1 - uniform() is in (0, 1], so the logarithm is finite.
+        const double u1 = 1.0 - uniform();
+        const double u2 = uniform();
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+    }
 
     [[nodiscard]] const std::uint64_t* state() const { return m_state; }
     void setState(const std::uint64_t s[4])

@@ -38,8 +38,47 @@ std::shared_ptr<Registry> Registry::createDefault()
     return registry;
 }
 
+void Registry::noteOrigin(QStringView kind, const QString& name)
+{
+    if (m_currentOrigin.isEmpty())
+        return;
+    m_extended = true;
+    m_origins.insert(kind.toString() + u':' + name, m_currentOrigin);
+}
+
+QString Registry::origin(QStringView kind, const QString& name) const
+{
+    return m_origins.value(kind.toString() + u':' + name);
+}
+
+bool Registry::registerTrialFunction(TrialFunctionInfo function)
+{
+    if (trialFunction(function.name))
+        return false;
+    noteOrigin(u"function", function.name);
+    m_trialFunctions.append(std::move(function));
+    return true;
+}
+
+const TrialFunctionInfo* Registry::trialFunction(const QString& name) const
+{
+    for (const TrialFunctionInfo& f : m_trialFunctions)
+        if (f.name == name)
+            return &f;
+    return nullptr;
+}
+
+QStringList Registry::trialFunctionNames() const
+{
+    QStringList names;
+    for (const TrialFunctionInfo& f : m_trialFunctions)
+        names << f.name;
+    return names;
+}
+
 void Registry::registerSensor(SensorInfo sensor)
 {
+    noteOrigin(u"sensor", sensor.name);
     const auto existing = m_sensorIndex.constFind(sensor.name);
     qsizetype index = m_sensors.size();
     if (existing != m_sensorIndex.constEnd()) {
@@ -59,6 +98,7 @@ bool Registry::registerConstant(ConstantInfo constant)
     const auto existing = m_constantIndex.constFind(constant.name);
     if (existing != m_constantIndex.constEnd())
         return m_constants[*existing].value == constant.value;
+    noteOrigin(u"constant", constant.name);
     m_constantIndex.insert(constant.name, m_constants.size());
     m_constants.append(std::move(constant));
     return true;
@@ -66,6 +106,7 @@ bool Registry::registerConstant(ConstantInfo constant)
 
 void Registry::registerBuiltin(BehaviourInfo behaviour)
 {
+    noteOrigin(u"behaviour", behaviour.name);
     const auto existing = m_behaviourIndex.constFind(behaviour.name);
     if (existing != m_behaviourIndex.constEnd()) {
         m_behaviours[*existing] = std::move(behaviour);
@@ -188,6 +229,12 @@ QString describeArg(const ArgSpec& a, const Registry& registry)
     return text;
 }
 
+/// " [from libcompass.so]" for what a plugin registered, nothing for built-ins.
+QString fromText(const QString& origin)
+{
+    return origin.isEmpty() ? QString() : QStringLiteral(" [from %1]").arg(origin);
+}
+
 QString describeArgs(const QList<ArgSpec>& args, const Registry& registry)
 {
     QStringList parts;
@@ -206,15 +253,15 @@ QString Registry::describe() const
         out += QStringLiteral("  %1").arg(s.name);
         if (!s.aliases.isEmpty())
             out += QStringLiteral(" (alias %1)").arg(s.aliases.join(QStringLiteral(", ")));
-        out += QStringLiteral(" — %1%2\n").arg(s.description, needsText(s.devices));
+        out += QStringLiteral(" — %1%2%3\n").arg(s.description, needsText(s.devices), fromText(origin(u"sensor", s.name)));
         for (const ConditionForm& f : s.forms)
             out += QStringLiteral("      [%1] — %2\n").arg(describeArgs(f.args, *this), f.description);
     }
     out += QStringLiteral("\nBehaviours (Call behaviour):\n");
     for (const BehaviourInfo& b : m_behaviours)
-        out += QStringLiteral("  %1(%2)%3 — %4%5\n")
+        out += QStringLiteral("  %1(%2)%3 — %4%5%6\n")
                    .arg(b.name, describeArgs(b.args, *this), b.custom ? QStringLiteral(" [custom]") : QString(), b.description,
-                        needsText(b.devices));
+                        needsText(b.devices), fromText(origin(u"behaviour", b.name)));
     out += QStringLiteral("\nConstants (an argument that takes a constant also takes its number, e.g. 7 for SONAR_DIRECTION_NW):\n");
     QString group;
     for (const ConstantInfo& c : m_constants) {
@@ -225,7 +272,15 @@ QString Registry::describe() const
         const bool colour = c.group == QStringLiteral("COLOR");
         const QString value = colour ? QStringLiteral("0x%1").arg(static_cast<qint64>(c.value), 6, 16, QLatin1Char('0')).toUpper().replace(QStringLiteral("0X"), QStringLiteral("0x"))
                                      : QString::number(c.value);
-        out += QStringLiteral("      %1 = %2 — %3\n").arg(c.name, value, c.description);
+        out += QStringLiteral("      %1 = %2 — %3%4\n").arg(c.name, value, c.description, fromText(origin(u"constant", c.name)));
+    }
+    if (!m_trialFunctions.isEmpty()) {
+        out += QStringLiteral("\nTrial values (names for FITNESS and ABORT, besides the metrics):\n");
+        for (const TrialFunctionInfo& f : m_trialFunctions)
+            out += QStringLiteral("  %1%2 [%3] — %4%5\n")
+                       .arg(f.name, f.unit.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(f.unit),
+                            f.kind == TrialFunctionInfo::Kind::Abort ? QStringLiteral("abort condition") : QStringLiteral("fitness function"),
+                            f.description, fromText(origin(u"function", f.name)));
     }
     return out;
 }

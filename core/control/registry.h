@@ -13,6 +13,9 @@ namespace bebal {
 
 class RobotIO;
 class CustomBehaviour;
+class Random;
+class VariableView;
+class WorldReader;
 
 /// A device of a robot (a model inside its Stage `position` model) that a sensor or a behaviour
 /// needs. The drive (motor) and the simulation are always there and are never listed.
@@ -95,6 +98,30 @@ struct BehaviourInfo {
     Devices devices;
 };
 
+/// What a fitness function or abort condition reads at the end of a trial (or, for ABORT, after
+/// every step): the world, the trial's variables, and the trial's own generator for plugins.
+struct TrialContext {
+    const WorldReader& world;
+    const VariableView& variables;
+    Random& random; ///< seeded from the trial's seed: same seed, same draws, on any thread count
+};
+
+/// A value computed from a whole trial, named in FITNESS and ABORT expressions like the built-in
+/// metrics (SPEC §4): the thesis's setFitnessFunction / setAbortCondition (§3.2), registered by
+/// plugins. `FITNESS compass_alignment * 100`, `ABORT all_home`.
+struct TrialFunctionInfo {
+    enum class Kind {
+        Fitness, ///< read once, when the trial ends (FITNESS)
+        Abort,   ///< a condition (0 or 1) read after every step (ABORT); FITNESS may read it too
+    };
+    QString name; ///< an expression identifier: [A-Za-z_][A-Za-z0-9_]*, not a metric's name
+    Kind kind = Kind::Fitness;
+    QString unit;
+    QString description;
+    /// Called on the trial's thread; an exception fails that trial (fitness 0, a run.log line).
+    std::function<double(const TrialContext&)> evaluate;
+};
+
 /// The single source of truth for sensors, behaviours and constants: validation, the editor's
 /// palettes and `bebal validate --list` all read it. Not thread-safe for writes: fill it at
 /// start-up, then share it read-only (e.g. as `std::shared_ptr<const Registry>`).
@@ -116,6 +143,22 @@ public:
     void registerCustomBehaviour(const QString& name, const QString& description, QList<ArgSpec> args,
                                  std::function<std::unique_ptr<CustomBehaviour>()> factory, Devices devices = {});
 
+    /// Adds a fitness function or abort condition; false if the name is taken.
+    bool registerTrialFunction(TrialFunctionInfo function);
+
+    /// Where later registrations come from: a plugin's file name, or "" for built-ins (the
+    /// default). Listings show it; errors about duplicates name it.
+    void setOrigin(const QString& origin) { m_currentOrigin = origin; }
+    /// The origin of the sensor, behaviour, constant or trial function called `name` ("" = built
+    /// in or unknown). `kind`: "sensor", "behaviour", "constant" or "function".
+    [[nodiscard]] QString origin(QStringView kind, const QString& name) const;
+    /// The plugins loaded into this registry (canonical paths, load order).
+    [[nodiscard]] const QStringList& pluginFiles() const { return m_pluginFiles; }
+    /// Records a loaded plugin (core/plugin/pluginloader).
+    void addPluginFile(const QString& canonicalPath) { m_pluginFiles << canonicalPath; }
+    /// True once anything came from a plugin (setOrigin() with a non-empty origin).
+    [[nodiscard]] bool extended() const { return m_extended; }
+
     [[nodiscard]] const SensorInfo* sensor(const QString& nameOrAlias) const;
     [[nodiscard]] const ConstantInfo* constant(const QString& name) const;
     [[nodiscard]] const BehaviourInfo* behaviour(const QString& name) const;
@@ -132,6 +175,9 @@ public:
     [[nodiscard]] const QList<SensorInfo>& sensors() const { return m_sensors; }
     [[nodiscard]] const QList<ConstantInfo>& constants() const { return m_constants; }
     [[nodiscard]] const QList<BehaviourInfo>& behaviours() const { return m_behaviours; }
+    [[nodiscard]] const TrialFunctionInfo* trialFunction(const QString& name) const;
+    [[nodiscard]] const QList<TrialFunctionInfo>& trialFunctions() const { return m_trialFunctions; }
+    [[nodiscard]] QStringList trialFunctionNames() const; ///< registration order
 
     /// Human-readable listing of everything registered (for `bebal validate --list`).
     [[nodiscard]] QString describe() const;
@@ -143,6 +189,13 @@ private:
     QHash<QString, qsizetype> m_sensorIndex;
     QHash<QString, qsizetype> m_constantIndex;
     QHash<QString, qsizetype> m_behaviourIndex;
+    QList<TrialFunctionInfo> m_trialFunctions;
+    QString m_currentOrigin;
+    QStringList m_pluginFiles;
+    QHash<QString, QString> m_origins; ///< "kind:name" → origin, only for non-empty origins
+    bool m_extended = false;
+
+    void noteOrigin(QStringView kind, const QString& name);
 };
 
 } // namespace bebal

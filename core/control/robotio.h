@@ -5,6 +5,9 @@
 
 namespace bebal {
 
+class Random;
+class WorldReader;
+
 /// Sonar transducer groups (SPEC §6). Directions are relative to the robot's heading.
 enum class SonarGroup : int { Front, NE, E, SE, Back, SW, W, NW, All };
 /// Laser sectors of the 180° scan: Front = the middle 60°, Left/Right = the outer 60° each.
@@ -62,6 +65,16 @@ public:
     virtual void setMotion(double speed, double turnDegPerSec) = 0;
     /// Opens (true) or closes (false) the gripper; closing on an object between the paddles grasps it.
     virtual void setGripper(bool open) = 0;
+
+    /// The world around the robot, read-only, for sensors and behaviours that plugins add (a
+    /// compass, a light sensor): valid for this cycle. Null where there is no world (scripted
+    /// robots in tests); in a trial it is always there.
+    [[nodiscard]] virtual const WorldReader* world() const { return nullptr; }
+    /// This robot's index in world()'s robots, -1 without a world.
+    [[nodiscard]] virtual int worldIndex() const { return -1; }
+    /// The generator plugins draw from: one per robot and trial, seeded from the trial's seed, so
+    /// the same seed gives the same draws on any thread count. Null without a trial.
+    [[nodiscard]] virtual Random* random() { return nullptr; }
 };
 
 } // namespace bebal

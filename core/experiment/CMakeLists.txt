@@ -3,6 +3,8 @@ set(BEBAL_EXPERIMENT_SOURCES
   fitnessexpression.h fitnessexpression.cpp
   fitnessbreakdown.h fitnessbreakdown.cpp
   trial.h trial.cpp
+  trialrobotio.h
+  trialfunctionvalues.h trialfunctionvalues.cpp
   runlength.h runlength.cpp
   movementlog.h movementlog.cpp
   heatmap.h heatmap.cpp

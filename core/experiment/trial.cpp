@@ -1,7 +1,10 @@
 #include "core/experiment/trial.h"
 
+#include "core/control/custombehaviour.h"
 #include "core/control/program.h"
+#include "core/experiment/trialrobotio.h"
 #include "core/sim/simrobot.h"
+#include "core/sim/simworldreader.h"
 #include "core/sim/world.h"
 
 #include <algorithm>
@@ -16,10 +19,11 @@ void TrialMetrics::writeValues(double* out) const
 }
 
 Trial::Trial(std::shared_ptr<const TrialSetup> setup, std::vector<double> variables, std::uint64_t seed)
-    : m_setup(std::move(setup)), m_variables(std::move(variables)), m_seed(seed)
+    : m_setup(std::move(setup)), m_variables(std::move(variables)), m_functionRandom(Random::mix(seed, 0xF17)), m_seed(seed)
 {
     m_world = std::make_unique<World>(*m_setup->scene, seed);
     m_world->setInterval(m_setup->interval);
+    m_reader = std::make_unique<SimWorldReader>(*m_world, m_setup->robotOfController);
     m_controllers.reserve(m_setup->robotOfController.size());
     for (size_t i = 0; i < m_setup->robotOfController.size(); ++i) {
         m_controllers.emplace_back(m_setup->program, static_cast<int>(i), Random::mix(seed, 0xC0, i));
@@ -28,9 +32,36 @@ Trial::Trial(std::shared_ptr<const TrialSetup> setup, std::vector<double> variab
     const auto names = static_cast<size_t>(m_setup->program->variableNames.size());
     if (m_variables.size() < names)
         m_variables.resize(names, 0);
+    makeRobotIOs();
 }
 
 Trial::~Trial() = default;
+
+void Trial::makeRobotIOs()
+{
+    m_robotIOs.clear();
+    const Registry* registry = m_setup->program->registry.get();
+    if (!registry || !registry->extended())
+        return;
+    m_robotIOs.reserve(m_setup->robotOfController.size());
+    for (size_t i = 0; i < m_setup->robotOfController.size(); ++i) {
+        const int r = m_setup->robotOfController[i];
+        m_robotIOs.emplace_back(m_world->robot(r), *m_reader, r,
+                                Random::mix(m_seed, 0x9106, i, static_cast<std::uint64_t>(m_programChanges)));
+    }
+}
+
+const WorldReader& Trial::worldReader() const
+{
+    return *m_reader;
+}
+
+double Trial::trialValue(const TrialFunctionInfo& function)
+{
+    const VariableView variables(m_variables, &m_setup->program->variableNames);
+    const TrialContext context{*m_reader, variables, m_functionRandom};
+    return function.evaluate(context);
+}
 
 void Trial::setProgram(const TrialSetup& compiled)
 {
@@ -72,6 +103,8 @@ void Trial::setProgram(const TrialSetup& compiled)
     for (int r : m_setup->robotOfController)
         m_world->robot(r).setZoneMap(m_setup->zoneMap);
     m_programChanges = changes;
+    m_reader->setControlled(m_setup->robotOfController);
+    makeRobotIOs();
 }
 
 bool Trial::step()
@@ -84,7 +117,8 @@ bool Trial::step()
     for (size_t i = 0; i < m_controllers.size(); ++i) {
         PriorityController& c = m_controllers[i];
         m_inCycle.store(static_cast<int>(i), std::memory_order_relaxed);
-        c.cycle(m_world->robot(m_setup->robotOfController[i]), m_variables.data(), dt);
+        RobotIO& io = m_robotIOs.empty() ? static_cast<RobotIO&>(m_world->robot(m_setup->robotOfController[i])) : m_robotIOs[i];
+        c.cycle(io, m_variables.data(), dt);
         anyRunning = anyRunning || !c.finished();
     }
     m_inCycle.store(-1, std::memory_order_relaxed);

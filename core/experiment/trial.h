@@ -11,7 +11,11 @@
 namespace bebal {
 
 class Program;
+class SimWorldReader;
+class TrialRobotIO;
+struct TrialFunctionInfo;
 class World;
+class WorldReader;
 
 /// Everything a trial needs that does not change between trials: shared read-only by every
 /// trial on every thread.
@@ -81,6 +85,13 @@ public:
     /// same swaps at the same steps give the same run. Exceptions from custom behaviours'
     /// constructors propagate (the trial is then unchanged).
     void setProgram(const TrialSetup& compiled);
+    /// The world as plugins read it (robot and object poses, zones, blocks, per-robot metrics).
+    [[nodiscard]] const WorldReader& worldReader() const;
+    /// Evaluates a plugin's fitness function or abort condition on the trial as it is now, with
+    /// the trial's own generator for plugins (seeded from the trial's seed). Exceptions from the
+    /// function propagate (the evaluator fails the trial).
+    [[nodiscard]] double trialValue(const TrialFunctionInfo& function);
+
     /// How many times setProgram() replaced the program.
     [[nodiscard]] int programChanges() const { return m_programChanges; }
 
@@ -96,11 +107,18 @@ private:
     std::vector<double> m_variables;
     std::unique_ptr<World> m_world;
     std::vector<PriorityController> m_controllers;
+    std::unique_ptr<SimWorldReader> m_reader;
+    /// One per controller when the registry has plugins (their sensors read the world); else empty
+    /// and the controllers get the simulator's robots directly.
+    std::vector<TrialRobotIO> m_robotIOs;
+    Random m_functionRandom;
     bool m_over = false;
     std::atomic<int> m_inCycle{-1};
     std::atomic<double> m_stepStart{0};
     std::uint64_t m_seed = 1;
     int m_programChanges = 0;
+
+    void makeRobotIOs();
 };
 
 } // namespace bebal

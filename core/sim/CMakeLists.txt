@@ -16,6 +16,7 @@ add_library(bebal_sim STATIC
   stageblobfinder.h stageblobfinder.cpp
   wallline.h wallline.cpp
   world.h world.cpp
+  simworldreader.h simworldreader.cpp
   snapshot.h snapshot.cpp
 )
 add_library(bebal::sim ALIAS bebal_sim)
