@@ -859,17 +859,17 @@
         <translation>%1, průměr</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="238"/>
+        <location filename="../widgets/comparisonchart.cpp" line="241"/>
         <source>%1 ± sd</source>
         <translation>%1 ± sd</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="250"/>
+        <location filename="../widgets/comparisonchart.cpp" line="253"/>
         <source>linear trend</source>
         <translation>lineární trend</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/comparisonchart.cpp" line="260"/>
+        <location filename="../widgets/comparisonchart.cpp" line="263"/>
         <source>Fitness per generation over %n run(s): mean ± sd</source>
         <translation>
             <numerusform>Fitness podle generací z %n běhu: průměr ± sd</numerusform>
@@ -878,27 +878,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="270"/>
+        <location filename="../widgets/comparisonchart.cpp" line="273"/>
         <source>Compare runs: add run folders</source>
         <translation>Porovnání běhů: přidejte složky běhů</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="281"/>
+        <location filename="../widgets/comparisonchart.cpp" line="284"/>
         <source>No bands: %1</source>
         <translation>Žádná pásma: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="327"/>
+        <location filename="../widgets/comparisonchart.cpp" line="330"/>
         <source>Fitness of several GA runs compared (Bebal Studio)</source>
         <translation>Porovnání fitness několika běhů GA (Bebal Studio)</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="332"/>
+        <location filename="../widgets/comparisonchart.cpp" line="335"/>
         <source>cannot export the bands: %1</source>
         <translation>pásma nelze exportovat: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="336"/>
+        <location filename="../widgets/comparisonchart.cpp" line="339"/>
         <source>no runs to export: add run folders</source>
         <translation>nejsou žádné běhy k exportu: přidejte složky běhů</translation>
     </message>
@@ -2172,252 +2172,267 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="102"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;řídicí systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="103"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začít nový řídicí systém ze šablony pro otevřený svět (nebo pro svět, který vyberete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvořit novou složku experimentu pro svět: roboty, počáteční řídicí systém a nastavení GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="111"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="112"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="111"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="112"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="113"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="121"/>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="124"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="124"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="125"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="125"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <source>&amp;Plugins…</source>
+        <translation>&amp;Zásuvné moduly…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <source>The plugins the studio loads at start-up</source>
+        <translation>Zásuvné moduly, které studio načte při spuštění</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="131"/>
+        <location filename="../app/studio/mainwindow.cpp" line="134"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="149"/>
+        <location filename="../app/studio/mainwindow.cpp" line="152"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="150"/>
+        <location filename="../app/studio/mainwindow.cpp" line="153"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="153"/>
+        <location filename="../app/studio/mainwindow.cpp" line="156"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="158"/>
+        <location filename="../app/studio/mainwindow.cpp" line="161"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="159"/>
+        <location filename="../app/studio/mainwindow.cpp" line="162"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <location filename="../app/studio/mainwindow.cpp" line="163"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="171"/>
+        <location filename="../app/studio/mainwindow.cpp" line="174"/>
         <source>Timeline</source>
         <translation>Časová osa</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="174"/>
+        <location filename="../app/studio/mainwindow.cpp" line="177"/>
         <source>Breakpoints</source>
         <translation>Body přerušení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="177"/>
+        <location filename="../app/studio/mainwindow.cpp" line="180"/>
         <source>Watches</source>
         <translation>Sledování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="185"/>
+        <location filename="../app/studio/mainwindow.cpp" line="188"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="191"/>
+        <location filename="../app/studio/mainwindow.cpp" line="194"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="208"/>
+        <location filename="../app/studio/mainwindow.cpp" line="211"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="212"/>
+        <location filename="../app/studio/mainwindow.cpp" line="215"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="221"/>
+        <location filename="../app/studio/mainwindow.cpp" line="224"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="226"/>
+        <location filename="../app/studio/mainwindow.cpp" line="229"/>
+        <source>P&amp;references</source>
+        <translation>&amp;Předvolby</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="231"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <location filename="../app/studio/mainwindow.cpp" line="239"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="241"/>
+        <location filename="../app/studio/mainwindow.cpp" line="246"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="281"/>
+        <location filename="../app/studio/mainwindow.cpp" line="286"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="302"/>
+        <location filename="../app/studio/mainwindow.cpp" line="307"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="331"/>
+        <location filename="../app/studio/mainwindow.cpp" line="336"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="335"/>
+        <location filename="../app/studio/mainwindow.cpp" line="340"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="336"/>
+        <location filename="../app/studio/mainwindow.cpp" line="341"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="336"/>
+        <location filename="../app/studio/mainwindow.cpp" line="341"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -2426,165 +2441,170 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="367"/>
+        <location filename="../app/studio/mainwindow.cpp" line="373"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="392"/>
+        <location filename="../app/studio/mainwindow.cpp" line="398"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="397"/>
+        <location filename="../app/studio/mainwindow.cpp" line="403"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <location filename="../app/studio/mainwindow.cpp" line="410"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <location filename="../app/studio/mainwindow.cpp" line="410"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="407"/>
+        <location filename="../app/studio/mainwindow.cpp" line="413"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="414"/>
+        <location filename="../app/studio/mainwindow.cpp" line="420"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="421"/>
+        <location filename="../app/studio/mainwindow.cpp" line="427"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="432"/>
+        <location filename="../app/studio/mainwindow.cpp" line="438"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="432"/>
-        <location filename="../app/studio/mainwindow.cpp" line="456"/>
+        <location filename="../app/studio/mainwindow.cpp" line="438"/>
+        <location filename="../app/studio/mainwindow.cpp" line="462"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="456"/>
+        <location filename="../app/studio/mainwindow.cpp" line="462"/>
         <source>Save the New Controller As</source>
         <translation>Uložit nový řídicí systém jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="467"/>
+        <location filename="../app/studio/mainwindow.cpp" line="473"/>
         <source>New Controller for a World</source>
         <translation>Nový řídicí systém pro svět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="468"/>
+        <location filename="../app/studio/mainwindow.cpp" line="474"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="499"/>
+        <location filename="../app/studio/mainwindow.cpp" line="505"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="611"/>
+        <location filename="../app/studio/mainwindow.cpp" line="617"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="611"/>
+        <location filename="../app/studio/mainwindow.cpp" line="617"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="631"/>
+        <location filename="../app/studio/mainwindow.cpp" line="637"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="632"/>
+        <location filename="../app/studio/mainwindow.cpp" line="638"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="639"/>
+        <location filename="../app/studio/mainwindow.cpp" line="656"/>
+        <source>plugin list saved: it takes effect when the studio starts again</source>
+        <translation>seznam zásuvných modulů uložen: projeví se při příštím spuštění studia</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="665"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="640"/>
+        <location filename="../app/studio/mainwindow.cpp" line="666"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="671"/>
+        <location filename="../app/studio/mainwindow.cpp" line="697"/>
         <source>Evolution Running</source>
         <translation>Evoluce běží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="672"/>
+        <location filename="../app/studio/mainwindow.cpp" line="698"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="689"/>
+        <location filename="../app/studio/mainwindow.cpp" line="715"/>
         <source>Export &amp;Video…</source>
         <translation>Exportovat &amp;video…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="691"/>
+        <location filename="../app/studio/mainwindow.cpp" line="717"/>
         <source>Film the trial as the world view shows it (.mp4 or .avi)</source>
         <translation>Natočit pokus tak, jak ho ukazuje zobrazení světa (.mp4 nebo .avi)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="696"/>
+        <location filename="../app/studio/mainwindow.cpp" line="722"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analýza</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="697"/>
+        <location filename="../app/studio/mainwindow.cpp" line="723"/>
         <source>&amp;Compare Runs…</source>
         <translation>&amp;Porovnat běhy…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="703"/>
+        <location filename="../app/studio/mainwindow.cpp" line="729"/>
         <source>Trajectory &amp;Heat Map…</source>
         <translation>&amp;Tepelná mapa trajektorií…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="718"/>
+        <location filename="../app/studio/mainwindow.cpp" line="744"/>
         <source>compare runs: %1</source>
         <translation>porovnání běhů: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="734"/>
+        <location filename="../app/studio/mainwindow.cpp" line="760"/>
         <source>heat map: %1</source>
         <translation>tepelná mapa: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="745"/>
+        <location filename="../app/studio/mainwindow.cpp" line="771"/>
         <source>export video: open a world or an experiment first</source>
         <translation>export videa: nejprve otevřete svět nebo experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="770"/>
+        <location filename="../app/studio/mainwindow.cpp" line="796"/>
         <source>export video: %1 frames, codec %2</source>
         <translation>export videa: %1 snímků, kodek %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="772"/>
+        <location filename="../app/studio/mainwindow.cpp" line="798"/>
         <source>export video: %1</source>
         <translation>export videa: %1</translation>
     </message>
@@ -2799,6 +2819,49 @@
         <translation>Experiment se nepodařilo zapsat.
 
 %1</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::PluginsDialog</name>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="18"/>
+        <source>Plugins</source>
+        <translation>Zásuvné moduly</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="20"/>
+        <source>Plugins add sensors, behaviours, fitness functions and abort conditions. Changes take effect when the studio starts again.</source>
+        <translation>Zásuvné moduly přidávají senzory, chování, fitness funkce a podmínky přerušení. Změny se projeví při příštím spuštění studia.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="28"/>
+        <source>&amp;Add…</source>
+        <translation>Při&amp;dat…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="29"/>
+        <source>&amp;Remove</source>
+        <translation>&amp;Odebrat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="39"/>
+        <source>Add Plugin</source>
+        <translation>Přidat zásuvný modul</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="39"/>
+        <source>Plugins (*.so)</source>
+        <translation>Zásuvné moduly (*.so)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="52"/>
+        <source>loaded</source>
+        <translation>načten</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="56"/>
+        <source>not loaded yet</source>
+        <translation>zatím nenačten</translation>
     </message>
 </context>
 <context>

@@ -859,17 +859,17 @@
         <translation>%1, priemer</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="238"/>
+        <location filename="../widgets/comparisonchart.cpp" line="241"/>
         <source>%1 ± sd</source>
         <translation>%1 ± sd</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="250"/>
+        <location filename="../widgets/comparisonchart.cpp" line="253"/>
         <source>linear trend</source>
         <translation>lineárny trend</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/comparisonchart.cpp" line="260"/>
+        <location filename="../widgets/comparisonchart.cpp" line="263"/>
         <source>Fitness per generation over %n run(s): mean ± sd</source>
         <translation>
             <numerusform>Fitness podľa generácií z %n behu: priemer ± sd</numerusform>
@@ -878,27 +878,27 @@
         </translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="270"/>
+        <location filename="../widgets/comparisonchart.cpp" line="273"/>
         <source>Compare runs: add run folders</source>
         <translation>Porovnanie behov: pridajte priečinky behov</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="281"/>
+        <location filename="../widgets/comparisonchart.cpp" line="284"/>
         <source>No bands: %1</source>
         <translation>Žiadne pásma: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="327"/>
+        <location filename="../widgets/comparisonchart.cpp" line="330"/>
         <source>Fitness of several GA runs compared (Bebal Studio)</source>
         <translation>Porovnanie fitness viacerých behov GA (Bebal Studio)</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="332"/>
+        <location filename="../widgets/comparisonchart.cpp" line="335"/>
         <source>cannot export the bands: %1</source>
         <translation>pásma sa nedajú exportovať: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/comparisonchart.cpp" line="336"/>
+        <location filename="../widgets/comparisonchart.cpp" line="339"/>
         <source>no runs to export: add run folders</source>
         <translation>nie sú žiadne behy na export: pridajte priečinky behov</translation>
     </message>
@@ -2172,252 +2172,267 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="102"/>
+        <location filename="../app/studio/mainwindow.cpp" line="104"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;riadiaci systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="103"/>
+        <location filename="../app/studio/mainwindow.cpp" line="105"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začať nový riadiaci systém zo šablóny pre otvorený svet (alebo pre svet, ktorý vyberiete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="106"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="107"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvoriť nový priečinok experimentu pre svet: roboty, počiatočný riadiaci systém a nastavenia GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="108"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="109"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="110"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="111"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="112"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="111"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="112"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="113"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="121"/>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="124"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="124"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="125"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="125"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <source>&amp;Plugins…</source>
+        <translation>&amp;Zásuvné moduly…</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <source>The plugins the studio loads at start-up</source>
+        <translation>Zásuvné moduly, ktoré štúdio načíta pri spustení</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="131"/>
+        <location filename="../app/studio/mainwindow.cpp" line="134"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="149"/>
+        <location filename="../app/studio/mainwindow.cpp" line="152"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="150"/>
+        <location filename="../app/studio/mainwindow.cpp" line="153"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="153"/>
+        <location filename="../app/studio/mainwindow.cpp" line="156"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="158"/>
+        <location filename="../app/studio/mainwindow.cpp" line="161"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="159"/>
+        <location filename="../app/studio/mainwindow.cpp" line="162"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="160"/>
+        <location filename="../app/studio/mainwindow.cpp" line="163"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="171"/>
+        <location filename="../app/studio/mainwindow.cpp" line="174"/>
         <source>Timeline</source>
         <translation>Časová os</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="174"/>
+        <location filename="../app/studio/mainwindow.cpp" line="177"/>
         <source>Breakpoints</source>
         <translation>Body prerušenia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="177"/>
+        <location filename="../app/studio/mainwindow.cpp" line="180"/>
         <source>Watches</source>
         <translation>Sledovanie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="185"/>
+        <location filename="../app/studio/mainwindow.cpp" line="188"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="191"/>
+        <location filename="../app/studio/mainwindow.cpp" line="194"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="208"/>
+        <location filename="../app/studio/mainwindow.cpp" line="211"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="212"/>
+        <location filename="../app/studio/mainwindow.cpp" line="215"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="221"/>
+        <location filename="../app/studio/mainwindow.cpp" line="224"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="226"/>
+        <location filename="../app/studio/mainwindow.cpp" line="229"/>
+        <source>P&amp;references</source>
+        <translation>&amp;Predvoľby</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="231"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="234"/>
+        <location filename="../app/studio/mainwindow.cpp" line="239"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="241"/>
+        <location filename="../app/studio/mainwindow.cpp" line="246"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="281"/>
+        <location filename="../app/studio/mainwindow.cpp" line="286"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="302"/>
+        <location filename="../app/studio/mainwindow.cpp" line="307"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="331"/>
+        <location filename="../app/studio/mainwindow.cpp" line="336"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="335"/>
+        <location filename="../app/studio/mainwindow.cpp" line="340"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="336"/>
+        <location filename="../app/studio/mainwindow.cpp" line="341"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="336"/>
+        <location filename="../app/studio/mainwindow.cpp" line="341"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -2426,165 +2441,170 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="367"/>
+        <location filename="../app/studio/mainwindow.cpp" line="373"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="392"/>
+        <location filename="../app/studio/mainwindow.cpp" line="398"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="397"/>
+        <location filename="../app/studio/mainwindow.cpp" line="403"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <location filename="../app/studio/mainwindow.cpp" line="410"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="404"/>
+        <location filename="../app/studio/mainwindow.cpp" line="410"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="407"/>
+        <location filename="../app/studio/mainwindow.cpp" line="413"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="414"/>
+        <location filename="../app/studio/mainwindow.cpp" line="420"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="421"/>
+        <location filename="../app/studio/mainwindow.cpp" line="427"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="432"/>
+        <location filename="../app/studio/mainwindow.cpp" line="438"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="432"/>
-        <location filename="../app/studio/mainwindow.cpp" line="456"/>
+        <location filename="../app/studio/mainwindow.cpp" line="438"/>
+        <location filename="../app/studio/mainwindow.cpp" line="462"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="456"/>
+        <location filename="../app/studio/mainwindow.cpp" line="462"/>
         <source>Save the New Controller As</source>
         <translation>Uložiť nový riadiaci systém ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="467"/>
+        <location filename="../app/studio/mainwindow.cpp" line="473"/>
         <source>New Controller for a World</source>
         <translation>Nový riadiaci systém pre svet</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="468"/>
+        <location filename="../app/studio/mainwindow.cpp" line="474"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="499"/>
+        <location filename="../app/studio/mainwindow.cpp" line="505"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="611"/>
+        <location filename="../app/studio/mainwindow.cpp" line="617"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="611"/>
+        <location filename="../app/studio/mainwindow.cpp" line="617"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="631"/>
+        <location filename="../app/studio/mainwindow.cpp" line="637"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="632"/>
+        <location filename="../app/studio/mainwindow.cpp" line="638"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="639"/>
+        <location filename="../app/studio/mainwindow.cpp" line="656"/>
+        <source>plugin list saved: it takes effect when the studio starts again</source>
+        <translation>zoznam zásuvných modulov uložený: prejaví sa pri ďalšom spustení štúdia</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="665"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="640"/>
+        <location filename="../app/studio/mainwindow.cpp" line="666"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="671"/>
+        <location filename="../app/studio/mainwindow.cpp" line="697"/>
         <source>Evolution Running</source>
         <translation>Evolúcia beží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="672"/>
+        <location filename="../app/studio/mainwindow.cpp" line="698"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="689"/>
+        <location filename="../app/studio/mainwindow.cpp" line="715"/>
         <source>Export &amp;Video…</source>
         <translation>Exportovať &amp;video…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="691"/>
+        <location filename="../app/studio/mainwindow.cpp" line="717"/>
         <source>Film the trial as the world view shows it (.mp4 or .avi)</source>
         <translation>Natočiť pokus tak, ako ho ukazuje zobrazenie sveta (.mp4 alebo .avi)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="696"/>
+        <location filename="../app/studio/mainwindow.cpp" line="722"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analýza</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="697"/>
+        <location filename="../app/studio/mainwindow.cpp" line="723"/>
         <source>&amp;Compare Runs…</source>
         <translation>&amp;Porovnať behy…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="703"/>
+        <location filename="../app/studio/mainwindow.cpp" line="729"/>
         <source>Trajectory &amp;Heat Map…</source>
         <translation>&amp;Tepelná mapa trajektórií…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="718"/>
+        <location filename="../app/studio/mainwindow.cpp" line="744"/>
         <source>compare runs: %1</source>
         <translation>porovnanie behov: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="734"/>
+        <location filename="../app/studio/mainwindow.cpp" line="760"/>
         <source>heat map: %1</source>
         <translation>tepelná mapa: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="745"/>
+        <location filename="../app/studio/mainwindow.cpp" line="771"/>
         <source>export video: open a world or an experiment first</source>
         <translation>export videa: najprv otvorte svet alebo experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="770"/>
+        <location filename="../app/studio/mainwindow.cpp" line="796"/>
         <source>export video: %1 frames, codec %2</source>
         <translation>export videa: %1 snímok, kodek %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="772"/>
+        <location filename="../app/studio/mainwindow.cpp" line="798"/>
         <source>export video: %1</source>
         <translation>export videa: %1</translation>
     </message>
@@ -2799,6 +2819,49 @@
         <translation>Experiment sa nepodarilo zapísať.
 
 %1</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::PluginsDialog</name>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="18"/>
+        <source>Plugins</source>
+        <translation>Zásuvné moduly</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="20"/>
+        <source>Plugins add sensors, behaviours, fitness functions and abort conditions. Changes take effect when the studio starts again.</source>
+        <translation>Zásuvné moduly pridávajú senzory, správania, fitness funkcie a podmienky prerušenia. Zmeny sa prejavia pri ďalšom spustení štúdia.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="28"/>
+        <source>&amp;Add…</source>
+        <translation>&amp;Pridať…</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="29"/>
+        <source>&amp;Remove</source>
+        <translation>&amp;Odstrániť</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="39"/>
+        <source>Add Plugin</source>
+        <translation>Pridať zásuvný modul</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="39"/>
+        <source>Plugins (*.so)</source>
+        <translation>Zásuvné moduly (*.so)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="52"/>
+        <source>loaded</source>
+        <translation>načítaný</translation>
+    </message>
+    <message>
+        <location filename="../widgets/pluginsdialog.cpp" line="56"/>
+        <source>not loaded yet</source>
+        <translation>zatiaľ nenačítaný</translation>
     </message>
 </context>
 <context>

@@ -8,14 +8,18 @@
 #include "app/studio/screenshotrunner.h"
 #include "app/studio/uilanguage.h"
 #include "core/control/registry.h"
+#include "core/plugin/pluginloader.h"
+#include "widgets/pluginsdialog.h"
 #include "widgets/breakpointpanel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
 #include <QLocale>
+#include <QSettings>
 #include <QTimer>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -63,6 +67,10 @@ void configure(QCommandLineParser& parser)
                       QStringLiteral("Language of the user interface: sk (Slovak), cs (Czech) or en (English). "
                                      "Default: the system's, from LANGUAGE, LC_ALL, LC_MESSAGES or LANG."),
                       QStringLiteral("LANG")});
+    parser.addOption({QStringLiteral("plugin"),
+                      QStringLiteral("Load the plugin FILE (a shared library, docs/extending.md); repeatable. The studio also "
+                                     "loads the plugins of Preferences > Plugins and every *.so in the folders of BEBAL_PLUGIN_PATH."),
+                      QStringLiteral("FILE")});
     parser.addPositionalArgument(QStringLiteral("PATH"), QStringLiteral("Experiment folder or file to open."), QStringLiteral("[PATH]"));
 }
 
@@ -138,12 +146,42 @@ int main(int argc, char* argv[])
         && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
         qputenv("QT_QPA_PLATFORM", "offscreen"); // a screenshot needs no screen
 
-    QApplication app(argc, argv);
+    // Qt's GUI reads `-plugin X` / `--plugin X` as a generic input plugin to load: it must not
+    // see ours. QApplication keeps argc and argv for its lifetime.
+    std::vector<char*> qtArgv;
+    for (int i = 0; i < argc; ++i) {
+        const QByteArray a(argv[i]);
+        if ((a == "--plugin" || a == "-plugin") && i + 1 < argc) {
+            ++i;
+            continue;
+        }
+        if (a.startsWith("--plugin=") || a.startsWith("-plugin="))
+            continue;
+        qtArgv.push_back(argv[i]);
+    }
+    int qtArgc = static_cast<int>(qtArgv.size());
+    qtArgv.push_back(nullptr);
+    QApplication app(qtArgc, qtArgv.data());
     // Before any widget exists: every tr() string is looked up when its widget is built.
     bebal::UiLanguage::install(app, bebal::UiLanguage::choose(language, QLocale::system().uiLanguages()));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/bebal.svg")));
-    std::shared_ptr<const bebal::Registry> registry = bebal::Registry::createDefault();
+    // Plugins register into the registry before any widget reads it: the palettes, completion
+    // and validation then treat them like built-ins. Screenshots (and the tests that take them)
+    // load only what --plugin and BEBAL_PLUGIN_PATH name, not the user's saved list.
+    const std::shared_ptr<bebal::Registry> pluginRegistry = bebal::Registry::createDefault();
+    QList<bebal::PluginRequest> pluginRequests;
+    if (!screenshot)
+        for (const QString& file : QSettings().value(QLatin1String(bebal::PluginsDialog::kSettingsKey)).toStringList())
+            pluginRequests << bebal::PluginRequest{file};
+    pluginRequests << bebal::PluginLoader::environmentRequests();
+    for (const QString& file : parser.values(QStringLiteral("plugin")))
+        pluginRequests << bebal::PluginRequest{file};
+    const bebal::Diagnostics pluginErrors = bebal::PluginLoader(*pluginRegistry).loadAll(pluginRequests);
+    for (const bebal::Diagnostic& d : pluginErrors)
+        std::fprintf(stderr, "bebal-studio: %s\n", qPrintable(d.toString()));
+    std::shared_ptr<const bebal::Registry> registry = pluginRegistry;
     bebal::MainWindow window(registry, !screenshot, !screenshot);
+    window.setPluginErrors(pluginErrors);
 
     if (screenshot) {
         QObject::connect(window.documents(), &bebal::DocumentController::openFailed, &app,

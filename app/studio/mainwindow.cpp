@@ -22,6 +22,7 @@
 #include "widgets/logconsole.h"
 #include "widgets/newcontrollerdialog.h"
 #include "widgets/newexperimentwizard.h"
+#include "widgets/pluginsdialog.h"
 #include "widgets/projectdock.h"
 #include "widgets/robotinspector.h"
 #include "widgets/simcontrols.h"
@@ -70,6 +71,7 @@ MainWindow::MainWindow(std::shared_ptr<const Registry> registry, bool persistent
     : QMainWindow(parent), m_persistent(persistent), m_interactive(interactive)
 {
     setObjectName(QStringLiteral("mainWindow"));
+    m_registry = registry;
     m_documents = new DocumentController(registry, this, persistent, this);
     m_simulation = new SimulationHost(this);
     m_editors = new EditorPanels(registry, m_documents, this);
@@ -123,6 +125,7 @@ void MainWindow::createActions()
     m_redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
     m_shortcutsAction = makeAction(this, tr("&Keyboard Shortcuts"), QString(), QKeySequence(Qt::Key_F1), tr("List the keyboard shortcuts"));
     m_aboutAction = makeAction(this, tr("&About Bebal Studio"), QString(), QKeySequence(), tr("Version and licence"));
+    m_pluginsAction = makeAction(this, tr("&Plugins…"), QString(), QKeySequence(), tr("The plugins the studio loads at start-up"));
     m_aboutQtAction = makeAction(this, tr("About &Qt"), QString(), QKeySequence(), tr("The Qt version in use"));
     for (QAction* a : {m_newControllerAction, m_newExperimentAction, m_openAction, m_openFolderAction, m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction, m_quitAction,
                        m_undoAction, m_redoAction, m_shortcutsAction})
@@ -222,6 +225,8 @@ void MainWindow::createMenus()
     edit->addActions({m_undoAction, m_redoAction});
     edit->addSeparator();
     edit->addActions(m_editors->behaviourEditor()->editActions());
+    edit->addSeparator();
+    edit->addMenu(tr("P&references"))->addAction(m_pluginsAction);
 
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     m_viewMenu->addActions({m_view->zoomInAction(), m_view->zoomOutAction(), m_view->fitAction()});
@@ -357,6 +362,7 @@ void MainWindow::wire()
     connect(m_quitAction, &QAction::triggered, this, &QWidget::close);
     connect(m_shortcutsAction, &QAction::triggered, this, &MainWindow::showShortcuts);
     connect(m_aboutAction, &QAction::triggered, this, &MainWindow::showAbout);
+    connect(m_pluginsAction, &QAction::triggered, this, [this] { openPluginsDialog(); });
     connect(m_aboutQtAction, &QAction::triggered, qApp, &QApplication::aboutQt);
     for (QAction* a : {m_reloadAction, m_saveAction, m_saveAsAction, m_closeAction})
         a->setEnabled(false);
@@ -632,6 +638,26 @@ void MainWindow::showShortcuts()
                              tr("<table>%1</table><p>In the world view: wheel zooms around the cursor, dragging empty space pans, "
                                 "clicking a robot inspects it, dragging a robot or block moves it while paused "
                                 "(Shift+drag turns it).</p>").arg(rows));
+}
+
+void MainWindow::setPluginErrors(const Diagnostics& errors)
+{
+    m_pluginErrors = errors;
+    m_log->appendDiagnostics(errors);
+}
+
+PluginsDialog* MainWindow::openPluginsDialog(bool show)
+{
+    auto* dialog = new PluginsDialog(QSettings().value(QLatin1String(PluginsDialog::kSettingsKey)).toStringList(), m_registry->pluginFiles(),
+                                     m_pluginErrors, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &QDialog::accepted, this, [this, dialog] {
+        QSettings().setValue(QLatin1String(PluginsDialog::kSettingsKey), dialog->files());
+        m_log->append(QtInfoMsg, tr("plugin list saved: it takes effect when the studio starts again"));
+    });
+    if (show)
+        dialog->open();
+    return dialog;
 }
 
 void MainWindow::showAbout()

@@ -102,6 +102,11 @@ public:
     /// File ▸ Export Video…: the dialog filming the open project's trial (nullptr without one).
     class VideoExportDialog* openVideoExport(bool show = true);
     [[nodiscard]] QAction* exportVideoAction() const { return m_exportVideoAction; }
+    /// The plugins' load errors at start-up: logged, and shown by Preferences ▸ Plugins.
+    void setPluginErrors(const Diagnostics& errors);
+    /// Edit ▸ Preferences ▸ Plugins…: the plugin list (QSettings PluginsDialog::kSettingsKey);
+    /// saved when accepted. Not shown if `show` is false (tests drive the returned dialog).
+    class PluginsDialog* openPluginsDialog(bool show = true);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -175,6 +180,9 @@ private:
     QAction* m_redoAction = nullptr;
     QAction* m_shortcutsAction = nullptr;
     QAction* m_aboutAction = nullptr;
+    QAction* m_pluginsAction = nullptr;
+    std::shared_ptr<const Registry> m_registry;
+    Diagnostics m_pluginErrors;
     QAction* m_aboutQtAction = nullptr;
     QAction* m_exportVideoAction = nullptr;
     QMenu* m_analysisMenu = nullptr; ///< made by createAnalysisMenu(), added before Help

@@ -405,6 +405,30 @@ private Q_SLOTS:
         // The draws matter: not every genome ends the same.
         QVERIFY(std::adjacent_find(one.begin(), one.end(), std::not_equal_to<>()) != one.end());
     }
+    void theCompassExampleSteersNorth()
+    {
+        // examples/plugin-compass as its .exp runs it: the .var's values, 30 s.
+        auto registry = registryWith({kCompass});
+        RunFiles files;
+        files.world = kCompassFolder + u"/compass.world"_qs;
+        files.behaviours = kCompassFolder + u"/compass.xml"_qs;
+        files.variables = kCompassFolder + u"/compass.var"_qs;
+        auto run = loadRun(files, registry);
+        QVERIFY2(run, run ? "" : qPrintable(run.error().first().toString()));
+        run->setup->maxSimTime = 30;
+        const TrialFunctionInfo* northness = registry->trialFunction(u"NORTHNESS"_qs);
+        const TrialFunctionInfo* home = registry->trialFunction(u"ALL_IN_GOAL"_qs);
+        QVERIFY(northness && home);
+        Trial trial(run->setup, run->setup->program->variableValues, 1);
+        QCOMPARE(trial.trialValue(*northness), 0.125); // both start at y = -3 of a world from -4 to 4
+        QCOMPARE(trial.trialValue(*home), 0.0);
+        const TrialMetrics m = trial.run([&](const TrialMetrics&) { return trial.trialValue(*home) != 0; });
+        const double end = trial.trialValue(*northness);
+        qInfo("NORTHNESS after %.1f s: %.3f", m.actualRuntime, end);
+        QVERIFY2(end > 0.8, qPrintable(poses(trial)));
+        QCOMPARE(trial.trialValue(*home), 1.0);
+        QVERIFY(m.actualRuntime < 30);
+    }
     void aCrashingPluginIsNamed()
     {
         QTemporaryDir dir;

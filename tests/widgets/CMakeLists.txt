@@ -3,3 +3,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/editor-tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/view-tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/translation-tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/experiment-tests.cmake)
+# The studio and plugins (palette entries from a plugin, Preferences ▸ Plugins).
+bebal_add_test(tst_pluginwidgets SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tst_pluginwidgets.cpp LIBS bebal::widgets)
+target_compile_definitions(tst_pluginwidgets PRIVATE COMPASS_PLUGIN_PATH="$<TARGET_FILE:bebal_compass>")
+add_dependencies(tst_pluginwidgets bebal_compass)
