@@ -307,6 +307,25 @@ private Q_SLOTS:
         QCOMPARE(runOnce(3), runOnce(3));
         QVERIFY(runOnce(3) != runOnce(4));
     }
+    void loadingAPluginDoesNotChangeABuiltInController()
+    {
+        // The sonar avoidance of the compass example without its compass: with a plugin loaded,
+        // the robots reach the controller through TrialRobotIO, and must do exactly the same.
+        QTemporaryDir dir;
+        const QString xml = controller(u"<Condition type=\"sonar\"><Constraint value=\"SONAR_DIRECTION_FRONT\"/>"
+                                       "<Constraint value=\"SONAR_MIN_RANGE_SMALLER_THAN\"/><Constraint value=\"0.8\"/></Condition>"_qs,
+                                       u"<Call behaviour=\"random_wait\"><Argument value=\"0.1\"/><Argument value=\"1\"/></Call>"
+                                       "<Call behaviour=\"move\"><Argument value=\"0\"/><Argument value=\"60\"/></Call>"_qs);
+        auto plain = compile(dir, xml, Registry::createDefault(), 30);
+        auto extended = compile(dir, xml, registryWith({kGood, kCompass}), 30);
+        QVERIFY(plain && extended);
+        Trial a(plain, plain->program->variableValues, 9);
+        Trial b(extended, extended->program->variableValues, 9);
+        a.run();
+        b.run();
+        QCOMPARE(poses(b), poses(a));
+        QVERIFY(a.metrics().distance > 5); // it did drive around
+    }
     void fitnessFunctionsAndAbortConditionsReadTheWorld()
     {
         QTemporaryDir dir;

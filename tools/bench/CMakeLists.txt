@@ -1,5 +1,5 @@
 # Benchmarks: small programs that print timings and ratios (tests never assert time).
-foreach(bench evolve-threads raycast sim-throughput)
+foreach(bench evolve-threads raycast sim-throughput plugin-overhead)
   add_subdirectory(${bench})
 endforeach()
 # These two draw (charts, the world view): they need Qt Gui, which the headless build leaves out.
