@@ -12,6 +12,7 @@
 #include "core/experiment/trialfunctionvalues.h"
 #include "core/plugin/crashreport.h"
 #include "core/plugin/pluginloader.h"
+#include "core/plugin/pluginsetup.h"
 
 #include <QDir>
 #include <QProcess>
@@ -212,6 +213,25 @@ private Q_SLOTS:
             paths << r.path;
         QCOMPARE(paths, (QStringList{b.filePath(u"libm.so"_qs), a.filePath(u"liba.so"_qs), a.filePath(u"libz.so"_qs), u"/no/such/folder"_qs}));
         QCOMPARE(requests.last().from, u"BEBAL_PLUGIN_PATH"_qs);
+    }
+    void aCommandLoadsItsOptionsThenThePathThenTheExps()
+    {
+        QTemporaryDir folder;
+        QVERIFY(QFile::copy(kGood, folder.filePath(u"libgood.so"_qs)));
+        qputenv("BEBAL_PLUGIN_PATH", folder.path().toLocal8Bit());
+        const auto fromExp = PluginLoader::requestsFrom(u"libmissing.so"_qs, u"/data/run.exp"_qs, 3, 9);
+        const auto requests = pluginRequests({kCompass}, fromExp);
+        qunsetenv("BEBAL_PLUGIN_PATH");
+        QStringList paths;
+        for (const PluginRequest& r : requests)
+            paths << r.path;
+        QCOMPARE(paths, (QStringList{kCompass, folder.filePath(u"libgood.so"_qs), u"/data/libmissing.so"_qs}));
+        Diagnostics errors;
+        auto registry = registryWithPlugins(requests, errors);
+        QCOMPARE(errors.size(), 1);
+        QCOMPARE(errors[0].toString(), u"/data/run.exp:3:9: plugin '/data/libmissing.so': no such file (give the plugin's .so; "
+                                        "a relative path is relative to the .exp's folder)"_qs);
+        QVERIFY(registry->sensor(u"compass"_qs) && registry->sensor(u"coin"_qs)); // the others loaded
     }
     void loadingTheSameFileTwiceIsANoOp()
     {
@@ -450,6 +470,9 @@ private Q_SLOTS:
     }
     void aCrashingPluginIsNamed()
     {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+        QSKIP("the sanitizer keeps its own SIGSEGV handler (CrashReport installs none over it) and reports the crash itself");
+#endif
         QTemporaryDir dir;
         write(dir.filePath(u"c.xml"_qs), controller(u"<Condition type=\"crash\"/>"_qs, u"<Call behaviour=\"stop\"/>"_qs));
         QProcess child;
@@ -465,7 +488,7 @@ private Q_SLOTS:
         auto registry = registryWith({kGood});
         char line[256];
         const int n = CrashReport::describe(SIGBUS, reinterpret_cast<const void*>(&CrashReport::describe), line, sizeof line);
-        QCOMPARE(QString::fromLatin1(line, n), u"bebal: crashed (SIGBUS) with plugins loaded: libtp_good.so, libbebal_compass.so\n"_qs);
+        QCOMPARE(QString::fromLatin1(line, n), u"bebal: crashed (SIGBUS) with plugins loaded: libtp_good.so, libbebal_compass.so, libgood.so\n"_qs);
     }
 };
 
