@@ -31,6 +31,7 @@ public:
     /// Value by index; `fallback` for -1.
     [[nodiscard]] double value(int index, double fallback = 0) const
     { return index >= 0 && static_cast<size_t>(index) < m_values.size() ? m_values[static_cast<size_t>(index)] : fallback; }
+    /// Every value, in Program::variableNames order.
     [[nodiscard]] std::span<const double> values() const { return m_values; }
 
 private:
@@ -40,7 +41,9 @@ private:
 
 /// Everything a custom behaviour may use during one cycle.
 struct CustomContext {
+    /// The robot: its sensors and actuators.
     RobotIO& io;
+    /// The trial's variables (live values).
     VariableView variables;
     double dt = 0.1; ///< seconds of simulated time per cycle
 };
@@ -50,6 +53,7 @@ struct CustomContext {
 /// Called on the trial's thread. Exceptions thrown from run() stop the trial and are reported.
 class CustomBehaviour {
 public:
+    /// What run() tells the controller.
     enum class Status {
         Done,    ///< finished: the controller goes on (next call, or arbitration next cycle)
         Running, ///< keep control: run() is called again next cycle, arbitration is suspended

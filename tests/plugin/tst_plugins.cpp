@@ -7,6 +7,7 @@
 #include "core/control/worldreader.h"
 #include "core/evolve/evaluatorpool.h"
 #include "core/evolve/trialevaluator.h"
+#include "core/experiment/experimentloader.h"
 #include "core/experiment/setup.h"
 #include "core/experiment/trial.h"
 #include "core/experiment/trialfunctionvalues.h"

@@ -9,6 +9,7 @@
 
 #include "core/control/registry.h"
 #include "core/evolve/trialevaluator.h"
+#include "core/experiment/experimentloader.h"
 #include "core/plugin/pluginloader.h"
 
 #include <chrono>
