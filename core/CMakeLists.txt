@@ -20,7 +20,7 @@ target_link_libraries(bebal_core INTERFACE bebal::formats bebal::control bebal::
 set(BEBAL_PUBLIC_HEADERS
   # control: the registry, the controller's view of a robot, custom behaviours, validation
   control/registry.h control/robotio.h control/custombehaviour.h control/builtins.h
-  control/program.h control/random.h control/validator.h control/prioritycontroller.h
+  control/program.h control/random.h control/validator.h control/prioritycontroller.h control/worldreader.h
   # formats: the files and their diagnostics
   formats/diagnostic.h formats/behaviourdocument.h formats/varfile.h formats/experimentfile.h
   formats/worldfile.h formats/playerconfig.h
@@ -28,6 +28,9 @@ set(BEBAL_PUBLIC_HEADERS
   sim/geometry.h sim/scene.h sim/scenebuilder.h sim/bodygrid.h sim/raycaster.h sim/world.h sim/simrobot.h
   # experiment: loading an experiment, running trials, their metrics and fitness
   experiment/setup.h experiment/trial.h experiment/experimentloader.h experiment/fitnessexpression.h
+  experiment/trialfunctionvalues.h
+  # plugin: the plugin API (a plugin includes plugin.h) and the loader
+  plugin/plugin.h plugin/pluginloader.h
   # evolve: the genetic algorithm and its run files
   evolve/evaluator.h evolve/trialevaluator.h evolve/evolution.h evolve/generationstats.h
   evolve/geneticoperators.h evolve/runlog.h

@@ -2,6 +2,7 @@
 #include "app/cli/console.h"
 #include "app/cli/options.h"
 #include "core/control/registry.h"
+#include "core/plugin/pluginsetup.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/evolution.h"
 #include "core/evolve/movementrecorder.h"
@@ -69,13 +70,15 @@ int evolveCommand(const QStringList& args)
     QString expPath, resumeDir;
     std::optional<qlonglong> threadsGiven, generationsGiven, seedGiven;
     bool quiet = false;
+    QStringList plugins;
     Options options(u"evolve"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
     options.text(u"-e"_qs, u"FILE"_qs, u"the experiment (.exp)"_qs, &expPath)
         .integer(u"--threads"_qs, u"N"_qs, u"worker threads (default: THREADS, else all cores)"_qs, 0, &threadsGiven)
         .integer(u"--seed"_qs, u"N"_qs, u"overrides SEED"_qs, 0, &seedGiven)
         .integer(u"--generations"_qs, u"N"_qs, u"overrides GENERATIONS"_qs, 1, &generationsGiven)
         .text(u"--resume"_qs, u"DIR"_qs, u"continue a stopped or killed run"_qs, &resumeDir)
-        .flag(u"--quiet"_qs, u"only the final summary"_qs, &quiet);
+        .flag(u"--quiet"_qs, u"only the final summary"_qs, &quiet)
+        .texts(u"--plugin"_qs, u"FILE"_qs, u"load a plugin (repeatable; also every *.so in BEBAL_PLUGIN_PATH's folders; docs/extending.md)"_qs, &plugins);
     if (const auto exit = options.parse(args))
         return *exit;
     std::optional<int> threads, generations;
@@ -101,7 +104,13 @@ int evolveCommand(const QStringList& args)
         return kExitBadInput;
     }
 
-    auto loaded = loadExperiment(expPath, Registry::createDefault());
+    Diagnostics pluginErrors;
+    const std::shared_ptr<Registry> registry = registryWithPlugins(pluginRequests(plugins), pluginErrors);
+    if (!pluginErrors.isEmpty()) {
+        printDiagnostics(pluginErrors);
+        return kExitBadInput;
+    }
+    auto loaded = loadExperiment(expPath, registry);
     if (!loaded) {
         printDiagnostics(loaded.error());
         return kExitBadInput;

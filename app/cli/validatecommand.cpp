@@ -3,6 +3,7 @@
 #include "app/cli/options.h"
 #include "core/control/program.h"
 #include "core/control/registry.h"
+#include "core/plugin/pluginsetup.h"
 #include "core/control/registrymarkdown.h"
 #include "core/control/validator.h"
 #include "core/evolve/trialevaluator.h"
@@ -164,9 +165,11 @@ int validateCommand(const QStringList& args)
 {
     QStringList paths;
     bool list = false, markdown = false;
+    QStringList plugins;
     Options options(u"validate"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
     options.flag(u"--list"_qs, u"every sensor, behaviour and constant the controller language knows"_qs, &list)
         .flag(u"--markdown"_qs, u"with --list: as the Markdown tables of docs/behaviours.md"_qs, &markdown)
+        .texts(u"--plugin"_qs, u"FILE"_qs, u"load a plugin (repeatable; also every *.so in BEBAL_PLUGIN_PATH's folders; docs/extending.md)"_qs, &plugins)
         .positionals(&paths);
     if (args.isEmpty()) {
         err(options.help());
@@ -174,7 +177,12 @@ int validateCommand(const QStringList& args)
     }
     if (const auto exit = options.parse(args))
         return *exit;
-    const std::shared_ptr<Registry> registry = Registry::createDefault();
+    Diagnostics pluginErrors;
+    const std::shared_ptr<Registry> registry = registryWithPlugins(pluginRequests(plugins), pluginErrors);
+    if (!pluginErrors.isEmpty()) {
+        printDiagnostics(pluginErrors);
+        return kExitBadInput;
+    }
     if (list) {
         out(markdown ? registryMarkdown(*registry) : registry->describe());
         return kExitOk;

@@ -101,8 +101,8 @@ struct BehaviourInfo {
 /// What a fitness function or abort condition reads at the end of a trial (or, for ABORT, after
 /// every step): the world, the trial's variables, and the trial's own generator for plugins.
 struct TrialContext {
-    const WorldReader& world;
-    const VariableView& variables;
+    const WorldReader& world;      ///< the trial's world, read-only
+    const VariableView& variables; ///< the trial's variables (the genes applied)
     Random& random; ///< seeded from the trial's seed: same seed, same draws, on any thread count
 };
 
@@ -110,14 +110,15 @@ struct TrialContext {
 /// metrics (SPEC §4): the thesis's setFitnessFunction / setAbortCondition (§3.2), registered by
 /// plugins. `FITNESS compass_alignment * 100`, `ABORT all_home`.
 struct TrialFunctionInfo {
+    /// When it is read.
     enum class Kind {
         Fitness, ///< read once, when the trial ends (FITNESS)
         Abort,   ///< a condition (0 or 1) read after every step (ABORT); FITNESS may read it too
     };
     QString name; ///< an expression identifier: [A-Za-z_][A-Za-z0-9_]*, not a metric's name
-    Kind kind = Kind::Fitness;
-    QString unit;
-    QString description;
+    Kind kind = Kind::Fitness; ///< fitness function or abort condition
+    QString unit;              ///< of its value, "" if none
+    QString description;       ///< shown by `bebal validate --list`
     /// Called on the trial's thread; an exception fails that trial (fitness 0, a run.log line).
     std::function<double(const TrialContext&)> evaluate;
 };
@@ -182,7 +183,9 @@ public:
     [[nodiscard]] const QList<ConstantInfo>& constants() const { return m_constants; }
     /// Every behaviour, built-ins then custom, registration order.
     [[nodiscard]] const QList<BehaviourInfo>& behaviours() const { return m_behaviours; }
+    /// The fitness function or abort condition of that name, null if none.
     [[nodiscard]] const TrialFunctionInfo* trialFunction(const QString& name) const;
+    /// Every fitness function and abort condition, registration order.
     [[nodiscard]] const QList<TrialFunctionInfo>& trialFunctions() const { return m_trialFunctions; }
     [[nodiscard]] QStringList trialFunctionNames() const; ///< registration order
 

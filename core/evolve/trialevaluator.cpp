@@ -26,6 +26,10 @@ TrialEvaluator::create(const LoadedExperiment& experiment, FitnessFunction fitne
     e->m_abort = std::move(abort);
     QStringList names = FitnessExpression::metricNames();
     names << experiment.run.setup->program->variableNames;
+    const Registry* registry = experiment.run.setup->program->registry.get();
+    const QStringList functions = registry ? TrialFunctionValues::names(*registry) : QStringList();
+    names << functions;
+    e->m_functionCount = static_cast<std::size_t>(functions.size());
     const ExperimentFile& exp = experiment.settings;
     if (!e->m_fitness) {
         if (exp.fitness.isEmpty())
@@ -36,6 +40,8 @@ TrialEvaluator::create(const LoadedExperiment& experiment, FitnessFunction fitne
             return std::unexpected(Diagnostics{f.error()});
         e->m_fitnessExpression = std::make_unique<FitnessExpression>(std::move(*f));
         e->m_breakdown = std::make_unique<FitnessBreakdown>(FitnessBreakdown::of(*e->m_fitnessExpression));
+        if (registry)
+            e->m_fitnessFunctions = TrialFunctionValues(*registry, e->m_fitnessExpression->usedVariables());
     }
     if (!e->m_abort && !exp.abort.isEmpty()) {
         auto a = FitnessExpression::compile(exp.abort, names, exp.fileName(), exp.lineOf(QStringLiteral("ABORT")),
@@ -43,6 +49,8 @@ TrialEvaluator::create(const LoadedExperiment& experiment, FitnessFunction fitne
         if (!a)
             return std::unexpected(Diagnostics{a.error()});
         e->m_abortExpression = std::make_unique<FitnessExpression>(std::move(*a));
+        if (registry)
+            e->m_abortFunctions = TrialFunctionValues(*registry, e->m_abortExpression->usedVariables());
     }
     return e;
 }
@@ -138,17 +146,19 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
     std::optional<FitnessExpression> abortExpr;
     if (m_abortExpression)
         abortExpr.emplace(m_abortExpression->clone());
-    std::vector<double> values(metricCount + trial.variables().size());
-    auto fill = [&](const TrialMetrics& m) {
+    std::vector<double> values(metricCount + trial.variables().size() + m_functionCount);
+    auto fill = [&](const TrialMetrics& m, const TrialFunctionValues& functions) {
         m.writeValues(values.data());
         std::copy(trial.variables().begin(), trial.variables().end(), values.begin() + static_cast<std::ptrdiff_t>(metricCount));
+        // Plugins' functions the expression reads; they may throw (the trial then fails).
+        functions.write(trial, std::span<double>(values).subspan(metricCount + trial.variables().size()));
     };
     std::function<bool(const TrialMetrics&)> stop;
     if (m_abort)
         stop = [&](const TrialMetrics& m) { return m_abort(m, trial.variables()); };
     else if (abortExpr)
         stop = [&](const TrialMetrics& m) {
-            fill(m);
+            fill(m, m_abortFunctions);
             return abortExpr->holds(values);
         };
     Evaluation e;
@@ -181,7 +191,14 @@ Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t
         }
     } else {
         FitnessExpression f = m_fitnessExpression->clone();
-        fill(m);
+        try {
+            fill(m, m_fitnessFunctions);
+        } catch (const std::exception& ex) {
+            e.failed = true;
+            e.failure = QStringLiteral("a fitness function of FITNESS '%1' threw: %2").arg(f.expression(), QString::fromLocal8Bit(ex.what()));
+            e.fitness = 0;
+            return e;
+        }
         e.fitness = f.evaluate(values);
         e.terms = m_breakdown->clone().evaluate(values);
         if (!std::isfinite(e.fitness)) {

@@ -2,6 +2,7 @@
 
 #include "core/evolve/evaluator.h"
 #include "core/experiment/experimentloader.h"
+#include "core/experiment/trialfunctionvalues.h"
 
 #include <QStringList>
 #include <expected>
@@ -52,6 +53,11 @@ private:
     std::unique_ptr<FitnessExpression> m_fitnessExpression; ///< prototype, cloned per trial
     std::unique_ptr<FitnessExpression> m_abortExpression;
     std::unique_ptr<FitnessBreakdown> m_breakdown; ///< of m_fitnessExpression; prototype, cloned per trial
+    /// The plugins' fitness functions and abort conditions the expressions read (their values
+    /// follow the metrics and the variables).
+    TrialFunctionValues m_fitnessFunctions;
+    TrialFunctionValues m_abortFunctions;
+    std::size_t m_functionCount = 0;
     FitnessFunction m_fitness;
     AbortFunction m_abort;
     mutable std::mutex m_runningMutex;

@@ -3,6 +3,7 @@
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/experiment/fitnessexpression.h"
+#include "core/experiment/trialfunctionvalues.h"
 #include "core/experiment/project.h"
 #include "core/experiment/runlength.h"
 #include "core/formats/behaviourdocument.h"
@@ -60,6 +61,9 @@ std::expected<LoadedExperiment, Diagnostics> finishExperiment(LoadedExperiment e
     }
     QStringList names = FitnessExpression::metricNames();
     names << variableNames;
+    // Plugins' fitness functions and abort conditions (the registry the run was compiled with).
+    if (e.run.setup && e.run.setup->program->registry)
+        names << TrialFunctionValues::names(*e.run.setup->program->registry);
     for (const QString& key : {QStringLiteral("FITNESS"), QStringLiteral("ABORT")}) {
         const QString text = key == QStringLiteral("FITNESS") ? exp.fitness : exp.abort;
         if (text.isEmpty())

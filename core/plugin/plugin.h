@@ -26,6 +26,7 @@
 /// custombehaviour.h, worldreader.h, random.h) changes incompatibly.
 #define BEBAL_PLUGIN_API_VERSION 1
 
+/// Marks a plugin's two entry points as exported (the plugin may hide everything else).
 #if defined(_WIN32)
 #define BEBAL_PLUGIN_EXPORT __declspec(dllexport)
 #else
@@ -40,7 +41,7 @@ namespace bebal {
 /// leaves nothing behind. Used on the loading thread, during bebal_plugin_register only.
 class PluginContext {
 public:
-    virtual ~PluginContext() = default;
+    virtual ~PluginContext() = default; ///< an interface
 
     /// The host's BEBAL_PLUGIN_API_VERSION.
     [[nodiscard]] virtual int apiVersion() const = 0;

@@ -14,7 +14,7 @@ class Registry;
 /// BEBAL_PLUGIN_PATH folder, the studio's preferences. Errors point there (file:line:column)
 /// and name the plugin's file.
 struct PluginRequest {
-    PluginRequest() = default;
+    PluginRequest() = default; ///< no file
     /// A plugin file named on the command line, in the studio or by the environment.
     PluginRequest(QString file, QString origin = {}, int originLine = 0, int originColumn = 0)
         : path(std::move(file)), from(std::move(origin)), line(originLine), column(originColumn)
@@ -34,6 +34,7 @@ struct PluginRequest {
 /// Loading is not thread-safe: load at start-up, before trials run.
 class PluginLoader {
 public:
+    /// Loads into `registry`, which must outlive the loader.
     explicit PluginLoader(Registry& registry) : m_registry(registry) {}
 
     /// Loads one plugin. On success returns what it added ("1 sensor, 2 behaviours", or "already

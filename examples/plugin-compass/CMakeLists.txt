@@ -1,7 +1,7 @@
 # An out-of-tree Bebal plugin: a compass sensor, a behaviour steering by it, a fitness
 # function and an abort condition. Build against an installed Bebal:
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=/where/bebal/is/installed && cmake --build build
-# then: bebal evolve --plugin build/libbebal_compass.so compass.exp   (docs/extending.md)
+# then: bebal evolve --plugin build/libbebal_compass.so -e compass.exp   (docs/extending.md)
 cmake_minimum_required(VERSION 3.25)
 project(BebalCompassPlugin LANGUAGES CXX)
 

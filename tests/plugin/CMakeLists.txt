@@ -23,7 +23,7 @@ bebal_add_test(tst_plugins SOURCES tst_plugins.cpp)
 target_compile_definitions(tst_plugins PRIVATE ${bebal_test_plugin_definitions}
                            COMPASS_PLUGIN_PATH="$<TARGET_FILE:bebal_compass>"
                            PLUGIN_TRIAL_CHILD="$<TARGET_FILE:plugin_trial_child>")
-add_dependencies(tst_plugins plugin_trial_child)
+add_dependencies(tst_plugins plugin_trial_child bebal)
 foreach(p ${bebal_test_plugins})
   add_dependencies(tst_plugins tp_${p})
 endforeach()

@@ -413,6 +413,37 @@ private Q_SLOTS:
         for (const Evaluation& r : results)
             QVERIFY(r.failed);
     }
+    void fitnessAndAbortExpressionsNamePluginFunctions()
+    {
+        QTemporaryDir dir;
+        write(dir.filePath(u"c.xml"_qs), controller(u"<Condition type=\"coin\"><Constraint value=\"0\"/></Condition>"_qs, u"<Call behaviour=\"stop\"/>"_qs));
+        write(dir.filePath(u"c.var"_qs), u"VAR_X 1\n"_qs);
+        copyCompassWorld(dir);
+        const QString head = u"WORLD compass.world\nBEHAVIOURS-FILE c.xml\nVAR-FILE c.var\nGENES VAR_X\nGENE_RANGES 0-2\nMAX_SIM_TIME 10\n"_qs;
+        write(dir.filePath(u"c.exp"_qs), head + u"FITNESS EAST_SUM * 10 + NR_OF_ROBOTS\nABORT PAST_TWO_SECONDS\n"_qs);
+        // Without the plugin the names are unknown, at their place in the .exp.
+        auto refused = loadExperiment(dir.filePath(u"c.exp"_qs), Registry::createDefault());
+        QVERIFY(!refused);
+        auto loaded = loadExperiment(dir.filePath(u"c.exp"_qs), registryWith({kGood}));
+        QVERIFY2(loaded, loaded ? "" : qPrintable(loaded.error().first().toString()));
+        auto evaluator = TrialEvaluator::create(*loaded);
+        QVERIFY(evaluator);
+        const double genes[] = {1.0};
+        const Evaluation e = (*evaluator)->evaluate(genes, 5);
+        QVERIFY2(!e.failed, qPrintable(e.failure));
+        QVERIFY2(e.simTime > 2.0 && e.simTime < 2.15, qPrintable(QString::number(e.simTime))); // ABORT PAST_TWO_SECONDS
+        QVERIFY2(std::abs(e.fitness - 2.0) < 1e-3, qPrintable(QString::number(e.fitness)));   // EAST_SUM ≈ 0 (mirrored), 2 robots
+        // A throwing fitness function fails the trial, with the reason.
+        write(dir.filePath(u"c.exp"_qs), head + u"FITNESS FAULTY + 1\n"_qs);
+        auto faulty = loadExperiment(dir.filePath(u"c.exp"_qs), registryWith({kGood}));
+        QVERIFY(faulty);
+        auto faultyEvaluator = TrialEvaluator::create(*faulty);
+        QVERIFY(faultyEvaluator);
+        const Evaluation f = (*faultyEvaluator)->evaluate(genes, 5);
+        QVERIFY(f.failed);
+        QCOMPARE(f.fitness, 0.0);
+        QCOMPARE(f.failure, u"a fitness function of FITNESS 'FAULTY + 1' threw: no score today"_qs);
+    }
     void pluginDrawsAreTheSameOnAnyThreadCount()
     {
         QTemporaryDir dir;
@@ -468,6 +499,40 @@ private Q_SLOTS:
         QVERIFY2(end > 0.8, qPrintable(poses(trial)));
         QCOMPARE(trial.trialValue(*home), 1.0);
         QVERIFY(m.actualRuntime < 30);
+    }
+    void theCliLoadsPluginsAndEvolvesWithThem()
+    {
+        auto bebal = [](const QStringList& args, QString* output = nullptr) {
+            QProcess p;
+            QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+            env.remove(QStringLiteral("BEBAL_PLUGIN_PATH"));
+            p.setProcessEnvironment(env);
+            p.start(QStringLiteral(BEBAL_BINARY_DIR "/bin/bebal"), args);
+            p.waitForFinished(300000);
+            if (output)
+                *output = QString::fromLocal8Bit(p.readAllStandardOutput() + p.readAllStandardError());
+            return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+        };
+        QString text;
+        QCOMPARE(bebal({u"validate"_qs, u"--list"_qs, u"--plugin"_qs, kCompass}, &text), 0);
+        QVERIFY2(text.contains(u"  compass — magnetic compass: the robot's heading, 1° noise [from libbebal_compass.so]"_qs), qPrintable(text));
+        QVERIFY(text.contains(u"  NORTHNESS [fitness function]"_qs));
+        QCOMPARE(bebal({u"validate"_qs, u"--plugin"_qs, u"/nowhere/libx.so"_qs, kCompassFolder + u"/compass.xml"_qs}, &text), 2);
+        QVERIFY2(text.contains(u"/nowhere/libx.so: no such file"_qs), qPrintable(text));
+        // The example as shipped, evolved for one generation from a copy (the world's includes made absolute).
+        QTemporaryDir dir;
+        copyCompassWorld(dir);
+        for (const char* f : {"compass.xml", "compass.var", "compass.exp"})
+            QVERIFY(QFile::copy(kCompassFolder + u'/' + QLatin1String(f), dir.filePath(QLatin1String(f))));
+        QCOMPARE(bebal({u"evolve"_qs, u"--plugin"_qs, kCompass, u"-e"_qs, dir.filePath(u"compass.exp"_qs), u"--generations"_qs, u"1"_qs,
+                        u"--threads"_qs, u"2"_qs, u"--quiet"_qs}, &text), 0);
+        QVERIFY2(QFileInfo::exists(dir.filePath(u"log/compass/run_0001/run.log"_qs)), qPrintable(text));
+        QFile runLog(dir.filePath(u"log/compass/run_0001/run.log"_qs));
+        QVERIFY(runLog.open(QIODevice::ReadOnly));
+        QVERIFY2(!runLog.readAll().contains("failed"), "a trial failed");
+        // Without the plugin the experiment is refused: its controller names the compass.
+        QCOMPARE(bebal({u"evolve"_qs, u"-e"_qs, dir.filePath(u"compass.exp"_qs), u"--generations"_qs, u"1"_qs, u"--quiet"_qs}, &text), 2);
+        QVERIFY2(text.contains(u"unknown sensor 'compass'"_qs), qPrintable(text));
     }
     void aCrashingPluginIsNamed()
     {
