@@ -1,17 +1,18 @@
 # The core: one static library per floor, each linking only the floors below it
-# (formats <- control <- sim <- experiment <- evolve). bebal::core is all of them.
+# (formats <- control <- sim <- experiment <- evolve, plugin). bebal::core is all of them.
 add_subdirectory(formats)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(experiment)
 add_subdirectory(evolve)
+add_subdirectory(plugin)
 
 # bebal::core is one shared library, libbebal.so (SONAME libbebal.so.MAJOR.MINOR: within 0.x a
 # minor version may change the ABI), made of every floor whole. Everything in the tree links it,
 # never a floor next to it (that would be two copies of the floor); only self-contained programs
 # (benchmarks that wrap symbols, evolve_child) link floors alone. Box2D, OpenCV and muparser are
 # the library's private dependencies; its users need Qt 6 Core.
-set(BEBAL_FLOORS bebal_formats bebal_control bebal_sim bebal_experiment bebal_evolve)
+set(BEBAL_FLOORS bebal_formats bebal_control bebal_sim bebal_experiment bebal_evolve bebal_plugin)
 add_library(bebal_core SHARED libraryversion.h libraryversion.cpp)
 add_library(bebal::core ALIAS bebal_core)
 add_library(Bebal::core ALIAS bebal_core)
@@ -49,7 +50,7 @@ set(BEBAL_PUBLIC_HEADERS
   libraryversion.h
   # control: the registry, the controller's view of a robot, custom behaviours, validation
   control/registry.h control/robotio.h control/custombehaviour.h control/builtins.h
-  control/program.h control/random.h control/validator.h control/prioritycontroller.h
+  control/program.h control/random.h control/validator.h control/prioritycontroller.h control/worldreader.h
   # formats: the files and their diagnostics
   formats/diagnostic.h formats/behaviourdocument.h formats/varfile.h formats/experimentfile.h
   formats/worldfile.h formats/stagetokenizer.h formats/playerconfig.h
@@ -57,6 +58,9 @@ set(BEBAL_PUBLIC_HEADERS
   sim/geometry.h sim/scene.h sim/scenebuilder.h sim/bodygrid.h sim/raycaster.h sim/world.h sim/simrobot.h
   # experiment: loading an experiment, running trials, their metrics and fitness
   experiment/setup.h experiment/trial.h experiment/experimentloader.h experiment/fitnessexpression.h
+  experiment/trialfunctionvalues.h
+  # plugin: the plugin API (a plugin includes plugin.h) and the loader
+  plugin/plugin.h plugin/pluginloader.h
   # evolve: the genetic algorithm and its run files
   evolve/evaluator.h evolve/trialevaluator.h evolve/evolution.h evolve/generationstats.h
   evolve/geneticoperators.h evolve/runlog.h

@@ -13,6 +13,9 @@ namespace bebal {
 
 class RobotIO;
 class CustomBehaviour;
+class Random;
+class VariableView;
+class WorldReader;
 
 /// A device of a robot (a model inside its Stage `position` model) that a sensor or a behaviour
 /// needs. The drive (motor) and the simulation are always there and are never listed.
@@ -95,6 +98,31 @@ struct BehaviourInfo {
     Devices devices;
 };
 
+/// What a fitness function or abort condition reads at the end of a trial (or, for ABORT, after
+/// every step): the world, the trial's variables, and the trial's own generator for plugins.
+struct TrialContext {
+    const WorldReader& world;      ///< the trial's world, read-only
+    const VariableView& variables; ///< the trial's variables (the genes applied)
+    Random& random; ///< seeded from the trial's seed: same seed, same draws, on any thread count
+};
+
+/// A value computed from a whole trial, named in FITNESS and ABORT expressions like the built-in
+/// metrics (SPEC §4): the thesis's setFitnessFunction / setAbortCondition (§3.2), registered by
+/// plugins. `FITNESS compass_alignment * 100`, `ABORT all_home`.
+struct TrialFunctionInfo {
+    /// When it is read.
+    enum class Kind {
+        Fitness, ///< read once, when the trial ends (FITNESS)
+        Abort,   ///< a condition (0 or 1) read after every step (ABORT); FITNESS may read it too
+    };
+    QString name; ///< an expression identifier: [A-Za-z_][A-Za-z0-9_]*, not a metric's name
+    Kind kind = Kind::Fitness; ///< fitness function or abort condition
+    QString unit;              ///< of its value, "" if none
+    QString description;       ///< shown by `bebal validate --list`
+    /// Called on the trial's thread; an exception fails that trial (fitness 0, a run.log line).
+    std::function<double(const TrialContext&)> evaluate;
+};
+
 /// The single source of truth for sensors, behaviours and constants: validation, the editor's
 /// palettes and `bebal validate --list` all read it. Not thread-safe for writes: fill it at
 /// start-up, then share it read-only (e.g. as `std::shared_ptr<const Registry>`).
@@ -115,6 +143,22 @@ public:
     /// carry to run it (e.g. Device::Camera for a behaviour that reads RobotIO::blobs()).
     void registerCustomBehaviour(const QString& name, const QString& description, QList<ArgSpec> args,
                                  std::function<std::unique_ptr<CustomBehaviour>()> factory, Devices devices = {});
+
+    /// Adds a fitness function or abort condition; false if the name is taken.
+    bool registerTrialFunction(TrialFunctionInfo function);
+
+    /// Where later registrations come from: a plugin's file name, or "" for built-ins (the
+    /// default). Listings show it; errors about duplicates name it.
+    void setOrigin(const QString& origin) { m_currentOrigin = origin; }
+    /// The origin of the sensor, behaviour, constant or trial function called `name` ("" = built
+    /// in or unknown). `kind`: "sensor", "behaviour", "constant" or "function".
+    [[nodiscard]] QString origin(QStringView kind, const QString& name) const;
+    /// The plugins loaded into this registry (canonical paths, load order).
+    [[nodiscard]] const QStringList& pluginFiles() const { return m_pluginFiles; }
+    /// Records a loaded plugin (core/plugin/pluginloader).
+    void addPluginFile(const QString& canonicalPath) { m_pluginFiles << canonicalPath; }
+    /// True once anything came from a plugin (setOrigin() with a non-empty origin).
+    [[nodiscard]] bool extended() const { return m_extended; }
 
     /// The sensor of that name or alias, null if none.
     [[nodiscard]] const SensorInfo* sensor(const QString& nameOrAlias) const;
@@ -139,6 +183,11 @@ public:
     [[nodiscard]] const QList<ConstantInfo>& constants() const { return m_constants; }
     /// Every behaviour, built-ins then custom, registration order.
     [[nodiscard]] const QList<BehaviourInfo>& behaviours() const { return m_behaviours; }
+    /// The fitness function or abort condition of that name, null if none.
+    [[nodiscard]] const TrialFunctionInfo* trialFunction(const QString& name) const;
+    /// Every fitness function and abort condition, registration order.
+    [[nodiscard]] const QList<TrialFunctionInfo>& trialFunctions() const { return m_trialFunctions; }
+    [[nodiscard]] QStringList trialFunctionNames() const; ///< registration order
 
     /// Human-readable listing of everything registered (for `bebal validate --list`).
     [[nodiscard]] QString describe() const;
@@ -150,6 +199,13 @@ private:
     QHash<QString, qsizetype> m_sensorIndex;
     QHash<QString, qsizetype> m_constantIndex;
     QHash<QString, qsizetype> m_behaviourIndex;
+    QList<TrialFunctionInfo> m_trialFunctions;
+    QString m_currentOrigin;
+    QStringList m_pluginFiles;
+    QHash<QString, QString> m_origins; ///< "kind:name" → origin, only for non-empty origins
+    bool m_extended = false;
+
+    void noteOrigin(QStringView kind, const QString& name);
 };
 
 } // namespace bebal
