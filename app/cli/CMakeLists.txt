@@ -3,6 +3,7 @@ add_executable(bebal
   commands.h
   console.h console.cpp
   options.h options.cpp
+  pluginoption.h pluginoption.cpp
   validatecommand.cpp
   runcommand.cpp
   evolvecommand.cpp

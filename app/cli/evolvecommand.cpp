@@ -1,8 +1,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
 #include "app/cli/options.h"
+#include "app/cli/pluginoption.h"
 #include "core/control/registry.h"
-#include "core/plugin/pluginsetup.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/evolution.h"
 #include "core/evolve/movementrecorder.h"
@@ -77,8 +77,8 @@ int evolveCommand(const QStringList& args)
         .integer(u"--seed"_qs, u"N"_qs, u"overrides SEED"_qs, 0, &seedGiven)
         .integer(u"--generations"_qs, u"N"_qs, u"overrides GENERATIONS"_qs, 1, &generationsGiven)
         .text(u"--resume"_qs, u"DIR"_qs, u"continue a stopped or killed run"_qs, &resumeDir)
-        .flag(u"--quiet"_qs, u"only the final summary"_qs, &quiet)
-        .texts(u"--plugin"_qs, u"FILE"_qs, u"load a plugin (repeatable; also every *.so in BEBAL_PLUGIN_PATH's folders; docs/extending.md)"_qs, &plugins);
+        .flag(u"--quiet"_qs, u"only the final summary"_qs, &quiet);
+    addPluginOption(options, &plugins);
     if (const auto exit = options.parse(args))
         return *exit;
     std::optional<int> threads, generations;
@@ -104,12 +104,9 @@ int evolveCommand(const QStringList& args)
         return kExitBadInput;
     }
 
-    Diagnostics pluginErrors;
-    const std::shared_ptr<Registry> registry = registryWithPlugins(pluginRequests(plugins), pluginErrors);
-    if (!pluginErrors.isEmpty()) {
-        printDiagnostics(pluginErrors);
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    if (!registry)
         return kExitBadInput;
-    }
     auto loaded = loadExperiment(expPath, registry);
     if (!loaded) {
         printDiagnostics(loaded.error());

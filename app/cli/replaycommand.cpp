@@ -1,6 +1,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
 #include "app/cli/options.h"
+#include "app/cli/pluginoption.h"
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/geneticoperators.h"
@@ -47,6 +48,7 @@ int replayCommand(const QStringList& args)
     };
     const QString generationWhy = QStringLiteral(" (generations are numbered from 1: 0001.gen is the first)");
     const QString individualWhy = QStringLiteral(" (the individual column of NNNN.gen)");
+    QStringList plugins;
     Options options(u"replay"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
     options.value(u"-g, --generation"_qs, u"G"_qs, u"the generation (from 1)"_qs, number(&generation, 1, u"--generation"_qs, generationWhy))
         .needs(u"--generation needs a whole number ≥ 1"_qs + generationWhy)
@@ -57,6 +59,7 @@ int replayCommand(const QStringList& args)
         .text(u"--log-dir"_qs, u"DIR"_qs, u"where the movement logs go (default: RUN_DIR/movement)"_qs, &logDir)
         .needs(u"--log-dir needs a folder"_qs)
         .positionals(&positionals, 1);
+    addPluginOption(options, &plugins);
     if (const auto exit = options.parse(args))
         return *exit;
     if (!positionals.isEmpty())
@@ -108,7 +111,10 @@ int replayCommand(const QStringList& args)
         err(QStringLiteral("%1: no individual %2 (the generation has %3)").arg(genPath).arg(individual).arg(lines.size() - 1));
         return kExitBadInput;
     }
-    auto loaded = loadExperiment(expPath, Registry::createDefault());
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    if (!registry)
+        return kExitBadInput;
+    auto loaded = loadExperiment(expPath, registry);
     if (!loaded) {
         printDiagnostics(loaded.error());
         return kExitBadInput;

@@ -1,6 +1,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
 #include "app/cli/options.h"
+#include "app/cli/pluginoption.h"
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/experiment/movementlog.h"
@@ -105,6 +106,7 @@ int runCommand(const QStringList& args)
     TrialVideoSettings video;
     video.speed = 4;
     QString ignored;
+    QStringList plugins;
     Options options(u"run"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
     options.text(u"-c"_qs, u"FILE"_qs, u"Player config: its worldfile is simulated, Robot@port maps to its models"_qs, &files.playerConfig)
         .text(u"-w"_qs, u"FILE"_qs, u"a Stage world file (instead of -c)"_qs, &files.world)
@@ -165,6 +167,7 @@ int runCommand(const QStringList& args)
         // Player's host and port: nothing to connect to. -h is therefore no short --help here.
         .text(u"-h"_qs, u"HOST"_qs, u"accepted for compatibility with the thesis's programs, ignored"_qs, &ignored)
         .text(u"-p"_qs, u"PORT"_qs, u"accepted for compatibility with the thesis's programs, ignored"_qs, &ignored);
+    addPluginOption(options, &plugins);
     if (const auto exit = options.parse(args))
         return *exit;
     if (files.behaviours.isEmpty() || (files.world.isEmpty() && files.playerConfig.isEmpty())) {
@@ -183,7 +186,10 @@ int runCommand(const QStringList& args)
         }
     }
 
-    auto loaded = loadRun(files, Registry::createDefault());
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    if (!registry)
+        return kExitBadInput;
+    auto loaded = loadRun(files, registry);
     if (!loaded) {
         printDiagnostics(loaded.error());
         return kExitBadInput;

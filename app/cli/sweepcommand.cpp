@@ -1,6 +1,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
 #include "app/cli/options.h"
+#include "app/cli/pluginoption.h"
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/sweeprunner.h"
@@ -61,6 +62,7 @@ int sweepCommand(const QStringList& args)
     bool quiet = false;
     QStringList positionals;
     std::optional<qlonglong> jobsGiven, threadsGiven;
+    QStringList plugins;
     Options options(u"sweep"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
     auto usage = [&options](const QString& message) { return options.fail(message); };
     auto absolute = [](const QString& path) { return QDir::cleanPath(QDir::current().absoluteFilePath(path)); };
@@ -108,6 +110,7 @@ int sweepCommand(const QStringList& args)
             return QStringLiteral("one spec file only ('%1' and '%2'); several experiments go into it as EXPERIMENT lines, or use -e")
                 .arg(positionals.front(), extra);
         });
+    addPluginOption(options, &plugins);
     if (const auto exit = options.parse(args))
         return *exit;
     if (!positionals.isEmpty())
@@ -166,7 +169,10 @@ int sweepCommand(const QStringList& args)
         folder = spec.output;
     }
 
-    auto runner = SweepRunner::open(plan, folder, Registry::createDefault());
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    if (!registry)
+        return kExitBadInput;
+    auto runner = SweepRunner::open(plan, folder, registry);
     if (!runner) {
         printDiagnostics(runner.error());
         return kExitBadInput;

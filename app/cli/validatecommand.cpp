@@ -1,9 +1,9 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
 #include "app/cli/options.h"
+#include "app/cli/pluginoption.h"
 #include "core/control/program.h"
 #include "core/control/registry.h"
-#include "core/plugin/pluginsetup.h"
 #include "core/control/registrymarkdown.h"
 #include "core/control/validator.h"
 #include "core/evolve/trialevaluator.h"
@@ -169,20 +169,17 @@ int validateCommand(const QStringList& args)
     Options options(u"validate"_qs, QString::fromUtf8(kSynopsis), QString::fromUtf8(kFooter));
     options.flag(u"--list"_qs, u"every sensor, behaviour and constant the controller language knows"_qs, &list)
         .flag(u"--markdown"_qs, u"with --list: as the Markdown tables of docs/behaviours.md"_qs, &markdown)
-        .texts(u"--plugin"_qs, u"FILE"_qs, u"load a plugin (repeatable; also every *.so in BEBAL_PLUGIN_PATH's folders; docs/extending.md)"_qs, &plugins)
         .positionals(&paths);
+    addPluginOption(options, &plugins);
     if (args.isEmpty()) {
         err(options.help());
         return kExitBadInput;
     }
     if (const auto exit = options.parse(args))
         return *exit;
-    Diagnostics pluginErrors;
-    const std::shared_ptr<Registry> registry = registryWithPlugins(pluginRequests(plugins), pluginErrors);
-    if (!pluginErrors.isEmpty()) {
-        printDiagnostics(pluginErrors);
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    if (!registry)
         return kExitBadInput;
-    }
     if (list) {
         out(markdown ? registryMarkdown(*registry) : registry->describe());
         return kExitOk;

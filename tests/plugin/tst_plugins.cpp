@@ -83,7 +83,8 @@ void copyCompassWorld(const QTemporaryDir& dir)
 {
     QFile f(kCompassFolder + QStringLiteral("/compass.world"));
     QVERIFY(f.open(QIODevice::ReadOnly));
-    write(dir.filePath(QStringLiteral("compass.world")), QString::fromUtf8(f.readAll().replace("../../resources", BEBAL_SOURCE_DIR "/resources")));
+    // Its includes ("bebal/pioneer.inc" …) are found by name through the world search path.
+    write(dir.filePath(QStringLiteral("compass.world")), QString::fromUtf8(f.readAll()));
 }
 
 /// Every robot's pose after the trial, as text (exact doubles).
@@ -519,7 +520,7 @@ private Q_SLOTS:
         QVERIFY(text.contains(u"  NORTHNESS [fitness function]"_qs));
         QCOMPARE(bebal({u"validate"_qs, u"--plugin"_qs, u"/nowhere/libx.so"_qs, kCompassFolder + u"/compass.xml"_qs}, &text), 2);
         QVERIFY2(text.contains(u"/nowhere/libx.so: no such file"_qs), qPrintable(text));
-        // The example as shipped, evolved for one generation from a copy (the world's includes made absolute).
+        // The example as shipped, evolved for one generation from a copy.
         QTemporaryDir dir;
         copyCompassWorld(dir);
         for (const char* f : {"compass.xml", "compass.var", "compass.exp"})
@@ -530,6 +531,12 @@ private Q_SLOTS:
         QFile runLog(dir.filePath(u"log/compass/run_0001/run.log"_qs));
         QVERIFY(runLog.open(QIODevice::ReadOnly));
         QVERIFY2(!runLog.readAll().contains("failed"), "a trial failed");
+        // bebal run and replay take --plugin too.
+        QCOMPARE(bebal({u"run"_qs, u"--plugin"_qs, kCompass, u"-w"_qs, dir.filePath(u"compass.world"_qs), u"-b"_qs,
+                        dir.filePath(u"compass.xml"_qs), u"-v"_qs, dir.filePath(u"compass.var"_qs), u"--time"_qs, u"5"_qs}, &text), 0);
+        QCOMPARE(bebal({u"replay"_qs, u"--plugin"_qs, kCompass, dir.filePath(u"log/compass/run_0001"_qs), u"--generation"_qs, u"1"_qs,
+                        u"--individual"_qs, u"0"_qs}, &text), 0);
+        QVERIFY2(text.contains(u"identical"_qs), qPrintable(text));
         // Without the plugin the experiment is refused: its controller names the compass.
         QCOMPARE(bebal({u"evolve"_qs, u"-e"_qs, dir.filePath(u"compass.exp"_qs), u"--generations"_qs, u"1"_qs, u"--quiet"_qs}, &text), 2);
         QVERIFY2(text.contains(u"unknown sensor 'compass'"_qs), qPrintable(text));
