@@ -12,13 +12,14 @@ namespace bebal {
 /// One lexical token of a Stage world file (also used for Player `.cfg` files, same family).
 /// Lines and columns are 1-based; a column counts UTF-16 code units, a tab counts as one.
 struct WorldToken {
+    /// What the token is: a bare word, a number, a quoted string, or one of `( ) [ ]`.
     enum class Kind { Word, Number, String, OpenParen, CloseParen, OpenBracket, CloseBracket };
 
-    Kind kind = Kind::Word;
+    Kind kind = Kind::Word; ///< what the token is
     QString text;        ///< word or number as written, string contents without quotes, or the bracket
     bool quoted = false; ///< true for Kind::String
-    int line = 0;
-    int column = 0;
+    int line = 0;        ///< 1-based line of the token's first character
+    int column = 0;      ///< 1-based column of the token's first character
     QString file;        ///< the file name used in diagnostics
 
     /// True for tokens that can be a property value: words, numbers and strings.
@@ -46,15 +47,16 @@ namespace stage {
 /// What a format says when a bracket comes where it cannot start anything: `block` for '('
 /// (e.g. "a block needs a model type before it, e.g. model ( … )"), `tuple` for '['.
 struct Hints {
-    QString block;
-    QString tuple;
+    QString block; ///< said of a '(' that no model type precedes
+    QString tuple; ///< said of a '[' that no property name precedes
 };
 /// The message for token `t` where the grammar wants `expected` (e.g. "expected an option
 /// name or ')'"): unmatched closing brackets and stray opening ones get their own message.
 [[nodiscard]] QString unexpected(const WorldToken& t, const QString& expected, const Hints& hints);
 
-/// An error or warning at the token's file, line and column.
+/// An error at the token's file, line and column.
 [[nodiscard]] Diagnostic errorAt(const WorldToken& t, const QString& message);
+/// A warning at the token's file, line and column.
 [[nodiscard]] Diagnostic warningAt(const WorldToken& t, const QString& message);
 
 } // namespace stage

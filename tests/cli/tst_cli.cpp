@@ -79,7 +79,7 @@ private Q_SLOTS:
         write(dir + QStringLiteral("/lost.world"), "include \"bebal/pioneer.inc\"\ninclude \"mine/robots.inc\"\n");
         const Result lost = bebal({QStringLiteral("validate"), QStringLiteral("lost.world")}, dir);
         QCOMPARE(lost.exitCode, 2);
-        QVERIFY2(lost.err.contains(QStringLiteral("lost.world:2:1: error: cannot include 'mine/robots.inc': no such file beside lost.world, "
+        QVERIFY2(lost.err.contains(QStringLiteral("lost.world:2:1: cannot include 'mine/robots.inc': no such file beside lost.world, "
                                                   "nor in BEBAL_WORLD_PATH (not set), nor in Bebal's shipped worlds (")),
                  qPrintable(lost.err));
         // BEBAL_WORLD_PATH: a folder of the user's own includes, found after the world's folder.

@@ -1,4 +1,5 @@
 #include "core/formats/worldfile.h"
+#include "core/formats/worldsearchpath.h"
 
 #include <QDir>
 #include <QFile>
@@ -80,6 +81,15 @@ int height(const WorldEntity& e)
     for (const WorldEntity& c : e.children)
         h = std::max(h, height(c));
     return h + 1;
+}
+
+/// The end of the message for an include found nowhere, from `world` (BEBAL_WORLD_PATH unset).
+QString missingIncludeTail(const QString& world)
+{
+    return world + QStringLiteral(", nor in BEBAL_WORLD_PATH (not set), nor in Bebal's shipped worlds (%1) (Bebal's own are "
+                                  "\"bebal/pioneer.inc\", \"bebal/devices.inc\" and \"bebal/map.inc\"; a folder of your own "
+                                  "includes can go in BEBAL_WORLD_PATH)")
+                       .arg(shippedWorldFolders().join(u", "_qs));
 }
 
 } // namespace
@@ -675,11 +685,19 @@ bot ( ) # instance
     }
     void reportsMissingIncludeAtTheInclude()
     {
+        qunsetenv("BEBAL_WORLD_PATH");
         const auto world = WorldFile::load(dataPath(u"broken/missing_include.world"_qs));
         QVERIFY(!world);
         QCOMPARE(messages(world.error()),
-                 QStringList{dataPath(u"broken/missing_include.world:2:3: cannot include 'nope.inc': no such file '"_qs)
-                             + dataPath(u"broken/nope.inc'"_qs)});
+                 QStringList{dataPath(u"broken/missing_include.world:2:3: cannot include 'nope.inc': no such file beside "_qs)
+                             + missingIncludeTail(u"missing_include.world"_qs)});
+        // BEBAL_WORLD_PATH is named with its folders.
+        qputenv("BEBAL_WORLD_PATH", "/nowhere/a:/nowhere/b");
+        const auto again = WorldFile::load(dataPath(u"broken/missing_include.world"_qs));
+        qunsetenv("BEBAL_WORLD_PATH");
+        QVERIFY(!again);
+        QVERIFY2(messages(again.error()).value(0).contains(u"nor in BEBAL_WORLD_PATH (/nowhere/a, /nowhere/b), nor in Bebal's shipped worlds"_qs),
+                 qPrintable(messages(again.error()).value(0)));
     }
     void reportsErrorsInsideIncludedFilesAtTheirPosition()
     {
@@ -705,7 +723,7 @@ bot ( ) # instance
 
         const auto missing = WorldFile::parse(u"\n  include \"gone.inc\""_qs, kFile, memoryFiles({}));
         QVERIFY(!missing);
-        QCOMPARE(messages(missing.error()), QStringList{u"t.world:2:3: cannot include 'gone.inc': no such file 'gone.inc'"_qs});
+        QCOMPARE(messages(missing.error()), QStringList{u"t.world:2:3: cannot include 'gone.inc': no such file beside "_qs + missingIncludeTail(u"t.world"_qs)});
     }
     void topLevelPropertiesFromIncludesBelongToTheWorldToo()
     {
