@@ -192,6 +192,17 @@ void ExperimentSettingsForm::setExperiment(const std::optional<ExperimentFile>& 
     showValues();
 }
 
+void ExperimentSettingsForm::setTrialFunctionNames(const QStringList& names)
+{
+    if (names == m_trialFunctionNames)
+        return;
+    m_trialFunctionNames = names;
+    if (m_experiment) {
+        checkExpression(QStringLiteral("FITNESS"));
+        checkExpression(QStringLiteral("ABORT"));
+    }
+}
+
 void ExperimentSettingsForm::setVariableNames(const QStringList& variableNames)
 {
     if (variableNames == m_variableNames)
@@ -276,6 +287,7 @@ void ExperimentSettingsForm::checkExpression(const QString& key)
         for (const QString& v : m_variableNames)
             if (!names.contains(v))
                 names << v;
+        names << m_trialFunctionNames;
         auto compiled = FitnessExpression::compile(text, names, QString(), 1, 1);
         if (!compiled)
             problem = compiled.error().column > 0 ? tr("column %1: %2").arg(compiled.error().column).arg(compiled.error().message)

@@ -32,6 +32,9 @@ public:
     void setExperiment(const std::optional<ExperimentFile>& experiment, const QStringList& variableNames);
     /// Re-checks the expressions against new variable names (the form text is kept).
     void setVariableNames(const QStringList& variableNames);
+    /// Names the expressions may also use: the fitness functions and abort conditions that
+    /// plugins registered (TrialFunctionValues::names()); re-checks the expressions.
+    void setTrialFunctionNames(const QStringList& names);
     /// The genes shown in the caption (the variable table chooses them).
     void setGeneNames(const QStringList& genes);
 
@@ -68,6 +71,7 @@ private:
 
     std::optional<ExperimentFile> m_experiment;
     QStringList m_variableNames;
+    QStringList m_trialFunctionNames; ///< plugins' fitness functions and abort conditions
     QMap<QString, QString> m_problems;
     QMap<QString, QLabel*> m_errorLabels;
     bool m_showing = false;

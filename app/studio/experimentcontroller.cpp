@@ -2,6 +2,7 @@
 
 #include "app/studio/documentcontroller.h"
 #include "core/experiment/experimentloader.h"
+#include "core/experiment/trialfunctionvalues.h"
 #include "app/studio/evolutionhost.h"
 #include "app/studio/simulationhost.h"
 #include "core/control/threadhandoff.h"
@@ -67,6 +68,8 @@ ExperimentController::ExperimentController(std::shared_ptr<const Registry> regis
     : QObject(parent), m_registry(std::move(registry)), m_documents(documents), m_variables(variables), m_simulation(simulation),
       m_panel(panel), m_dialogParent(dialogParent), m_interactive(interactive), m_host(new EvolutionHost(this))
 {
+    // FITNESS and ABORT may name what plugins registered, as in bebal evolve.
+    m_panel->settingsForm()->setTrialFunctionNames(TrialFunctionValues::names(*m_registry));
     connect(m_documents, &DocumentController::projectOpened, this, &ExperimentController::projectOpened);
     connect(m_documents, &DocumentController::projectClosed, this, &ExperimentController::projectClosed);
     connect(m_variables, &VariableTableModel::changed, this, &ExperimentController::variablesChanged);

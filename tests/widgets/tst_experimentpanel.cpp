@@ -262,6 +262,13 @@ FITNESS DISTANCE_TRAVELLED
     fitness->selectAll();
     QTest::keyClicks(fitness, QStringLiteral("VAR_SPEED + VAR_SPED"));
     QCOMPARE(form.problem(QStringLiteral("FITNESS")), QStringLiteral("column 13: unknown variable 'VAR_SPED' (did you mean 'VAR_SPEED'?)"));
+    // So do a plugin's fitness functions, once the studio has told the form their names.
+    fitness->selectAll();
+    QTest::keyClicks(fitness, QStringLiteral("NORTHNESS * 100"));
+    QCOMPARE(form.problem(QStringLiteral("FITNESS")), QStringLiteral("column 1: unknown variable 'NORTHNESS'"));
+    form.setTrialFunctionNames({QStringLiteral("NORTHNESS")});
+    QCOMPARE(form.problem(QStringLiteral("FITNESS")), QString());
+    QCOMPARE(form.experiment().fitness, QStringLiteral("NORTHNESS * 100"));
 
     seed->selectAll();
     QTest::keyClicks(seed, QStringLiteral("99999999999999999999"));
