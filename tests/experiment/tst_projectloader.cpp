@@ -24,18 +24,14 @@ void writeAll(const QString& path, const QString& text)
     f.write(text.toUtf8());
 }
 
-/// Copies an example folder and the shared include files into `root`, keeping their relative
-/// layout (examples/X, resources/worlds), so the worlds' includes still resolve.
+/// Copies an example folder into `root` (examples/X); its worlds find Bebal's own includes
+/// ("bebal/pioneer.inc" …) through the search path.
 QString copyExample(const QTemporaryDir& root, const QString& name)
 {
     QDir(root.path()).mkpath(QStringLiteral("examples/") + name);
-    QDir(root.path()).mkpath(QStringLiteral("resources/worlds"));
     const QDir from(examples() + u'/' + name);
     for (const QString& f : from.entryList(QDir::Files))
         QFile::copy(from.filePath(f), root.filePath(QStringLiteral("examples/%1/%2").arg(name, f)));
-    const QDir inc(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds"));
-    for (const QString& f : inc.entryList(QDir::Files))
-        QFile::copy(inc.filePath(f), root.filePath(QStringLiteral("resources/worlds/") + f));
     return root.filePath(QStringLiteral("examples/") + name);
 }
 
