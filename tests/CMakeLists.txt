@@ -11,6 +11,7 @@ set(BEBAL_THREADED_TESTS
   tst_livesession                            # LiveSession on a QThread, queued calls both ways
   tst_livedebug                              # its trace, seeks and breakpoints across the thread
   tst_cli                                    # `bebal evolve --threads 2`, resume, replay
+  tst_blendcli                               # the same for blended and structure-evolving experiments
   tst_sweep)                                 # `bebal sweep --jobs 2`: runs on threads, killed and resumed
 if(BEBAL_BUILD_STUDIO)
   # The studio's hosts: EvolutionHost (evolution thread + evaluation workers posting to the GUI),

@@ -240,7 +240,7 @@ int runCommand(const QStringList& args)
                     trail->write(world.time(), name, robot, c.activeBehaviourName());
                 if (debug && c.activeBehaviour() != lastActive[static_cast<size_t>(i)]) {
                     lastActive[static_cast<size_t>(i)] = c.activeBehaviour();
-                    out(QStringLiteral("%1 s  %2: %3").arg(world.time(), 8, 'f', 1).arg(name, c.activeBehaviour() < 0 ? QStringLiteral("(none)") : c.activeBehaviourName()));
+                    out(QStringLiteral("%1 s  %2: %3").arg(world.time(), 8, 'f', 1).arg(name, c.activeBehaviour() < 0 ? QStringLiteral("(none)") : c.cycleSummary()));
                 }
             }
             movement.record(trialRun);
@@ -269,6 +269,8 @@ int runCommand(const QStringList& args)
         const SimRobot& robot = world.robot(setup.robotOfController[static_cast<size_t>(i)]);
         out(QStringLiteral("robot %1: distance %2 m, collisions %3, holding %4")
                 .arg(program.robots[i].name).arg(robot.distance(), 0, 'f', 2).arg(robot.collisions()).arg(robot.held() >= 0 ? QStringLiteral("yes") : QStringLiteral("no")));
+        if (program.arbiter == Arbiter::Blend)
+            out(QStringLiteral("  arbiter blend: a cycle counts for every behaviour whose conditions held"));
         for (size_t b = 0; b < c.activeCounts().size(); ++b)
             if (c.activeCounts()[b] > 0)
                 out(QStringLiteral("  %1: %2 cycle(s)").arg(program.behaviours[b].name, -24).arg(c.activeCounts()[b]));

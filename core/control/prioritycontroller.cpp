@@ -3,9 +3,55 @@
 #include "core/control/program.h"
 #include "core/control/robotio.h"
 
+#include <QStringList>
+
 #include <cmath>
 
 namespace bebal {
+
+namespace {
+
+/// Stands between a blended behaviour and the robot: sensors pass through; the motion command
+/// is kept (the behaviour's contribution); only the cycle's first gripper command reaches the
+/// robot (the highest-priority behaviour that issues one wins, as under priority arbitration).
+class BlendSink final : public RobotIO {
+public:
+    explicit BlendSink(RobotIO& io) : m_io(io) {}
+    bool moved = false;  ///< the current behaviour issued a motion command
+    double speed = 0;    ///< its last motion command
+    double turn = 0;     ///< its last turn command
+    bool gripperSent = false; ///< a gripper command already reached the robot this cycle
+
+    double sonarMin(SonarGroup group, double limit) override { return m_io.sonarMin(group, limit); }
+    double laserMin(LaserSector sector, double limit, bool robotsOnly) override { return m_io.laserMin(sector, limit, robotsOnly); }
+    std::span<const Blob> blobs() override { return m_io.blobs(); }
+    int cameraWidth() const override { return m_io.cameraWidth(); }
+    bool gripper(GripperQuery query) override { return m_io.gripper(query); }
+    bool motorStalled() override { return m_io.motorStalled(); }
+    double simTime() const override { return m_io.simTime(); }
+    bool inZone(int zone) override { return m_io.inZone(zone); }
+    void setMotion(double s, double t) override
+    {
+        moved = true;
+        speed = s;
+        turn = t;
+    }
+    void setGripper(bool open) override
+    {
+        if (gripperSent)
+            return;
+        gripperSent = true;
+        m_io.setGripper(open);
+    }
+    const WorldReader* world() const override { return m_io.world(); }
+    int worldIndex() const override { return m_io.worldIndex(); }
+    Random* random() override { return m_io.random(); }
+
+private:
+    RobotIO& m_io;
+};
+
+} // namespace
 
 PriorityController::PriorityController(std::shared_ptr<const Program> program, int robotIndex, std::uint64_t seed)
     : m_program(std::move(program)), m_robot(robotIndex), m_random(seed)
@@ -27,6 +73,7 @@ PriorityController::PriorityController(std::shared_ptr<const Program> program, i
     }
     m_argBuffer.reserve(maxArgs);
     m_runningArgs.reserve(maxArgs);
+    m_contributions.reserve(m_program->candidates.size());
 }
 
 PriorityController::~PriorityController() = default;
@@ -36,6 +83,21 @@ PriorityController& PriorityController::operator=(PriorityController&&) noexcept
 QString PriorityController::activeBehaviourName() const
 {
     return m_active < 0 ? QString() : m_program->behaviours[static_cast<size_t>(m_active)].name;
+}
+
+QString PriorityController::cycleSummary() const
+{
+    if (m_program->arbiter != Arbiter::Blend || m_contributions.empty())
+        return activeBehaviourName();
+    if (m_blended.exclusive >= 0)
+        return QStringLiteral("%1 (exclusive)").arg(m_program->behaviours[static_cast<size_t>(m_blended.exclusive)].name);
+    QStringList parts;
+    for (const Contribution& c : m_contributions)
+        parts << QStringLiteral("%1 ×%2").arg(m_program->behaviours[static_cast<size_t>(c.behaviour)].name, QString::number(c.weight, 'g', 4));
+    QString text = parts.join(QStringLiteral(" + "));
+    if (m_blended.sent)
+        text += QStringLiteral(" → %1 m/s, %2 deg/s").arg(QString::number(m_blended.speed, 'g', 3), QString::number(m_blended.turn, 'g', 3));
+    return text;
 }
 
 void PriorityController::loadArgs(const std::vector<Operand>& args, const double* variables)
@@ -110,6 +172,7 @@ PriorityController::Outcome PriorityController::runFrames(RobotIO& io, const dou
                 break;
             case BuiltinAction::Stop:
                 io.setMotion(0, 0);
+                m_stopped = true;
                 break;
             case BuiltinAction::Wait:
             case BuiltinAction::RandomWait: {
@@ -147,6 +210,7 @@ void PriorityController::cycle(RobotIO& io, const double* variables, double dt)
     }
     ++m_cycles;
     m_arbitrated = false;
+    m_contributions.clear();
 
     // A behaviour that suspended arbitration (wait, random_wait, running custom code) keeps control.
     if (m_holder >= 0) {
@@ -171,25 +235,74 @@ void PriorityController::cycle(RobotIO& io, const double* variables, double dt)
 
     m_active = -1;
     m_arbitrated = true;
+    if (m_program->arbiter == Arbiter::Blend) {
+        blend(io, variables, dt);
+        return;
+    }
     for (int index : m_program->candidates) {
         if (!conditionsHold(index, io, variables))
             continue;
         m_active = index;
         ++m_counts[static_cast<size_t>(index)];
-        m_stack.clear();
-        const CompiledBehaviour& b = m_program->behaviours[static_cast<size_t>(index)];
-        Outcome outcome = Outcome::Completed;
-        if (b.custom)
-            outcome = startCustom(index, {}, io, variables, dt);
-        else {
-            m_stack.push_back(Frame{index, 0});
-            outcome = runFrames(io, variables, dt);
-        }
-        if (outcome == Outcome::Suspended)
+        if (fire(index, io, variables, dt) == Outcome::Suspended)
             m_holder = index;
         return;
     }
     // No candidate fired: the actuators keep their last command (as Player does).
+}
+
+PriorityController::Outcome PriorityController::fire(int index, RobotIO& io, const double* variables, double dt)
+{
+    m_stack.clear();
+    m_stopped = false;
+    if (m_program->behaviours[static_cast<size_t>(index)].custom)
+        return startCustom(index, {}, io, variables, dt);
+    m_stack.push_back(Frame{index, 0});
+    return runFrames(io, variables, dt);
+}
+
+void PriorityController::blend(RobotIO& io, const double* variables, double dt)
+{
+    // Every candidate whose conditions hold runs, in priority order, against a sink that keeps
+    // its move; the robot then gets the weighted mean of the moves. A stop, a wait or custom
+    // code that keeps running takes the cycle over exclusively (see docs/behaviours.md).
+    m_contributions.clear();
+    m_blended = BlendedCommand{};
+    BlendSink sink(io);
+    double sumWeight = 0, sumSpeed = 0, sumTurn = 0;
+    for (int index : m_program->candidates) {
+        if (!conditionsHold(index, io, variables))
+            continue;
+        if (m_active < 0)
+            m_active = index;
+        ++m_counts[static_cast<size_t>(index)];
+        sink.moved = false;
+        sink.speed = 0;
+        sink.turn = 0;
+        const Outcome outcome = fire(index, sink, variables, dt);
+        const double w = m_program->behaviours[static_cast<size_t>(index)].weight.value(variables);
+        Contribution c{index, w > 0 ? w : 0.0, sink.moved, sink.speed, sink.turn};
+        m_contributions.push_back(c);
+        if (outcome == Outcome::Suspended || m_stopped) {
+            if (outcome == Outcome::Suspended)
+                m_holder = index;
+            m_active = index;
+            m_blended = BlendedCommand{sink.moved, sink.speed, sink.turn, index};
+            if (sink.moved)
+                io.setMotion(sink.speed, sink.turn);
+            return;
+        }
+        if (c.moved && c.weight > 0) {
+            sumWeight += c.weight;
+            sumSpeed += c.weight * c.speed;
+            sumTurn += c.weight * c.turn;
+        }
+    }
+    if (sumWeight > 0) {
+        m_blended = BlendedCommand{true, sumSpeed / sumWeight, sumTurn / sumWeight, -1};
+        io.setMotion(m_blended.speed, m_blended.turn);
+    }
+    // Otherwise nothing moved: the actuators keep their last command, as under priority.
 }
 
 } // namespace bebal

@@ -12,11 +12,29 @@ namespace bebal {
 
 class RobotIO;
 
-/// The vertical (priority) arbiter of SPEC §2: one instance per robot, each with its own state
-/// (wait timers, running custom behaviours, RNG). Not thread-safe; a trial steps its
-/// controllers on one thread. No allocation in cycle() after construction.
+/// The controller of one robot: arbitrates its program's candidates each cycle, vertically
+/// (Arbiter::Priority, SPEC §2) or horizontally (Arbiter::Blend, docs/behaviours.md "Arbiters").
+/// One instance per robot, each with its own state (wait timers, running custom behaviours,
+/// RNG). Not thread-safe; a trial steps its controllers on one thread. No allocation in cycle()
+/// after construction.
 class PriorityController {
 public:
+    /// What one behaviour contributed to the last blended cycle (Arbiter::Blend).
+    struct Contribution {
+        int behaviour = -1; ///< behaviour index
+        double weight = 0;  ///< its weight this cycle (negative and NaN weights count as 0)
+        bool moved = false; ///< it issued a move (so it counts in the weighted sum)
+        double speed = 0;   ///< its move: m/s
+        double turn = 0;    ///< its move: deg/s
+    };
+    /// The motion command a blended cycle sent (Arbiter::Blend).
+    struct BlendedCommand {
+        bool sent = false; ///< false: no active behaviour moved (or the weights summed to 0): the last command persists
+        double speed = 0;  ///< m/s
+        double turn = 0;   ///< deg/s
+        int exclusive = -1; ///< behaviour whose stop / wait / running custom code took over the cycle, -1 if none
+    };
+
     /// `robotIndex` selects the Program's RobotSpec (timeout, max_cycles). `seed` feeds random_wait.
     PriorityController(std::shared_ptr<const Program> program, int robotIndex, std::uint64_t seed);
     ~PriorityController();
@@ -45,6 +63,15 @@ public:
     [[nodiscard]] qint64 cycles() const { return m_cycles; }
     /// True once the robot's timeout or max_cycles is reached: it stands still from then on.
     [[nodiscard]] bool finished() const { return m_finished; }
+    /// Under Arbiter::Blend: every behaviour whose conditions held in the last arbitrated
+    /// cycle, priority order (empty under priority, and in cycles that did not arbitrate).
+    [[nodiscard]] const std::vector<Contribution>& contributions() const { return m_contributions; }
+    /// Under Arbiter::Blend: the command the last arbitrated cycle sent.
+    [[nodiscard]] const BlendedCommand& blendedCommand() const { return m_blended; }
+    /// The last cycle in words, for labels and logs: under priority the active behaviour's
+    /// name; under blend every active behaviour with its weight and the command sent, e.g.
+    /// "avoid_left ×3 + wander ×1 → 0.2 m/s, -30 deg/s", or "halt (exclusive)". Empty if none.
+    [[nodiscard]] QString cycleSummary() const;
     /// The program it runs.
     [[nodiscard]] const Program& program() const { return *m_program; }
 
@@ -58,6 +85,8 @@ private:
     Outcome runFrames(RobotIO& io, const double* variables, double dt);
     Outcome startCustom(int behaviour, const std::vector<Operand>& args, RobotIO& io, const double* variables, double dt);
     bool conditionsHold(int behaviour, RobotIO& io, const double* variables) const;
+    Outcome fire(int behaviour, RobotIO& io, const double* variables, double dt);
+    void blend(RobotIO& io, const double* variables, double dt);
     void loadArgs(const std::vector<Operand>& args, const double* variables);
 
     std::shared_ptr<const Program> m_program;
@@ -73,6 +102,9 @@ private:
     int m_holder = -1;                   ///< behaviour holding control while suspended
     int m_active = -1;
     bool m_arbitrated = false;
+    bool m_stopped = false;              ///< a `stop` ran in the behaviour being fired (blend: exclusive)
+    std::vector<Contribution> m_contributions; ///< reserved to the number of candidates
+    BlendedCommand m_blended;
     qint64 m_cycles = 0;
     bool m_finished = false;
 };

@@ -35,6 +35,12 @@ struct CompiledCall {
     std::vector<Operand> args; ///< the call's arguments
 };
 
+/// How a program chooses among the candidates whose conditions hold (`<Behaviours arbiter>`).
+enum class Arbiter {
+    Priority, ///< vertical: the first in priority order fires (the thesis's)
+    Blend,    ///< horizontal: every one contributes its move, weighted and normalised
+};
+
 /// A behaviour of the program, compiled.
 struct CompiledBehaviour {
     QString name; ///< its name in the XML
@@ -43,6 +49,7 @@ struct CompiledBehaviour {
     std::vector<Operand> arguments;       ///< the behaviour's own `<Argument>`s (custom behaviours)
     std::vector<CompiledCondition> conditions; ///< its conditions (all must hold for it to fire)
     std::vector<CompiledCall> calls; ///< its calls, in order
+    Operand weight{1, -1}; ///< its weight in a blend (`weight` attribute, default 1)
 };
 
 /// Per-robot settings from `<Robot>`.
@@ -62,6 +69,7 @@ class Program {
 public:
     std::vector<CompiledBehaviour> behaviours; ///< document order
     std::vector<int> candidates;               ///< indices of candidates, priority order
+    Arbiter arbiter = Arbiter::Priority;       ///< how candidates are arbitrated
     QList<RobotSpec> robots; ///< the `<Robot>` settings, document order
     QStringList variableNames;                 ///< index = Operand::variable
     std::vector<double> variableValues;        ///< values from the .var file

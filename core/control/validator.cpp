@@ -55,6 +55,7 @@ public:
     std::shared_ptr<Program> run()
     {
         checkRobots();
+        checkArbiter();
         declareBehaviours();
         for (qsizetype i = 0; i < m_doc.behaviours.size(); ++i)
             compileBehaviour(static_cast<int>(i));
@@ -105,6 +106,46 @@ private:
             }
             m_program->robots << spec;
         }
+    }
+
+    void checkArbiter()
+    {
+        const QString a = m_doc.arbiter.trimmed();
+        if (a.isEmpty() && m_doc.arbiterPos.line == 0)
+            return;
+        if (a == QStringLiteral("priority"))
+            m_program->arbiter = Arbiter::Priority;
+        else if (a == QStringLiteral("blend"))
+            m_program->arbiter = Arbiter::Blend;
+        else
+            error(m_doc.arbiterPos, QStringLiteral("unknown arbiter '%1' on 'Behaviours': use 'priority' (the first behaviour "
+                                                   "whose conditions hold fires) or 'blend' (all of them contribute their "
+                                                   "moves, weighted)%2")
+                                        .arg(m_doc.arbiter, didYouMean(a, {QStringLiteral("priority"), QStringLiteral("blend")})));
+    }
+
+    /// The `weight` attribute of a behaviour: a number ≥ 0 or a variable, used by the blend arbiter.
+    void compileWeight(const BehaviourDecl& b, CompiledBehaviour& cb)
+    {
+        if (b.weight.pos.line == 0 && b.weight.text.isEmpty())
+            return;
+        if (m_program->arbiter != Arbiter::Blend) {
+            warning(b.weight.pos, QStringLiteral("behaviour '%1': weight is only used by arbiter=\"blend\" on 'Behaviours'; ignored").arg(b.name));
+            return;
+        }
+        if (!cb.candidate) {
+            warning(b.weight.pos, QStringLiteral("behaviour '%1' has no conditions: it blends with the weight of the behaviour "
+                                                 "that calls it, so its own weight is ignored").arg(b.name));
+            return;
+        }
+        const ArgSpec spec{QStringLiteral("weight"), ArgKind::Number, {}, {}, {}};
+        Operand op;
+        if (!resolve(b.weight, spec, &op, &diagnostics))
+            return;
+        if (op.variable < 0 && !(op.literal >= 0))
+            error(b.weight.pos, QStringLiteral("behaviour '%1': weight must be a number ≥ 0, not '%2'").arg(b.name, b.weight.text));
+        else
+            cb.weight = op;
     }
 
     void declareBehaviours()
@@ -423,6 +464,7 @@ private:
         else
             for (const CallDecl& call : b.calls)
                 compileCall(call, cb);
+        compileWeight(b, cb);
         if (cb.candidate)
             m_program->candidates.push_back(index);
     }

@@ -51,9 +51,9 @@ const std::array<ElementSpec, 11>& specs()
         {Kind::Robot, u"Robot"_qs, {},
          {u"name"_qs, u"host"_qs, u"port"_qs, u"log_movement"_qs, u"timeout"_qs, u"max_cycles"_qs},
          {u"name"_qs, u"host"_qs, u"port"_qs}, u"'Robots'"_qs},
-        {Kind::Behaviours, u"Behaviours"_qs, {u"Behaviour"_qs}, {}, {}, u"'bbl'"_qs},
+        {Kind::Behaviours, u"Behaviours"_qs, {u"Behaviour"_qs}, {u"arbiter"_qs}, {}, u"'bbl'"_qs},
         {Kind::Behaviour, u"Behaviour"_qs, {u"Argument"_qs, u"Conditions"_qs, u"Calls"_qs},
-         {u"name"_qs, u"type"_qs}, {u"name"_qs}, u"'Behaviours'"_qs},
+         {u"name"_qs, u"type"_qs, u"weight"_qs}, {u"name"_qs}, u"'Behaviours'"_qs},
         {Kind::Argument, u"Argument"_qs, {}, {u"value"_qs}, {u"value"_qs}, u"'Behaviour' or 'Call'"_qs},
         {Kind::Conditions, u"Conditions"_qs, {u"Condition"_qs}, {}, {}, u"'Behaviour'"_qs},
         {Kind::Condition, u"Condition"_qs, {u"Constraint"_qs}, {u"type"_qs, u"negate"_qs}, {u"type"_qs},
@@ -440,6 +440,12 @@ private:
                        qsizetype start, qsizetype end)
     {
         switch (kind) {
+        case Kind::Behaviours:
+            if (a.contains(u"arbiter"_qs)) {
+                m_document.arbiter = a.value(u"arbiter"_qs);
+                m_document.arbiterPos = m_lines.at(attributeOffset(start, end, u"arbiter"_qs));
+            }
+            break;
         case Kind::Robot:
             m_document.robots.append(RobotDecl{a.value(u"name"_qs), a.value(u"host"_qs), a.value(u"port"_qs),
                                                a.value(u"log_movement"_qs), a.value(u"timeout"_qs),
@@ -449,6 +455,8 @@ private:
             BehaviourDecl b;
             b.name = a.value(u"name"_qs);
             b.type = a.value(u"type"_qs);
+            if (a.contains(u"weight"_qs))
+                b.weight = ValueRef{a.value(u"weight"_qs), m_lines.at(attributeOffset(start, end, u"weight"_qs))};
             b.pos = p;
             m_document.behaviours.append(b);
             break;
@@ -637,6 +645,7 @@ void writeBehaviour(QXmlStreamWriter& w, const BehaviourDecl& b)
     startElement(w, u"Behaviour"_qs, empty);
     w.writeAttribute(u"name"_qs, b.name);
     writeOptional(w, u"type"_qs, b.type);
+    writeOptional(w, u"weight"_qs, b.weight.text);
     for (const ValueRef& v : b.arguments)
         writeValue(w, u"Argument"_qs, v);
     writeComments(w, b.conditionsComments);
@@ -704,6 +713,7 @@ QByteArray canonicalXml(const BehaviourDocument& d, bool* ok)
     writeComments(w, d.behavioursComments);
     const bool noBehaviours = d.behaviours.isEmpty() && d.behavioursEndComments.isEmpty();
     startElement(w, u"Behaviours"_qs, noBehaviours);
+    writeOptional(w, u"arbiter"_qs, d.arbiter);
     for (const BehaviourDecl& b : d.behaviours)
         writeBehaviour(w, b);
     endElement(w, d.behavioursEndComments, noBehaviours);

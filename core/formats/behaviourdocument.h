@@ -72,6 +72,8 @@ struct BehaviourDecl {
     bool hasCallsElement = false; ///< written with a `<Calls>` element (kept on save)
     QList<ConditionDecl> conditions; ///< its conditions, in order
     QList<CallDecl> calls; ///< its calls, in order
+    /// `weight` attribute (used by arbiter="blend"): text "" = not written; pos = the attribute's.
+    ValueRef weight;
     SourcePos pos; ///< where it is written
     Comments comments = {};              ///< before `<Behaviour>`
     Comments conditionsComments = {};    ///< before `<Conditions>`
@@ -83,7 +85,7 @@ struct BehaviourDecl {
     [[nodiscard]] bool isCandidate() const { return !conditions.isEmpty(); }
     friend bool operator==(const BehaviourDecl& a, const BehaviourDecl& b)
     {
-        return a.name == b.name && a.type == b.type && a.arguments == b.arguments
+        return a.name == b.name && a.type == b.type && a.arguments == b.arguments && a.weight.text == b.weight.text
             && a.conditions == b.conditions && a.calls == b.calls && a.comments == b.comments
             && a.conditionsComments == b.conditionsComments && a.conditionsEndComments == b.conditionsEndComments
             && a.callsComments == b.callsComments && a.callsEndComments == b.callsEndComments
@@ -114,6 +116,9 @@ class BehaviourDocument {
 public:
     QList<RobotDecl> robots; ///< the `<Robot>` elements, document order
     QList<BehaviourDecl> behaviours; ///< document order = priority
+    /// `<Behaviours arbiter="…">` as written ("" = not written = priority); resolved by the validator.
+    QString arbiter;
+    SourcePos arbiterPos; ///< where the `arbiter` attribute is written (0:0 if it is not)
     Comments leadingComments = {};        ///< before `<bbl>`
     Comments robotsComments = {};         ///< in `bbl`, before `<Robots>`
     Comments robotsEndComments = {};      ///< before `</Robots>`
@@ -153,7 +158,7 @@ public:
 
     friend bool operator==(const BehaviourDocument& a, const BehaviourDocument& b)
     {
-        return a.robots == b.robots && a.behaviours == b.behaviours && a.leadingComments == b.leadingComments
+        return a.robots == b.robots && a.behaviours == b.behaviours && a.arbiter == b.arbiter && a.leadingComments == b.leadingComments
             && a.robotsComments == b.robotsComments && a.robotsEndComments == b.robotsEndComments
             && a.behavioursComments == b.behavioursComments && a.behavioursEndComments == b.behavioursEndComments
             && a.endComments == b.endComments && a.trailingComments == b.trailingComments;

@@ -17,3 +17,7 @@ target_compile_definitions(tst_sweep PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
 add_dependencies(tst_sweep bebal)
 # The CLI's option helper (app/cli/options), in-process: declarations, values, messages, help.
 bebal_add_test(tst_clioptions SOURCES tst_clioptions.cpp ${PROJECT_SOURCE_DIR}/app/cli/options.cpp ${PROJECT_SOURCE_DIR}/app/cli/console.cpp)
+# The blend arbiter and structure genes through the real binary: run, evolve on 1 and 2 threads, replay.
+bebal_add_test(tst_blendcli SOURCES tst_blendcli.cpp clitestsupport.h)
+target_compile_definitions(tst_blendcli PRIVATE BEBAL_CLI="$<TARGET_FILE:bebal>")
+add_dependencies(tst_blendcli bebal)

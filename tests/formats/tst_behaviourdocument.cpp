@@ -229,7 +229,7 @@ private Q_SLOTS:
                            u"t.xml:3:30: unknown attribute 'prot' on 'Robot' (did you mean 'port'?)"_qs};
         QTest::newRow("unknown attribute, allowed list")
             << withBehaviours(u"    <Behaviour name=\"x\" priority=\"2\"/>\n"_qs)
-            << QStringList{u"t.xml:4:25: unknown attribute 'priority' on 'Behaviour' (allowed: name, type)"_qs};
+            << QStringList{u"t.xml:4:25: unknown attribute 'priority' on 'Behaviour' (allowed: name, type, weight)"_qs};
         QTest::newRow("attribute on element without attributes")
             << u"<bbl version='1'>\n  <Robots><Robot name=\"r\" host=\"h\" port=\"1\"/></Robots>\n  <Behaviours/>\n</bbl>"_qs
             << QStringList{u"t.xml:1:6: unknown attribute 'version' on 'bbl' ('bbl' takes no attributes)"_qs};
@@ -316,7 +316,7 @@ private Q_SLOTS:
                "  </Behaviours>\n</bbl>\n"_qs
             << QStringList{u"t.xml:2:3: 'Robots' has no 'Robot' (add at least one)"_qs,
                            u"t.xml:3:5: unknown element 'Robt' in 'Robots' (did you mean 'Robot'?)"_qs,
-                           u"t.xml:6:25: unknown attribute 'x' on 'Behaviour' (allowed: name, type)"_qs,
+                           u"t.xml:6:25: unknown attribute 'x' on 'Behaviour' (allowed: name, type, weight)"_qs,
                            u"t.xml:7:16: not well-formed XML: opening and ending tag mismatch"_qs};
         QTest::newRow("text after the root")
             << u"<bbl><Robots><Robot name='a' host='h' port='1'/></Robots><Behaviours/></bbl>\n<bbl/>"_qs
