@@ -51,6 +51,7 @@ set(BEBAL_PUBLIC_HEADERS
   # control: the registry, the controller's view of a robot, custom behaviours, validation
   control/registry.h control/robotio.h control/custombehaviour.h control/builtins.h
   control/program.h control/random.h control/validator.h control/prioritycontroller.h control/worldreader.h
+  control/controllerstructure.h
   # formats: the files and their diagnostics
   formats/diagnostic.h formats/behaviourdocument.h formats/varfile.h formats/experimentfile.h
   formats/worldfile.h formats/stagetokenizer.h formats/playerconfig.h

@@ -156,6 +156,7 @@ int evolveCommand(const QStringList& args)
         return kExitBadInput;
     }
     Evolution& evo = *evolution;
+    evo.setController(loaded->run.document, loaded->structure);
     const ExperimentFile& s = loaded->settings;
     if (evaluatedOn.isEmpty())
         evaluatedOn = QStringLiteral("%1 thread(s)").arg(evo.threadCount());
@@ -280,6 +281,12 @@ int evolveCommand(const QStringList& args)
     out(QStringLiteral("done in %1 wall: best fitness %2 (generation %3, individual %4)")
             .arg(duration(wall)).arg(best.fitness, 0, 'f', 2).arg(best.generation).arg(best.individual));
     out(QStringLiteral("best genes: %1").arg(genes.join(QStringLiteral(", "))));
+    if (!loaded->structure.empty()) {
+        const std::span<const double> all(best.genes);
+        out(QStringLiteral("best structure: %1").arg(loaded->structure.describe(*loaded->run.setup->program, all.subspan(std::min(all.size(), static_cast<size_t>(s.genes.size()))))));
+        out(QStringLiteral("logs: %1 (results.csv, best.var, best.xml)").arg(runDir));
+        return kExitOk;
+    }
     out(QStringLiteral("logs: %1 (results.csv, best.var)").arg(runDir));
     return kExitOk;
 }

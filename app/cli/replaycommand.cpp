@@ -135,8 +135,8 @@ int replayCommand(const QStringList& args)
                 .arg(expPath, changed.join(QStringLiteral(", "))));
         return kExitBadInput;
     }
-    if (genes.size() != static_cast<size_t>(loaded->settings.genes.size())) {
-        err(QStringLiteral("%1: individual %2 has %3 gene(s), the experiment %4").arg(genPath).arg(individual).arg(genes.size()).arg(loaded->settings.genes.size()));
+    if (genes.size() != static_cast<size_t>(loaded->settings.genomeNames().size())) {
+        err(QStringLiteral("%1: individual %2 has %3 gene(s), the experiment %4").arg(genPath).arg(individual).arg(genes.size()).arg(loaded->settings.genomeNames().size()));
         return kExitBadInput;
     }
     auto evaluator = TrialEvaluator::create(*loaded);

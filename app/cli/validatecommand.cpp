@@ -81,8 +81,11 @@ Result checkExp(const QString& path, const std::shared_ptr<const Registry>& regi
     }
     r.diagnostics = loaded->notices;
     const ExperimentFile& exp = loaded->settings;
-    r.summary = QStringLiteral("%1: %2 gene(s), population %3, %4 generation(s)")
-                    .arg(path).arg(exp.genes.size()).arg(exp.populationSize).arg(exp.generations);
+    const QString structure = exp.structureGeneCount() > 0
+        ? QStringLiteral(" + %1 structure gene(s) (%2 order, %3 switch)").arg(exp.structureGeneCount()).arg(exp.orderGenes.size()).arg(exp.switchGenes.size())
+        : QString();
+    r.summary = QStringLiteral("%1: %2 gene(s)%3, population %4, %5 generation(s)")
+                    .arg(path).arg(exp.genes.size()).arg(structure).arg(exp.populationSize).arg(exp.generations);
     return r;
 }
 

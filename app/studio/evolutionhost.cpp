@@ -74,6 +74,7 @@ std::optional<QString> EvolutionHost::start(LoadedExperiment experiment)
     auto evolution = Evolution::create(loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles);
     if (!evolution)
         return evolution.error();
+    evolution->setController(loaded->run.document, loaded->structure);
     launch(std::move(*evolution), std::move(loaded), std::move(*evaluator), {});
     return std::nullopt;
 }
@@ -92,6 +93,7 @@ std::optional<QString> EvolutionHost::resume(const QString& runDirectory, Loaded
     auto evolution = Evolution::resume(runDirectory, loaded->settings, loaded->run.variables, *evaluator, loaded->run.inputFiles);
     if (!evolution)
         return evolution.error();
+    evolution->setController(loaded->run.document, loaded->structure);
     launch(std::move(*evolution), std::move(loaded), std::move(*evaluator), checkpoint->fitness);
     return std::nullopt;
 }

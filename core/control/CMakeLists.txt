@@ -10,6 +10,7 @@ add_library(bebal_control STATIC
   builtins.h builtins.cpp
   approachblock.h approachblock.cpp
   prioritycontroller.h prioritycontroller.cpp
+  controllerstructure.h controllerstructure.cpp
   threadhandoff.h threadhandoff.cpp
 )
 add_library(bebal::control ALIAS bebal_control)

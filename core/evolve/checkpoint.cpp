@@ -260,6 +260,15 @@ std::expected<QMap<QString, QString>, QString> Checkpoint::fingerprint(const Exp
         {u"FITNESS"_qs, s.fitness},
         {u"ABORT"_qs, s.abort},
     };
+    // Structure genes only when set: a run without them keeps its fingerprint.
+    if (!s.orderGenes.isEmpty()) {
+        f.insert(u"ORDER_GENES"_qs, s.orderGenes.join(u':'));
+        f.insert(u"ORDER_MUTATION"_qs, s.orderMutation);
+    }
+    if (!s.switchGenes.isEmpty())
+        f.insert(u"SWITCH_GENES"_qs, s.switchGenes.join(u':'));
+    if (s.structureGeneCount() > 0)
+        f.insert(u"STRUCTURE_MUTATION_RATE"_qs, number(s.structureMutationRate));
     for (const QString& name : vars.names()) {
         if (!s.genes.contains(name))
             f.insert(u"variable "_qs + name, number(*vars.value(name)));

@@ -35,6 +35,8 @@ struct Evolution::State {
     std::vector<double> fitness; ///< of lastGeneration, as selection sees it: -inf for a failed individual
     std::vector<GenerationStats> history;
     BestIndividual best;
+    std::optional<BehaviourDocument> document; ///< setController(): best.xml's template
+    ControllerStructure structure;
 
     IndividualCallback onIndividual;
     GenerationCallback onGeneration;
@@ -103,7 +105,7 @@ struct Evolution::State {
         Checkpoint c;
         c.experiment = experimentPath;
         c.settings = fingerprint;
-        c.geneNames = settings.genes;
+        c.geneNames = settings.genomeNames();
         c.generation = lastGeneration;
         c.population = population;
         // A failed individual is flagged, with fitness 0 in the file: JSON has no -inf.
@@ -187,7 +189,7 @@ std::expected<Evolution, QString> Evolution::create(ExperimentFile settings, Var
     for (const QString& gene : settings.genes)
         initial.push_back(*vars.value(gene));
     const QString folder = settings.resolve(settings.logFolder.isEmpty() ? u"log"_qs : settings.logFolder);
-    auto log = RunLog::create(folder, settings.genes);
+    auto log = RunLog::create(folder, settings.genomeNames());
     if (!log)
         return std::unexpected(log.error());
     s->log = std::move(*log);
@@ -195,6 +197,11 @@ std::expected<Evolution, QString> Evolution::create(ExperimentFile settings, Var
     s->population = initialPopulation(initial, settings.populationSize,
                                       {settings.geneRanges.constData(), static_cast<std::size_t>(settings.geneRanges.size())},
                                       settings.creep, rng);
+    if (const GenomeLayout layout = genomeLayout(settings); layout.hasStructure()) {
+        // Its own stream: the numeric genes are those of the same run without structure genes.
+        Random structureRng(Random::mix(breedingSeed(settings.seed, 1), 0x57A6C7));
+        appendInitialStructure(s->population, layout, structureRng);
+    }
     s->settings = std::move(settings);
     s->vars = std::move(vars);
     s->evaluator = std::move(evaluator);
@@ -232,7 +239,7 @@ std::expected<Evolution, QString> Evolution::resume(const QString& runDirectory,
                                    .arg(runDirectory)
                                    .arg(checkpoint->population.size())
                                    .arg(settings.populationSize));
-    auto log = RunLog::reopen(runDirectory, settings.genes, checkpoint->history);
+    auto log = RunLog::reopen(runDirectory, settings.genomeNames(), checkpoint->history);
     if (!log)
         return std::unexpected(log.error());
 
@@ -267,6 +274,11 @@ Evolution::~Evolution() = default;
 void Evolution::setOnIndividual(IndividualCallback callback) { m_state->onIndividual = std::move(callback); }
 void Evolution::setOnGeneration(GenerationCallback callback) { m_state->onGeneration = std::move(callback); }
 void Evolution::setOnLog(LogCallback callback) { m_state->onLog = std::move(callback); }
+void Evolution::setController(BehaviourDocument document, ControllerStructure structure)
+{
+    m_state->document = std::move(document);
+    m_state->structure = std::move(structure);
+}
 
 std::expected<Evolution::Outcome, QString> Evolution::run()
 {
@@ -563,6 +575,11 @@ std::optional<QString> Evolution::State::record(int generation, const Population
         best = {generation, stats.bestIndividual, stats.maxFitness, stats.best};
         if (auto error = log->writeBest(vars, best))
             return error;
+        if (document && !structure.empty()) {
+            const std::span<const double> genes(best.genes);
+            if (auto error = log->writeBestController(structure.apply(*document, genes.subspan(std::min(genes.size(), static_cast<std::size_t>(settings.genes.size()))))))
+                return error;
+        }
         message(QStringLiteral("new best fitness %1 (generation %2, individual %3); best.var updated")
                     .arg(num(best.fitness))
                     .arg(generation)

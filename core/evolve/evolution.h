@@ -2,6 +2,8 @@
 
 #include "core/evolve/evaluator.h"
 #include "core/evolve/generationstats.h"
+#include "core/control/controllerstructure.h"
+#include "core/formats/behaviourdocument.h"
 #include "core/formats/experimentfile.h"
 #include "core/formats/varfile.h"
 
@@ -79,6 +81,10 @@ public:
     void setOnGeneration(GenerationCallback callback);
     /// Sets the LogCallback (before run()).
     void setOnLog(LogCallback callback);
+    /// The behaviours file and structure genes (a LoadedExperiment's run.document and structure),
+    /// before run(): with structure genes, every new best individual also writes best.xml, the
+    /// file with its structure (ControllerStructure::apply()). Without them nothing is written.
+    void setController(BehaviourDocument document, ControllerStructure structure);
 
     /// Runs generations until the run finishes, reaches the target or is stopped. May be called
     /// again after Stopped to go on (the abandoned generation is bred again identically).

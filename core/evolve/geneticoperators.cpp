@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <tuple>
 
 namespace bebal {
 
@@ -110,12 +111,187 @@ std::vector<std::size_t> rankByFitness(std::span<const double> fitness)
     return order;
 }
 
+GenomeLayout genomeLayout(const ExperimentFile& settings)
+{
+    return GenomeLayout{static_cast<std::size_t>(settings.genes.size()), static_cast<std::size_t>(settings.orderGenes.size()),
+                        static_cast<std::size_t>(settings.switchGenes.size()), settings.orderMutation == u"insert",
+                        settings.structureMutationRate};
+}
+
+namespace {
+
+/// Ranks (behaviour → slot) to the sequence they encode (slot → behaviour), and back.
+std::vector<std::size_t> sequenceOf(const Genome& ranks)
+{
+    std::vector<std::size_t> k(ranks.size());
+    std::iota(k.begin(), k.end(), std::size_t{0});
+    std::stable_sort(k.begin(), k.end(), [&](std::size_t a, std::size_t b) { return ranks[a] < ranks[b]; });
+    return k;
+}
+
+Genome ranksOf(const std::vector<std::size_t>& sequence)
+{
+    Genome ranks(sequence.size());
+    for (std::size_t slot = 0; slot < sequence.size(); ++slot)
+        ranks[sequence[slot]] = static_cast<double>(slot);
+    return ranks;
+}
+
+std::vector<std::size_t> oxChild(const std::vector<std::size_t>& keep, const std::vector<std::size_t>& fill, std::size_t i, std::size_t j)
+{
+    const std::size_t k = keep.size();
+    std::vector<std::size_t> child(k);
+    std::vector<bool> used(k, false);
+    for (std::size_t p = i; p <= j; ++p) {
+        child[p] = keep[p];
+        used[keep[p]] = true;
+    }
+    std::size_t slot = (j + 1) % k;
+    for (std::size_t n = 0; n < k; ++n) {
+        const std::size_t b = fill[(j + 1 + n) % k];
+        if (used[b])
+            continue;
+        child[slot] = b;
+        used[b] = true;
+        slot = (slot + 1) % k;
+    }
+    return child;
+}
+
+Genome slice(const Genome& g, std::size_t from, std::size_t count)
+{
+    return Genome(g.begin() + static_cast<std::ptrdiff_t>(from), g.begin() + static_cast<std::ptrdiff_t>(from + count));
+}
+
+void mutateOrder(Genome& ranks, const GenomeLayout& layout, Random& rng)
+{
+    if (rng.uniform() >= layout.structureRate)
+        return;
+    if (layout.insertMutation)
+        insertMutate(ranks, rng);
+    else
+        swapMutate(ranks, rng);
+}
+
+/// Crosses and mutates the structure parts of two children made from parents `a` and `b`.
+void breedStructure(const Genome& a, const Genome& b, Genome& first, Genome& second, const GenomeLayout& layout,
+                    double crossoverRate, Random& rng)
+{
+    const std::size_t at = layout.numeric;
+    Genome orderA = slice(a, at, layout.order), orderB = slice(b, at, layout.order);
+    Genome bitsA = slice(a, at + layout.order, layout.switches), bitsB = slice(b, at + layout.order, layout.switches);
+    if (rng.uniform() < crossoverRate) {
+        if (layout.order >= 2)
+            std::tie(orderA, orderB) = orderCrossover(orderA, orderB, rng);
+        if (layout.switches > 0)
+            std::tie(bitsA, bitsB) = uniformCrossover(bitsA, bitsB, rng);
+    }
+    mutateOrder(orderA, layout, rng);
+    mutateOrder(orderB, layout, rng);
+    flipMutate(bitsA, layout.structureRate, rng);
+    flipMutate(bitsB, layout.structureRate, rng);
+    first.resize(at);
+    second.resize(at);
+    first.insert(first.end(), orderA.begin(), orderA.end());
+    first.insert(first.end(), bitsA.begin(), bitsA.end());
+    second.insert(second.end(), orderB.begin(), orderB.end());
+    second.insert(second.end(), bitsB.begin(), bitsB.end());
+}
+
+constexpr std::uint64_t kStructureSalt = 0x57A6C7;
+
+} // namespace
+
+std::pair<Genome, Genome> orderCrossover(const Genome& a, const Genome& b, Random& rng)
+{
+    Q_ASSERT(a.size() == b.size());
+    const std::size_t k = a.size();
+    if (k < 2)
+        return {a, b};
+    std::size_t i = rng.below(k);
+    std::size_t j = rng.below(k);
+    if (i > j)
+        std::swap(i, j);
+    const std::vector<std::size_t> sa = sequenceOf(a), sb = sequenceOf(b);
+    return {ranksOf(oxChild(sa, sb, i, j)), ranksOf(oxChild(sb, sa, i, j))};
+}
+
+void swapMutate(Genome& ranks, Random& rng)
+{
+    const std::size_t k = ranks.size();
+    if (k < 2)
+        return;
+    const std::size_t p = rng.below(k);
+    const std::size_t q = (p + 1 + rng.below(k - 1)) % k; // any position but p
+    std::swap(ranks[p], ranks[q]);
+}
+
+void insertMutate(Genome& ranks, Random& rng)
+{
+    const std::size_t k = ranks.size();
+    if (k < 2)
+        return;
+    std::vector<std::size_t> sequence = sequenceOf(ranks);
+    const std::size_t from = rng.below(k);
+    const std::size_t to = (from + 1 + rng.below(k - 1)) % k; // any other slot
+    const std::size_t moved = sequence[from];
+    sequence.erase(sequence.begin() + static_cast<std::ptrdiff_t>(from));
+    sequence.insert(sequence.begin() + static_cast<std::ptrdiff_t>(to), moved);
+    ranks = ranksOf(sequence);
+}
+
+std::pair<Genome, Genome> uniformCrossover(const Genome& a, const Genome& b, Random& rng)
+{
+    Q_ASSERT(a.size() == b.size());
+    Genome x = a, y = b;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (rng.uniform() < 0.5)
+            std::swap(x[i], y[i]);
+    return {x, y};
+}
+
+void flipMutate(Genome& bits, double rate, Random& rng)
+{
+    for (double& bit : bits)
+        if (rng.uniform() < rate)
+            bit = bit >= 0.5 ? 0.0 : 1.0;
+}
+
+Genome randomRanks(std::size_t k, Random& rng)
+{
+    std::vector<std::size_t> sequence(k);
+    std::iota(sequence.begin(), sequence.end(), std::size_t{0});
+    for (std::size_t i = k; i > 1; --i)
+        std::swap(sequence[i - 1], sequence[rng.below(i)]);
+    return ranksOf(sequence);
+}
+
+void appendInitialStructure(Population& population, const GenomeLayout& layout, Random& rng)
+{
+    for (std::size_t n = 0; n < population.size(); ++n) {
+        Genome ranks(layout.order);
+        std::iota(ranks.begin(), ranks.end(), 0.0);
+        Genome bits(layout.switches, 1.0);
+        if (n > 0) {
+            ranks = randomRanks(layout.order, rng);
+            flipMutate(bits, layout.structureRate, rng);
+        }
+        population[n].resize(layout.numeric);
+        population[n].insert(population[n].end(), ranks.begin(), ranks.end());
+        population[n].insert(population[n].end(), bits.begin(), bits.end());
+    }
+}
+
 Population breed(const Population& parents, std::span<const double> fitness, const ExperimentFile& settings,
                  Random& rng)
 {
     Q_ASSERT(parents.size() == fitness.size() && !parents.empty());
     const auto size = static_cast<std::size_t>(std::max(settings.populationSize, 1));
     const std::span<const GeneRange> ranges = rangesOf(settings);
+    const GenomeLayout layout = genomeLayout(settings);
+    // A second stream for the structure, so that the numeric genes draw exactly what they draw
+    // without structure genes.
+    Random structureRng(Random::mix(Random(rng).next(), kStructureSalt));
     Population next;
     next.reserve(size);
 
@@ -127,13 +303,18 @@ Population breed(const Population& parents, std::span<const double> fitness, con
     while (next.size() < size) {
         const std::size_t a = tournamentSelect(fitness, settings.tournamentSize, settings.tournamentP, rng);
         const std::size_t b = tournamentSelect(fitness, settings.tournamentSize, settings.tournamentP, rng);
-        auto [first, second] = crossover(parents[a], parents[b], settings.crossoverRate, rng);
+        auto [first, second] = layout.hasStructure()
+            ? crossover(slice(parents[a], 0, layout.numeric), slice(parents[b], 0, layout.numeric), settings.crossoverRate, rng)
+            : crossover(parents[a], parents[b], settings.crossoverRate, rng);
         creepMutate(first, ranges, settings.mutationRate, settings.creep, rng);
-        next.push_back(std::move(first));
-        if (next.size() < size) {
+        const bool both = next.size() + 1 < size;
+        if (both)
             creepMutate(second, ranges, settings.mutationRate, settings.creep, rng);
+        if (layout.hasStructure())
+            breedStructure(parents[a], parents[b], first, second, layout, settings.crossoverRate, structureRng);
+        next.push_back(std::move(first));
+        if (both)
             next.push_back(std::move(second));
-        }
     }
     return next;
 }

@@ -58,11 +58,54 @@ void creepMutate(Genome& genome, std::span<const GeneRange> ranges, double rate,
 /// Individual indices, fittest first; equal fitness keeps the lower index first.
 [[nodiscard]] std::vector<std::size_t> rankByFitness(std::span<const double> fitness);
 
+/// Where a genome's genes are (docs/experiments.md "Evolving the structure"): the `numeric`
+/// GENES first, then `order` ranks (ORDER_GENES: a permutation of 0 … order-1, one rank per
+/// behaviour, 0 = highest priority), then `switches` bits (SWITCH_GENES: 1 on, 0 off).
+struct GenomeLayout {
+    std::size_t numeric = 0;  ///< GENES
+    std::size_t order = 0;    ///< ORDER_GENES
+    std::size_t switches = 0; ///< SWITCH_GENES
+    bool insertMutation = false; ///< ORDER_MUTATION insert (else swap)
+    double structureRate = 0.1;  ///< STRUCTURE_MUTATION_RATE
+    /// Any structure genes at all.
+    [[nodiscard]] bool hasStructure() const { return order + switches > 0; }
+};
+/// The layout an experiment's genomes have.
+[[nodiscard]] GenomeLayout genomeLayout(const ExperimentFile& settings);
+
+/// Order crossover (OX) of two rank vectors of the same length k ≥ 2 (each a permutation of
+/// 0 … k-1). Works on the sequences they encode (behaviour by priority): two cut points
+/// 0 ≤ i ≤ j < k are drawn (two draws); child 1 keeps a's sequence in [i, j] and takes the
+/// other behaviours in b's sequence order, starting after j and wrapping around; child 2 the
+/// same with a and b exchanged. Both children are permutations.
+[[nodiscard]] std::pair<Genome, Genome> orderCrossover(const Genome& a, const Genome& b, Random& rng);
+/// Swap mutation: two distinct behaviours (two draws) exchange their ranks. k < 2: no change.
+void swapMutate(Genome& ranks, Random& rng);
+/// Insert mutation: one behaviour (a draw) is taken out of the sequence and put back at
+/// another position (a draw); the ones between shift by one. k < 2: no change.
+void insertMutate(Genome& ranks, Random& rng);
+/// Uniform crossover of bit vectors: each position (one draw each) is exchanged with probability 0.5.
+[[nodiscard]] std::pair<Genome, Genome> uniformCrossover(const Genome& a, const Genome& b, Random& rng);
+/// Each bit flips with probability `rate` (one draw per bit).
+void flipMutate(Genome& bits, double rate, Random& rng);
+/// A uniformly random permutation of 0 … k-1 as ranks (Fisher–Yates, k-1 draws).
+[[nodiscard]] Genome randomRanks(std::size_t k, Random& rng);
+
+/// Appends the structure genes to an initial population of numeric genomes: individual 0 gets
+/// the file's structure (ranks 0 … order-1, every switch on); every other one a random order
+/// (randomRanks) and the switches of the file flipped with the layout's structure rate.
+/// Draws come from `rng` only, so the numeric genes are those initialPopulation() gave.
+void appendInitialStructure(Population& population, const GenomeLayout& layout, Random& rng);
+
 /// The next generation from `parents` and their fitness (SPEC §8): copies of the NUM_ELITE
 /// fittest (rankByFitness order) unchanged first; then, pair by pair, two tournament winners
 /// (TOURNAMENT_SIZE, TOURNAMENT_P) are crossed (CROSSOVER_RATE) and both children
 /// creep-mutated (MUTATION_RATE, CREEP, GENE_RANGES) and appended, the second child only if
-/// there is room. Returns POPULATION_SIZE genomes.
+/// there is room. Returns POPULATION_SIZE genomes. With structure genes (genomeLayout()), the
+/// numeric operators see the GENES part only, drawing from `rng` exactly as without them; each
+/// pair's structure is then crossed (CROSSOVER_RATE: orderCrossover, uniformCrossover) and
+/// mutated (STRUCTURE_MUTATION_RATE: one swap or insert move per child, flipMutate) with draws
+/// from a second generator seeded from `rng`'s state (rng itself is not advanced by it).
 [[nodiscard]] Population breed(const Population& parents, std::span<const double> fitness,
                                const ExperimentFile& settings, Random& rng);
 

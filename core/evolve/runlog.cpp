@@ -1,5 +1,6 @@
 #include "core/evolve/runlog.h"
 
+#include "core/formats/behaviourdocument.h"
 #include "core/formats/textio.h"
 #include "core/formats/varfile.h"
 
@@ -194,13 +195,20 @@ QString RunLog::bestComment(const BestIndividual& best) const
 std::optional<QString> RunLog::writeBest(const VarFile& vars, const BestIndividual& best) const
 {
     VarFile file = vars;
+    // Structure genes ("rank:…", "on:…") are not variables: best.xml holds them.
     for (qsizetype i = 0; i < m_geneNames.size() && i < static_cast<qsizetype>(best.genes.size()); ++i)
-        file.setValue(m_geneNames[i], best.genes[static_cast<std::size_t>(i)]);
+        if (vars.contains(m_geneNames[i]))
+            file.setValue(m_geneNames[i], best.genes[static_cast<std::size_t>(i)]);
     QString text = file.toText();
     // The comment goes after a byte order mark, which must stay first, and ends lines as the file does.
     const qsizetype at = text.startsWith(QChar(0xFEFF)) ? 1 : 0;
     text.insert(at, bestComment(best) + (text.contains(u"\r\n"_qs) ? u"\r\n"_qs : u"\n"_qs));
     return save(path(u"best.var"_qs), text);
+}
+
+std::optional<QString> RunLog::writeBestController(const BehaviourDocument& document) const
+{
+    return document.save(path(u"best.xml"_qs));
 }
 
 std::optional<QString> RunLog::log(const QString& message) const

@@ -11,6 +11,7 @@
 
 namespace bebal {
 
+class BehaviourDocument;
 class VarFile;
 
 /// The files of one run (SPEC §8, thesis §5.7), in `LOG_FOLDER/run_NNNN/`, generations
@@ -19,7 +20,8 @@ class VarFile;
 ///   generation (the first row is generation 1), time in seconds (summed evaluation wall time);
 /// - `NNNN.gen` per generation (`0001.gen` is the first): `individual,time_ms,fitness,<gene names…>`;
 /// - `run.log`: timestamped log lines; `best.var`: the `.var` with the best genes, under a
-///   comment naming the generation, individual and fitness they come from.
+///   comment naming the generation, individual and fitness they come from; with structure
+///   genes also `best.xml`, the behaviours file with the best individual's structure.
 /// Fitness and genes are written in the shortest form that reads back to the same double.
 /// Not thread-safe: used from the engine thread only.
 class RunLog {
@@ -56,6 +58,9 @@ public:
     /// after a first line "# best individual of the run: generation G, individual I, fitness F"
     /// (the numbers `bebal replay` takes).
     [[nodiscard]] std::optional<QString> writeBest(const VarFile& vars, const BestIndividual& best) const;
+    /// Writes best.xml: the behaviours file with the best individual's structure (structure
+    /// genes only; see Evolution::setController()), atomically.
+    [[nodiscard]] std::optional<QString> writeBestController(const BehaviourDocument& document) const;
     /// The first line of best.var (without newline).
     [[nodiscard]] QString bestComment(const BestIndividual& best) const;
     /// Appends "<ISO local time with ms> <message>" to run.log; a failed append is cut back, so

@@ -178,6 +178,7 @@ std::expected<Evolution::Outcome, QString> SweepRunner::runOne(int index, int th
             return std::unexpected(QStringLiteral("run %1: made '%2' instead of '%3'").arg(index).arg(evolution->runDirectory(), runDir));
     }
     Evolution& evo = *evolution;
+    evo.setController(loaded.run.document, loaded.structure);
     const MovementRecorder movement(*evaluator, settings, evo.runDirectory());
     QString movementError;
     evo.setOnGeneration([&](const GenerationStats& g) {

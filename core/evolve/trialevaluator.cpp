@@ -21,6 +21,7 @@ TrialEvaluator::create(const LoadedExperiment& experiment, FitnessFunction fitne
     std::shared_ptr<TrialEvaluator> e(new TrialEvaluator());
     e->m_setup = experiment.run.setup;
     e->m_geneVariables = experiment.geneVariables;
+    e->m_structure = experiment.structure;
     e->m_baseValues = experiment.run.setup->program->variableValues;
     e->m_fitness = std::move(fitness);
     e->m_abort = std::move(abort);
@@ -64,6 +65,15 @@ std::vector<double> TrialEvaluator::variablesFor(std::span<const double> genes) 
         if (m_geneVariables[i] >= 0)
             values[static_cast<size_t>(m_geneVariables[i])] = genes[i];
     return values;
+}
+
+std::shared_ptr<const TrialSetup> TrialEvaluator::setupFor(std::span<const double> genes) const
+{
+    if (m_structure.empty() || genes.size() < m_geneVariables.size())
+        return m_setup;
+    auto setup = std::make_shared<TrialSetup>(*m_setup);
+    setup->program = m_structure.apply(*m_setup->program, genes.subspan(m_geneVariables.size()));
+    return setup;
 }
 
 Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t seed) const
@@ -123,7 +133,7 @@ QString TrialEvaluator::activity(std::uint64_t seed) const
 Evaluation TrialEvaluator::evaluate(std::span<const double> genes, std::uint64_t seed, TrialMetrics* metricsOut,
                                     const std::function<void(const Trial&)>& afterStep) const
 {
-    Trial trial(m_setup, variablesFor(genes), seed);
+    Trial trial(setupFor(genes), variablesFor(genes), seed);
     // Registered so that activity() can say where a trial that does not return is stuck.
     struct Registration {
         const TrialEvaluator& e;

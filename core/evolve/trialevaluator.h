@@ -44,11 +44,15 @@ public:
     [[nodiscard]] const TrialSetup& setup() const { return *m_setup; }
     /// The variable values a genome gives (the .var values with the genes applied).
     [[nodiscard]] std::vector<double> variablesFor(std::span<const double> genes) const;
+    /// The setup a genome's trials run: setup() itself, or with structure genes
+    /// (ORDER_GENES, SWITCH_GENES) a copy whose program has the genome's structure.
+    [[nodiscard]] std::shared_ptr<const TrialSetup> setupFor(std::span<const double> genes) const;
 
 private:
     TrialEvaluator() = default;
     std::shared_ptr<const TrialSetup> m_setup;
     std::vector<int> m_geneVariables;
+    ControllerStructure m_structure;
     std::vector<double> m_baseValues;
     std::unique_ptr<FitnessExpression> m_fitnessExpression; ///< prototype, cloned per trial
     std::unique_ptr<FitnessExpression> m_abortExpression;

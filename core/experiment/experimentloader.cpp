@@ -7,7 +7,10 @@
 #include "core/experiment/project.h"
 #include "core/experiment/runlength.h"
 #include "core/formats/behaviourdocument.h"
+#include "core/formats/nearestname.h"
 #include "core/formats/varfile.h"
+
+#include <QFileInfo>
 
 #include <optional>
 
@@ -44,6 +47,64 @@ void checkEvolutionKeys(const ExperimentFile& exp, ExperimentLoadOptions options
                                            "fitness in C++; a program can still pass a FitnessFunction to TrialEvaluator::create)"));
 }
 
+/// Column of the `index`th ':'-separated entry of `key`'s value (as written), 0 if unknown.
+int entryColumn(const ExperimentFile& exp, const QString& key, const QStringList& entries, qsizetype index)
+{
+    const int start = exp.valueColumnOf(key);
+    if (start <= 0)
+        return 0;
+    int offset = 0;
+    for (qsizetype i = 0; i < index; ++i)
+        offset += static_cast<int>(entries[i].size()) + 1;
+    return start + offset;
+}
+
+/// ORDER_GENES and SWITCH_GENES against the behaviours file: every name a behaviour with
+/// conditions (a candidate), every condition number one it has.
+ControllerStructure resolveStructure(const ExperimentFile& exp, const BehaviourDocument& doc, Diagnostics& errors)
+{
+    ControllerStructure out;
+    QStringList candidates;
+    for (const BehaviourDecl& b : doc.behaviours)
+        if (b.isCandidate())
+            candidates << b.name;
+    const QString file = QFileInfo(exp.behavioursFile).fileName();
+    const auto candidateIndex = [&](const QString& key, const QStringList& entries, qsizetype k, const QString& name) {
+        const int index = doc.indexOf(name);
+        const auto at = [&](const QString& message) {
+            errors << makeError(exp.fileName(), exp.lineOf(key), entryColumn(exp, key, entries, k), message);
+        };
+        if (index < 0)
+            at(QStringLiteral("%1: '%2' has no behaviour '%3'%4").arg(key, file, name, didYouMean(name, candidates)));
+        else if (!doc.behaviours[index].isCandidate())
+            at(QStringLiteral("%1: behaviour '%2' has no conditions, so it never competes: list behaviours with conditions (%3)")
+                   .arg(key, name, candidates.join(QStringLiteral(", "))));
+        else
+            return index;
+        return -1;
+    };
+    for (qsizetype k = 0; k < exp.orderGenes.size(); ++k)
+        out.order.push_back(candidateIndex(QStringLiteral("ORDER_GENES"), exp.orderGenes, k, exp.orderGenes[k]));
+    for (qsizetype k = 0; k < exp.switchGenes.size(); ++k) {
+        const QString& entry = exp.switchGenes[k];
+        const qsizetype slash = entry.lastIndexOf(u'/');
+        const QString name = slash < 0 ? entry : entry.first(slash);
+        ControllerStructure::Switch sw;
+        sw.behaviour = candidateIndex(QStringLiteral("SWITCH_GENES"), exp.switchGenes, k, name);
+        if (slash >= 0 && sw.behaviour >= 0) {
+            sw.condition = entry.sliced(slash + 1).toInt() - 1;
+            const auto count = doc.behaviours[sw.behaviour].conditions.size();
+            if (sw.condition >= count)
+                errors << makeError(exp.fileName(), exp.lineOf(QStringLiteral("SWITCH_GENES")),
+                                    entryColumn(exp, QStringLiteral("SWITCH_GENES"), exp.switchGenes, k),
+                                    QStringLiteral("SWITCH_GENES: behaviour '%1' has %2 condition(s), so there is no condition %3")
+                                        .arg(name).arg(count).arg(sw.condition + 1));
+        }
+        out.switches.push_back(sw);
+    }
+    return out;
+}
+
 /// The part every loadExperiment() shares once the run is loaded (e.run.setup set) or failed to
 /// (null, its errors in `errors`): the genes against the variables (the run's, else the .var
 /// alone), the timing, FITNESS and ABORT compiled so that their errors come at load time.
@@ -56,6 +117,7 @@ std::expected<LoadedExperiment, Diagnostics> finishExperiment(LoadedExperiment e
     if (e.run.setup) {
         for (const QString& gene : exp.genes)
             e.geneVariables.push_back(e.run.setup->program->variableIndex(gene));
+        e.structure = resolveStructure(exp, e.run.document, errors);
         for (const Diagnostic& d : applyExperimentTiming(exp, *e.run.setup))
             (d.severity == Diagnostic::Severity::Error ? errors : e.notices) << d;
     }

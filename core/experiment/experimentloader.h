@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/control/controllerstructure.h"
 #include "core/experiment/setup.h"
 #include "core/formats/experimentfile.h"
 
@@ -20,6 +21,7 @@ struct LoadedExperiment {
     ExperimentFile settings; ///< the `.exp` as loaded
     LoadedRun run; ///< the world, controller and variables, compiled
     std::vector<int> geneVariables; ///< per gene: index into Program::variableNames
+    ControllerStructure structure;  ///< ORDER_GENES and SWITCH_GENES resolved against the behaviours file
     Diagnostics notices;            ///< warnings and notes for the user
 };
 

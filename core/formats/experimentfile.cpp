@@ -277,6 +277,16 @@ std::expected<ExperimentFile, Diagnostics> ExperimentFile::load(const QString& p
     return parse(*text, path);
 }
 
+QStringList ExperimentFile::genomeNames() const
+{
+    QStringList names = genes;
+    for (const QString& b : orderGenes)
+        names << QStringLiteral("rank:") + b;
+    for (const QString& b : switchGenes)
+        names << QStringLiteral("on:") + b;
+    return names;
+}
+
 Diagnostics ExperimentFile::checkGenes(const VarFile& vars) const
 {
     Diagnostics out;

@@ -39,6 +39,17 @@ public:
     std::optional<double> targetFitness; ///< stop early when the best reaches it
     QStringList genes;            ///< variable names, in chromosome order
     QList<GeneRange> geneRanges;  ///< one per gene
+    // structure genes (extension; docs/experiments.md "Evolving the structure")
+    QStringList orderGenes;       ///< ORDER_GENES: candidates whose priority order is evolved (≥ 2), empty = none
+    QStringList switchGenes;      ///< SWITCH_GENES: `behaviour` or `behaviour/N` (its Nth condition) switched on/off
+    QString orderMutation;        ///< ORDER_MUTATION: "swap" or "insert" (lower case); empty = swap
+    double structureMutationRate = 0.1; ///< STRUCTURE_MUTATION_RATE: [0,1], per order gene / per switch
+    /// The genome's columns: GENES, then "rank:NAME" per ORDER_GENES behaviour (its 0-based
+    /// rank among them, 0 = highest priority), then "on:NAME" / "on:NAME/N" per SWITCH_GENES
+    /// entry (1 = on, 0 = off). Equals `genes` when there are no structure genes.
+    [[nodiscard]] QStringList genomeNames() const;
+    /// orderGenes.size() + switchGenes.size().
+    [[nodiscard]] int structureGeneCount() const { return static_cast<int>(orderGenes.size() + switchGenes.size()); }
 
     // files (relative to the .exp, as written)
     QString playerConfig;    ///< PLAYER_CONFIG

@@ -297,6 +297,50 @@ QString writeGeneRanges(const ExperimentFile& f)
     return parts.join(u':');
 }
 
+/// A ':'-separated list of behaviour names for ORDER_GENES (`conditions` false) or of
+/// `behaviour` / `behaviour/N` switches for SWITCH_GENES (`conditions` true). Whether the
+/// behaviours exist is the loader's question (it has the behaviours file).
+bool readBehaviourList(QStringList ExperimentFile::*field, bool conditions, ExperimentFile& f, const ExperimentValue& v)
+{
+    bool ok = true;
+    QStringList names;
+    forEachColonPart(v.text, v.column, [&](const Part& part) {
+        const QString name = part.text.toString();
+        const qsizetype slash = conditions ? name.lastIndexOf(u'/') : -1;
+        bool number = false;
+        const int condition = slash >= 0 ? name.sliced(slash + 1).toInt(&number) : 0;
+        if (name.isEmpty()) {
+            v.error(part.column, QStringLiteral("empty behaviour name in %1 (remove the extra ':')").arg(v.key));
+            ok = false;
+        } else if (slash == 0 || (slash > 0 && (!number || condition < 1))) {
+            v.error(part.column, QStringLiteral("'%1' in %2: write a behaviour's name, or name/N for its Nth condition (N ≥ 1)")
+                                     .arg(shownText(name), v.key));
+            ok = false;
+        } else if (names.contains(name)) {
+            v.error(part.column, QStringLiteral("'%1' is listed twice in %2").arg(shownText(name), v.key));
+            ok = false;
+        } else {
+            names.append(name);
+        }
+        return !v.stopped();
+    });
+    if (ok && !conditions && names.size() < 2) {
+        v.error(v.column, QStringLiteral("ORDER_GENES needs at least two behaviours (their priority order is the gene)"));
+        ok = false;
+    }
+    f.*field = names;
+    return ok;
+}
+
+bool readOrderMutation(ExperimentFile& f, const ExperimentValue& v)
+{
+    const QString mode = v.text.toLower();
+    if (mode != u"swap" && mode != u"insert")
+        return v.fail(QStringLiteral("swap or insert"));
+    f.orderMutation = mode;
+    return true;
+}
+
 QList<ExperimentKey> declareKeys()
 {
     using F = ExperimentFile;
@@ -342,6 +386,15 @@ QList<ExperimentKey> declareKeys()
         optionalReal(QStringLiteral("TARGET_FITNESS"), &F::targetFitness, [](double) { return true; }, QString()),
         optionalReal(QStringLiteral("TRIAL_WALL_LIMIT"), &F::trialWallLimit, [](double v) { return v >= 0; },
                      QStringLiteral("at least 0 (seconds of wall-clock time per trial; 0 = no limit)")),
+        // structure genes (docs/experiments.md "Evolving the structure")
+        {QStringLiteral("ORDER_GENES"), {}, false,
+         [](F& f, const ExperimentValue& v) { return readBehaviourList(&F::orderGenes, false, f, v); },
+         [](const F& f) { return f.orderGenes.join(u':'); }},
+        {QStringLiteral("SWITCH_GENES"), {}, false,
+         [](F& f, const ExperimentValue& v) { return readBehaviourList(&F::switchGenes, true, f, v); },
+         [](const F& f) { return f.switchGenes.join(u':'); }},
+        {QStringLiteral("ORDER_MUTATION"), {}, false, readOrderMutation, [](const F& f) { return f.orderMutation; }},
+        rate(QStringLiteral("STRUCTURE_MUTATION_RATE"), &F::structureMutationRate),
     };
 }
 

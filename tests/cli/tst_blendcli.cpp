@@ -83,6 +83,89 @@ private Q_SLOTS:
         QVERIFY2(replay.exitCode == 0, qPrintable(replay.out + replay.err));
         QVERIFY2(replay.out.contains(u": identical\n"_qs), qPrintable(replay.out));
     }
+    void aStructureEvolvingRunIsIdenticalOnOneAndTwoThreadsAndReplays()
+    {
+        QTemporaryDir dir;
+        copyExample(dir.path(), "gripper");
+        const QString exp = dir.filePath(u"examples/gripper/gripper.exp"_qs);
+        QFile f(exp);
+        QVERIFY(f.open(QIODevice::Append));
+        f.write("ORDER_GENES         approach_block:avoid_left:avoid_right:avoid_front\n"
+                "SWITCH_GENES        avoid_front:grab/2\n"
+                "ORDER_MUTATION      insert\n"
+                "STRUCTURE_MUTATION_RATE 0.3\n");
+        f.close();
+        const Result v = bebal({u"validate"_qs, exp});
+        QVERIFY2(v.out.contains(u"gripper.exp: 1 gene(s) + 6 structure gene(s) (4 order, 2 switch), population 12"_qs), qPrintable(v.out + v.err));
+        const Result one = bebal({u"evolve"_qs, u"-e"_qs, exp, u"--threads"_qs, u"1"_qs, u"--generations"_qs, u"4"_qs});
+        QVERIFY2(one.exitCode == 0, qPrintable(one.err + one.out));
+        const Result two = bebal({u"evolve"_qs, u"-e"_qs, exp, u"--threads"_qs, u"2"_qs, u"--generations"_qs, u"4"_qs});
+        QVERIFY2(two.exitCode == 0, qPrintable(two.err + two.out));
+        QVERIFY2(one.out.contains(u"best structure: order: "_qs), qPrintable(one.out));
+        QVERIFY2(one.out.contains(u"(results.csv, best.var, best.xml)"_qs), qPrintable(one.out));
+        const QString log = dir.filePath(u"examples/gripper/log/gripper/"_qs);
+        const QStringList a = withoutTimes(log + u"run_0001"_qs);
+        QCOMPARE(a, withoutTimes(log + u"run_0002"_qs));
+        QCOMPARE(a.front(), u"0001.gen:individual,fitness,VAR_APPROACH_BLOCK_SPEED_COEF,rank:approach_block,rank:avoid_left,rank:avoid_right,"
+                            "rank:avoid_front,on:avoid_front,on:grab/2"_qs);
+        QCOMPARE(a[1], u"0001.gen:"_qs + a[1].section(u':', 1).section(u',', 0, 2) + u",0,1,2,3,1,1"_qs); // individual 0: the file's structure
+        // the structures differ between individuals
+        QStringList structures;
+        for (const QString& row : a)
+            if (row.startsWith(u"0004.gen:"_qs) && !row.contains(u"individual"_qs))
+                structures << row.section(u',', 3);
+        structures.removeDuplicates();
+        QVERIFY2(structures.size() >= 2, qPrintable(a.join(u'\n')));
+        // replay of the best says identical; best.xml is a valid file that runs with best.var
+        const Best best = bestOf(one.out);
+        const Result replay = bebal({u"replay"_qs, log + u"run_0001"_qs, u"--generation"_qs, best.generation, u"--individual"_qs, best.individual});
+        QVERIFY2(replay.exitCode == 0, qPrintable(replay.out + replay.err));
+        QVERIFY2(replay.out.contains(u": identical\n"_qs), qPrintable(replay.out));
+        const QString run = log + u"run_0001/"_qs;
+        QVERIFY(QFile::exists(run + u"best.xml"_qs));
+        const Result checked = bebal({u"validate"_qs, run + u"best.xml"_qs, run + u"best.var"_qs});
+        QVERIFY2(checked.exitCode == 0, qPrintable(checked.out + checked.err));
+        const Result ran = bebal({u"run"_qs, u"-c"_qs, dir.filePath(u"examples/gripper/gripper.cfg"_qs), u"-b"_qs, run + u"best.xml"_qs,
+                                  u"-v"_qs, run + u"best.var"_qs, u"--time"_qs, u"30"_qs});
+        QVERIFY2(ran.exitCode == 0, qPrintable(ran.out + ran.err));
+        // the order in best.xml is the one printed
+        const QString order = one.out.section(u"best structure: order: "_qs, 1).section(u';', 0, 0);
+        QStringList inFile;
+        for (const QRegularExpressionMatch& m : QRegularExpression(u"<Behaviour name=\"(\\w+)\""_qs).globalMatch(QString::fromUtf8(readAll(run + u"best.xml"_qs))))
+            if (order.contains(m.captured(1)))
+                inFile << m.captured(1);
+        QCOMPARE(inFile.join(u" > "_qs), order);
+    }
+    void structureKeysAreCheckedAgainstTheBehaviours_data()
+    {
+        QTest::addColumn<QByteArray>("lines");
+        QTest::addColumn<QString>("error");
+        QTest::newRow("unknown behaviour") << QByteArray("ORDER_GENES avoid_left:avoid_rigth\n")
+                                           << u"gripper.exp:25:24: ORDER_GENES: 'gripper.xml' has no behaviour 'avoid_rigth' (did you mean 'avoid_right'?)"_qs;
+        QTest::newRow("one behaviour") << QByteArray("ORDER_GENES avoid_left\n")
+                                       << u"gripper.exp:25:13: ORDER_GENES needs at least two behaviours (their priority order is the gene)"_qs;
+        QTest::newRow("no such condition") << QByteArray("SWITCH_GENES grab:grab/3\n")
+                                           << u"gripper.exp:25:19: SWITCH_GENES: behaviour 'grab' has 2 condition(s), so there is no condition 3"_qs;
+        QTest::newRow("bad condition number") << QByteArray("SWITCH_GENES grab/0\n")
+                                              << u"gripper.exp:25:14: 'grab/0' in SWITCH_GENES: write a behaviour's name, or name/N for its Nth condition (N ≥ 1)"_qs;
+        QTest::newRow("bad mutation") << QByteArray("ORDER_MUTATION scramble\n")
+                                      << u"gripper.exp:25:16: ORDER_MUTATION must be swap or insert, not 'scramble'"_qs;
+    }
+    void structureKeysAreCheckedAgainstTheBehaviours()
+    {
+        QFETCH(QByteArray, lines);
+        QFETCH(QString, error);
+        QTemporaryDir dir;
+        copyExample(dir.path(), "gripper");
+        const QString exp = dir.filePath(u"examples/gripper/gripper.exp"_qs);
+        QFile f(exp);
+        QVERIFY(f.open(QIODevice::Append));
+        f.write("\n" + lines);
+        f.close();
+        const Result v = bebal({u"validate"_qs, u"gripper.exp"_qs}, dir.filePath(u"examples/gripper"_qs));
+        QCOMPARE(v.exitCode, 2);
+        QVERIFY2(v.err.contains(error + u'\n'), qPrintable(v.err));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestBlendCli)

@@ -1,4 +1,5 @@
 bebal_add_test(tst_geneticoperators SOURCES tst_geneticoperators.cpp)
+bebal_add_test(tst_structureoperators SOURCES tst_structureoperators.cpp)
 bebal_add_test(tst_evaluatorpool SOURCES tst_evaluatorpool.cpp syntheticevaluator.h)
 bebal_add_test(tst_evolution SOURCES tst_evolution.cpp syntheticevaluator.h evolvetestutil.h)
 

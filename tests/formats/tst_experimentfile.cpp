@@ -464,11 +464,13 @@ MUTATION_RATE   x y
     void knownKeys()
     {
         const QStringList keys = ExperimentFile::knownKeys();
-        QCOMPARE(keys.size(), 27);
+        QCOMPARE(keys.size(), 31);
         QCOMPARE(keys.first(), u"CROSSOVER_RATE"_qs);
         QCOMPARE(keys[14], u"PLAYER-EXECUTABLE"_qs);
         QCOMPARE(keys[25], u"TARGET_FITNESS"_qs);
-        QCOMPARE(keys.last(), u"TRIAL_WALL_LIMIT"_qs);
+        QCOMPARE(keys[26], u"TRIAL_WALL_LIMIT"_qs);
+        // the structure genes (docs/experiments.md "Evolving the structure")
+        QCOMPARE(keys.mid(27), (QStringList{u"ORDER_GENES"_qs, u"SWITCH_GENES"_qs, u"ORDER_MUTATION"_qs, u"STRUCTURE_MUTATION_RATE"_qs}));
         QVERIFY(!keys.contains(u"RULES-FILE"_qs));
     }
 
