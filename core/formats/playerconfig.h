@@ -19,7 +19,7 @@ namespace bebal {
 /// `"odometry:::position2d:0"` are all valid; an empty or missing port is kDefaultPort.
 class PlayerConfig {
 public:
-    static constexpr int kDefaultPort = 6665;
+    static constexpr int kDefaultPort = 6665; ///< Player's default port, for addresses that give none
 
     /// One `provides` / `requires` entry.
     struct Interface {
@@ -30,7 +30,7 @@ public:
         int index = 0;        ///< >= 0
         QString text;         ///< the address as written
         int line = 0;         ///< position of the address string
-        int column = 0;
+        int column = 0;       ///< of the address string, 1-based
 
         /// `port:interface:index`, e.g. "6665:position2d:0" (key and host left out).
         [[nodiscard]] QString toString() const;
@@ -41,12 +41,12 @@ public:
         QString name;                 ///< `name`, e.g. "stage" (required)
         QString plugin;               ///< `plugin`, e.g. "stageplugin"; empty if not given
         QString model;                ///< `model`, the world model this driver controls; empty if none
-        QList<Interface> provides;
+        QList<Interface> provides;    ///< the `provides` entries
         QList<Interface> requirements; ///< the `requires` entries
         QList<WorldProperty> properties; ///< every option as written, including the ones above
-        QString file;
+        QString file;                 ///< the file the section is written in
         int line = 0;                 ///< position of the `driver` word
-        int column = 0;
+        int column = 0;               ///< of the `driver` word, 1-based
     };
 
     /// Parses `text` named `fileName` (used in diagnostics and to resolve the world file).

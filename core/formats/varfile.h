@@ -39,6 +39,7 @@ public:
 
     /// Variable names in file order.
     [[nodiscard]] QStringList names() const;
+    /// True if the file sets a variable called `name`.
     [[nodiscard]] bool contains(const QString& name) const;
     /// Value of a variable; std::nullopt if absent.
     [[nodiscard]] std::optional<double> value(const QString& name) const;
@@ -49,7 +50,9 @@ public:
     /// Removes a variable's line; returns false if absent.
     bool remove(const QString& name);
 
+    /// Every line of the file (variables, comments, blank lines), in order.
     [[nodiscard]] const QList<Line>& lines() const { return m_lines; }
+    /// The name the file was parsed under (diagnostics name it).
     [[nodiscard]] const QString& fileName() const { return m_fileName; }
 
     /// True if `s` is a valid variable name: [A-Za-z_][A-Za-z0-9_]*.

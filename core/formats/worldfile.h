@@ -15,12 +15,12 @@ namespace bebal {
 /// `name value` or `name [ v v v ]`. Indexed names are kept as one name, normalised to
 /// `point[3]` (Stage 2.x compound names like `polygon[0].point[1]` likewise).
 struct WorldProperty {
-    QString name;
+    QString name;             ///< as normalised: `size`, `point[3]`, `polygon[0].point[1]`
     QList<WorldToken> values; ///< one value, or the tuple's values (a tuple may be empty)
-    bool isTuple = false;
+    bool isTuple = false;     ///< written as `[ … ]`
     QString file;             ///< where the name was written (a define's file for inherited ones)
-    int line = 0;
-    int column = 0;
+    int line = 0;             ///< of the name, 1-based
+    int column = 0;           ///< of the name, 1-based
 };
 
 /// A resolved model block: its own properties merged over those inherited from its define
@@ -30,13 +30,14 @@ struct WorldEntity {
     QStringList typeChain;   ///< most-derived first, ends with a Stage base type: {"pioneer2dx", "pioneer_base", "position"}
     QString name;            ///< the `name` property's value, empty if unnamed
     QList<WorldProperty> properties; ///< inherited first (in define order), own ones override in place or append
-    QList<WorldEntity> children;
+    QList<WorldEntity> children; ///< the blocks written inside this one (inherited ones first)
     QString file;            ///< where the block's type word was written (for inherited children: in the define)
     int line = 0;            ///< 0 for the root
-    int column = 0;
+    int column = 0;          ///< of the type word, 1-based; 0 for the root
 
     /// The property called `name` (e.g. "size", "point[3]"), or nullptr. The pointer lives as long as the entity.
     [[nodiscard]] const WorldProperty* property(const QString& name) const;
+    /// True if the block has (or inherits) a property called `name`.
     [[nodiscard]] bool has(const QString& name) const { return property(name) != nullptr; }
     /// True if `base` is anywhere in the type chain (define names included). To know which Stage
     /// model kind an entity is, use baseType(): `define block model (…)` makes isA("block") true.
