@@ -347,43 +347,43 @@
 <context>
     <name>ProjectCopy</name>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="76"/>
-        <location filename="../app/studio/projectcopy.cpp" line="79"/>
+        <location filename="../app/studio/projectcopy.cpp" line="77"/>
+        <location filename="../app/studio/projectcopy.cpp" line="80"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze číst &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="151"/>
+        <location filename="../app/studio/projectcopy.cpp" line="152"/>
         <source>cannot write &apos;%1&apos;: a folder of that name is in the way</source>
         <translation>nelze zapsat &apos;%1&apos;: překáží složka s tímto názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="164"/>
+        <location filename="../app/studio/projectcopy.cpp" line="165"/>
         <source>cannot write &apos;%1&apos;: cannot create the folder &apos;%2&apos;</source>
         <translation>nelze zapsat &apos;%1&apos;: složku &apos;%2&apos; nelze vytvořit</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="180"/>
+        <location filename="../app/studio/projectcopy.cpp" line="181"/>
         <source>cannot write &apos;%1&apos;: it cannot be replaced</source>
         <translation>nelze zapsat &apos;%1&apos;: soubor nelze nahradit</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="186"/>
+        <location filename="../app/studio/projectcopy.cpp" line="187"/>
         <source>cannot write &apos;%1&apos;: the new file cannot be moved into place</source>
         <translation>nelze zapsat &apos;%1&apos;: nový soubor nelze přesunout na místo</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="200"/>
+        <location filename="../app/studio/projectcopy.cpp" line="201"/>
         <source>cannot copy the world: %1</source>
         <translation>svět nelze zkopírovat: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="215"/>
+        <location filename="../app/studio/projectcopy.cpp" line="216"/>
         <source>&apos;%1&apos; and &apos;%2&apos; would both be copied to &apos;%3&apos;</source>
         <translation>&apos;%1&apos; i &apos;%2&apos; by se zkopírovaly do &apos;%3&apos;</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="252"/>
+        <location filename="../app/studio/projectcopy.cpp" line="249"/>
         <source>&apos;%1&apos; names &apos;%2&apos;, which does not exist</source>
         <translation>&apos;%1&apos; odkazuje na &apos;%2&apos;, který neexistuje</translation>
     </message>
@@ -391,7 +391,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/projectloader.cpp" line="174"/>
+        <location filename="../app/studio/mainwindow.cpp" line="73"/>
         <source>Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)</source>
         <translation>Projekty Bebal (*.exp *.xml *.var *.world *.cfg);;Experimenty (*.exp);;Chování (*.xml);;Proměnné (*.var);;Světy Stage (*.world);;Konfigurace Player (*.cfg);;Všechny soubory (*)</translation>
     </message>
@@ -417,6 +417,83 @@
         <location filename="../widgets/variablecommands.cpp" line="56"/>
         <source>Set range of %1 to [%2, %3]</source>
         <translation>Nastavit rozsah %1 na [%2, %3]</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::Autosave</name>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="79"/>
+        <source>autosave failed: %1</source>
+        <translation>automatické ukládání selhalo: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="109"/>
+        <source>Recover Unsaved Changes</source>
+        <translation>Obnovit neuložené změny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="110"/>
+        <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
+        <translation>Bebal Studio nebylo řádně ukončeno. Obnovit neuložené změny v %1?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="114"/>
+        <source>behaviours</source>
+        <translation>chování</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="116"/>
+        <source>variables</source>
+        <translation>proměnné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="118"/>
+        <source>experiment settings</source>
+        <translation>nastavení experimentu</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/autosave.cpp" line="120"/>
+        <source>poses of %n body(s)</source>
+        <translation>
+            <numerusform>polohy %n tělesa</numerusform>
+            <numerusform>polohy %n těles</numerusform>
+            <numerusform>polohy %n těles</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="121"/>
+        <source>Autosaved %1: %2.</source>
+        <translation>Automaticky uloženo %1: %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="123"/>
+        <source>Restore</source>
+        <translation>Obnovit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="124"/>
+        <source>Discard</source>
+        <translation>Zahodit</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="125"/>
+        <source>Not Now</source>
+        <translation>Teď ne</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="145"/>
+        <source>discarded the autosaved changes of %1: its files were saved after them</source>
+        <translation>automaticky uložené změny %1 byly zahozeny: jeho soubory byly uloženy později</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="153"/>
+        <source>discarded the autosaved changes of %1</source>
+        <translation>automaticky uložené změny %1 byly zahozeny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="157"/>
+        <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
+        <translation>automaticky uložené změny %1 zůstaly v %2; automatické ukládání je pro něj vypnuto, dokud je neobnovíte (otevřete projekt znovu) nebo nezahodíte</translation>
     </message>
 </context>
 <context>
@@ -1017,62 +1094,62 @@
 <context>
     <name>bebal::DocumentController</name>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="98"/>
         <source>a new controller for %1</source>
         <translation>nový řídicí systém pro %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="100"/>
         <source>behaviours (%1)</source>
         <translation>chování (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
         <source>variables (%1)</source>
         <translation>proměnné (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
         <source>new .var file</source>
         <translation>nový soubor .var</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="107"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="104"/>
         <source>experiment (%1)</source>
         <translation>experiment (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="113"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="110"/>
         <source>poses of %1 in %2</source>
         <translation>polohy %1 v %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="116"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="113"/>
         <source>edits</source>
         <translation>úpravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="126"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="123"/>
         <source>%1 (new controller)</source>
         <translation>%1 (nový řídicí systém)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="179"/>
         <source>Unsaved changes</source>
         <translation>Neuložené změny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="179"/>
         <source>Save the changes to this project?</source>
         <translation>Uložit změny v tomto projektu?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="184"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="181"/>
         <source>Not saved yet: %1.</source>
         <translation>Dosud neuloženo: %1.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="226"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="228"/>
         <source>this folder holds %n experiment(s) (%1): %2 is open; double-click another in the Project dock to switch</source>
         <translation>
             <numerusform>tato složka obsahuje %n experiment (%1): otevřený je %2; pro přepnutí dvakrát klikněte na jiný v panelu Projekt</numerusform>
@@ -1081,76 +1158,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="268"/>
         <source>a new controller from the template &apos;%1&apos; for %2: save it to write its .xml, .var and .exp</source>
         <translation>nový řídicí systém ze šablony &apos;%1&apos; pro %2: uložením se zapíší jeho soubory .xml, .var a .exp</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="259"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="270"/>
         <source>every robot</source>
         <translation>všechny roboty</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="369"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="497"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="379"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="504"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nelze přečíst &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="377"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="507"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="387"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="514"/>
         <source>the poses were not saved: %1</source>
         <translation>polohy nebyly uloženy: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="396"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="406"/>
         <source>the new controller has no files yet: use Save As… to choose where they go</source>
         <translation>nový řídicí systém zatím nemá soubory: příkazem Uložit jako… vyberte, kam se uloží</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="519"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="526"/>
         <source>cannot copy the world: &apos;%1&apos; would overwrite a file of the saved project</source>
         <translation>svět nelze zkopírovat: &apos;%1&apos; by přepsal soubor ukládaného projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="652"/>
-        <source>autosave failed: %1</source>
-        <translation>automatické ukládání selhalo: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="682"/>
-        <source>Recover Unsaved Changes</source>
-        <translation>Obnovit neuložené změny</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="683"/>
-        <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
-        <translation>Bebal Studio nebylo řádně ukončeno. Obnovit neuložené změny v %1?</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="687"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="753"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="755"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="651"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
         <source>behaviours</source>
         <translation>chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="689"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="761"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="763"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="659"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="661"/>
         <source>variables</source>
         <translation>proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="691"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="771"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="667"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="669"/>
         <source>experiment settings</source>
         <translation>nastavení experimentu</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="693"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="796"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="694"/>
         <source>poses of %n body(s)</source>
         <translation>
             <numerusform>polohy %n tělesa</numerusform>
@@ -1159,57 +1217,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="694"/>
-        <source>Autosaved %1: %2.</source>
-        <translation>Automaticky uloženo %1: %2.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="696"/>
-        <source>Restore</source>
-        <translation>Obnovit</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="697"/>
-        <source>Discard</source>
-        <translation>Zahodit</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="698"/>
-        <source>Not Now</source>
-        <translation>Teď ne</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="719"/>
-        <source>discarded the autosaved changes of %1: its files were saved after them</source>
-        <translation>automaticky uložené změny %1 byly zahozeny: jeho soubory byly uloženy později</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="729"/>
-        <source>discarded the autosaved changes of %1</source>
-        <translation>automaticky uložené změny %1 byly zahozeny</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="733"/>
-        <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
-        <translation>automaticky uložené změny %1 zůstaly v %2; automatické ukládání je pro něj vypnuto, dokud je neobnovíte (otevřete projekt znovu) nebo nezahodíte</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="748"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="646"/>
         <source>the autosaved %1 could not be read, the saved file is used: %2</source>
         <translation>automatické uložení (%1) nelze přečíst, použije se uložený soubor: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="808"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="706"/>
         <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
         <translation>obnovená chování obsahují chyby: simulace spouští uložená, dokud je neopravíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="812"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="710"/>
         <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
         <translation>obnoveno automatické uložení (%1) projektu %2 (neuloženo: chcete-li změny zachovat, uložte je)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="813"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="711"/>
         <source>changes</source>
         <translation>změny</translation>
     </message>
@@ -1241,116 +1264,116 @@
 <context>
     <name>bebal::ExperimentController</name>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="98"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="101"/>
         <source>evolution: %1</source>
         <translation>evoluce: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
         <source>open an experiment (.exp) to evolve</source>
         <translation>k evoluci otevřete experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="157"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="160"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evoluce už běží: nejprve ji zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="161"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="164"/>
         <source>fix the experiment settings first: %1</source>
         <translation>nejprve opravte nastavení experimentu: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="166"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
         <source>Evolve Unsaved Changes?</source>
         <translation>Vyvíjet s neuloženými změnami?</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="167"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="170"/>
         <source>The project has unsaved changes (%1).</source>
         <translation>Projekt má neuložené změny (%1).</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="172"/>
         <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
         <translation>Běh použije dokumenty tak, jak jsou v editorech. Jeho záznam a kontrolní bod odkazují na soubor experimentu na disku, proto jej nejprve uložte, abyste mohli v běhu později pokračovat.</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="171"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="174"/>
         <source>Save and Evolve</source>
         <translation>Uložit a vyvíjet</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="172"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="175"/>
         <source>Evolve Without Saving</source>
         <translation>Vyvíjet bez uložení</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="200"/>
         <source>cannot evolve:
 %1</source>
         <translation>evoluci nelze spustit:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="207"/>
         <source>cannot evolve: %1</source>
         <translation>evoluci nelze spustit: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="207"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="210"/>
         <source>evolving into %1</source>
         <translation>evoluce do %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="217"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="220"/>
         <source>cannot resume:
 %1</source>
         <translation>v běhu nelze pokračovat:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="225"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="228"/>
         <source>resuming %1</source>
         <translation>pokračování běhu %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="235"/>
         <source>Evolution paused (running trials finish first)</source>
         <translation>Evoluce pozastavena (běžící pokusy se nejprve dokončí)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="235"/>
         <source>Evolution continues</source>
         <translation>Evoluce pokračuje</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="238"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="241"/>
         <source>Stopping the evolution after the running trials…</source>
         <translation>Evoluce se zastaví po běžících pokusech…</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="245"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="248"/>
         <source>nothing to replay: run an evolution first</source>
         <translation>není co přehrát: nejprve spusťte evoluci</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="253"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
         <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
         <translation>přehrává se generace %1, jedinec %2 (semínko pokusu %3) v zobrazení světa</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="267"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="270"/>
         <source>best fitness %1 (generation %2, individual %3)</source>
         <translation>nejlepší fitness %1 (generace %2, jedinec %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="273"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="276"/>
         <source>the evolution failed: %1; the last checkpoint is intact</source>
         <translation>evoluce selhala: %1; poslední kontrolní bod je neporušený</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/experimentcontroller.cpp" line="277"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="280"/>
         <source>finished after %n generation(s): %1</source>
         <translation>
             <numerusform>dokončeno po %n generaci: %1</numerusform>
@@ -1359,17 +1382,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="280"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="283"/>
         <source>target fitness reached in generation %1: %2</source>
         <translation>cílová fitness dosažena v generaci %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="283"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="286"/>
         <source>stopped before the first generation was completed (no checkpoint yet)</source>
         <translation>zastaveno před dokončením první generace (zatím bez kontrolního bodu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="284"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="287"/>
         <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
         <translation>zastaveno; kontrolní bod obsahuje generaci %1 (tlačítko Pokračovat… v ní pokračuje): %2</translation>
     </message>
@@ -1788,42 +1811,42 @@
         <translation>Cílová fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="209"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="220"/>
         <source>Open an experiment (.exp) to evolve its genes.</source>
         <translation>Otevřete experiment (.exp), abyste mohli vyvíjet jeho geny.</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="211"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="222"/>
         <source>&lt;b&gt;No genes yet&lt;/b&gt;: tick the variables to evolve in the Variables table.</source>
         <translation>&lt;b&gt;Zatím žádné geny&lt;/b&gt;: v tabulce Proměnné zaškrtněte proměnné, které se mají vyvíjet.</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="213"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="224"/>
         <source>&lt;b&gt;Genes&lt;/b&gt; (set in the Variables table): %1</source>
         <translation>&lt;b&gt;Geny&lt;/b&gt; (nastavené v tabulce Proměnné): %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="273"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="284"/>
         <source>FITNESS is empty: write the fitness as an expression, e.g. NR_OF_BLOCKS_DROPPED * 100</source>
         <translation>FITNESS je prázdné: zapište fitness jako výraz, např. NR_OF_BLOCKS_DROPPED * 100</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="281"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="293"/>
         <source>column %1: %2</source>
         <translation>sloupec %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="300"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="312"/>
         <source>SEED is empty: give a whole number, e.g. 1</source>
         <translation>SEED je prázdné: zadejte celé číslo, např. 1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="301"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="313"/>
         <source>SEED must be a whole number from 0 to %1</source>
         <translation>SEED musí být celé číslo od 0 do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="318"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="330"/>
         <source>TARGET_FITNESS must be a number such as 95.5, or empty for none</source>
         <translation>TARGET_FITNESS musí být číslo, například 95.5, nebo prázdné, pokud nemá být žádné</translation>
     </message>
@@ -2172,267 +2195,267 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;řídicí systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začít nový řídicí systém ze šablony pro otevřený svět (nebo pro svět, který vyberete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvořit novou složku experimentu pro svět: roboty, počáteční řídicí systém a nastavení GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otevřít…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otevřít experiment (.exp) nebo kterýkoli z jeho souborů (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>Open &amp;Folder…</source>
         <translation>Otevřít &amp;složku…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="111"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>Open an experiment folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="112"/>
+        <location filename="../app/studio/mainwindow.cpp" line="121"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načíst z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="113"/>
+        <location filename="../app/studio/mainwindow.cpp" line="122"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otevřít soubory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="124"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložit změněná chování, proměnné, experiment a polohy ve světě</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="125"/>
         <source>Save &amp;As…</source>
         <translation>Uložit j&amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložit chování, proměnné a experiment pod novým názvem</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>Close the project</source>
         <translation>Zavřít projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="119"/>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
         <source>&amp;Quit</source>
         <translation>U&amp;končit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="119"/>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončit Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="120"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>&amp;Undo</source>
         <translation>&amp;Zpět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <location filename="../app/studio/mainwindow.cpp" line="132"/>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="135"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="135"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobrazit seznam klávesových zkratek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="127"/>
+        <location filename="../app/studio/mainwindow.cpp" line="136"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="127"/>
+        <location filename="../app/studio/mainwindow.cpp" line="136"/>
         <source>Version and licence</source>
         <translation>Verze a licence</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>&amp;Plugins…</source>
         <translation>&amp;Zásuvné moduly…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>The plugins the studio loads at start-up</source>
         <translation>Zásuvné moduly, které studio načte při spuštění</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>The Qt version in use</source>
         <translation>Používaná verze Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="134"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Play/Pause</source>
         <translation>Spustit/Pozastavit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <location filename="../app/studio/mainwindow.cpp" line="161"/>
         <source>Behaviours</source>
         <translation>Chování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="153"/>
+        <location filename="../app/studio/mainwindow.cpp" line="162"/>
         <source>Variables</source>
         <translation>Proměnné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="156"/>
+        <location filename="../app/studio/mainwindow.cpp" line="165"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="161"/>
+        <location filename="../app/studio/mainwindow.cpp" line="170"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="162"/>
+        <location filename="../app/studio/mainwindow.cpp" line="171"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="163"/>
+        <location filename="../app/studio/mainwindow.cpp" line="172"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="174"/>
+        <location filename="../app/studio/mainwindow.cpp" line="183"/>
         <source>Timeline</source>
         <translation>Časová osa</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="177"/>
+        <location filename="../app/studio/mainwindow.cpp" line="186"/>
         <source>Breakpoints</source>
         <translation>Body přerušení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="180"/>
+        <location filename="../app/studio/mainwindow.cpp" line="189"/>
         <source>Watches</source>
         <translation>Sledování</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="188"/>
+        <location filename="../app/studio/mainwindow.cpp" line="197"/>
         <source>File</source>
         <translation>Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="194"/>
+        <location filename="../app/studio/mainwindow.cpp" line="203"/>
         <source>View</source>
         <translation>Zobrazení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="211"/>
+        <location filename="../app/studio/mainwindow.cpp" line="220"/>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="215"/>
+        <location filename="../app/studio/mainwindow.cpp" line="224"/>
         <source>Open &amp;Recent</source>
         <translation>Otevřít &amp;nedávné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="224"/>
+        <location filename="../app/studio/mainwindow.cpp" line="233"/>
         <source>&amp;Edit</source>
         <translation>Úp&amp;ravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="229"/>
+        <location filename="../app/studio/mainwindow.cpp" line="238"/>
         <source>P&amp;references</source>
         <translation>&amp;Předvolby</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="231"/>
+        <location filename="../app/studio/mainwindow.cpp" line="240"/>
         <source>&amp;View</source>
         <translation>&amp;Zobrazit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="239"/>
+        <location filename="../app/studio/mainwindow.cpp" line="248"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulace</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="246"/>
+        <location filename="../app/studio/mainwindow.cpp" line="255"/>
         <source>&amp;Help</source>
         <translation>&amp;Nápověda</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="286"/>
+        <location filename="../app/studio/mainwindow.cpp" line="295"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetem jej spustíte znovu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="307"/>
+        <location filename="../app/studio/mainwindow.cpp" line="316"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="336"/>
+        <location filename="../app/studio/mainwindow.cpp" line="345"/>
         <source>Could not save</source>
         <translation>Nepodařilo se uložit</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="340"/>
+        <location filename="../app/studio/mainwindow.cpp" line="349"/>
         <source>saved %1</source>
         <translation>uloženo: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="341"/>
+        <location filename="../app/studio/mainwindow.cpp" line="350"/>
         <source>Nothing to save</source>
         <translation>Není co uložit</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="341"/>
+        <location filename="../app/studio/mainwindow.cpp" line="350"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložen %n soubor</numerusform>
@@ -2441,170 +2464,213 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="373"/>
+        <location filename="../app/studio/mainwindow.cpp" line="382"/>
         <source>opened %1</source>
         <translation>otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="398"/>
+        <location filename="../app/studio/mainwindow.cpp" line="407"/>
         <source>Opened %1</source>
         <translation>Otevřeno: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="403"/>
+        <location filename="../app/studio/mainwindow.cpp" line="412"/>
         <source>could not open %1:</source>
         <translation>nepodařilo se otevřít %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="410"/>
+        <location filename="../app/studio/mainwindow.cpp" line="419"/>
         <source>Could not open</source>
         <translation>Nepodařilo se otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="410"/>
+        <location filename="../app/studio/mainwindow.cpp" line="419"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 se nepodařilo otevřít; nic se nezměnilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="413"/>
+        <location filename="../app/studio/mainwindow.cpp" line="422"/>
         <source>
 … and %1 more</source>
         <translation>
 … a dalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="420"/>
+        <location filename="../app/studio/mainwindow.cpp" line="435"/>
+        <source>%1 needs plugins the studio has not loaded: %2</source>
+        <translation>%1 potřebuje zásuvné moduly, které studio nenačetlo: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="437"/>
+        <source>Plugins missing</source>
+        <translation>Chybějící zásuvné moduly</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="438"/>
+        <source>%1 names plugins in its PLUGINS line that do not exist:
+%2
+
+Build them first (docs/extending.md); nothing was opened.</source>
+        <translation>%1 uvádí v řádku PLUGINS zásuvné moduly, které neexistují:
+%2
+
+Nejprve je sestavte (docs/extending.md); nic nebylo otevřeno.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="443"/>
+        <source>Load plugins</source>
+        <translation>Načíst zásuvné moduly</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="444"/>
+        <source>%1 needs plugins the studio has not loaded:
+%2</source>
+        <translation>%1 potřebuje zásuvné moduly, které studio nenačetlo:
+%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="445"/>
+        <source>Plugins are loaded when the studio starts. Restart the studio with them and open %1?</source>
+        <translation>Zásuvné moduly se načítají při spuštění studia. Restartovat studio s nimi a otevřít %1?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="446"/>
+        <source>Restart with Plugins</source>
+        <translation>Restartovat se zásuvnými moduly</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="463"/>
         <source>Open</source>
         <translation>Otevřít</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="427"/>
+        <location filename="../app/studio/mainwindow.cpp" line="470"/>
         <source>Open Experiment Folder</source>
         <translation>Otevřít složku experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="438"/>
+        <location filename="../app/studio/mainwindow.cpp" line="481"/>
         <source>Save Project As</source>
         <translation>Uložit projekt jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="438"/>
-        <location filename="../app/studio/mainwindow.cpp" line="462"/>
+        <location filename="../app/studio/mainwindow.cpp" line="481"/>
+        <location filename="../app/studio/mainwindow.cpp" line="506"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="462"/>
+        <location filename="../app/studio/mainwindow.cpp" line="506"/>
         <source>Save the New Controller As</source>
         <translation>Uložit nový řídicí systém jako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="473"/>
+        <location filename="../app/studio/mainwindow.cpp" line="517"/>
         <source>New Controller for a World</source>
         <translation>Nový řídicí systém pro svět</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="474"/>
+        <location filename="../app/studio/mainwindow.cpp" line="518"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Světy Stage a konfigurace Player (*.world *.cfg);;Všechny soubory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="505"/>
+        <location filename="../app/studio/mainwindow.cpp" line="549"/>
         <source>Clear List</source>
         <translation>Vymazat seznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="617"/>
+        <location filename="../app/studio/mainwindow.cpp" line="661"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="617"/>
+        <location filename="../app/studio/mainwindow.cpp" line="661"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="637"/>
+        <location filename="../app/studio/mainwindow.cpp" line="681"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové zkratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="638"/>
+        <location filename="../app/studio/mainwindow.cpp" line="682"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení světa: kolečkem myši přibližujete kolem kurzoru, tažením prázdného místa posouváte pohled, kliknutím na robota zobrazíte jeho senzory, tažením robota nebo bloku jej při pozastavení přesunete (Shift+tažení jej otáčí).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="656"/>
+        <location filename="../app/studio/mainwindow.cpp" line="700"/>
         <source>plugin list saved: it takes effect when the studio starts again</source>
         <translation>seznam zásuvných modulů uložen: projeví se při příštím spuštění studia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="665"/>
+        <location filename="../app/studio/mainwindow.cpp" line="709"/>
         <source>About Bebal Studio</source>
         <translation>O aplikaci Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="666"/>
+        <location filename="../app/studio/mainwindow.cpp" line="710"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte řídicí systémy robotů založené na chování, sledujte je ve vestavěném 2D simulátoru a vyvíjejte jejich parametry genetickým algoritmem.&lt;/p&gt;&lt;p&gt;Nové zpracování knihovny Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="697"/>
+        <location filename="../app/studio/mainwindow.cpp" line="741"/>
         <source>Evolution Running</source>
         <translation>Evoluce běží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="698"/>
+        <location filename="../app/studio/mainwindow.cpp" line="742"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Běží evoluce. Přesto ukončit? Zastaví se po běžících pokusech; Pokračovat… v ní pokračuje od poslední dokončené generace.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="715"/>
+        <location filename="../app/studio/mainwindow.cpp" line="759"/>
         <source>Export &amp;Video…</source>
         <translation>Exportovat &amp;video…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="717"/>
+        <location filename="../app/studio/mainwindow.cpp" line="761"/>
         <source>Film the trial as the world view shows it (.mp4 or .avi)</source>
         <translation>Natočit pokus tak, jak ho ukazuje zobrazení světa (.mp4 nebo .avi)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="722"/>
+        <location filename="../app/studio/mainwindow.cpp" line="766"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analýza</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="723"/>
+        <location filename="../app/studio/mainwindow.cpp" line="767"/>
         <source>&amp;Compare Runs…</source>
         <translation>&amp;Porovnat běhy…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="729"/>
+        <location filename="../app/studio/mainwindow.cpp" line="773"/>
         <source>Trajectory &amp;Heat Map…</source>
         <translation>&amp;Tepelná mapa trajektorií…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="744"/>
+        <location filename="../app/studio/mainwindow.cpp" line="788"/>
         <source>compare runs: %1</source>
         <translation>porovnání běhů: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="760"/>
+        <location filename="../app/studio/mainwindow.cpp" line="804"/>
         <source>heat map: %1</source>
         <translation>tepelná mapa: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="771"/>
+        <location filename="../app/studio/mainwindow.cpp" line="815"/>
         <source>export video: open a world or an experiment first</source>
         <translation>export videa: nejprve otevřete svět nebo experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="796"/>
+        <location filename="../app/studio/mainwindow.cpp" line="840"/>
         <source>export video: %1 frames, codec %2</source>
         <translation>export videa: %1 snímků, kodek %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="798"/>
+        <location filename="../app/studio/mainwindow.cpp" line="842"/>
         <source>export video: %1</source>
         <translation>export videa: %1</translation>
     </message>

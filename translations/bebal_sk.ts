@@ -347,43 +347,43 @@
 <context>
     <name>ProjectCopy</name>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="76"/>
-        <location filename="../app/studio/projectcopy.cpp" line="79"/>
+        <location filename="../app/studio/projectcopy.cpp" line="77"/>
+        <location filename="../app/studio/projectcopy.cpp" line="80"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa čítať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="151"/>
+        <location filename="../app/studio/projectcopy.cpp" line="152"/>
         <source>cannot write &apos;%1&apos;: a folder of that name is in the way</source>
         <translation>nedá sa zapísať &apos;%1&apos;: prekáža priečinok s týmto názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="164"/>
+        <location filename="../app/studio/projectcopy.cpp" line="165"/>
         <source>cannot write &apos;%1&apos;: cannot create the folder &apos;%2&apos;</source>
         <translation>nedá sa zapísať &apos;%1&apos;: priečinok &apos;%2&apos; sa nedá vytvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="180"/>
+        <location filename="../app/studio/projectcopy.cpp" line="181"/>
         <source>cannot write &apos;%1&apos;: it cannot be replaced</source>
         <translation>nedá sa zapísať &apos;%1&apos;: súbor sa nedá nahradiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="186"/>
+        <location filename="../app/studio/projectcopy.cpp" line="187"/>
         <source>cannot write &apos;%1&apos;: the new file cannot be moved into place</source>
         <translation>nedá sa zapísať &apos;%1&apos;: nový súbor sa nedá presunúť na miesto</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="200"/>
+        <location filename="../app/studio/projectcopy.cpp" line="201"/>
         <source>cannot copy the world: %1</source>
         <translation>svet sa nedá skopírovať: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="215"/>
+        <location filename="../app/studio/projectcopy.cpp" line="216"/>
         <source>&apos;%1&apos; and &apos;%2&apos; would both be copied to &apos;%3&apos;</source>
         <translation>&apos;%1&apos; aj &apos;%2&apos; by sa skopírovali do &apos;%3&apos;</translation>
     </message>
     <message>
-        <location filename="../app/studio/projectcopy.cpp" line="252"/>
+        <location filename="../app/studio/projectcopy.cpp" line="249"/>
         <source>&apos;%1&apos; names &apos;%2&apos;, which does not exist</source>
         <translation>&apos;%1&apos; odkazuje na &apos;%2&apos;, ktorý neexistuje</translation>
     </message>
@@ -391,7 +391,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/projectloader.cpp" line="174"/>
+        <location filename="../app/studio/mainwindow.cpp" line="73"/>
         <source>Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)</source>
         <translation>Projekty Bebal (*.exp *.xml *.var *.world *.cfg);;Experimenty (*.exp);;Správania (*.xml);;Premenné (*.var);;Svety Stage (*.world);;Konfigurácie Player (*.cfg);;Všetky súbory (*)</translation>
     </message>
@@ -417,6 +417,83 @@
         <location filename="../widgets/variablecommands.cpp" line="56"/>
         <source>Set range of %1 to [%2, %3]</source>
         <translation>Nastaviť rozsah %1 na [%2, %3]</translation>
+    </message>
+</context>
+<context>
+    <name>bebal::Autosave</name>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="79"/>
+        <source>autosave failed: %1</source>
+        <translation>automatické ukladanie zlyhalo: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="109"/>
+        <source>Recover Unsaved Changes</source>
+        <translation>Obnoviť neuložené zmeny</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="110"/>
+        <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
+        <translation>Bebal Studio sa neukončilo správne. Obnoviť neuložené zmeny v %1?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="114"/>
+        <source>behaviours</source>
+        <translation>správania</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="116"/>
+        <source>variables</source>
+        <translation>premenné</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="118"/>
+        <source>experiment settings</source>
+        <translation>nastavenia experimentu</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/studio/autosave.cpp" line="120"/>
+        <source>poses of %n body(s)</source>
+        <translation>
+            <numerusform>polohy %n telesa</numerusform>
+            <numerusform>polohy %n telies</numerusform>
+            <numerusform>polohy %n telies</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="121"/>
+        <source>Autosaved %1: %2.</source>
+        <translation>Automaticky uložené %1: %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="123"/>
+        <source>Restore</source>
+        <translation>Obnoviť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="124"/>
+        <source>Discard</source>
+        <translation>Zahodiť</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="125"/>
+        <source>Not Now</source>
+        <translation>Teraz nie</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="145"/>
+        <source>discarded the autosaved changes of %1: its files were saved after them</source>
+        <translation>automaticky uložené zmeny %1 boli zahodené: jeho súbory boli uložené neskôr</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="153"/>
+        <source>discarded the autosaved changes of %1</source>
+        <translation>automaticky uložené zmeny %1 boli zahodené</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/autosave.cpp" line="157"/>
+        <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
+        <translation>automaticky uložené zmeny %1 zostali v %2; automatické ukladanie je preň vypnuté, kým ich neobnovíte (otvorte projekt znova) alebo nezahodíte</translation>
     </message>
 </context>
 <context>
@@ -1017,62 +1094,62 @@
 <context>
     <name>bebal::DocumentController</name>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="101"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="98"/>
         <source>a new controller for %1</source>
         <translation>nový riadiaci systém pre %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="103"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="100"/>
         <source>behaviours (%1)</source>
         <translation>správania (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
         <source>variables (%1)</source>
         <translation>premenné (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="105"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="102"/>
         <source>new .var file</source>
         <translation>nový súbor .var</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="107"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="104"/>
         <source>experiment (%1)</source>
         <translation>experiment (%1)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="113"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="110"/>
         <source>poses of %1 in %2</source>
         <translation>polohy %1 v %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="116"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="113"/>
         <source>edits</source>
         <translation>úpravy</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="126"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="123"/>
         <source>%1 (new controller)</source>
         <translation>%1 (nový riadiaci systém)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="179"/>
         <source>Unsaved changes</source>
         <translation>Neuložené zmeny</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="182"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="179"/>
         <source>Save the changes to this project?</source>
         <translation>Uložiť zmeny v tomto projekte?</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="184"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="181"/>
         <source>Not saved yet: %1.</source>
         <translation>Zatiaľ neuložené: %1.</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="226"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="228"/>
         <source>this folder holds %n experiment(s) (%1): %2 is open; double-click another in the Project dock to switch</source>
         <translation>
             <numerusform>tento priečinok obsahuje %n experiment (%1): otvorený je %2; na prepnutie dvakrát kliknite na iný v paneli Projekt</numerusform>
@@ -1081,76 +1158,57 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="257"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="268"/>
         <source>a new controller from the template &apos;%1&apos; for %2: save it to write its .xml, .var and .exp</source>
         <translation>nový riadiaci systém zo šablóny &apos;%1&apos; pre %2: uložením sa zapíšu jeho súbory .xml, .var a .exp</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="259"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="270"/>
         <source>every robot</source>
         <translation>všetky roboty</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="369"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="497"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="379"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="504"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="377"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="507"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="387"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="514"/>
         <source>the poses were not saved: %1</source>
         <translation>polohy sa neuložili: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="396"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="406"/>
         <source>the new controller has no files yet: use Save As… to choose where they go</source>
         <translation>nový riadiaci systém zatiaľ nemá súbory: príkazom Uložiť ako… vyberte, kam sa uložia</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="519"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="526"/>
         <source>cannot copy the world: &apos;%1&apos; would overwrite a file of the saved project</source>
         <translation>svet sa nedá skopírovať: &apos;%1&apos; by prepísal súbor ukladaného projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="652"/>
-        <source>autosave failed: %1</source>
-        <translation>automatické ukladanie zlyhalo: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="682"/>
-        <source>Recover Unsaved Changes</source>
-        <translation>Obnoviť neuložené zmeny</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="683"/>
-        <source>Bebal Studio did not close cleanly. Restore the unsaved changes to %1?</source>
-        <translation>Bebal Studio sa neukončilo správne. Obnoviť neuložené zmeny v %1?</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="687"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="753"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="755"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="651"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="653"/>
         <source>behaviours</source>
         <translation>správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="689"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="761"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="763"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="659"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="661"/>
         <source>variables</source>
         <translation>premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="691"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="769"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="771"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="667"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="669"/>
         <source>experiment settings</source>
         <translation>nastavenia experimentu</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/documentcontroller.cpp" line="693"/>
-        <location filename="../app/studio/documentcontroller.cpp" line="796"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="694"/>
         <source>poses of %n body(s)</source>
         <translation>
             <numerusform>polohy %n telesa</numerusform>
@@ -1159,57 +1217,22 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="694"/>
-        <source>Autosaved %1: %2.</source>
-        <translation>Automaticky uložené %1: %2.</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="696"/>
-        <source>Restore</source>
-        <translation>Obnoviť</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="697"/>
-        <source>Discard</source>
-        <translation>Zahodiť</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="698"/>
-        <source>Not Now</source>
-        <translation>Teraz nie</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="719"/>
-        <source>discarded the autosaved changes of %1: its files were saved after them</source>
-        <translation>automaticky uložené zmeny %1 boli zahodené: jeho súbory boli uložené neskôr</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="729"/>
-        <source>discarded the autosaved changes of %1</source>
-        <translation>automaticky uložené zmeny %1 boli zahodené</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="733"/>
-        <source>kept the autosaved changes of %1 in %2; autosave is off for it until they are restored (open the project again) or discarded</source>
-        <translation>automaticky uložené zmeny %1 zostali v %2; automatické ukladanie je preň vypnuté, kým ich neobnovíte (otvorte projekt znova) alebo nezahodíte</translation>
-    </message>
-    <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="748"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="646"/>
         <source>the autosaved %1 could not be read, the saved file is used: %2</source>
         <translation>automaticky uložené %1 sa nepodarilo prečítať, použije sa uložený súbor: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="808"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="706"/>
         <source>the restored behaviours have errors: the simulation runs the saved ones until they are fixed</source>
         <translation>obnovené správania obsahujú chyby: simulácia spúšťa uložené, kým ich neopravíte</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="812"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="710"/>
         <source>restored the autosaved %1 of %2 (unsaved: save to keep them)</source>
         <translation>obnovené automaticky uložené %1 projektu %2 (neuložené: ak ich chcete zachovať, uložte ich)</translation>
     </message>
     <message>
-        <location filename="../app/studio/documentcontroller.cpp" line="813"/>
+        <location filename="../app/studio/documentcontroller.cpp" line="711"/>
         <source>changes</source>
         <translation>zmeny</translation>
     </message>
@@ -1241,116 +1264,116 @@
 <context>
     <name>bebal::ExperimentController</name>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="98"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="101"/>
         <source>evolution: %1</source>
         <translation>evolúcia: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="140"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="143"/>
         <source>open an experiment (.exp) to evolve</source>
         <translation>na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="157"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="160"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evolúcia už beží: najprv ju zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="161"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="164"/>
         <source>fix the experiment settings first: %1</source>
         <translation>najprv opravte nastavenia experimentu: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="166"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
         <source>Evolve Unsaved Changes?</source>
         <translation>Vyvíjať s neuloženými zmenami?</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="167"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="170"/>
         <source>The project has unsaved changes (%1).</source>
         <translation>Projekt má neuložené zmeny (%1).</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="169"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="172"/>
         <source>The run will use the documents as they are in the editors. Its log and checkpoint name the experiment file on disk, so save first to be able to resume the run later.</source>
         <translation>Beh použije dokumenty tak, ako sú v editoroch. Jeho záznam a kontrolný bod odkazujú na súbor experimentu na disku, preto ho najprv uložte, aby ste mohli v behu neskôr pokračovať.</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="171"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="174"/>
         <source>Save and Evolve</source>
         <translation>Uložiť a vyvíjať</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="172"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="175"/>
         <source>Evolve Without Saving</source>
         <translation>Vyvíjať bez uloženia</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="197"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="200"/>
         <source>cannot evolve:
 %1</source>
         <translation>evolúcia sa nedá spustiť:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="204"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="207"/>
         <source>cannot evolve: %1</source>
         <translation>evolúcia sa nedá spustiť: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="207"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="210"/>
         <source>evolving into %1</source>
         <translation>evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="217"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="220"/>
         <source>cannot resume:
 %1</source>
         <translation>v behu sa nedá pokračovať:
 %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="225"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="228"/>
         <source>resuming %1</source>
         <translation>pokračovanie behu %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="235"/>
         <source>Evolution paused (running trials finish first)</source>
         <translation>Evolúcia pozastavená (bežiace pokusy sa najprv dokončia)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="232"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="235"/>
         <source>Evolution continues</source>
         <translation>Evolúcia pokračuje</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="238"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="241"/>
         <source>Stopping the evolution after the running trials…</source>
         <translation>Evolúcia sa zastaví po bežiacich pokusoch…</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="245"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="248"/>
         <source>nothing to replay: run an evolution first</source>
         <translation>nie je čo prehrať: najprv spustite evolúciu</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="253"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="256"/>
         <source>replaying generation %1, individual %2 (trial seed %3) in the world view</source>
         <translation>prehráva sa generácia %1, jedinec %2 (semienko pokusu %3) v zobrazení sveta</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="267"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="270"/>
         <source>best fitness %1 (generation %2, individual %3)</source>
         <translation>najlepšia fitness %1 (generácia %2, jedinec %3)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="273"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="276"/>
         <source>the evolution failed: %1; the last checkpoint is intact</source>
         <translation>evolúcia zlyhala: %1; posledný kontrolný bod je neporušený</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/experimentcontroller.cpp" line="277"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="280"/>
         <source>finished after %n generation(s): %1</source>
         <translation>
             <numerusform>dokončené po %n generácii: %1</numerusform>
@@ -1359,17 +1382,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="280"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="283"/>
         <source>target fitness reached in generation %1: %2</source>
         <translation>cieľová fitness dosiahnutá v generácii %1: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="283"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="286"/>
         <source>stopped before the first generation was completed (no checkpoint yet)</source>
         <translation>zastavené pred dokončením prvej generácie (zatiaľ bez kontrolného bodu)</translation>
     </message>
     <message>
-        <location filename="../app/studio/experimentcontroller.cpp" line="284"/>
+        <location filename="../app/studio/experimentcontroller.cpp" line="287"/>
         <source>stopped; the checkpoint holds generation %1 (Resume… continues it): %2</source>
         <translation>zastavené; kontrolný bod obsahuje generáciu %1 (tlačidlo Pokračovať… v nej pokračuje): %2</translation>
     </message>
@@ -1788,42 +1811,42 @@
         <translation>Cieľová fitness</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="209"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="220"/>
         <source>Open an experiment (.exp) to evolve its genes.</source>
         <translation>Otvorte experiment (.exp), aby ste mohli vyvíjať jeho gény.</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="211"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="222"/>
         <source>&lt;b&gt;No genes yet&lt;/b&gt;: tick the variables to evolve in the Variables table.</source>
         <translation>&lt;b&gt;Zatiaľ žiadne gény&lt;/b&gt;: v tabuľke Premenné zaškrtnite premenné, ktoré sa majú vyvíjať.</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="213"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="224"/>
         <source>&lt;b&gt;Genes&lt;/b&gt; (set in the Variables table): %1</source>
         <translation>&lt;b&gt;Gény&lt;/b&gt; (nastavené v tabuľke Premenné): %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="273"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="284"/>
         <source>FITNESS is empty: write the fitness as an expression, e.g. NR_OF_BLOCKS_DROPPED * 100</source>
         <translation>FITNESS je prázdne: zapíšte fitness ako výraz, napr. NR_OF_BLOCKS_DROPPED * 100</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="281"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="293"/>
         <source>column %1: %2</source>
         <translation>stĺpec %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="300"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="312"/>
         <source>SEED is empty: give a whole number, e.g. 1</source>
         <translation>SEED je prázdne: zadajte celé číslo, napr. 1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="301"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="313"/>
         <source>SEED must be a whole number from 0 to %1</source>
         <translation>SEED musí byť celé číslo od 0 do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentsettingsform.cpp" line="318"/>
+        <location filename="../widgets/experimentsettingsform.cpp" line="330"/>
         <source>TARGET_FITNESS must be a number such as 95.5, or empty for none</source>
         <translation>TARGET_FITNESS musí byť číslo, napríklad 95.5, alebo prázdne, ak nemá byť žiadne</translation>
     </message>
@@ -2172,267 +2195,267 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="104"/>
+        <location filename="../app/studio/mainwindow.cpp" line="113"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;riadiaci systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="105"/>
+        <location filename="../app/studio/mainwindow.cpp" line="114"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začať nový riadiaci systém zo šablóny pre otvorený svet (alebo pre svet, ktorý vyberiete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="106"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="107"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvoriť nový priečinok experimentu pre svet: roboty, počiatočný riadiaci systém a nastavenia GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="108"/>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="109"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="110"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="111"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="112"/>
+        <location filename="../app/studio/mainwindow.cpp" line="121"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="113"/>
+        <location filename="../app/studio/mainwindow.cpp" line="122"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="124"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="125"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="119"/>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="119"/>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="120"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <location filename="../app/studio/mainwindow.cpp" line="132"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="135"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="135"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="127"/>
+        <location filename="../app/studio/mainwindow.cpp" line="136"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="127"/>
+        <location filename="../app/studio/mainwindow.cpp" line="136"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>&amp;Plugins…</source>
         <translation>&amp;Zásuvné moduly…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>The plugins the studio loads at start-up</source>
         <translation>Zásuvné moduly, ktoré štúdio načíta pri spustení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="134"/>
+        <location filename="../app/studio/mainwindow.cpp" line="143"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="152"/>
+        <location filename="../app/studio/mainwindow.cpp" line="161"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="153"/>
+        <location filename="../app/studio/mainwindow.cpp" line="162"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="156"/>
+        <location filename="../app/studio/mainwindow.cpp" line="165"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="161"/>
+        <location filename="../app/studio/mainwindow.cpp" line="170"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="162"/>
+        <location filename="../app/studio/mainwindow.cpp" line="171"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="163"/>
+        <location filename="../app/studio/mainwindow.cpp" line="172"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="174"/>
+        <location filename="../app/studio/mainwindow.cpp" line="183"/>
         <source>Timeline</source>
         <translation>Časová os</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="177"/>
+        <location filename="../app/studio/mainwindow.cpp" line="186"/>
         <source>Breakpoints</source>
         <translation>Body prerušenia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="180"/>
+        <location filename="../app/studio/mainwindow.cpp" line="189"/>
         <source>Watches</source>
         <translation>Sledovanie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="188"/>
+        <location filename="../app/studio/mainwindow.cpp" line="197"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="194"/>
+        <location filename="../app/studio/mainwindow.cpp" line="203"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="211"/>
+        <location filename="../app/studio/mainwindow.cpp" line="220"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="215"/>
+        <location filename="../app/studio/mainwindow.cpp" line="224"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="224"/>
+        <location filename="../app/studio/mainwindow.cpp" line="233"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="229"/>
+        <location filename="../app/studio/mainwindow.cpp" line="238"/>
         <source>P&amp;references</source>
         <translation>&amp;Predvoľby</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="231"/>
+        <location filename="../app/studio/mainwindow.cpp" line="240"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="239"/>
+        <location filename="../app/studio/mainwindow.cpp" line="248"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="246"/>
+        <location filename="../app/studio/mainwindow.cpp" line="255"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="286"/>
+        <location filename="../app/studio/mainwindow.cpp" line="295"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="307"/>
+        <location filename="../app/studio/mainwindow.cpp" line="316"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="336"/>
+        <location filename="../app/studio/mainwindow.cpp" line="345"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="340"/>
+        <location filename="../app/studio/mainwindow.cpp" line="349"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="341"/>
+        <location filename="../app/studio/mainwindow.cpp" line="350"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="341"/>
+        <location filename="../app/studio/mainwindow.cpp" line="350"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -2441,170 +2464,213 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="373"/>
+        <location filename="../app/studio/mainwindow.cpp" line="382"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="398"/>
+        <location filename="../app/studio/mainwindow.cpp" line="407"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="403"/>
+        <location filename="../app/studio/mainwindow.cpp" line="412"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="410"/>
+        <location filename="../app/studio/mainwindow.cpp" line="419"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="410"/>
+        <location filename="../app/studio/mainwindow.cpp" line="419"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="413"/>
+        <location filename="../app/studio/mainwindow.cpp" line="422"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="420"/>
+        <location filename="../app/studio/mainwindow.cpp" line="435"/>
+        <source>%1 needs plugins the studio has not loaded: %2</source>
+        <translation>%1 potrebuje zásuvné moduly, ktoré štúdio nenačítalo: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="437"/>
+        <source>Plugins missing</source>
+        <translation>Chýbajúce zásuvné moduly</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="438"/>
+        <source>%1 names plugins in its PLUGINS line that do not exist:
+%2
+
+Build them first (docs/extending.md); nothing was opened.</source>
+        <translation>%1 uvádza v riadku PLUGINS zásuvné moduly, ktoré neexistujú:
+%2
+
+Najprv ich zostavte (docs/extending.md); nič sa neotvorilo.</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="443"/>
+        <source>Load plugins</source>
+        <translation>Načítať zásuvné moduly</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="444"/>
+        <source>%1 needs plugins the studio has not loaded:
+%2</source>
+        <translation>%1 potrebuje zásuvné moduly, ktoré štúdio nenačítalo:
+%2</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="445"/>
+        <source>Plugins are loaded when the studio starts. Restart the studio with them and open %1?</source>
+        <translation>Zásuvné moduly sa načítavajú pri spustení štúdia. Reštartovať štúdio s nimi a otvoriť %1?</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="446"/>
+        <source>Restart with Plugins</source>
+        <translation>Reštartovať so zásuvnými modulmi</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="463"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="427"/>
+        <location filename="../app/studio/mainwindow.cpp" line="470"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="438"/>
+        <location filename="../app/studio/mainwindow.cpp" line="481"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="438"/>
-        <location filename="../app/studio/mainwindow.cpp" line="462"/>
+        <location filename="../app/studio/mainwindow.cpp" line="481"/>
+        <location filename="../app/studio/mainwindow.cpp" line="506"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="462"/>
+        <location filename="../app/studio/mainwindow.cpp" line="506"/>
         <source>Save the New Controller As</source>
         <translation>Uložiť nový riadiaci systém ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="473"/>
+        <location filename="../app/studio/mainwindow.cpp" line="517"/>
         <source>New Controller for a World</source>
         <translation>Nový riadiaci systém pre svet</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="474"/>
+        <location filename="../app/studio/mainwindow.cpp" line="518"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="505"/>
+        <location filename="../app/studio/mainwindow.cpp" line="549"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="617"/>
+        <location filename="../app/studio/mainwindow.cpp" line="661"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="617"/>
+        <location filename="../app/studio/mainwindow.cpp" line="661"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="637"/>
+        <location filename="../app/studio/mainwindow.cpp" line="681"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="638"/>
+        <location filename="../app/studio/mainwindow.cpp" line="682"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="656"/>
+        <location filename="../app/studio/mainwindow.cpp" line="700"/>
         <source>plugin list saved: it takes effect when the studio starts again</source>
         <translation>zoznam zásuvných modulov uložený: prejaví sa pri ďalšom spustení štúdia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="665"/>
+        <location filename="../app/studio/mainwindow.cpp" line="709"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="666"/>
+        <location filename="../app/studio/mainwindow.cpp" line="710"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="697"/>
+        <location filename="../app/studio/mainwindow.cpp" line="741"/>
         <source>Evolution Running</source>
         <translation>Evolúcia beží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="698"/>
+        <location filename="../app/studio/mainwindow.cpp" line="742"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="715"/>
+        <location filename="../app/studio/mainwindow.cpp" line="759"/>
         <source>Export &amp;Video…</source>
         <translation>Exportovať &amp;video…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="717"/>
+        <location filename="../app/studio/mainwindow.cpp" line="761"/>
         <source>Film the trial as the world view shows it (.mp4 or .avi)</source>
         <translation>Natočiť pokus tak, ako ho ukazuje zobrazenie sveta (.mp4 alebo .avi)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="722"/>
+        <location filename="../app/studio/mainwindow.cpp" line="766"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analýza</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="723"/>
+        <location filename="../app/studio/mainwindow.cpp" line="767"/>
         <source>&amp;Compare Runs…</source>
         <translation>&amp;Porovnať behy…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="729"/>
+        <location filename="../app/studio/mainwindow.cpp" line="773"/>
         <source>Trajectory &amp;Heat Map…</source>
         <translation>&amp;Tepelná mapa trajektórií…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="744"/>
+        <location filename="../app/studio/mainwindow.cpp" line="788"/>
         <source>compare runs: %1</source>
         <translation>porovnanie behov: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="760"/>
+        <location filename="../app/studio/mainwindow.cpp" line="804"/>
         <source>heat map: %1</source>
         <translation>tepelná mapa: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="771"/>
+        <location filename="../app/studio/mainwindow.cpp" line="815"/>
         <source>export video: open a world or an experiment first</source>
         <translation>export videa: najprv otvorte svet alebo experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="796"/>
+        <location filename="../app/studio/mainwindow.cpp" line="840"/>
         <source>export video: %1 frames, codec %2</source>
         <translation>export videa: %1 snímok, kodek %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="798"/>
+        <location filename="../app/studio/mainwindow.cpp" line="842"/>
         <source>export video: %1</source>
         <translation>export videa: %1</translation>
     </message>

@@ -104,7 +104,7 @@ int evolveCommand(const QStringList& args)
         return kExitBadInput;
     }
 
-    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins, QStringList{expPath});
     if (!registry)
         return kExitBadInput;
     auto loaded = loadExperiment(expPath, registry);
@@ -135,7 +135,8 @@ int evolveCommand(const QStringList& args)
             err(QStringLiteral("bebal evolve: %1").arg(fingerprint.error()));
             return kExitBadInput;
         }
-        auto master = mpi.startEvolve(QFileInfo(expPath).absoluteFilePath(), seed, generations, threads, fingerprintText(*fingerprint));
+        auto master = mpi.startEvolve(QFileInfo(expPath).absoluteFilePath(), seed, generations, threads, registry->pluginFiles(),
+                                     fingerprintText(*fingerprint));
         if (!master) {
             err(QStringLiteral("bebal evolve: %1").arg(master.error()));
             return kExitBadInput;

@@ -6,6 +6,7 @@
 #include "core/evolve/mpisweep.h"
 #include "core/evolve/sweeprunner.h"
 #include "core/evolve/trialevaluator.h"
+#include "core/plugin/pluginsetup.h"
 
 #include <cstdio>
 
@@ -19,6 +20,26 @@ QString diagnosticsText(const Diagnostics& diagnostics)
     for (const Diagnostic& d : diagnostics)
         lines << d.toString();
     return lines.join(u"; "_qs);
+}
+
+// The plugins rank 0 loaded, as announced: one file per line (a path holds no line break here:
+// they are canonical paths of files that loaded).
+QString pluginList(const QStringList& files)
+{
+    return files.join(u'\n');
+}
+
+// A registry with the plugins rank 0 announced, or why one of them did not load on this rank.
+std::expected<std::shared_ptr<const Registry>, QString> workerRegistry(const QString& announced)
+{
+    QList<PluginRequest> requests;
+    for (const QString& file : announced.split(u'\n', Qt::SkipEmptyParts))
+        requests << PluginRequest{file};
+    Diagnostics errors;
+    std::shared_ptr<Registry> registry = registryWithPlugins(requests, errors);
+    if (!errors.isEmpty())
+        return std::unexpected(diagnosticsText(errors));
+    return registry;
 }
 
 } // namespace
@@ -46,9 +67,12 @@ int MpiCommand::size() const { return m_session ? m_session->size() : 1; }
 int MpiCommand::serveEvolve()
 {
     const QStringList setup = MpiMaster::awaitSetup(*m_session);
-    if (setup.size() != 4)
+    if (setup.size() != 5)
         return kExitBadInput; // rank 0 could not start; it says why
-    auto loaded = loadExperiment(setup[0], Registry::createDefault());
+    const auto registry = workerRegistry(setup[4]);
+    if (!registry)
+        return serveEvaluations(*m_session, nullptr, 0, {}, registry.error());
+    auto loaded = loadExperiment(setup[0], *registry);
     if (!loaded)
         return serveEvaluations(*m_session, nullptr, 0, {}, diagnosticsText(loaded.error()));
     if (!setup[1].isEmpty())
@@ -70,11 +94,11 @@ int MpiCommand::serveEvolve()
 
 std::expected<MpiMaster*, QString> MpiCommand::startEvolve(const QString& experiment, std::optional<quint64> seed,
                                                            std::optional<int> generations, std::optional<int> threads,
-                                                           const QString& fingerprint)
+                                                           const QStringList& plugins, const QString& fingerprint)
 {
     MpiMaster::announce(*m_session, {experiment, seed ? QString::number(*seed) : QString(),
                                      generations ? QString::number(*generations) : QString(),
-                                     threads ? QString::number(*threads) : QString()});
+                                     threads ? QString::number(*threads) : QString(), pluginList(plugins)});
     m_announced = true;
     auto master = MpiMaster::start(*m_session, fingerprint);
     if (!master)
@@ -86,14 +110,17 @@ std::expected<MpiMaster*, QString> MpiCommand::startEvolve(const QString& experi
 int MpiCommand::serveSweep()
 {
     const QStringList setup = MpiMaster::awaitSetup(*m_session);
-    if (setup.size() != 3)
+    if (setup.size() != 4)
         return kExitBadInput;
     const QString folder = setup[0];
     auto open = [&]() -> std::expected<SweepRunner, QString> {
         auto plan = SweepRunner::readPlan(folder);
         if (!plan)
             return std::unexpected(plan.error());
-        auto runner = SweepRunner::open(*plan, folder, Registry::createDefault());
+        const auto registry = workerRegistry(setup[3]);
+        if (!registry)
+            return std::unexpected(registry.error());
+        auto runner = SweepRunner::open(*plan, folder, *registry);
         if (!runner)
             return std::unexpected(diagnosticsText(runner.error()));
         return std::move(*runner);
@@ -101,9 +128,9 @@ int MpiCommand::serveSweep()
     return bebal::serveSweep(*m_session, open, setup[1].toInt(), setup[2].toInt()) == 0 ? kExitOk : kExitRuntime;
 }
 
-void MpiCommand::announceSweep(const QString& folder, int jobs, int threads)
+void MpiCommand::announceSweep(const QString& folder, int jobs, int threads, const QStringList& plugins)
 {
-    MpiMaster::announce(*m_session, {folder, QString::number(jobs), QString::number(threads)});
+    MpiMaster::announce(*m_session, {folder, QString::number(jobs), QString::number(threads), pluginList(plugins)});
     m_announced = true;
 }
 

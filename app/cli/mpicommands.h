@@ -35,18 +35,20 @@ public:
     /// Worker of bebal evolve: loads the experiment rank 0 names, with its overrides, and
     /// evaluates for it until it is done. The exit code for this rank.
     [[nodiscard]] int serveEvolve();
-    /// Rank 0 of bebal evolve: tells the workers what to load (the `.exp`'s absolute path and
-    /// the command line's --seed/--generations/--threads) and waits until each has loaded it
-    /// with the same `fingerprint`; then master() evaluates on them. An error names the ranks.
+    /// Rank 0 of bebal evolve: tells the workers what to load (the `.exp`'s absolute path, the
+    /// command line's --seed/--generations/--threads and the plugin files rank 0 loaded, from
+    /// --plugin, BEBAL_PLUGIN_PATH and PLUGINS: Registry::pluginFiles()) and waits until each has
+    /// loaded it with the same `fingerprint`; then master() evaluates on them. An error names the ranks.
     [[nodiscard]] std::expected<MpiMaster*, QString> startEvolve(const QString& experiment, std::optional<quint64> seed,
                                                                  std::optional<int> generations, std::optional<int> threads,
-                                                                 const QString& fingerprint);
+                                                                 const QStringList& plugins, const QString& fingerprint);
 
     /// Worker of bebal sweep: opens the sweep folder rank 0 names and runs what it hands out.
     [[nodiscard]] int serveSweep();
     /// Rank 0 of bebal sweep: tells the workers the sweep folder, each to run `jobs` runs at
-    /// once with `threads` threads each (0 = all its cores).
-    void announceSweep(const QString& folder, int jobs, int threads);
+    /// once with `threads` threads each (0 = all its cores), and the plugin files to load (those
+    /// rank 0 loaded: Registry::pluginFiles()).
+    void announceSweep(const QString& folder, int jobs, int threads, const QStringList& plugins);
     [[nodiscard]] const MpiSession& session() const { return *m_session; }
 
 private:

@@ -5,6 +5,8 @@
 #include "core/control/registry.h"
 #include "core/evolve/checkpoint.h"
 #include "core/evolve/sweeprunner.h"
+#include "core/experiment/sweep.h"
+#include "core/formats/experimentfile.h"
 #ifdef BEBAL_WITH_MPI
 #include "app/cli/mpicommands.h"
 #include "core/evolve/mpisweep.h"
@@ -169,7 +171,13 @@ int sweepCommand(const QStringList& args)
         folder = spec.output;
     }
 
-    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    // Every setting's PLUGINS (a --set may name others); a setting that does not parse names
+    // none and SweepRunner::open() reports it.
+    QList<ExperimentFile> settings;
+    for (const SweepSetting& setting : std::as_const(plan.settings))
+        if (auto e = settingExperiment(setting))
+            settings << std::move(*e);
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins, settings);
     if (!registry)
         return kExitBadInput;
     auto runner = SweepRunner::open(plan, folder, registry);
@@ -199,7 +207,7 @@ int sweepCommand(const QStringList& args)
     // (default 1): one rank per core, as one run per core locally.
     const int rankJobs = jobs.value_or(1), rankThreads = threads.value_or(1);
     if (mpi.isMaster())
-        mpi.announceSweep(runner->folder(), rankJobs, rankThreads);
+        mpi.announceSweep(runner->folder(), rankJobs, rankThreads, registry->pluginFiles());
 #endif
     int done = 0;
     for (const SweepRun& r : plan.runs)

@@ -177,7 +177,12 @@ int validateCommand(const QStringList& args)
     }
     if (const auto exit = options.parse(args))
         return *exit;
-    const std::shared_ptr<Registry> registry = registryForCommand(plugins);
+    // The .exp files' PLUGINS are loaded for every file checked (and listed by --list).
+    QStringList experiments;
+    for (const QString& path : std::as_const(paths))
+        if (QFileInfo(path).suffix().toLower() == QStringLiteral("exp"))
+            experiments << path;
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins, experiments);
     if (!registry)
         return kExitBadInput;
     if (list) {

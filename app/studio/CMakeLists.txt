@@ -2,6 +2,7 @@
 add_library(bebal_studio STATIC
   projectcopy.h projectcopy.cpp
   recoverystore.h recoverystore.cpp
+  autosave.h autosave.cpp
   documentcontroller.h documentcontroller.cpp
   simulationhost.h simulationhost.cpp
   liveprogramupdater.h liveprogramupdater.cpp

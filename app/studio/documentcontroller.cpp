@@ -5,17 +5,15 @@
 #include "core/control/program.h"
 #include "core/control/registry.h"
 #include "core/formats/textio.h"
+#include "core/plugin/pluginloader.h"
 #include "widgets/controllertexts.h"
 
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QLocale>
 #include <QMessageBox>
-#include <QPushButton>
 #include <QSettings>
-#include <QTimer>
 #include <QUndoStack>
 #include <numbers>
 
@@ -40,15 +38,14 @@ Diagnostic note(const QString& file, const QString& message)
 
 DocumentController::DocumentController(std::shared_ptr<const Registry> registry, QWidget* dialogParent, bool persistent, QObject* parent)
     : QObject(parent), m_registry(registry), m_loader(std::move(registry)), m_dialogParent(dialogParent), m_persistent(persistent),
-      m_undo(new QUndoStack(this)), m_autosaveTimer(new QTimer(this))
+      m_undo(new QUndoStack(this)), m_autosave(new Autosave(dialogParent, this))
 {
     connect(m_undo, &QUndoStack::cleanChanged, this, [this] { updateDirty(); });
-    connect(m_autosaveTimer, &QTimer::timeout, this, &DocumentController::autosaveNow);
+    connect(m_autosave, &Autosave::due, this, &DocumentController::autosaveNow);
+    connect(m_autosave, &Autosave::notice, this, &DocumentController::notice);
     if (m_persistent) {
-        m_recoveryPrompt = [this](const RecoverySet& set) { return askAboutRecovery(set); };
+        m_autosave->setPrompt([this](const RecoverySet& set) { return m_autosave->askUser(set); });
         setRecoveryRoot(RecoveryStore::defaultRoot());
-    } else {
-        m_recoveryPrompt = [](const RecoverySet&) { return Recovery::Keep; };
     }
 }
 
@@ -210,6 +207,11 @@ bool DocumentController::openPath(const QString& path, std::optional<Recovery> p
     }
     if (files->isNew())
         return openNew(*files, opened, std::nullopt);
+    if (m_pluginsPrompt && !files->experiment.isEmpty())
+        if (const QStringList missing = missingPlugins(files->experiment); !missing.isEmpty()) {
+            m_pluginsPrompt(last.isEmpty() ? path : last, missing);
+            return false;
+        }
     auto loaded = m_loader.load(*files);
     if (!loaded) {
         Q_EMIT openFailed(path, loaded.error());
@@ -229,6 +231,15 @@ bool DocumentController::openPath(const QString& path, std::optional<Recovery> p
     }
     setProject(std::move(*loaded), opened, preset);
     return true;
+}
+
+QStringList DocumentController::missingPlugins(const QString& experiment) const
+{
+    QStringList missing;
+    for (const PluginRequest& r : PluginLoader::requestsFromFile(experiment))
+        if (m_registry->loadedPlugin(r.path).isEmpty())
+            missing << r.path;
+    return missing;
 }
 
 bool DocumentController::openNew(const ProjectFiles& files, const QString& openedPath, std::optional<ControllerChoice> choice)
@@ -313,12 +324,11 @@ void DocumentController::setProject(Project project, const QString& openedPath, 
     m_modified = false;
     m_undo->clear();
     m_undo->setClean();
-    m_recoveryKept = false;
-    m_recoveryOwned = false;
-    m_autosavedContent.clear();
+    m_autosave->startProject();
     // Before anyone sees the project: a restored set replaces documents, poses and the program.
     if (!isNew())
-        checkRecovery(preset);
+        if (const std::optional<RecoverySet> set = m_autosave->check(projectKey(m_project->files), m_project->files, preset))
+            restoreRecovery(*set);
     addRecent(openedPath);
     rememberExperiment();
     Q_EMIT projectOpened(*m_project);
@@ -438,10 +448,7 @@ bool DocumentController::save()
     m_undo->setClean();
     // Everything is on disk: the autosaved copy is no longer needed (one the user chose to keep
     // from an earlier session stays until restored or discarded).
-    if (m_recovery && !m_recoveryKept)
-        m_recovery->remove(projectKey(f));
-    m_recoveryOwned = false;
-    m_autosavedContent.clear();
+    m_autosave->discard(projectKey(f));
     updateDirty();
     Q_EMIT saved(written);
     return true;
@@ -554,9 +561,8 @@ bool DocumentController::saveAs(const QString& path)
     m_savedExperiment = m_project->experiment;
     m_undo->setClean();
     Q_EMIT saved(written);
-    if (m_recovery && !m_recoveryKept && !wasNew)
-        m_recovery->remove(projectKey(f));
-    m_recoveryOwned = false;
+    if (!wasNew)
+        m_autosave->discard(projectKey(f));
     return open(exp);
 }
 
@@ -596,35 +602,21 @@ QString DocumentController::projectKey(const ProjectFiles& files)
 
 void DocumentController::setRecoveryRoot(const QString& root)
 {
-    if (root.isEmpty())
-        m_recovery.reset();
-    else
-        m_recovery.emplace(root);
-    setAutosaveInterval(m_autosaveSeconds);
+    m_autosave->setRoot(root);
 }
 
 QString DocumentController::recoveryFolder() const
 {
-    return m_recovery && m_project ? m_recovery->folderFor(projectKey(m_project->files)) : QString();
-}
-
-void DocumentController::setAutosaveInterval(int seconds)
-{
-    m_autosaveSeconds = std::max(0, seconds);
-    if (m_recovery && m_autosaveSeconds > 0)
-        m_autosaveTimer->start(m_autosaveSeconds * 1000);
-    else
-        m_autosaveTimer->stop();
+    return m_project ? m_autosave->folderFor(projectKey(m_project->files)) : QString();
 }
 
 bool DocumentController::autosaveNow()
 {
     // A new controller has no files to be the key of a recovery set: it is saved when asked.
-    if (!m_recovery || !m_project || m_recoveryKept || isNew())
+    if (!m_project || isNew())
         return false;
-    const QString key = projectKey(m_project->files);
     RecoverySet set;
-    set.project = key;
+    set.project = projectKey(m_project->files);
     set.openedPath = m_openedPath;
     if (documentChanged())
         set.behaviours = m_project->run.document.toXml();
@@ -633,107 +625,13 @@ bool DocumentController::autosaveNow()
     if (experimentChanged())
         set.experiment = m_project->experiment->toText();
     set.poses = m_poses;
-    if (!set.behaviours && !set.variables && !set.experiment && set.poses.isEmpty()) {
-        // Back to what is on disk (e.g. every edit undone): nothing to recover any more.
-        if (m_recoveryOwned)
-            m_recovery->remove(key);
-        m_recoveryOwned = false;
-        m_autosavedContent.clear();
-        return false;
-    }
-    QString content = set.behaviours.value_or(QString()) + u'\x1e' + set.variables.value_or(QString()) + u'\x1e'
-                      + set.experiment.value_or(QString());
-    for (const ModelPose& p : set.poses)
-        content += QStringLiteral("\x1e%1 %2 %3 %4").arg(p.name).arg(p.x, 0, 'g', 17).arg(p.y, 0, 'g', 17).arg(p.heading, 0, 'g', 17);
-    if (m_recoveryOwned && content == m_autosavedContent)
-        return false;
-    set.written = QDateTime::currentDateTimeUtc();
-    if (auto error = m_recovery->write(set)) {
-        Q_EMIT notice(QtWarningMsg, tr("autosave failed: %1").arg(*error));
-        return false;
-    }
-    m_recoveryOwned = true;
-    m_autosavedContent = content;
-    return true;
+    return m_autosave->write(std::move(set));
 }
 
 void DocumentController::discardRecovery()
 {
-    if (m_recovery && m_project && !m_recoveryKept && !isNew())
-        m_recovery->remove(projectKey(m_project->files));
-    m_recoveryOwned = false;
-    m_autosavedContent.clear();
-}
-
-bool DocumentController::isStale(const RecoverySet& set, const ProjectFiles& files) const
-{
-    for (const QString& path : {files.behaviours, files.variables, files.experiment, files.world, files.playerConfig}) {
-        if (path.isEmpty())
-            continue;
-        const QFileInfo info(path);
-        if (info.exists() && info.lastModified().toUTC() > set.written)
-            return true;
-    }
-    return false;
-}
-
-DocumentController::Recovery DocumentController::askAboutRecovery(const RecoverySet& set) const
-{
-    QMessageBox box(QMessageBox::Question, tr("Recover Unsaved Changes"),
-                    tr("Bebal Studio did not close cleanly. Restore the unsaved changes to %1?").arg(fileName(set.project)),
-                    QMessageBox::NoButton, m_dialogParent);
-    QStringList parts;
-    if (set.behaviours)
-        parts << tr("behaviours");
-    if (set.variables)
-        parts << tr("variables");
-    if (set.experiment)
-        parts << tr("experiment settings");
-    if (!set.poses.isEmpty())
-        parts << tr("poses of %n body(s)", nullptr, int(set.poses.size()));
-    box.setInformativeText(tr("Autosaved %1: %2.").arg(QLocale().toString(set.written.toLocalTime(), QLocale::ShortFormat),
-                                                      parts.join(QStringLiteral(", "))));
-    QPushButton* restore = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
-    QPushButton* discard = box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
-    QPushButton* later = box.addButton(tr("Not Now"), QMessageBox::RejectRole);
-    box.setDefaultButton(restore);
-    box.setEscapeButton(later);
-    box.exec();
-    if (box.clickedButton() == restore)
-        return Recovery::Restore;
-    if (box.clickedButton() == discard)
-        return Recovery::Discard;
-    return Recovery::Keep;
-}
-
-void DocumentController::checkRecovery(std::optional<Recovery> preset)
-{
-    if (!m_recovery)
-        return;
-    const QString key = projectKey(m_project->files);
-    const std::optional<RecoverySet> set = m_recovery->read(key);
-    if (!set)
-        return;
-    if (isStale(*set, m_project->files)) {
-        m_recovery->remove(key);
-        Q_EMIT notice(QtInfoMsg, tr("discarded the autosaved changes of %1: its files were saved after them").arg(fileName(key)));
-        return;
-    }
-    const Recovery choice = preset ? *preset : (m_recoveryPrompt ? m_recoveryPrompt(*set) : Recovery::Keep);
-    switch (choice) {
-    case Recovery::Restore:
-        restoreRecovery(*set);
-        break;
-    case Recovery::Discard:
-        m_recovery->remove(key);
-        Q_EMIT notice(QtInfoMsg, tr("discarded the autosaved changes of %1").arg(fileName(key)));
-        break;
-    case Recovery::Keep:
-        m_recoveryKept = true;
-        Q_EMIT notice(QtInfoMsg, tr("kept the autosaved changes of %1 in %2; autosave is off for it until they are restored "
-                                    "(open the project again) or discarded").arg(fileName(key), set->folder));
-        break;
-    }
+    if (m_project && !isNew())
+        m_autosave->discard(projectKey(m_project->files));
 }
 
 void DocumentController::restoreRecovery(const RecoverySet& set)
@@ -808,37 +706,22 @@ void DocumentController::restoreRecovery(const RecoverySet& set)
         Q_EMIT notice(QtWarningMsg, tr("the restored behaviours have errors: the simulation runs the saved ones until they are fixed"));
     }
     p.run.binding = binding;
-    m_recoveryOwned = true;
+    m_autosave->adopt();
     Q_EMIT notice(QtInfoMsg, tr("restored the autosaved %1 of %2 (unsaved: save to keep them)")
                                  .arg(restored.isEmpty() ? tr("changes") : restored.join(QStringLiteral(", ")), fileName(set.project)));
 }
 
 bool DocumentController::offerStartupRecovery()
 {
-    if (!m_recovery || m_project)
+    if (m_project)
         return false;
-    for (const RecoverySet& set : m_recovery->all()) {
-        if (!QFileInfo::exists(set.openedPath))
-            continue;
-        auto files = m_loader.locate(set.openedPath);
-        if (!files || projectKey(*files) != QDir::cleanPath(set.project))
-            continue;
-        if (isStale(set, *files)) {
-            m_recovery->remove(set.project);
-            continue;
-        }
-        switch (m_recoveryPrompt ? m_recoveryPrompt(set) : Recovery::Keep) {
-        case Recovery::Restore:
-            return openPath(set.openedPath, Recovery::Restore);
-        case Recovery::Discard:
-            m_recovery->remove(set.project);
-            break;
-        case Recovery::Keep:
-            break;
-        }
-        return false;
-    }
-    return false;
+    const auto set = m_autosave->startupSet(
+        [this](const QString& openedPath) -> std::optional<ProjectFiles> {
+            auto files = m_loader.locate(openedPath);
+            return files ? std::optional<ProjectFiles>(*files) : std::nullopt;
+        },
+        &DocumentController::projectKey);
+    return set && openPath(set->openedPath, Recovery::Restore);
 }
 
 } // namespace bebal

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "app/studio/recoverystore.h"
+#include "app/studio/autosave.h"
 #include "core/experiment/project.h"
 #include "core/experiment/projectloader.h"
 #include "core/formats/worldposepatcher.h"
@@ -25,10 +25,10 @@ class Registry;
 /// editors change (through one QUndoStack), collects robot/block poses moved in the world view,
 /// saves what changed (XML, .var, .exp, and the poses patched into the .world), "save as" under
 /// a new name, recent files, and asks before unsaved changes are lost. Autosave and crash
-/// recovery (SPEC §11): every autosaveInterval() seconds the modified documents and poses go
-/// to a RecoveryStore; a save, a close or discardRecovery() removes them; opening a project
-/// whose recovery set is newer than its files asks (through an injectable prompt) whether to
-/// restore it. A world or .cfg opened on its own (or File ▸ New Controller) becomes a new,
+/// recovery (SPEC §11) through an Autosave: every autosaveInterval() seconds the modified
+/// documents and poses go to its RecoveryStore; a save, a close or discardRecovery() removes
+/// them; opening a project whose recovery set is newer than its files asks (through an
+/// injectable prompt) whether to restore it, and a restored set is applied here. A world or .cfg opened on its own (or File ▸ New Controller) becomes a new,
 /// unsaved project with a starter controller (isNew()): an injectable prompt picks the template
 /// and robots, saving asks where (another injectable prompt) and writes .xml, .var and .exp.
 /// Lives on the GUI thread.
@@ -38,22 +38,20 @@ public:
     /// Recent files remembered.
     static constexpr int kMaxRecentFiles = 10;
     /// Seconds between two autosaves unless setAutosaveInterval() says otherwise.
-    static constexpr int kDefaultAutosaveSeconds = 60;
-
-    /// What to do with a recovery set found when its project opens.
-    enum class Recovery {
-        Restore, ///< open the project with the autosaved changes (unsaved, so the project is modified)
-        Discard, ///< delete the set and open the saved files
-        Keep,    ///< open the saved files, keep the set, and do not autosave over it this time
-    };
+    static constexpr int kDefaultAutosaveSeconds = Autosave::kDefaultSeconds;
+    /// What to do with a recovery set found when its project opens (Autosave::Recovery).
+    using Recovery = Autosave::Recovery;
     /// Asks the user about a recovery set; must not block in tests and --screenshot runs.
-    using RecoveryPrompt = std::function<Recovery(const RecoverySet& set)>;
+    using RecoveryPrompt = Autosave::Prompt;
     /// Picks the template and robots of a new controller; `draft` is the world with the default
     /// one. std::nullopt = cancel (nothing opens).
     using ControllerPrompt = std::function<std::optional<ControllerChoice>(const Project& draft)>;
     /// Asks where to save a new project's .exp (the .xml and .var go beside it); `suggested` is
     /// Project::suggestedExperiment. An empty answer cancels the save.
     using SavePathPrompt = std::function<QString(const QString& suggested)>;
+    /// Called when the experiment about to open names PLUGINS the studio has not loaded
+    /// (`missing`: their files, resolved); the open stops there. Plugins load only at start-up.
+    using PluginsPrompt = std::function<void(const QString& path, const QStringList& missing)>;
     /// What to do with unsaved changes before they would be lost.
     enum class Unsaved { Save, Discard, Cancel };
     /// Asks about unsaved changes (`parts` as unsavedParts() lists them).
@@ -89,15 +87,17 @@ public:
     [[nodiscard]] QStringList recentFiles() const;
 
     /// Where recovery sets are written (empty = autosave and recovery off).
-    [[nodiscard]] QString recoveryRoot() const { return m_recovery ? m_recovery->root() : QString(); }
+    [[nodiscard]] QString recoveryRoot() const { return m_autosave->root(); }
     /// Turns autosave and recovery on with sets under `root` (empty = off).
     void setRecoveryRoot(const QString& root);
     /// The open project's recovery folder (it may not exist), or empty.
     [[nodiscard]] QString recoveryFolder() const;
-    void setRecoveryPrompt(RecoveryPrompt prompt) { m_recoveryPrompt = std::move(prompt); }
+    /// Replaces the question about a recovery set found at open or at start-up.
+    void setRecoveryPrompt(RecoveryPrompt prompt) { m_autosave->setPrompt(std::move(prompt)); }
     /// Seconds between autosaves; 0 = off (autosaveNow() still works).
-    void setAutosaveInterval(int seconds);
-    [[nodiscard]] int autosaveInterval() const { return m_autosaveSeconds; }
+    void setAutosaveInterval(int seconds) { m_autosave->setInterval(seconds); }
+    /// Seconds between autosaves, 0 = off.
+    [[nodiscard]] int autosaveInterval() const { return m_autosave->interval(); }
     /// The project's identity for recovery: its .exp, else its .xml.
     [[nodiscard]] static QString projectKey(const ProjectFiles& files);
 
@@ -105,6 +105,11 @@ public:
     [[nodiscard]] bool isNew() const { return m_project && m_project->files.isNew(); }
     /// No prompt (the default): new controllers use the default template for every robot.
     void setControllerPrompt(ControllerPrompt prompt) { m_controllerPrompt = std::move(prompt); }
+    /// No prompt (the default): an experiment whose PLUGINS are not loaded opens as far as it
+    /// can without them, and its diagnostics say which plugin is missing.
+    void setPluginsPrompt(PluginsPrompt prompt) { m_pluginsPrompt = std::move(prompt); }
+    /// The files an experiment's PLUGINS names that are not loaded (Registry::loadedPlugin()).
+    [[nodiscard]] QStringList missingPlugins(const QString& experiment) const;
     /// No prompt (the default): saving a new project fails with a message.
     void setSavePathPrompt(SavePathPrompt prompt) { m_savePathPrompt = std::move(prompt); }
     /// Replaces the message box that asks whether to save changes.
@@ -173,10 +178,7 @@ private:
     void rememberExperiment();
     [[nodiscard]] QString lastExperimentIn(const QString& folder) const;
     void setProject(Project project, const QString& openedPath, std::optional<Recovery> preset = std::nullopt);
-    void checkRecovery(std::optional<Recovery> preset);
     void restoreRecovery(const RecoverySet& set);
-    [[nodiscard]] bool isStale(const RecoverySet& set, const ProjectFiles& files) const;
-    [[nodiscard]] Recovery askAboutRecovery(const RecoverySet& set) const;
     void addRecent(const QString& path);
     [[nodiscard]] QString newControllerSource() const;
     void updateDirty();
@@ -200,16 +202,11 @@ private:
     bool m_modified = false;
     bool m_lastDirty = false;
     QUndoStack* m_undo = nullptr;
-    std::optional<RecoveryStore> m_recovery;
-    RecoveryPrompt m_recoveryPrompt;
+    Autosave* m_autosave = nullptr;
     ControllerPrompt m_controllerPrompt;
+    PluginsPrompt m_pluginsPrompt;
     SavePathPrompt m_savePathPrompt;
     UnsavedPrompt m_unsavedPrompt;
-    QTimer* m_autosaveTimer = nullptr;
-    int m_autosaveSeconds = kDefaultAutosaveSeconds;
-    bool m_recoveryKept = false;   ///< the user kept a found set: do not autosave over it
-    bool m_recoveryOwned = false;  ///< the open project's set was written (or restored) by this session
-    QString m_autosavedContent;    ///< what the last autosave wrote, to skip identical ones
 };
 
 } // namespace bebal

@@ -8,6 +8,7 @@
 #include "app/studio/screenshotrunner.h"
 #include "app/studio/uilanguage.h"
 #include "core/control/registry.h"
+#include "core/experiment/projectloader.h"
 #include "core/plugin/pluginloader.h"
 #include "widgets/pluginsdialog.h"
 #include "widgets/breakpointpanel.h"
@@ -176,6 +177,11 @@ int main(int argc, char* argv[])
     pluginRequests << bebal::PluginLoader::environmentRequests();
     for (const QString& file : parser.values(QStringLiteral("plugin")))
         pluginRequests << bebal::PluginRequest{file};
+    // The plugins the experiment to open names in its PLUGINS line (the project's files are
+    // located as the window will open them; a path that locates nothing names none).
+    if (!path.isEmpty())
+        if (const auto files = bebal::ProjectLoader(bebal::Registry::createDefault()).locate(path); files && !files->experiment.isEmpty())
+            pluginRequests << bebal::PluginLoader::requestsFromFile(files->experiment);
     const bebal::Diagnostics pluginErrors = bebal::PluginLoader(*pluginRegistry).loadAll(pluginRequests);
     for (const bebal::Diagnostic& d : pluginErrors)
         std::fprintf(stderr, "bebal-studio: %s\n", qPrintable(d.toString()));

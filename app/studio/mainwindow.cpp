@@ -42,6 +42,8 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProcess>
+#include <QPushButton>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -422,6 +424,40 @@ void MainWindow::onOpenFailed(const QString& path, const Diagnostics& diagnostic
     box.exec();
 }
 
+void MainWindow::offerRestartWithPlugins(const QString& path, const QStringList& missing)
+{
+    QStringList names, absent;
+    for (const QString& file : missing) {
+        names << QDir::toNativeSeparators(file);
+        if (!QFileInfo(file).isFile())
+            absent << QDir::toNativeSeparators(file);
+    }
+    m_log->append(QtWarningMsg, tr("%1 needs plugins the studio has not loaded: %2").arg(QFileInfo(path).fileName(), names.join(QStringLiteral(", "))));
+    if (!absent.isEmpty()) {
+        QMessageBox::warning(this, tr("Plugins missing"),
+                             tr("%1 names plugins in its PLUGINS line that do not exist:\n%2\n\nBuild them first (docs/extending.md); "
+                                "nothing was opened.")
+                                 .arg(QFileInfo(path).fileName(), absent.join(u'\n')));
+        return;
+    }
+    QMessageBox box(QMessageBox::Question, tr("Load plugins"),
+                    tr("%1 needs plugins the studio has not loaded:\n%2").arg(QFileInfo(path).fileName(), names.join(u'\n')), QMessageBox::Cancel, this);
+    box.setInformativeText(tr("Plugins are loaded when the studio starts. Restart the studio with them and open %1?").arg(QFileInfo(path).fileName()));
+    QPushButton* restart = box.addButton(tr("Restart with Plugins"), QMessageBox::AcceptRole);
+    box.setDefaultButton(restart);
+    box.exec();
+    if (box.clickedButton() != restart)
+        return;
+    // The plugins of this session come along (those of the preferences and BEBAL_PLUGIN_PATH
+    // load again anyway); the experiment's own are loaded from its PLUGINS line at start-up.
+    QStringList arguments;
+    for (const QString& file : m_registry->pluginFiles())
+        arguments << QStringLiteral("--plugin") << file;
+    arguments << path;
+    if (close()) // unsaved changes are asked about first; a cancel keeps this session
+        QProcess::startDetached(QCoreApplication::applicationFilePath(), arguments);
+}
+
 void MainWindow::openDialog()
 {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open"), QFileInfo(m_documents->openedPath()).absolutePath(), projectFileFilter());
@@ -464,6 +500,7 @@ void MainWindow::installPrompts()
             return std::nullopt;
         return dialog.choice();
     });
+    m_documents->setPluginsPrompt([this](const QString& path, const QStringList& missing) { offerRestartWithPlugins(path, missing); });
     m_documents->setSavePathPrompt([this](const QString& suggested) {
         m_editors->commitPendingEdits();
         return QFileDialog::getSaveFileName(this, tr("Save the New Controller As"), suggested, tr("Experiments (*.exp)"));

@@ -121,6 +121,9 @@ private:
     void rebuildRecentMenu();
     void onProjectOpened(const Project& project);
     void onOpenFailed(const QString& path, const Diagnostics& diagnostics);
+    /// An experiment names PLUGINS this session has not loaded: offers to restart the studio
+    /// with them (after asking about unsaved changes), or says which files do not exist.
+    void offerRestartWithPlugins(const QString& path, const QStringList& missing);
     void openDialog();
     void openFolderDialog();
     void saveAsDialog();

@@ -3,6 +3,7 @@
 #include "core/control/custombehaviour.h"
 #include "core/control/builtins.h"
 
+#include <QFileInfo>
 #include <algorithm>
 
 namespace bebal {
@@ -283,6 +284,19 @@ QString Registry::describe() const
                             f.description, fromText(origin(u"function", f.name)));
     }
     return out;
+}
+
+QString Registry::loadedPlugin(const QString& path) const
+{
+    const QFileInfo wanted(path);
+    if (wanted.exists()) {
+        const QString canonical = wanted.canonicalFilePath();
+        return m_pluginFiles.contains(canonical) ? canonical : QString();
+    }
+    for (const QString& loaded : m_pluginFiles)
+        if (QFileInfo(loaded).fileName() == wanted.fileName())
+            return loaded;
+    return {};
 }
 
 } // namespace bebal

@@ -155,6 +155,10 @@ public:
     [[nodiscard]] QString origin(QStringView kind, const QString& name) const;
     /// The plugins loaded into this registry (canonical paths, load order).
     [[nodiscard]] const QStringList& pluginFiles() const { return m_pluginFiles; }
+    /// The loaded plugin that satisfies a request for `path` (an .exp's PLUGINS entry): that
+    /// file, or, when no file is at `path`, one loaded from elsewhere (--plugin,
+    /// BEBAL_PLUGIN_PATH, the studio's list) with the same file name. Its canonical path, or "".
+    [[nodiscard]] QString loadedPlugin(const QString& path) const;
     /// Records a loaded plugin (core/plugin/pluginloader).
     void addPluginFile(const QString& canonicalPath) { m_pluginFiles << canonicalPath; }
     /// True once anything came from a plugin (setOrigin() with a non-empty origin).

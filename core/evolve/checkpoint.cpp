@@ -260,6 +260,8 @@ std::expected<QMap<QString, QString>, QString> Checkpoint::fingerprint(const Exp
         {u"FITNESS"_qs, s.fitness},
         {u"ABORT"_qs, s.abort},
     };
+    if (!s.plugins.isEmpty()) // only when set: checkpoints from before the key still match
+        f.insert(u"PLUGINS"_qs, s.plugins);
     for (const QString& name : vars.names()) {
         if (!s.genes.contains(name))
             f.insert(u"variable "_qs + name, number(*vars.value(name)));

@@ -9,6 +9,9 @@
 #include "core/formats/behaviourdocument.h"
 #include "core/formats/varfile.h"
 
+#include <QDir>
+#include <QFileInfo>
+
 #include <optional>
 
 namespace bebal {
@@ -29,6 +32,23 @@ Diagnostics applyExperimentTiming(const ExperimentFile& experiment, TrialSetup& 
 }
 
 namespace {
+
+/// The plugins PLUGINS names must be in the registry the run is compiled with: the caller loads
+/// them first (PluginLoader::requestsFrom()), as every bebal command and the studio do.
+void checkPluginsLoaded(const ExperimentFile& exp, const Registry* registry, Diagnostics& errors)
+{
+    for (const ExperimentFile::ListedFile& plugin : exp.pluginFiles()) {
+        if (registry && !registry->loadedPlugin(plugin.path).isEmpty())
+            continue;
+        const QFileInfo info(plugin.path);
+        errors << makeError(exp.fileName(), plugin.line, plugin.column,
+                            info.exists() ? QStringLiteral("PLUGINS names %1, which is not loaded: load the experiment's plugins before "
+                                                           "the experiment (PluginLoader::requestsFrom(); bebal and the studio do)")
+                                                .arg(QDir::toNativeSeparators(plugin.path))
+                                          : QStringLiteral("PLUGINS names %1: no such file (paths are relative to the .exp's folder)")
+                                                .arg(QDir::toNativeSeparators(plugin.path)));
+    }
+}
 
 /// The keys every experiment needs, however its run is loaded: GENES, and FITNESS unless the
 /// caller brings a FitnessFunction.
@@ -113,6 +133,7 @@ std::expected<LoadedExperiment, Diagnostics> loadExperiment(ExperimentFile exper
     if (exp.varFile.isEmpty())
         missing(QStringLiteral("VAR-FILE"), QStringLiteral("name the .var that holds the genes"));
     checkEvolutionKeys(exp, options, errors);
+    checkPluginsLoaded(exp, registry.get(), errors);
     if (!exp.behavioursFile.isEmpty())
         files.behaviours = exp.resolve(exp.behavioursFile);
     if (!exp.varFile.isEmpty())
@@ -154,6 +175,7 @@ loadExperiment(const ExperimentFile& experiment, const BehaviourDocument& behavi
     e.notices = experiment.notices();
     Diagnostics errors;
     checkEvolutionKeys(experiment, options, errors);
+    checkPluginsLoaded(experiment, registry.get(), errors);
     e.run.document = behaviours;
     e.run.variables = variables;
     e.run.binding = binding;

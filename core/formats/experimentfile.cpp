@@ -379,6 +379,29 @@ QString ExperimentFile::resolve(const QString& relative) const
     return QDir::cleanPath(QDir(directory()).filePath(relative));
 }
 
+QList<ExperimentFile::ListedFile> ExperimentFile::pluginFiles() const
+{
+    QList<ListedFile> files;
+    const Line* written = lineFor(QStringLiteral("PLUGINS"));
+    // Columns are those of the file only while the value is still the one read from it.
+    const bool asRead = written && written->parsed == valueText(QStringLiteral("PLUGINS"));
+    int column = 0;
+    if (asRead) {
+        column = static_cast<int>(written->valueStart) + 1;
+        if (written->valueStart < written->text.size() && written->text[written->valueStart] == u'"')
+            ++column;
+    }
+    qsizetype at = 0;
+    for (const QString& part : plugins.split(u':')) {
+        const QString name = part.trimmed();
+        if (!name.isEmpty())
+            files << ListedFile{resolve(name), written ? written->line : 0,
+                                asRead ? column + static_cast<int>(at + part.indexOf(name)) : 0};
+        at += part.size() + 1;
+    }
+    return files;
+}
+
 bool ExperimentFile::isSet(const QString& key) const
 {
     return lineFor(key) != nullptr;

@@ -14,8 +14,8 @@ class VarFile;
 
 /// A gene's allowed interval for creep mutation, inclusive.
 struct GeneRange {
-    double min = 0;
-    double max = 0;
+    double min = 0; ///< the smallest value mutation may give the gene
+    double max = 0; ///< the largest value mutation may give the gene
     friend bool operator==(const GeneRange&, const GeneRange&) = default;
 };
 
@@ -47,6 +47,7 @@ public:
     QString varFile;         ///< VAR-FILE
     QString logFolder;       ///< LOG_FOLDER
     QString playerExecutable;///< PLAYER-EXECUTABLE (accepted, ignored with a notice)
+    QString plugins;         ///< PLUGINS: plugin files, ':'-separated, as written (see pluginFiles())
 
     // simulation
     std::optional<int> simIntervalReal; ///< ms, GUI pacing only
@@ -56,19 +57,21 @@ public:
     /// (a custom behaviour that never returns); unset = kDefaultTrialWallLimit, 0 = no limit.
     /// Not part of the experiment's identity: a run may be resumed with another value.
     std::optional<double> trialWallLimit;
-    static constexpr double kDefaultTrialWallLimit = 600;
+    static constexpr double kDefaultTrialWallLimit = 600; ///< seconds, when TRIAL_WALL_LIMIT is not set
     /// trialWallLimit, or kDefaultTrialWallLimit if unset (0 = no limit).
     [[nodiscard]] double trialWallLimitSeconds() const { return trialWallLimit.value_or(kDefaultTrialWallLimit); }
     QString logMovement;                ///< LOG_MOVEMENT: "best", "all" or "none" (lower case); empty = best
 
     // expressions (muparser syntax), empty = not set
-    QString fitness;
-    QString abort;
+    QString fitness; ///< FITNESS: the trial's fitness (metrics, variables, plugins' fitness functions)
+    QString abort;   ///< ABORT: a condition that ends a trial early when it becomes non-zero
 
     /// Parses `text`; `fileName` is used in diagnostics and to resolve paths.
     /// Reports every error: unknown keys (with a "did you mean" hint), malformed numbers,
     /// rates outside [0,1], GENE_RANGES not one-to-one with GENES, min > max, duplicate keys.
     [[nodiscard]] static std::expected<ExperimentFile, Diagnostics> parse(const QString& text, const QString& fileName);
+    /// Reads the file at `path` (textio: BOM, encodings) and parse()s it; an unreadable file is
+    /// one diagnostic naming it.
     [[nodiscard]] static std::expected<ExperimentFile, Diagnostics> load(const QString& path);
 
     /// Cross-checks against the variables: every gene must be a variable of `vars`.
@@ -78,12 +81,21 @@ public:
     /// The file text: keeps the original lines (comments, order, spelling of aliases) and
     /// rewrites only keys whose values changed; appends newly set keys.
     [[nodiscard]] QString toText() const;
+    /// Writes toText() to `path` atomically; the error text, or std::nullopt on success.
     [[nodiscard]] std::optional<QString> save(const QString& path) const;
 
     /// The folder the .exp lives in (for resolving relative paths); "." if parsed from text.
     [[nodiscard]] QString directory() const;
     /// `relative` resolved against directory(); absolute paths unchanged; empty stays empty.
     [[nodiscard]] QString resolve(const QString& relative) const;
+    /// A file an .exp names inside a list value, resolved, and where it is written.
+    struct ListedFile {
+        QString path; ///< resolve()d against directory()
+        int line = 0;   ///< of the key, 1-based
+        int column = 0; ///< of the name's first character, 1-based (0 if set in code, not read)
+    };
+    /// PLUGINS' files, in the order written (empty parts and surrounding blanks ignored).
+    [[nodiscard]] QList<ListedFile> pluginFiles() const;
     /// True if the key (canonical spelling, e.g. "BEHAVIOURS-FILE") was written in the file.
     [[nodiscard]] bool isSet(const QString& key) const;
     /// 1-based line of a key in the file, 0 if not written.
@@ -91,6 +103,7 @@ public:
     /// 1-based column where the value of a key starts on its line (for diagnostics inside the
     /// value, e.g. a FITNESS expression), 0 if the key was not written.
     [[nodiscard]] int valueColumnOf(const QString& key) const;
+    /// The name the file was parsed under (diagnostics name it; paths resolve against its folder).
     [[nodiscard]] const QString& fileName() const { return m_fileName; }
     /// Notes and warnings from a successful parse, in line order: PLAYER-EXECUTABLE is ignored,
     /// PLAYER_CONFIG is ignored when WORLD is set. (A failed parse returns only its errors.)

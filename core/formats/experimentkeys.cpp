@@ -342,6 +342,7 @@ QList<ExperimentKey> declareKeys()
         optionalReal(QStringLiteral("TARGET_FITNESS"), &F::targetFitness, [](double) { return true; }, QString()),
         optionalReal(QStringLiteral("TRIAL_WALL_LIMIT"), &F::trialWallLimit, [](double v) { return v >= 0; },
                      QStringLiteral("at least 0 (seconds of wall-clock time per trial; 0 = no limit)")),
+        text(QStringLiteral("PLUGINS"), &F::plugins),
     };
 }
 

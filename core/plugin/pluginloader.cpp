@@ -1,6 +1,7 @@
 #include "core/plugin/pluginloader.h"
 
 #include "core/control/registry.h"
+#include "core/formats/experimentfile.h"
 #include "core/plugin/crashreport.h"
 #include "core/plugin/plugin.h"
 #include "core/plugin/pluginregistrar.h"
@@ -40,9 +41,14 @@ std::expected<QString, Diagnostic> PluginLoader::load(const PluginRequest& reque
                                                       : makeError(request.from, request.line, request.column, text));
     };
     const QFileInfo info(request.path);
+    const bool fromExperiment = request.from.endsWith(QStringLiteral(".exp"));
+    // An .exp's plugin built elsewhere and given with --plugin (or BEBAL_PLUGIN_PATH) counts.
+    if (!info.exists() && fromExperiment)
+        if (const QString same = m_registry.loadedPlugin(request.path); !same.isEmpty())
+            return QStringLiteral("already loaded (as %1)").arg(QDir::toNativeSeparators(same));
     if (!info.exists())
         return error(QStringLiteral("no such file (give the plugin's .so; a relative path is relative to %1)")
-                         .arg(request.from.endsWith(QStringLiteral(".exp")) ? QStringLiteral("the .exp's folder") : QStringLiteral("the working folder")));
+                         .arg(fromExperiment ? QStringLiteral("the .exp's folder") : QStringLiteral("the working folder")));
     if (!info.isFile())
         return error(QStringLiteral("not a file (a plugin is a shared library, e.g. libcompass.so)"));
     const QString canonical = info.canonicalFilePath();
@@ -123,19 +129,18 @@ QList<PluginRequest> PluginLoader::environmentRequests()
     return scanPath(qEnvironmentVariable("BEBAL_PLUGIN_PATH"));
 }
 
-QList<PluginRequest> PluginLoader::requestsFrom(const QString& value, const QString& expFile, int line, int column)
+QList<PluginRequest> PluginLoader::requestsFrom(const ExperimentFile& experiment)
 {
     QList<PluginRequest> requests;
-    const QDir base = QFileInfo(expFile).absoluteDir();
-    qsizetype at = 0;
-    for (const QString& part : value.split(u':')) {
-        const QString name = part.trimmed();
-        if (!name.isEmpty())
-            requests << PluginRequest{QDir::cleanPath(base.absoluteFilePath(name)), expFile, line,
-                                      column + static_cast<int>(at + part.indexOf(name))};
-        at += part.size() + 1;
-    }
+    for (const ExperimentFile::ListedFile& file : experiment.pluginFiles())
+        requests << PluginRequest{file.path, experiment.fileName(), file.line, file.column};
     return requests;
+}
+
+QList<PluginRequest> PluginLoader::requestsFromFile(const QString& expPath)
+{
+    const auto experiment = ExperimentFile::load(expPath);
+    return experiment ? requestsFrom(*experiment) : QList<PluginRequest>{};
 }
 
 } // namespace bebal

@@ -8,6 +8,7 @@
 
 namespace bebal {
 
+class ExperimentFile;
 class Registry;
 
 /// Where a plugin was asked for: a command line option, an .exp's PLUGINS line, a
@@ -51,8 +52,12 @@ public:
     [[nodiscard]] static QList<PluginRequest> scanPath(const QString& pathList);
     /// scanPath() of the environment's BEBAL_PLUGIN_PATH (nothing if it is unset).
     [[nodiscard]] static QList<PluginRequest> environmentRequests();
-    /// The plugins an .exp's PLUGINS value names (':'-separated), relative to the .exp's folder.
-    [[nodiscard]] static QList<PluginRequest> requestsFrom(const QString& value, const QString& expFile, int line, int column);
+    /// The plugins an experiment's PLUGINS line names (ExperimentFile::pluginFiles(): relative to
+    /// the .exp's folder), each pointing at where it is written.
+    [[nodiscard]] static QList<PluginRequest> requestsFrom(const ExperimentFile& experiment);
+    /// requestsFrom() of the .exp at `expPath`; nothing if it cannot be read (loading the
+    /// experiment then reports why).
+    [[nodiscard]] static QList<PluginRequest> requestsFromFile(const QString& expPath);
 
 private:
     Registry& m_registry;

@@ -464,12 +464,33 @@ MUTATION_RATE   x y
     void knownKeys()
     {
         const QStringList keys = ExperimentFile::knownKeys();
-        QCOMPARE(keys.size(), 27);
+        QCOMPARE(keys.size(), 28);
         QCOMPARE(keys.first(), u"CROSSOVER_RATE"_qs);
         QCOMPARE(keys[14], u"PLAYER-EXECUTABLE"_qs);
         QCOMPARE(keys[25], u"TARGET_FITNESS"_qs);
-        QCOMPARE(keys.last(), u"TRIAL_WALL_LIMIT"_qs);
+        QCOMPARE(keys[26], u"TRIAL_WALL_LIMIT"_qs);
+        QCOMPARE(keys.last(), u"PLUGINS"_qs);
         QVERIFY(!keys.contains(u"RULES-FILE"_qs));
+    }
+
+    void pluginsListFilesRelativeToTheExp()
+    {
+        const auto e = ExperimentFile::parse(u"SEED 3\nPLUGINS  lib/a.so:/opt/b.so:: \n"_qs, u"/data/run/x.exp"_qs);
+        QVERIFY(e);
+        QCOMPARE(e->plugins, u"lib/a.so:/opt/b.so::"_qs);
+        const auto files = e->pluginFiles();
+        QCOMPARE(files.size(), 2);
+        QCOMPARE(files[0].path, u"/data/run/lib/a.so"_qs);
+        QCOMPARE(files[0].line, 2);
+        QCOMPARE(files[0].column, 10);
+        QCOMPARE(files[1].path, u"/opt/b.so"_qs);
+        QCOMPARE(files[1].column, 19);
+        // Written back as read; a new value with a blank in a name is quoted.
+        QCOMPARE(e->toText(), u"SEED 3\nPLUGINS  lib/a.so:/opt/b.so:: \n"_qs);
+        ExperimentFile edited = *e;
+        edited.plugins = u"my plugins/libc.so"_qs;
+        QCOMPARE(edited.toText(), u"SEED 3\nPLUGINS  \"my plugins/libc.so\" \n"_qs);
+        QVERIFY(ExperimentFile::parse(QString(), u"y.exp"_qs)->pluginFiles().isEmpty());
     }
 
     void loadReportsUnreadableFile()

@@ -63,10 +63,6 @@ void copyExample(const QString& dir, const char* example)
     QDir().mkpath(dir + QStringLiteral("/examples/") + QLatin1String(example));
     for (const QString& f : QDir(from).entryList(QDir::Files))
         QVERIFY(QFile::copy(from + u'/' + f, dir + QStringLiteral("/examples/") + QLatin1String(example) + u'/' + f));
-    QDir().mkpath(dir + QStringLiteral("/resources/worlds"));
-    const QString worlds = QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds/");
-    for (const QString& f : QDir(worlds).entryList(QDir::Files))
-        QFile::copy(worlds + f, dir + QStringLiteral("/resources/worlds/") + f);
 }
 
 /// Everything of a run that does not depend on wall time: results.csv's fitness columns, every
@@ -252,6 +248,33 @@ private Q_SLOTS:
         const Result usage = mpirun(2, {QStringLiteral("evolve"), QStringLiteral("--threads"), QStringLiteral("x")});
         QVERIFY2(usage.exitCode != 0 && usage.exitCode != -1, qPrintable(usage.err + usage.out));
         QVERIFY2(usage.err.contains(QStringLiteral("--threads must be a whole number")), qPrintable(usage.err));
+    }
+
+    void pluginsReachEveryRank()
+    {
+        // rank 0 loads --plugin (the compass example's PLUGINS file is not built in the copy:
+        // the plugin of the same name counts) and sends its file to the workers.
+        copyExample(m_dir.path(), "plugin-compass");
+        const QString folder = m_dir.filePath(QStringLiteral("examples/plugin-compass"));
+        const QString exp = folder + QStringLiteral("/compass.exp");
+        const QStringList evolve{QStringLiteral("evolve"), QStringLiteral("--plugin"), QStringLiteral(COMPASS_PLUGIN_PATH), QStringLiteral("-e"),
+                                 exp, QStringLiteral("--generations"), QStringLiteral("2"), QStringLiteral("--quiet")};
+        const Result threadedRun = bebal(evolve + QStringList{QStringLiteral("--threads"), QStringLiteral("2")});
+        QVERIFY2(threadedRun.exitCode == 0, qPrintable(threadedRun.err + threadedRun.out));
+        const Result ranks = mpirun(3, evolve + QStringList{QStringLiteral("--threads"), QStringLiteral("1")});
+        QVERIFY2(ranks.exitCode == 0, qPrintable(ranks.err + ranks.out));
+        const QStringList reference = runResults(folder + QStringLiteral("/log/compass/run_0001"));
+        QVERIFY(reference.size() > 2);
+        QCOMPARE(runResults(folder + QStringLiteral("/log/compass/run_0002")), reference);
+        // Without the plugin rank 0 refuses and no rank hangs.
+        const Result missing = mpirun(3, {QStringLiteral("evolve"), QStringLiteral("-e"), exp, QStringLiteral("--generations"), QStringLiteral("1")});
+        QVERIFY2(missing.exitCode == 2, qPrintable(missing.err + missing.out));
+        QVERIFY2(missing.err.contains(QStringLiteral("build/libbebal_compass.so': no such file")), qPrintable(missing.err));
+        const Result sweep = mpirun(3, {QStringLiteral("sweep"), QStringLiteral("--plugin"), QStringLiteral(COMPASS_PLUGIN_PATH), QStringLiteral("-e"), exp,
+                                        QStringLiteral("--seeds"), QStringLiteral("1-2"), QStringLiteral("--set"), QStringLiteral("GENERATIONS=2"),
+                                        QStringLiteral("--out"), m_dir.filePath(QStringLiteral("sweep-plugin"))});
+        QVERIFY2(sweep.exitCode == 0, qPrintable(sweep.err + sweep.out));
+        QVERIFY2(sweep.out.contains(QStringLiteral("sweep done: 2 run(s)")), qPrintable(sweep.out));
     }
 
     void sweepOverRanksEqualsTheLocalSweep()

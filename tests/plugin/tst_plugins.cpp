@@ -11,6 +11,7 @@
 #include "core/experiment/setup.h"
 #include "core/experiment/trial.h"
 #include "core/experiment/trialfunctionvalues.h"
+#include "core/formats/experimentfile.h"
 #include "core/plugin/crashreport.h"
 #include "core/plugin/pluginloader.h"
 #include "core/plugin/pluginsetup.h"
@@ -190,17 +191,28 @@ private Q_SLOTS:
     }
     void errorsFromAnExpPointAtItsLine()
     {
-        const auto requests = PluginLoader::requestsFrom(u"libcompass.so : sub/libmissing.so"_qs, u"/data/x/run.exp"_qs, 4, 21);
+        const auto exp = ExperimentFile::parse(u"# plugins\nSEED 1\n\nPLUGINS \"libcompass.so : sub/libmissing.so\"\n"_qs, u"/data/x/run.exp"_qs);
+        QVERIFY(exp);
+        const auto requests = PluginLoader::requestsFrom(*exp);
         QCOMPARE(requests.size(), 2);
         QCOMPARE(requests[0].path, u"/data/x/libcompass.so"_qs);
-        QCOMPARE(requests[0].column, 21);
+        QCOMPARE(requests[0].line, 4);
+        QCOMPARE(requests[0].column, 10);
         QCOMPARE(requests[1].path, u"/data/x/sub/libmissing.so"_qs);
-        QCOMPARE(requests[1].column, 37);
+        QCOMPARE(requests[1].column, 26);
         auto registry = Registry::createDefault();
         auto loaded = PluginLoader(*registry).load(requests[1]);
         QVERIFY(!loaded);
-        QCOMPARE(loaded.error().toString(), u"/data/x/run.exp:4:37: plugin '/data/x/sub/libmissing.so': no such file (give the plugin's .so; "
+        QCOMPARE(loaded.error().toString(), u"/data/x/run.exp:4:26: plugin '/data/x/sub/libmissing.so': no such file (give the plugin's .so; "
                                              "a relative path is relative to the .exp's folder)"_qs);
+        // An absolute path stays as written; empty parts are ignored; a changed value has no column.
+        auto edited = *exp;
+        edited.plugins = u"::/opt/p/libx.so:"_qs;
+        const auto moved = PluginLoader::requestsFrom(edited);
+        QCOMPARE(moved.size(), 1);
+        QCOMPARE(moved[0].path, u"/opt/p/libx.so"_qs);
+        QCOMPARE(moved[0].column, 0);
+        QVERIFY(PluginLoader::requestsFromFile(u"/no/such/run.exp"_qs).isEmpty());
     }
     void thePluginPathIsScannedInOrder()
     {
@@ -221,7 +233,9 @@ private Q_SLOTS:
         QTemporaryDir folder;
         QVERIFY(QFile::copy(kGood, folder.filePath(u"libgood.so"_qs)));
         qputenv("BEBAL_PLUGIN_PATH", folder.path().toLocal8Bit());
-        const auto fromExp = PluginLoader::requestsFrom(u"libmissing.so"_qs, u"/data/run.exp"_qs, 3, 9);
+        const auto exp = ExperimentFile::parse(u"SEED 2\nGENERATIONS 3\nPLUGINS libmissing.so\n"_qs, u"/data/run.exp"_qs);
+        QVERIFY(exp);
+        const auto fromExp = PluginLoader::requestsFrom(*exp);
         const auto requests = pluginRequests({kCompass}, fromExp);
         qunsetenv("BEBAL_PLUGIN_PATH");
         QStringList paths;
@@ -537,9 +551,57 @@ private Q_SLOTS:
         QCOMPARE(bebal({u"replay"_qs, u"--plugin"_qs, kCompass, dir.filePath(u"log/compass/run_0001"_qs), u"--generation"_qs, u"1"_qs,
                         u"--individual"_qs, u"0"_qs}, &text), 0);
         QVERIFY2(text.contains(u"identical"_qs), qPrintable(text));
-        // Without the plugin the experiment is refused: its controller names the compass.
+        // Without the plugin the experiment is refused: PLUGINS names a file that is not there.
         QCOMPARE(bebal({u"evolve"_qs, u"-e"_qs, dir.filePath(u"compass.exp"_qs), u"--generations"_qs, u"1"_qs, u"--quiet"_qs}, &text), 2);
-        QVERIFY2(text.contains(u"unknown sensor 'compass'"_qs), qPrintable(text));
+        QVERIFY2(text.contains(dir.filePath(u"compass.exp:5:21: plugin '"_qs) + dir.filePath(u"build/libbebal_compass.so': no such file"_qs)),
+                 qPrintable(text));
+        // Built where PLUGINS says (as the example's CMakeLists builds it), no --plugin is needed.
+        QVERIFY(QDir(dir.path()).mkpath(u"build"_qs));
+        QVERIFY(QFile::copy(kCompass, dir.filePath(u"build/libbebal_compass.so"_qs)));
+        QCOMPARE(bebal({u"validate"_qs, u"--list"_qs, dir.filePath(u"compass.exp"_qs)}, &text), 0);
+        QVERIFY2(text.contains(u"  compass — magnetic compass"_qs), qPrintable(text));
+        QCOMPARE(bebal({u"validate"_qs, dir.filePath(u"compass.exp"_qs)}, &text), 0);
+        QCOMPARE(bebal({u"evolve"_qs, u"-e"_qs, dir.filePath(u"compass.exp"_qs), u"--generations"_qs, u"1"_qs, u"--quiet"_qs}, &text), 0);
+        QVERIFY2(QFileInfo::exists(dir.filePath(u"log/compass/run_0002/best.var"_qs)), qPrintable(text));
+        QCOMPARE(bebal({u"replay"_qs, dir.filePath(u"log/compass/run_0002"_qs), u"--generation"_qs, u"1"_qs, u"--individual"_qs, u"0"_qs}, &text), 0);
+        QVERIFY2(text.contains(u"identical"_qs), qPrintable(text));
+        QTemporaryDir sweep;
+        QCOMPARE(bebal({u"sweep"_qs, u"-e"_qs, dir.filePath(u"compass.exp"_qs), u"--seeds"_qs, u"1"_qs, u"--set"_qs, u"GENERATIONS=1"_qs,
+                        u"--out"_qs, sweep.filePath(u"s"_qs)}, &text), 0);
+    }
+    void anExpsPluginsMustBeLoadedBeforeTheExperiment()
+    {
+        QTemporaryDir dir;
+        copyCompassWorld(dir);
+        for (const char* f : {"compass.xml", "compass.var", "compass.exp"})
+            QVERIFY(QFile::copy(kCompassFolder + u'/' + QLatin1String(f), dir.filePath(QLatin1String(f))));
+        const QString exp = dir.filePath(u"compass.exp"_qs);
+        // Not loaded: the experiment says which PLUGINS entry is missing, at its line and column.
+        auto refused = loadExperiment(exp, Registry::createDefault());
+        QVERIFY(!refused);
+        QStringList messages;
+        for (const Diagnostic& d : refused.error())
+            messages << d.toString();
+        QVERIFY2(messages.contains(exp + u":5:21: PLUGINS names "_qs + dir.filePath(u"build/libbebal_compass.so"_qs)
+                                   + u": no such file (paths are relative to the .exp's folder)"_qs),
+                 qPrintable(messages.join(u'\n')));
+        // The same file name loaded from elsewhere (--plugin) counts.
+        QVERIFY(loadExperiment(exp, registryWith({kCompass})));
+        // Loaded through the .exp's own requests once the file is where PLUGINS says.
+        QVERIFY(QDir(dir.path()).mkpath(u"build"_qs));
+        QVERIFY(QFile::copy(kCompass, dir.filePath(u"build/libbebal_compass.so"_qs)));
+        auto registry = Registry::createDefault();
+        const auto requests = PluginLoader::requestsFromFile(exp);
+        QCOMPARE(requests.size(), 1);
+        QVERIFY(PluginLoader(*registry).loadAll(requests).isEmpty());
+        QVERIFY(loadExperiment(exp, registry));
+        // A copy at the named place that is not the file loaded is "not loaded".
+        auto other = registryWith({kCompass});
+        auto notThatOne = loadExperiment(exp, other);
+        QVERIFY(!notThatOne);
+        QVERIFY(notThatOne.error().first().message.contains(u"which is not loaded"_qs));
+        // A missing .exp names no plugins.
+        QVERIFY(PluginLoader::requestsFromFile(dir.filePath(u"nothing.exp"_qs)).isEmpty());
     }
     void aCrashingPluginIsNamed()
     {

@@ -12,14 +12,11 @@ add_test(NAME sdk_public_headers
 set_tests_properties(sdk_public_headers PROPERTIES LABELS sdk TIMEOUT 120)
 
 # sdk_api_documented: Doxygen finds every class, function and member of the public headers
-# documented (only where Doxygen is installed). BEBAL_DOCS_PENDING: headers that another change
-# of issue 10 rewrites (core/formats' files); their remaining warnings are listed, not failed.
+# documented (only where Doxygen is installed).
 if(BEBAL_DOXYFILE)
-  set(BEBAL_DOCS_PENDING core/formats/experimentfile.h core/formats/playerconfig.h core/formats/varfile.h core/formats/worldfile.h)
-  list(JOIN BEBAL_DOCS_PENDING "|" bebal_pending_joined)
   add_test(NAME sdk_api_documented
            COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${BEBAL_DOXYFILE}
-                   -DLOG=${PROJECT_BINARY_DIR}/docs/warnings.log "-DPENDING=${bebal_pending_joined}"
+                   -DLOG=${PROJECT_BINARY_DIR}/docs/warnings.log
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_api_docs.cmake
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(sdk_api_documented PROPERTIES LABELS sdk TIMEOUT 300)
@@ -43,4 +40,12 @@ if(NOT BEBAL_SANITIZE AND NOT BEBAL_SANITIZE_THREAD AND NOT BEBAL_FUZZ)
                    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_consumer.cmake)
   set_tests_properties(sdk_consumer PROPERTIES LABELS "install;sdk" TIMEOUT 300 FIXTURES_REQUIRED bebal_installed)
+  # sdk_plugin_example: the installed plugin example, copied to a folder of its own, built there
+  # against the installed SDK, then validated (--list), evolved by the installed bebal and by the
+  # installed studio through its .exp's PLUGINS line (check_plugin_example.cmake).
+  add_test(NAME sdk_plugin_example
+           COMMAND ${CMAKE_COMMAND} -DPREFIX=${BEBAL_TEST_PREFIX} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plugin-example
+                   "-DGENERATOR=${CMAKE_GENERATOR}" -DCXX=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plugin_example.cmake)
+  set_tests_properties(sdk_plugin_example PROPERTIES LABELS "install;sdk" TIMEOUT 300 FIXTURES_REQUIRED bebal_installed)
 endif()
