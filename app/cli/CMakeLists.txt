@@ -7,6 +7,7 @@ add_executable(bebal
   validatecommand.cpp
   runcommand.cpp
   evolvecommand.cpp
+  evolveprogress.h evolveprogress.cpp
   replaycommand.cpp
   sweepcommand.cpp
   summarizecommand.cpp

@@ -1,5 +1,6 @@
 #include "app/cli/commands.h"
 #include "app/cli/console.h"
+#include "app/cli/evolveprogress.h"
 #include "app/cli/options.h"
 #include "app/cli/pluginoption.h"
 #include "core/control/registry.h"
@@ -12,12 +13,10 @@
 #endif
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFileInfo>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <mutex>
 
 namespace bebal::cli {
 
@@ -40,21 +39,6 @@ std::atomic<bool> g_interrupted{false};
 extern "C" void onInterrupt(int)
 {
     g_interrupted.store(true);
-}
-
-QString bar(double fraction, int width)
-{
-    const int filled = static_cast<int>(fraction * width + 0.5);
-    return QString(filled, u'#') + QString(width - filled, u'.');
-}
-
-QString duration(double seconds)
-{
-    if (seconds < 1)
-        return QStringLiteral("%1 ms").arg(seconds * 1000, 0, 'f', 0);
-    if (seconds < 60)
-        return QStringLiteral("%1 s").arg(seconds, 0, 'f', 1);
-    return QStringLiteral("%1 min %2 s").arg(static_cast<int>(seconds) / 60).arg(static_cast<int>(seconds) % 60);
 }
 
 } // namespace
@@ -168,121 +152,23 @@ int evolveCommand(const QStringList& args)
     if (mpi.isMaster())
         terminal = false;
 #endif
-    const int population = s.populationSize;
-    std::atomic<int> done{0};
-    std::mutex printing;
-    QElapsedTimer clock;
-    clock.start();
-    // Generations are numbered from 1: the first this session evaluates, and the one being evaluated.
-    const int firstGeneration = evo.lastGeneration() + 1;
-    int currentGeneration = firstGeneration;
     const MovementRecorder movement(*evaluator, s, evo.runDirectory());
-    double lastMin = 0, lastAvg = 0, lastMax = 0;
-
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
     if (!quiet)
         out(QStringLiteral("evolving %1: %2 generation(s) × %3 individual(s) × %4 trial(s), %5, logs in %6")
-                .arg(QFileInfo(expPath).fileName()).arg(s.generations).arg(population).arg(s.trials).arg(evaluatedOn)
+                .arg(QFileInfo(expPath).fileName()).arg(s.generations).arg(s.populationSize).arg(s.trials).arg(evaluatedOn)
                 .arg(QDir::current().relativeFilePath(evo.runDirectory())));
     if (!quiet && movement.active())
         out(QStringLiteral("movement logs (LOG_MOVEMENT %1) in %2")
                 .arg(movement.mode() == MovementRecorder::Mode::All ? QStringLiteral("all") : QStringLiteral("best"),
                      QDir::current().relativeFilePath(MovementRecorder::folder(evo.runDirectory()))));
-    auto progress = [&]() {
-        const int generationsLeft = s.generations - firstGeneration + 1;
-        const double fraction = generationsLeft > 0
-                                    ? ((currentGeneration - firstGeneration) + done.load() / double(population)) / generationsLeft
-                                    : 1.0;
-        const double elapsed = clock.nsecsElapsed() / 1e9;
-        const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
-        // min/avg/max are those of the last completed generation ("-" before the first).
-        auto figure = [&](double v) { return currentGeneration > firstGeneration ? QString::number(v, 'f', 1) : QStringLiteral("-"); };
-        const QString line = QStringLiteral("\r[%1] gen %2/%3 ind %4/%5  min %6 avg %7 max %8  ETA %9  ")
-                                 .arg(bar(fraction, 24)).arg(std::min(currentGeneration, s.generations)).arg(s.generations).arg(done.load()).arg(population)
-                                 .arg(figure(lastMin), figure(lastAvg), figure(lastMax), duration(eta));
-        std::fputs(line.toUtf8().constData(), stdout);
-        std::fflush(stdout);
-    };
-    evo.setOnIndividual([&](int, int, const Evaluation&) {
-        ++done;
-        if (g_interrupted.load())
-            evo.requestStop();
-        if (terminal) {
-            std::lock_guard lock(printing);
-            progress();
-        }
-    });
-    evo.setOnGeneration([&](const GenerationStats& g) {
-        lastMin = g.minFitness;
-        lastAvg = g.avgFitness;
-        lastMax = g.maxFitness;
-        currentGeneration = g.generation + 1;
-        done.store(0);
-        if (g_interrupted.load())
-            evo.requestStop();
-        // The movement of this generation's best (or every individual), re-run now that it is logged.
-        const auto movementError = movement.record(g, evo.population(), movementThreads);
-        std::lock_guard lock(printing);
-        if (movementError) {
-            if (terminal)
-                std::fputs("\n", stdout);
-            err(QStringLiteral("bebal evolve: warning: %1").arg(*movementError));
-        }
-        if (terminal)
-            progress();
-        else if (!quiet)
-            out(QStringLiteral("generation %1/%2: min %3 avg %4 max %5 (%6 s)")
-                    .arg(g.generation).arg(s.generations).arg(g.minFitness, 0, 'f', 2).arg(g.avgFitness, 0, 'f', 2)
-                    .arg(g.maxFitness, 0, 'f', 2).arg(g.timeSeconds, 0, 'f', 2));
-    });
-    evo.setOnLog([&](const QString& message) {
-        if (message.contains(QStringLiteral("failed")) && !quiet) {
-            std::lock_guard lock(printing);
-            if (terminal)
-                std::fputs("\n", stdout);
-            err(message);
-        }
-    });
-    auto outcome = evo.run();
-    if (terminal)
-        std::fputs("\n", stdout);
+    const EvolveProgress progress(evo, s, movement, movementThreads, ProgressStyle{terminal, quiet}, g_interrupted);
+    const auto outcome = evo.run();
+    progress.finish();
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    const double wall = clock.nsecsElapsed() / 1e9;
-    const BestIndividual& best = evo.best();
-    const QString runDir = QDir::current().relativeFilePath(evo.runDirectory());
-    if (!outcome) {
-        err(QStringLiteral("bebal evolve: %1").arg(outcome.error()));
-        if (Checkpoint::load(evo.runDirectory()))
-            err(QStringLiteral("bebal evolve: once that is dealt with, continue with: bebal evolve --resume %1").arg(runDir));
-        return kExitRuntime;
-    }
-    switch (*outcome) {
-    case Evolution::Outcome::Stopped:
-        if (evo.lastGeneration() < 1)
-            out(QStringLiteral("stopped before generation 1 was completed: there is nothing to resume"));
-        else
-            out(QStringLiteral("stopped after generation %1; continue with: bebal evolve --resume %2").arg(evo.lastGeneration()).arg(runDir));
-        return kExitRuntime;
-    case Evolution::Outcome::TargetReached:
-        out(QStringLiteral("target fitness reached in generation %1").arg(evo.lastGeneration()));
-        break;
-    case Evolution::Outcome::Finished:
-        break;
-    }
-    QStringList genes;
-    for (qsizetype i = 0; i < s.genes.size() && static_cast<size_t>(i) < best.genes.size(); ++i)
-        genes << QStringLiteral("%1 = %2").arg(s.genes[i]).arg(best.genes[static_cast<size_t>(i)], 0, 'g', 6);
-    if (best.generation < 1) {
-        out(QStringLiteral("done in %1 wall: every individual failed (see %2/run.log)").arg(duration(wall), runDir));
-        return kExitRuntime;
-    }
-    out(QStringLiteral("done in %1 wall: best fitness %2 (generation %3, individual %4)")
-            .arg(duration(wall)).arg(best.fitness, 0, 'f', 2).arg(best.generation).arg(best.individual));
-    out(QStringLiteral("best genes: %1").arg(genes.join(QStringLiteral(", "))));
-    out(QStringLiteral("logs: %1 (results.csv, best.var)").arg(runDir));
-    return kExitOk;
+    return reportEvolution(evo, outcome, s, progress.elapsed());
 }
 
 } // namespace bebal::cli
