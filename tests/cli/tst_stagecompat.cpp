@@ -185,9 +185,6 @@ private Q_SLOTS:
         QVERIFY(experiments.size() >= 5);
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        QDir().mkpath(dir.filePath(u"resources/worlds"_qs));
-        for (const QString& f : QDir(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds")).entryList(QDir::Files))
-            QFile::copy(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds/") + f, dir.filePath(u"resources/worlds/"_qs + f));
         int accepted = 0;
         for (const QString& exp : experiments) {
             const QString folder = QFileInfo(exp).path();

@@ -74,13 +74,12 @@ bool copyTree(const QString& from, const QString& to)
     return true;
 }
 
-/// Copies the example's folder and resources/worlds (its includes) into `root` in their layout,
-/// with GENERATIONS and THREADS set in the .exp; returns the .exp's path.
+/// Copies the example's folder into `root` in its layout (its world's includes are found by name
+/// through the world search path), with GENERATIONS and THREADS set in the .exp; returns the .exp's path.
 QString prepare(const Options& o, const QString& root)
 {
     const QString exampleDir = QFileInfo(o.example).path();
-    if (!copyTree(o.source + u'/' + exampleDir, root + u'/' + exampleDir) ||
-        !copyTree(o.source + u"/resources/worlds"_qs, root + u"/resources/worlds"_qs))
+    if (!copyTree(o.source + u'/' + exampleDir, root + u'/' + exampleDir))
         return {};
     const QString exp = root + u'/' + o.example;
     QStringList lines = QString::fromUtf8(readBytes(exp)).split(u'\n');

@@ -137,7 +137,6 @@ private Q_SLOTS:
 #endif
         QTemporaryDir tmp;
         copyInto(QStringLiteral(BEBAL_SOURCE_DIR "/examples/gripper"), tmp.path() + u"/examples/gripper"_qs);
-        copyInto(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds"), tmp.path() + u"/resources/worlds"_qs);
         const QString folder = tmp.path() + u"/examples/gripper"_qs;
         const QString snapshots = tmp.path() + u"/examples"_qs;
         QRandomGenerator rng(2027);

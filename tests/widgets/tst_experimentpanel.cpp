@@ -39,18 +39,14 @@ using namespace bebal;
 
 namespace {
 
-/// Copies examples/<name> and resources/worlds into `root` keeping their layout, so the
-/// worlds' includes resolve; returns the example folder.
+/// Copies examples/<name> into `root` keeping its layout (the worlds' includes are found by
+/// name); returns the example folder.
 QString copyExample(const QTemporaryDir& root, const QString& name)
 {
     QDir(root.path()).mkpath(QStringLiteral("examples/") + name);
-    QDir(root.path()).mkpath(QStringLiteral("resources/worlds"));
     const QDir from(QStringLiteral(BEBAL_SOURCE_DIR "/examples/") + name);
     for (const QString& f : from.entryList(QDir::Files))
         QFile::copy(from.filePath(f), root.filePath(QStringLiteral("examples/%1/%2").arg(name, f)));
-    const QDir inc(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds"));
-    for (const QString& f : inc.entryList(QDir::Files))
-        QFile::copy(inc.filePath(f), root.filePath(QStringLiteral("resources/worlds/") + f));
     return root.filePath(QStringLiteral("examples/") + name);
 }
 

@@ -34,17 +34,14 @@ using namespace bebal;
 
 namespace {
 
-/// examples/construction and resources/worlds copied into `root` (the worlds' includes
-/// resolve), with every robot of construction-4 logging its movement.
+/// examples/construction copied into `root` (the worlds' includes are found by name), with
+/// every robot of construction-4 logging its movement.
 QString constructionCopy(const QTemporaryDir& root)
 {
     QDir(root.path()).mkpath(u"examples/construction"_qs);
-    QDir(root.path()).mkpath(u"resources/worlds"_qs);
-    for (const auto& [from, to] : {std::pair{u"examples/construction"_qs, u"examples/construction"_qs}, {u"resources/worlds"_qs, u"resources/worlds"_qs}}) {
-        const QDir d(QStringLiteral(BEBAL_SOURCE_DIR "/") + from);
-        for (const QString& f : d.entryList(QDir::Files))
-            QFile::copy(d.filePath(f), root.filePath(to + u'/' + f));
-    }
+    const QDir d(QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction"));
+    for (const QString& f : d.entryList(QDir::Files))
+        QFile::copy(d.filePath(f), root.filePath(u"examples/construction/"_qs + f));
     const QString xml = root.filePath(u"examples/construction/construction-4.xml"_qs);
     QFile f(xml);
     if (!f.open(QIODevice::ReadOnly))

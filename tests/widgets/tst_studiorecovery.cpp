@@ -32,12 +32,11 @@ void copyFiles(const QDir& from, const QString& to)
     }
 }
 
-/// examples/avoid and the shared world includes under `root`, in their relative layout (the
-/// world includes ../../resources/worlds/…). Returns the project folder.
+/// examples/avoid under `root`, in its relative layout (its world's includes are found by name).
+/// Returns the project folder.
 QString copyAvoid(const QString& root)
 {
     copyFiles(QDir(QStringLiteral(BEBAL_SOURCE_DIR "/examples/avoid")), root + QStringLiteral("/examples/avoid"));
-    copyFiles(QDir(QStringLiteral(BEBAL_SOURCE_DIR "/resources/worlds")), root + QStringLiteral("/resources/worlds"));
     return root + QStringLiteral("/examples/avoid");
 }
 
