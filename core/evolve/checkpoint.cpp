@@ -260,6 +260,8 @@ std::expected<QMap<QString, QString>, QString> Checkpoint::fingerprint(const Exp
         {u"FITNESS"_qs, s.fitness},
         {u"ABORT"_qs, s.abort},
     };
+    if (!s.plugins.isEmpty()) // only when set: checkpoints from before the key still match
+        f.insert(u"PLUGINS"_qs, s.plugins);
     // Structure genes only when set: a run without them keeps its fingerprint.
     if (!s.orderGenes.isEmpty()) {
         f.insert(u"ORDER_GENES"_qs, s.orderGenes.join(u':'));
