@@ -682,7 +682,7 @@ void LiveSession::emitSnapshot()
         const int c = i < m_controllerOfRobot.size() ? m_controllerOfRobot[i] : -1;
         f.controlled = c >= 0;
         if (c >= 0)
-            f.behaviour = m_trial->controller(c).activeBehaviourName();
+            f.behaviour = m_trial->controller(c).cycleSummary(); // blend: every active behaviour with its weight
         if (i < m_trails.size()) {
             f.trail = std::move(m_trails[i]);
             m_trails[i].clear();

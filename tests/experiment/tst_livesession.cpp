@@ -7,6 +7,7 @@
 
 #include <QElapsedTimer>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
@@ -56,6 +57,7 @@ class TestLiveSession : public QObject {
 private Q_SLOTS:
     void loadShowsTheStartPaused();
     void stepAdvancesExactlyOneInterval();
+    void aBlendedRobotShowsEveryActiveBehaviourWithItsWeight();
     void resetReturnsToTimeZeroAndTheStartPoses();
     void playAndPause();
     void playUntilStopsAtTheTime();
@@ -112,6 +114,20 @@ void TestLiveSession::stepAdvancesExactlyOneInterval()
     QCOMPARE(f.last().robots[0].position.x, expected.x);
     QCOMPARE(f.last().robots[0].position.y, expected.y);
     QCOMPARE(f.last().robots[0].behaviour, QStringLiteral("wander"));
+}
+
+void TestLiveSession::aBlendedRobotShowsEveryActiveBehaviourWithItsWeight()
+{
+    SessionFixture f;
+    f.load(loadExample("blend/avoid/avoid.cfg", "blend/avoid/avoid.xml", "blend/avoid/avoid.var"));
+    QTRY_VERIFY_WITH_TIMEOUT(!f.snapshots.empty(), kWait);
+    f.call([](LiveSession& s) { s.stepOnce(); });
+    QTRY_VERIFY_WITH_TIMEOUT(f.last().steps == 1, kWait);
+    // its label: each active behaviour with its weight (the .var's), then the blended command
+    const QString label = f.last().robots[0].behaviour;
+    static const QRegularExpression shape(QStringLiteral("^(avoid_left ×3|avoid_right ×3|avoid_front ×3|wander ×1)"
+                                                         "( \\+ (avoid_left ×3|avoid_right ×3|avoid_front ×3|wander ×1))* → -?[0-9.]+ m/s, -?[0-9.e-]+ deg/s$"));
+    QVERIFY2(shape.match(label).hasMatch(), qPrintable(label));
 }
 
 void TestLiveSession::resetReturnsToTimeZeroAndTheStartPoses()

@@ -1,5 +1,5 @@
 # Benchmarks: small programs that print timings and ratios (tests never assert time).
-foreach(bench evolve-threads raycast sim-throughput plugin-overhead)
+foreach(bench evolve-threads raycast sim-throughput plugin-overhead structure)
   add_subdirectory(${bench})
 endforeach()
 # These two draw (charts, the world view): they need Qt Gui, which the headless build leaves out.
