@@ -343,6 +343,14 @@
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
+    <message>
+        <source>custom, weight %1</source>
+        <translation>vlastní, váha %1</translation>
+    </message>
+    <message>
+        <source>weight %1</source>
+        <translation>váha %1</translation>
+    </message>
 </context>
 <context>
     <name>ProjectCopy</name>
@@ -652,6 +660,26 @@
         <location filename="../widgets/behavioureditor.cpp" line="228"/>
         <source>a procedure of this document</source>
         <translation>procedura tohoto dokumentu</translation>
+    </message>
+    <message>
+        <source>priority</source>
+        <translation>priorita</translation>
+    </message>
+    <message>
+        <source>blend</source>
+        <translation>míchání</translation>
+    </message>
+    <message>
+        <source>How the behaviours whose conditions hold are arbitrated: priority (the first one fires) or blend (each adds its weighted move)</source>
+        <translation>Jak se rozhoduje mezi chováními, jejichž podmínky platí: priorita (provede se první) nebo míchání (každé přidá svůj vážený pohyb)</translation>
+    </message>
+    <message>
+        <source>Arbiter:</source>
+        <translation>Rozhodčí:</translation>
+    </message>
+    <message>
+        <source>Switch arbiter to %1</source>
+        <translation>Přepnout rozhodčího na %1</translation>
     </message>
 </context>
 <context>

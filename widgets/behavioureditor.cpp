@@ -4,6 +4,7 @@
 #include "widgets/behaviourpalette.h"
 #include "widgets/behaviouredits.h"
 #include "widgets/behaviourtreemodel.h"
+#include "widgets/editcommands.h"
 #include "widgets/registrytexts.h"
 #include "widgets/valuedelegate.h"
 #include "widgets/xmlsourceview.h"
@@ -11,12 +12,15 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QSplitter>
 #include <QStyle>
+#include <QSignalBlocker>
 #include <QTabWidget>
 #include <QToolBar>
 #include <QToolButton>
@@ -59,6 +63,20 @@ BehaviourEditor::BehaviourEditor(BehaviourTreeModel* model, QWidget* parent)
     m_diagnostics->setRootIsDecorated(false);
     m_diagnostics->setUniformRowHeights(true);
 
+    // The arbiter of <Behaviours> (docs/behaviours.md "Arbiters"): switching it is an undoable edit.
+    m_arbiter = new QComboBox;
+    m_arbiter->addItem(tr("priority"), QStringLiteral("priority"));
+    m_arbiter->addItem(tr("blend"), QStringLiteral("blend"));
+    m_arbiter->setToolTip(tr("How the behaviours whose conditions hold are arbitrated: priority (the first one fires) or "
+                             "blend (each adds its weighted move)"));
+    auto* arbiterRow = new QWidget;
+    auto* arbiterLayout = new QHBoxLayout(arbiterRow);
+    arbiterLayout->setContentsMargins(0, 0, 0, 0);
+    arbiterLayout->addWidget(new QLabel(tr("Arbiter:")));
+    arbiterLayout->addWidget(m_arbiter);
+    connect(m_arbiter, &QComboBox::activated, this, [this](int i) { setArbiter(m_arbiter->itemData(i).toString()); });
+    connect(m_model, &BehaviourTreeModel::changed, this, &BehaviourEditor::showArbiter);
+    showArbiter();
     auto* treePage = new QSplitter(Qt::Vertical);
     treePage->addWidget(m_tree);
     treePage->addWidget(m_diagnostics);
@@ -67,6 +85,8 @@ BehaviourEditor::BehaviourEditor(BehaviourTreeModel* model, QWidget* parent)
     treePage->setChildrenCollapsible(false);
     m_tabs->addTab(treePage, tr("Tree"));
     m_tabs->addTab(m_source, tr("XML"));
+    // Beside the tabs, where it takes no height from the tree.
+    m_tabs->setCornerWidget(arbiterRow, Qt::TopRightCorner);
 
     // The palette sits under the tree at the dock's full width, so that long sensor, constant
     // and variable names stay readable in a narrow dock; drag its entries up onto the tree.
@@ -344,6 +364,27 @@ void BehaviourEditor::moveCurrentDown()
     const ItemPath path = m_model->pathOf(currentIndex());
     if (path.isValid() && m_model->edits().moveBehaviour(path.behaviour, path.behaviour + 1))
         afterEdit(m_model->index(path.behaviour + 1, 0));
+}
+
+void BehaviourEditor::showArbiter()
+{
+    const QSignalBlocker blocker(m_arbiter);
+    const int i = m_arbiter->findData(m_model->document().arbiter.trimmed().isEmpty() ? QStringLiteral("priority")
+                                                                                     : m_model->document().arbiter.trimmed());
+    // An arbiter the editor does not know (a typo in the XML) shows as none; the validator explains it.
+    m_arbiter->setCurrentIndex(i);
+}
+
+void BehaviourEditor::setArbiter(const QString& arbiter)
+{
+    const QString current = m_model->document().arbiter.trimmed();
+    if (current == arbiter || (current.isEmpty() && arbiter == QStringLiteral("priority")))
+        return;
+    BehaviourDocument document = m_model->document();
+    document.arbiter = arbiter;
+    auto* command = new ReplaceDocumentCommand(m_model, document, document.toXml());
+    command->setText(tr("Switch arbiter to %1").arg(arbiter));
+    m_model->undoStack()->push(command);
 }
 
 void BehaviourEditor::toggleNegate()

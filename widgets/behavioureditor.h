@@ -4,6 +4,7 @@
 #include <QWidget>
 
 class QAction;
+class QComboBox;
 class QLabel;
 class QLineEdit;
 class QMenu;
@@ -48,6 +49,9 @@ public:
     [[nodiscard]] QList<QAction*> editActions() const;
     /// The selected item of the tree (column 0), or invalid.
     [[nodiscard]] QModelIndex currentIndex() const;
+    /// The arbiter selector above the tree (item data "priority" / "blend"; none selected for an
+    /// arbiter the file misspells).
+    [[nodiscard]] QComboBox* arbiterBox() const { return m_arbiter; }
 
 public Q_SLOTS:
     void addBehaviour();
@@ -62,6 +66,8 @@ public Q_SLOTS:
     void moveCurrentDown();
     void toggleNegate();
     void toggleCustom();
+    /// Switches `<Behaviours arbiter>` to "priority" or "blend" (one undoable edit; none if it is already).
+    void setArbiter(const QString& arbiter);
     /// Inserts a palette entry at the current item.
     void insertEntry(const bebal::PaletteEntry& entry);
     /// Selects the item of diagnostic `row` (or shows its line in the XML tab).
@@ -109,6 +115,8 @@ private:
     QAction* m_moveDown = nullptr;
     QAction* m_negate = nullptr;
     QAction* m_custom = nullptr;
+    QComboBox* m_arbiter = nullptr; ///< <Behaviours arbiter>: priority or blend
+    void showArbiter(); ///< the selector follows the document
 };
 
 } // namespace bebal

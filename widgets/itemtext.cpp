@@ -74,6 +74,10 @@ QString ItemText::detail(const ItemPath& path) const
     case ItemKind::Behaviour: {
         if (!b.isCandidate())
             return b.type == kCustom ? tr("custom procedure") : tr("procedure");
+        if (m_document.arbiter.trimmed() == QStringLiteral("blend")) {
+            const QString weight = b.weight.text.isEmpty() ? QStringLiteral("1") : b.weight.text;
+            return b.type == kCustom ? tr("custom, weight %1").arg(weight) : tr("weight %1").arg(weight);
+        }
         int priority = 0;
         for (int i = 0; i <= path.behaviour; ++i) {
             if (m_document.behaviours[i].isCandidate())

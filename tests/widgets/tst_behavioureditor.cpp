@@ -10,6 +10,7 @@
 
 #include <QAbstractItemDelegate>
 #include <QAction>
+#include <QComboBox>
 #include <QCompleter>
 #include <QFile>
 #include <QLineEdit>
@@ -72,6 +73,32 @@ private:
     }
 
 private Q_SLOTS:
+    void arbiterSwitchIsOneUndoableEdit()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        load(model);
+        BehaviourEditor editor(&model);
+        QComboBox* box = editor.arbiterBox();
+        QCOMPARE(box->currentData().toString(), u"priority"_qs);
+        QCOMPARE(model.index(0, BehaviourTreeModel::DetailColumn).data().toString(), u"priority 1"_qs);
+        box->setCurrentIndex(box->findData(u"blend"_qs));
+        Q_EMIT box->activated(box->currentIndex());
+        QCOMPARE(model.document().arbiter, u"blend"_qs);
+        QVERIFY(model.document().toXml().contains(u"<Behaviours arbiter=\"blend\">"_qs));
+        QCOMPARE(stack.count(), 1);
+        QCOMPARE(stack.undoText(), u"Switch arbiter to blend"_qs);
+        // under blend the tree shows each behaviour's weight instead of its priority
+        QCOMPARE(model.index(0, BehaviourTreeModel::DetailColumn).data().toString(), u"weight 1"_qs);
+        editor.setArbiter(u"blend"_qs); // already: no edit
+        QCOMPARE(stack.count(), 1);
+        stack.undo();
+        QCOMPARE(model.document().arbiter, QString());
+        QCOMPARE(box->currentData().toString(), u"priority"_qs);
+        QCOMPARE(model.index(0, BehaviourTreeModel::DetailColumn).data().toString(), u"priority 1"_qs);
+        stack.redo();
+        QCOMPARE(box->currentData().toString(), u"blend"_qs);
+    }
     void scenarioAddReorderUndoRedo()
     {
         QUndoStack stack;
