@@ -2,6 +2,7 @@
 
 #include "core/formats/nearestname.h"
 #include "core/formats/stagetokenizer.h"
+#include "core/formats/worldparser.h"
 
 #include <QDir>
 #include <QFile>
@@ -112,36 +113,8 @@ private:
     // Same rules as world files: the value starts on the name's line; tuples do not nest.
     bool parseProperty(WorldProperty& out)
     {
-        const WorldToken& name = current();
-        out.name = name.text;
-        out.file = name.file;
-        out.line = name.line;
-        out.column = name.column;
-        ++m_pos;
-        if (atEnd() || current().line != name.line
-            || (!current().isValue() && current().kind != WorldToken::Kind::OpenBracket))
-            return fail(name, QStringLiteral("option '%1' has no value").arg(name.text));
-        if (current().isValue()) {
-            out.values.append(current());
-            ++m_pos;
-            return true;
-        }
-        out.isTuple = true;
-        const WorldToken& open = current();
-        ++m_pos;
-        while (true) {
-            if (atEnd() || current().kind == WorldToken::Kind::OpenParen || current().kind == WorldToken::Kind::CloseParen)
-                return fail(open, QStringLiteral("unclosed '[' of '%1' (add a closing ']')").arg(name.text));
-            const WorldToken& t = current();
-            if (t.kind == WorldToken::Kind::CloseBracket) {
-                ++m_pos;
-                return true;
-            }
-            if (t.kind == WorldToken::Kind::OpenBracket)
-                return fail(t, QStringLiteral("unexpected '[' inside the tuple of '%1' (tuples cannot nest)").arg(name.text));
-            out.values.append(t);
-            ++m_pos;
-        }
+        error = stage::parseProperty(m_tokens, m_pos, out, QStringLiteral("option"));
+        return !error;
     }
 
     const QList<WorldToken>& m_tokens;

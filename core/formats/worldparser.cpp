@@ -155,43 +155,8 @@ private:
     // At the property's name word.
     bool parseProperty(WorldProperty& out)
     {
-        const WorldToken& name = current();
-        out.name = name.text;
-        out.file = name.file;
-        out.line = name.line;
-        out.column = name.column;
-        ++m_pos;
-        if (atEnd() || current().line != name.line
-            || (!current().isValue() && current().kind != WorldToken::Kind::OpenBracket)) {
-            fail(name, QStringLiteral("property '%1' has no value").arg(name.text));
-            return false;
-        }
-        if (current().isValue()) {
-            out.values.append(current());
-            ++m_pos;
-            return true;
-        }
-        out.isTuple = true;
-        const WorldToken& open = current();
-        ++m_pos;
-        while (true) {
-            if (atEnd() || current().kind == WorldToken::Kind::OpenParen
-                || current().kind == WorldToken::Kind::CloseParen) {
-                fail(open, QStringLiteral("unclosed '[' of '%1' (add a closing ']')").arg(name.text));
-                return false;
-            }
-            const WorldToken& t = current();
-            if (t.kind == WorldToken::Kind::CloseBracket) {
-                ++m_pos;
-                return true;
-            }
-            if (t.kind == WorldToken::Kind::OpenBracket) {
-                fail(t, QStringLiteral("unexpected '[' inside the tuple of '%1' (tuples cannot nest)").arg(name.text));
-                return false;
-            }
-            out.values.append(t);
-            ++m_pos;
-        }
+        m_error = stage::parseProperty(m_tokens, m_pos, out, QStringLiteral("property"));
+        return !m_error;
     }
 
     const QList<WorldToken>& m_tokens;
@@ -200,6 +165,40 @@ private:
 };
 
 } // namespace
+
+std::optional<Diagnostic> parseProperty(const QList<WorldToken>& tokens, qsizetype& pos, WorldProperty& out, const QString& noun)
+{
+    const auto atEnd = [&] { return pos >= tokens.size(); };
+    const WorldToken& name = tokens[pos];
+    out.name = name.text;
+    out.file = name.file;
+    out.line = name.line;
+    out.column = name.column;
+    ++pos;
+    if (atEnd() || tokens[pos].line != name.line || (!tokens[pos].isValue() && tokens[pos].kind != WorldToken::Kind::OpenBracket))
+        return errorAt(name, QStringLiteral("%1 '%2' has no value").arg(noun, name.text));
+    if (tokens[pos].isValue()) {
+        out.values.append(tokens[pos]);
+        ++pos;
+        return std::nullopt;
+    }
+    out.isTuple = true;
+    const WorldToken& open = tokens[pos];
+    ++pos;
+    while (true) {
+        if (atEnd() || tokens[pos].kind == WorldToken::Kind::OpenParen || tokens[pos].kind == WorldToken::Kind::CloseParen)
+            return errorAt(open, QStringLiteral("unclosed '[' of '%1' (add a closing ']')").arg(name.text));
+        const WorldToken& t = tokens[pos];
+        if (t.kind == WorldToken::Kind::CloseBracket) {
+            ++pos;
+            return std::nullopt;
+        }
+        if (t.kind == WorldToken::Kind::OpenBracket)
+            return errorAt(t, QStringLiteral("unexpected '[' inside the tuple of '%1' (tuples cannot nest)").arg(name.text));
+        out.values.append(t);
+        ++pos;
+    }
+}
 
 std::expected<QList<Statement>, Diagnostic> parseStatements(const QList<WorldToken>& tokens)
 {

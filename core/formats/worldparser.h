@@ -4,6 +4,7 @@
 
 #include <QList>
 #include <expected>
+#include <optional>
 
 namespace bebal::stage {
 
@@ -31,6 +32,12 @@ struct Statement {
 /// The words that start an include and a define.
 [[nodiscard]] QString keywordInclude();
 [[nodiscard]] QString keywordDefine();
+
+/// A property (Player config: an option) at tokens[pos], its name word: `name value` or
+/// `name [ v … ]`, the value starting on the name's line, tuples not nesting. On success `pos`
+/// is past it and `out` holds it; otherwise the error. `noun` names it in messages
+/// ("property '%1' has no value" in worlds, "option" in Player configs). Shared by both formats.
+[[nodiscard]] std::optional<Diagnostic> parseProperty(const QList<WorldToken>& tokens, qsizetype& pos, WorldProperty& out, const QString& noun);
 
 /// Recursive descent over one file's tokens (stage::tokenize); stops at the first error.
 [[nodiscard]] std::expected<QList<Statement>, Diagnostic> parseStatements(const QList<WorldToken>& tokens);
