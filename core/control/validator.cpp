@@ -36,6 +36,16 @@ int Program::behaviourIndex(const QString& name) const
 
 namespace {
 
+// " (did you mean 'x'?)" for a near name; with none, where a sensor or behaviour that is not
+// built in comes from: a plugin that is not loaded.
+QString nameHint(const QString& name, const QStringList& candidates)
+{
+    const QString near = didYouMean(name, candidates);
+    return near.isEmpty() ? QStringLiteral(" (not built in: if a plugin provides it, load the plugin with --plugin FILE or the .exp's "
+                                           "PLUGINS line; bebal validate --list shows what is known)")
+                          : near;
+}
+
 const QString kZonePrefix = QStringLiteral("ZONE_");
 const QString kZoneGroup = QStringLiteral("ZONE");
 
@@ -271,7 +281,7 @@ private:
     {
         const SensorInfo* sensor = m_registry.sensor(c.type);
         if (!sensor) {
-            error(c.pos, QStringLiteral("unknown sensor '%1'%2").arg(c.type, didYouMean(c.type, m_registry.sensorNames())));
+            error(c.pos, QStringLiteral("unknown sensor '%1'%2").arg(c.type, nameHint(c.type, m_registry.sensorNames())));
             return;
         }
         CompiledCondition cc;
@@ -366,7 +376,7 @@ private:
             QStringList names = m_registry.behaviourNames();
             for (const BehaviourDecl& b : m_doc.behaviours)
                 names << b.name;
-            error(call.pos, QStringLiteral("unknown behaviour '%1'%2").arg(call.behaviour, didYouMean(call.behaviour, names)));
+            error(call.pos, QStringLiteral("unknown behaviour '%1'%2").arg(call.behaviour, nameHint(call.behaviour, names)));
             return;
         }
         if (call.arguments.size() != specs.size()) {
