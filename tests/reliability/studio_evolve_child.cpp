@@ -16,6 +16,7 @@
 
 #include <QApplication>
 #include <QFileDialog>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTimer>
 
@@ -61,9 +62,14 @@ int main(int argc, char** argv)
         auto* answer = new QTimer(&app);
         QObject::connect(answer, &QTimer::timeout, &app, [answer, dir = args[3]] {
             if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+                // Typed into the dialog's name field, as a user pastes a path: selectFile()
+                // would race the dialog's folder listing (it loads in the background), and
+                // before the listing is in, accept() would take the parent folder.
+                auto* name = dialog->findChild<QLineEdit*>(u"fileNameEdit"_qs);
+                if (!name)
+                    return; // not built yet: the next tick
                 answer->stop();
-                dialog->setDirectory(dir);
-                dialog->selectFile(dir);
+                name->setText(dir);
                 static_cast<QDialog*>(dialog)->accept(); // public in QDialog, virtual: QFileDialog::accept()
             }
         });
