@@ -442,7 +442,17 @@ void SimRobot::computeBlobs()
     if (!cam.present)
         return;
     if (m_stageBlobs) {
-        m_stageBlobs->compute(m_world, m_index, toWorld(cam.origin), m_heading + cam.heading, m_blobs);
+        // The walls through this robot's local wall list: World::castWalls's answer, cheaper.
+        struct Walls {
+            SimRobot* robot;
+            double offset; ///< the camera's distance from the robot's origin
+        } context{this, cam.origin.length()};
+        const StageWallCast walls{[](void* c, Vec2 o, Vec2 d, double maxRange, double clear) {
+                                                  auto* w = static_cast<Walls*>(c);
+                                                  return w->robot->castWalls(o, w->offset, d, maxRange, clear);
+                                              },
+                                              &context};
+        m_stageBlobs->compute(m_world, m_index, toWorld(cam.origin), m_heading + cam.heading, m_blobs, walls);
         return;
     }
     const Vec2 origin = toWorld(cam.origin);

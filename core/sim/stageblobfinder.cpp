@@ -113,12 +113,13 @@ StageBlobfinder::StageBlobfinder(const CameraSpec& camera) : m_camera(camera)
         const double a = m_camera.fov / 2 - s * dth; // Stage: pth = oth + zoom/2 - s * dth
         m_dirs.push_back(Vec2{std::cos(a), std::sin(a)});
     }
+    m_worldDirs.resize(m_dirs.size());
     m_best.resize(m_dirs.size());
     m_hit.resize(m_dirs.size());
     m_columns.resize(m_dirs.size());
 }
 
-void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double heading, std::vector<Blob>& blobs)
+void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double heading, std::vector<Blob>& blobs, StageWallCast walls)
 {
     const CameraSpec& cam = m_camera;
     const int width = cam.width;
@@ -127,10 +128,12 @@ void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double 
     const double ch = std::cos(heading), sh = std::sin(heading);
     std::fill(m_best.begin(), m_best.end(), range);
     std::fill(m_hit.begin(), m_hit.end(), kNone);
-    auto dirOf = [&](int s) {
-        const Vec2 l = m_dirs[static_cast<size_t>(s)];
-        return Vec2{ch * l.x - sh * l.y, sh * l.x + ch * l.y};
-    };
+    // Each column's ray turned to the world once (not once per outline it is cast against).
+    for (size_t s = 0; s < m_dirs.size(); ++s) {
+        const Vec2 l = m_dirs[s];
+        m_worldDirs[s] = Vec2{ch * l.x - sh * l.y, sh * l.x + ch * l.y};
+    }
+    auto dirOf = [&](int s) { return m_worldDirs[static_cast<size_t>(s)]; };
     // The columns whose rays may meet a circle (centre, radius): its angular extent seen from
     // the camera, one column wider on each side (each ray is then cast exactly). False if none.
     auto columnsOf = [&](Vec2 c, double r, int* c0, int* c1) {
@@ -216,8 +219,11 @@ void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double 
             continue;
         if (wallClear < 0)
             wallClear = std::max(0.0, world.wallClearance(origin) - 1e-6);
-        if (t > wallClear && world.castWalls(origin, dirOf(s), t, wallClear) < t)
-            continue;
+        if (t > wallClear) {
+            const double wall = walls.cast ? walls.cast(walls.context, origin, dirOf(s), t, wallClear) : world.castWalls(origin, dirOf(s), t, wallClear);
+            if (wall < t)
+                continue;
+        }
         if (!cam.colours.empty() && std::find(cam.colours.begin(), cam.colours.end(), colour) == cam.colours.end())
             continue; // not one of the channels
         col.seen = true;

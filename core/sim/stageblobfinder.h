@@ -28,6 +28,15 @@ struct BlobColumn {
 /// computes it (0 for a one-column blob). Appends the blobs left to right. `fov` in radians.
 void stageBlobsFromColumns(std::span<const BlobColumn> columns, int height, double fov, std::vector<Blob>& out);
 
+/// How StageBlobfinder::compute() casts a column's ray against the walls: `cast(context, origin,
+/// dir, maxRange, clear)` must give World::castWalls(origin, dir, maxRange, clear)'s answer
+/// (SimRobot passes its local wall list, which gives it bit for bit at less cost). Null `cast`:
+/// World::castWalls.
+struct StageWallCast {
+    double (*cast)(void* context, Vec2 origin, Vec2 dir, double maxRange, double clear) = nullptr;
+    void* context = nullptr;
+};
+
 /// A robot's blobfinder as Stage 2.x computes it (Scene::stageBlobfinder): one ray per image
 /// column, column s at fov/2 − s · fov/width from the camera's axis (column 0 at the left edge),
 /// each ending at the first robot, gripper paddle, block, zone (a floor marking, seen where the
@@ -41,13 +50,14 @@ public:
 
     /// The blobs seen from `origin` (world) facing `heading` (radians) by robot `self` of
     /// `world`, sorted by range (nearest first, as the default camera model sorts them).
-    void compute(const World& world, int self, Vec2 origin, double heading, std::vector<Blob>& blobs);
+    void compute(const World& world, int self, Vec2 origin, double heading, std::vector<Blob>& blobs, StageWallCast walls = {});
     /// The column image of the last compute().
     [[nodiscard]] const std::vector<BlobColumn>& columns() const { return m_columns; }
 
 private:
     CameraSpec m_camera;
     std::vector<Vec2> m_dirs;          ///< per column: unit direction, camera frame
+    std::vector<Vec2> m_worldDirs;     ///< … turned to the world frame, this compute()
     std::vector<double> m_best;        ///< per column: nearest hit so far this compute()
     std::vector<std::uint32_t> m_hit;  ///< … its colour; kNone = nothing
     std::vector<BlobColumn> m_columns;

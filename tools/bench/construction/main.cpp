@@ -18,6 +18,8 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QElapsedTimer>
+#include <algorithm>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -64,9 +66,9 @@ int main(int argc, char** argv)
         "  --seeds        GA seeds, e.g. 1-20 or 1,5,9 (default 1: one run per setting, as the thesis)\n"
         "  --variants     ours (construction-N.exp), stage (construction-stage-N.exp) or both (default)\n"
         "  --robots       robot counts, each 1, 2 or 4\n"
-        "  --jobs         runs at once (default: all cores / --threads)\n"
-        "  --threads      evaluation threads per run (default: all cores / --jobs, so by default\n"
-        "                 one run at a time with a thread per core)\n"
+        "  --jobs         runs at once (default: all cores / --threads, so by default one run\n"
+        "                 per core)\n"
+        "  --threads      evaluation threads per run (default: all cores / --jobs, so 1 by default)\n"
         "  --generations  generations per run (default: the .exp's 50)\n"
         "  --out          folder for the sweep (DIR/sweep) and the charts (default ./construction-results);\n"
         "                 runs already done there are reused: give a new folder to time a full study\n");
@@ -124,15 +126,18 @@ int main(int argc, char** argv)
         }
     }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    // As `bebal sweep`: by default threads inside a run, one run at a time (3-5 % faster than
-    // runs side by side on this experiment, docs/experiments.md "Options"); the construction
-    // generations have 12 trials, more than any thread count this default picks.
-    if (threads == 0)
-        threads = jobs == 0 ? cores : std::max(1, cores / jobs);
+    // By default one run per core, one thread each: on the 2-core machine 2 × 1 ran seeds 1-2 of
+    // the study in 78.8 s, 1 × 2 in 86.6 s (a run's 12 trials per generation wait for the
+    // generation's slowest; runs side by side do not wait for each other).
     if (jobs == 0)
-        jobs = std::max(1, cores / threads);
+        jobs = threads == 0 ? cores : std::max(1, cores / threads);
+    if (threads == 0)
+        threads = std::max(1, cores / jobs);
 
-    // The sweep: variant (ours first) × robot count × seed, in that order.
+    // The sweep: its settings most expensive first (Stage-faithful before ours, more robots
+    // first: a Stage trial always runs its full 900 s), then seed, so that the last runs to
+    // start, which the other cores may wait for, are the shortest. Tables and charts list the
+    // settings as given (variant, then robot count).
     SweepSpec spec;
     spec.seeds = *parseSeedList(seedText);
     struct Setting {
@@ -141,11 +146,12 @@ int main(int argc, char** argv)
     };
     std::vector<Setting> settings;
     for (const QString& v : variants)
-        for (int n : robots) {
-            spec.experiments << QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-%1%2.exp")
-                                    .arg(v == u"stage" ? QStringLiteral("stage-") : QString()).arg(n);
+        for (int n : robots)
             settings.push_back({v, n});
-        }
+    std::ranges::stable_sort(settings, std::greater{}, [](const Setting& s) { return s.robots * (s.variant == u"stage" ? 2 : 1); });
+    for (const Setting& s : settings)
+        spec.experiments << QStringLiteral(BEBAL_SOURCE_DIR "/examples/construction/construction-%1%2.exp")
+                                .arg(s.variant == u"stage" ? QStringLiteral("stage-") : QString()).arg(s.robots);
     if (generations > 0)
         spec.axes << SweepAxis{QStringLiteral("GENERATIONS"), {QString::number(generations)}};
     spec.output = QDir(outDir).filePath(QStringLiteral("sweep"));
@@ -203,9 +209,9 @@ int main(int argc, char** argv)
     for (const QString& v : variants) {
         std::vector<SettingSummary> summaries;
         QString table;
-        for (size_t s = 0; s < settings.size(); ++s) {
-            if (settings[s].variant != v)
-                continue;
+        for (int n : robots) {
+            const auto s = static_cast<size_t>(std::ranges::find_if(settings, [&](const Setting& x) { return x.variant == v && x.robots == n; })
+                                               - settings.begin());
             std::vector<RunFitness> runs;
             int bestRun = -1;
             BestIndividual best;
@@ -224,7 +230,6 @@ int main(int argc, char** argv)
                     bestRun = r.index;
                 }
             }
-            const int n = settings[s].robots;
             auto summary = SettingSummary::of(QStringLiteral("%1 robot(s)").arg(n), runs);
             if (!summary) {
                 print(summary.error() + u'\n');
