@@ -113,7 +113,6 @@ StageBlobfinder::StageBlobfinder(const CameraSpec& camera) : m_camera(camera)
         const double a = m_camera.fov / 2 - s * dth; // Stage: pth = oth + zoom/2 - s * dth
         m_dirs.push_back(Vec2{std::cos(a), std::sin(a)});
     }
-    m_worldDirs.resize(m_dirs.size());
     m_best.resize(m_dirs.size());
     m_hit.resize(m_dirs.size());
     m_columns.resize(m_dirs.size());
@@ -128,12 +127,10 @@ void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double 
     const double ch = std::cos(heading), sh = std::sin(heading);
     std::fill(m_best.begin(), m_best.end(), range);
     std::fill(m_hit.begin(), m_hit.end(), kNone);
-    // Each column's ray turned to the world once (not once per outline it is cast against).
-    for (size_t s = 0; s < m_dirs.size(); ++s) {
-        const Vec2 l = m_dirs[s];
-        m_worldDirs[s] = Vec2{ch * l.x - sh * l.y, sh * l.x + ch * l.y};
-    }
-    auto dirOf = [&](int s) { return m_worldDirs[static_cast<size_t>(s)]; };
+    auto dirOf = [&](int s) {
+        const Vec2 l = m_dirs[static_cast<size_t>(s)];
+        return Vec2{ch * l.x - sh * l.y, sh * l.x + ch * l.y};
+    };
     // The columns whose rays may meet a circle (centre, radius): its angular extent seen from
     // the camera, one column wider on each side (each ray is then cast exactly). False if none.
     auto columnsOf = [&](Vec2 c, double r, int* c0, int* c1) {
@@ -200,8 +197,28 @@ void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double 
         const double r = std::hypot(zone.size.x, zone.size.y) / 2;
         if (!columnsOf(zone.position, r, &c0, &c1))
             continue;
+        const double zc = world.zoneCos(z), zs = world.zoneSin(z);
+        const double hx = zone.size.x / 2, hy = zone.size.y / 2;
+        const double dx = origin.x - zone.position.x, dy = origin.y - zone.position.y;
+        if (fov < std::numbers::pi && (std::abs(zc * dx + zs * dy) > hx || std::abs(-zs * dx + zc * dy) > hy)) {
+            // From outside, the rays that meet the rectangle lie between those to its corners
+            // (less than half a turn apart): only those columns, one wider on each side as
+            // columnsOf() gives them, are cast (a far wider zone than its bounding circle says).
+            const double toCentre = std::atan2(-dy, -dx);
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const double kx : {-hx, hx})
+                for (const double ky : {-hy, hy}) {
+                    const double px = zone.position.x + zc * kx - zs * ky - origin.x, py = zone.position.y + zs * kx + zc * ky - origin.y;
+                    const double rel = std::remainder(std::atan2(py, px) - toCentre, 2 * std::numbers::pi);
+                    lo = std::min(lo, rel);
+                    hi = std::max(hi, rel);
+                }
+            const double bearing = std::remainder(toCentre - heading, 2 * std::numbers::pi);
+            c0 = std::max(c0, static_cast<int>(std::floor((half - (bearing + hi)) / dth)) - 1);
+            c1 = std::min(c1, static_cast<int>(std::ceil((half - (bearing + lo)) / dth)) + 1);
+        }
         for (int s = c0; s <= c1; ++s) {
-            const double t = castZone(origin, dirOf(s), zone, world.zoneCos(z), world.zoneSin(z), m_best[static_cast<size_t>(s)]);
+            const double t = castZone(origin, dirOf(s), zone, zc, zs, m_best[static_cast<size_t>(s)]);
             if (t < m_best[static_cast<size_t>(s)]) {
                 m_best[static_cast<size_t>(s)] = t;
                 m_hit[static_cast<size_t>(s)] = zone.colour;

@@ -57,7 +57,6 @@ public:
 private:
     CameraSpec m_camera;
     std::vector<Vec2> m_dirs;          ///< per column: unit direction, camera frame
-    std::vector<Vec2> m_worldDirs;     ///< … turned to the world frame, this compute()
     std::vector<double> m_best;        ///< per column: nearest hit so far this compute()
     std::vector<std::uint32_t> m_hit;  ///< … its colour; kNone = nothing
     std::vector<BlobColumn> m_columns;
