@@ -265,6 +265,57 @@ private Q_SLOTS:
         QVERIFY(blobs[0].bearing > 0 && blobs[1].bearing < 0);
     }
 
+    void blobfinderSeesAZoneInEveryColumnThatEntersIt()
+    {
+        // A turned 6 x 2 m zone (as wide as the construction site), seen from all around at many
+        // headings: exactly the columns whose rays enter it within range see it, at the entry
+        // distance (the blobfinder narrows a zone's columns to its corners' bearings).
+        Scene scene = arena(12);
+        scene.stageBlobfinder = true;
+        RobotSpecScene r = robot(u"r"_qs, {-11, -11}, 0);
+        r.camera.present = true;
+        r.camera.colours = {0xFFFF00};
+        scene.robots << r;
+        ZoneSpec zone;
+        zone.name = u"site"_qs;
+        zone.position = {1, 0.5};
+        zone.size = {6, 2};
+        zone.heading = 25 * kDeg;
+        scene.zones << zone;
+        World world(scene, 1);
+        StageBlobfinder finder(world.robot(0).spec().camera);
+        std::vector<Blob> out;
+        const double c = std::cos(zone.heading), sn = std::sin(zone.heading);
+        int seen = 0, unseen = 0;
+        for (double x = -9; x <= 9; x += 1.3)
+            for (double y = -9; y <= 9; y += 1.7)
+                for (int h = 0; h < 360; h += 23) {
+                    const Vec2 o{x, y};
+                    const double heading = h * kDeg;
+                    out.clear();
+                    finder.compute(world, 0, o, heading, out);
+                    // The ray in the zone's own frame, where it is the box [-3, 3] x [-1, 1].
+                    const Vec2 p{c * (x - zone.position.x) + sn * (y - zone.position.y), -sn * (x - zone.position.x) + c * (y - zone.position.y)};
+                    for (int s = 0; s < 80; ++s) {
+                        const double a = heading + (30 - 0.75 * s) * kDeg;
+                        const Vec2 d{c * std::cos(a) + sn * std::sin(a), -sn * std::cos(a) + c * std::sin(a)};
+                        const double enter = enterBox(p, d, {-3, -1}, {3, 1});
+                        const BlobColumn& col = finder.columns()[static_cast<size_t>(s)];
+                        const QString where = QStringLiteral("(%1, %2) heading %3 column %4").arg(x).arg(y).arg(h).arg(s);
+                        if (enter <= 8 - 1e-9) {
+                            QVERIFY2(col.seen, qPrintable(where));
+                            QVERIFY2(std::abs(col.range - enter) < 1e-9, qPrintable(where));
+                            ++seen;
+                        } else if (enter > 8 + 1e-9) {
+                            QVERIFY2(!col.seen, qPrintable(where));
+                            ++unseen;
+                        }
+                    }
+                }
+        QVERIFY(seen > 10000);
+        QVERIFY(unseen > 10000);
+    }
+
     void blobfinderRaysStopAtTheFirstThing()
     {
         // A grey wall piece hides the lower part of a green block; a blue robot (not a channel)
