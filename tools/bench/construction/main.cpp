@@ -66,9 +66,9 @@ int main(int argc, char** argv)
         "  --seeds        GA seeds, e.g. 1-20 or 1,5,9 (default 1: one run per setting, as the thesis)\n"
         "  --variants     ours (construction-N.exp), stage (construction-stage-N.exp) or both (default)\n"
         "  --robots       robot counts, each 1, 2 or 4\n"
-        "  --jobs         runs at once (default: all cores / --threads, so by default one run\n"
-        "                 per core)\n"
-        "  --threads      evaluation threads per run (default: all cores / --jobs, so 1 by default)\n"
+        "  --jobs         runs at once (default: all cores / --threads; without --threads one run\n"
+        "                 per core, or with one seed one run at a time)\n"
+        "  --threads      evaluation threads per run (default: all cores / --jobs)\n"
         "  --generations  generations per run (default: the .exp's 50)\n"
         "  --out          folder for the sweep (DIR/sweep) and the charts (default ./construction-results);\n"
         "                 runs already done there are reused: give a new folder to time a full study\n");
@@ -126,11 +126,14 @@ int main(int argc, char** argv)
         }
     }
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    // By default one run per core, one thread each: on the 2-core machine 2 × 1 ran seeds 1-2 of
-    // the study in 78.8 s, 1 × 2 in 86.6 s (a run's 12 trials per generation wait for the
-    // generation's slowest; runs side by side do not wait for each other).
+    // By default, over several seeds, one run per core with one thread each: on the 2-core
+    // machine 2 × 1 ran seeds 1-2 of the study in 78.8 s, 1 × 2 in 86.6 s (a run's 12 trials per
+    // generation wait for the generation's slowest; runs side by side do not wait for each
+    // other). With one seed, one run at a time with a thread per core, so that each setting's
+    // wall time is its time on the whole machine (README's table of wall times).
+    const bool oneSeed = parseSeedList(seedText)->size() == 1;
     if (jobs == 0)
-        jobs = threads == 0 ? cores : std::max(1, cores / threads);
+        jobs = threads == 0 ? (oneSeed ? 1 : cores) : std::max(1, cores / threads);
     if (threads == 0)
         threads = std::max(1, cores / jobs);
 
