@@ -118,7 +118,7 @@ StageBlobfinder::StageBlobfinder(const CameraSpec& camera) : m_camera(camera)
     m_columns.resize(m_dirs.size());
 }
 
-void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double heading, std::vector<Blob>& blobs)
+void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double heading, std::vector<Blob>& blobs, StageWallCast walls)
 {
     const CameraSpec& cam = m_camera;
     const int width = cam.width;
@@ -197,8 +197,28 @@ void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double 
         const double r = std::hypot(zone.size.x, zone.size.y) / 2;
         if (!columnsOf(zone.position, r, &c0, &c1))
             continue;
+        const double zc = world.zoneCos(z), zs = world.zoneSin(z);
+        const double hx = zone.size.x / 2, hy = zone.size.y / 2;
+        const double dx = origin.x - zone.position.x, dy = origin.y - zone.position.y;
+        if (fov < std::numbers::pi && (std::abs(zc * dx + zs * dy) > hx || std::abs(-zs * dx + zc * dy) > hy)) {
+            // From outside, the rays that meet the rectangle lie between those to its corners
+            // (less than half a turn apart): only those columns, one wider on each side as
+            // columnsOf() gives them, are cast (a far wider zone than its bounding circle says).
+            const double toCentre = std::atan2(-dy, -dx);
+            double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+            for (const double kx : {-hx, hx})
+                for (const double ky : {-hy, hy}) {
+                    const double px = zone.position.x + zc * kx - zs * ky - origin.x, py = zone.position.y + zs * kx + zc * ky - origin.y;
+                    const double rel = std::remainder(std::atan2(py, px) - toCentre, 2 * std::numbers::pi);
+                    lo = std::min(lo, rel);
+                    hi = std::max(hi, rel);
+                }
+            const double bearing = std::remainder(toCentre - heading, 2 * std::numbers::pi);
+            c0 = std::max(c0, static_cast<int>(std::floor((half - (bearing + hi)) / dth)) - 1);
+            c1 = std::min(c1, static_cast<int>(std::ceil((half - (bearing + lo)) / dth)) + 1);
+        }
         for (int s = c0; s <= c1; ++s) {
-            const double t = castZone(origin, dirOf(s), zone, world.zoneCos(z), world.zoneSin(z), m_best[static_cast<size_t>(s)]);
+            const double t = castZone(origin, dirOf(s), zone, zc, zs, m_best[static_cast<size_t>(s)]);
             if (t < m_best[static_cast<size_t>(s)]) {
                 m_best[static_cast<size_t>(s)] = t;
                 m_hit[static_cast<size_t>(s)] = zone.colour;
@@ -216,8 +236,11 @@ void StageBlobfinder::compute(const World& world, int self, Vec2 origin, double 
             continue;
         if (wallClear < 0)
             wallClear = std::max(0.0, world.wallClearance(origin) - 1e-6);
-        if (t > wallClear && world.castWalls(origin, dirOf(s), t, wallClear) < t)
-            continue;
+        if (t > wallClear) {
+            const double wall = walls.cast ? walls.cast(walls.context, origin, dirOf(s), t, wallClear) : world.castWalls(origin, dirOf(s), t, wallClear);
+            if (wall < t)
+                continue;
+        }
         if (!cam.colours.empty() && std::find(cam.colours.begin(), cam.colours.end(), colour) == cam.colours.end())
             continue; // not one of the channels
         col.seen = true;
