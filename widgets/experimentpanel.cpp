@@ -297,8 +297,10 @@ std::optional<QString> ExperimentPanel::exportBestVar(const QString& path) const
     if (m_best.generation < 1)
         return tr("no generation has been evaluated yet: start a run first");
     VarFile vars = m_info.variables;
+    // Structure genes ("rank:…", "on:…") are no variables: the run's best.xml holds them.
     for (qsizetype i = 0; i < m_info.geneNames.size() && static_cast<size_t>(i) < m_best.genes.size(); ++i)
-        vars.setValue(m_info.geneNames[i], m_best.genes[static_cast<size_t>(i)]);
+        if (vars.contains(m_info.geneNames[i]))
+            vars.setValue(m_info.geneNames[i], m_best.genes[static_cast<size_t>(i)]);
     return vars.save(path);
 }
 

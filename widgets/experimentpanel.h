@@ -28,7 +28,7 @@ class PopulationTable;
 /// What the experiment panel is told when a run starts (or resumes).
 struct EvolutionRunInfo {
     QString runDirectory;                  ///< absolute LOG_FOLDER/run_NNNN
-    QStringList geneNames;                 ///< GENES, chromosome order
+    QStringList geneNames;                 ///< the genome's columns: GENES, then structure genes (ExperimentFile::genomeNames())
     int generations = 1;                   ///< GENERATIONS of the run
     int populationSize = 1;                ///< POPULATION_SIZE of the run
     std::vector<GenerationStats> history;  ///< generations already completed (a resumed run), else empty

@@ -192,7 +192,7 @@ std::optional<LiveRun> EvolutionHost::replayRun(int generation, int individual, 
         return std::nullopt;
     const ExperimentFile& s = m_experiment->settings;
     LiveRun run;
-    run.setup = m_experiment->run.setup;
+    run.setup = m_evaluator->setupFor(genes); // with structure genes: the individual's own controller
     run.variables = m_evaluator->variablesFor(genes);
     run.seed = trialSeed(s.seed, generation, individual, trial);
     run.intervalReal = s.simIntervalReal ? *s.simIntervalReal / 1000.0 : 0.0;

@@ -86,7 +86,7 @@ ExperimentController::ExperimentController(std::shared_ptr<const Registry> regis
             [this](const QString& runDirectory, const ExperimentFile& settings, const std::vector<GenerationStats>& history) {
                 EvolutionRunInfo info;
                 info.runDirectory = runDirectory;
-                info.geneNames = settings.genes;
+                info.geneNames = settings.genomeNames(); // GENES, then the structure genes (rank:…, on:…)
                 info.generations = settings.generations;
                 info.populationSize = settings.populationSize;
                 info.history = history;

@@ -69,7 +69,7 @@ std::vector<double> TrialEvaluator::variablesFor(std::span<const double> genes) 
 
 std::shared_ptr<const TrialSetup> TrialEvaluator::setupFor(std::span<const double> genes) const
 {
-    if (m_structure.empty() || genes.size() < m_geneVariables.size())
+    if (m_structure.empty() || genes.size() <= m_geneVariables.size())
         return m_setup;
     auto setup = std::make_shared<TrialSetup>(*m_setup);
     setup->program = m_structure.apply(*m_setup->program, genes.subspan(m_geneVariables.size()));

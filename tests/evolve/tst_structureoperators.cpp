@@ -1,7 +1,10 @@
 // The operators on structure genes (docs/experiments.md "Evolving the structure"): order
 // crossover, swap and insert mutation of rank vectors, uniform crossover and flips of switches,
 // and breeding with structure genes. Statistical, as tst_geneticoperators.
+#include "core/control/program.h"
+#include "core/control/registry.h"
 #include "core/evolve/geneticoperators.h"
+#include "core/evolve/trialevaluator.h"
 
 #include <QTest>
 
@@ -264,6 +267,35 @@ private Q_SLOTS:
         // the same generator state breeds the same generation
         Random c(77);
         QCOMPARE(breed(full, fitness, structured, c), nextFull);
+    }
+    void eachGenomeRunsItsOwnStructure()
+    {
+        auto exp = ExperimentFile::load(QStringLiteral(BEBAL_SOURCE_DIR "/examples/gripper/gripper.exp"));
+        QVERIFY(exp);
+        exp->orderGenes = {u"approach_block"_qs, u"avoid_left"_qs, u"wander"_qs};
+        exp->switchGenes = {u"grab/2"_qs};
+        auto loaded = loadExperiment(*exp, Registry::createDefault());
+        QVERIFY2(loaded, loaded ? "" : qPrintable(loaded.error().front().toString()));
+        auto evaluator = TrialEvaluator::create(*loaded);
+        QVERIFY(evaluator);
+        const auto base = loaded->run.setup;
+        // the file's structure: the same candidates; a genome without structure genes: the setup itself
+        QCOMPARE((*evaluator)->setupFor(Genome{3000})->program.get(), base->program.get());
+        QCOMPARE((*evaluator)->setupFor(Genome{3000, 0, 1, 2, 1})->program->candidates, base->program->candidates);
+        // wander, avoid_left, approach_block in their slots (1, 2, 5); grab's second condition off
+        const auto changed = (*evaluator)->setupFor(Genome{3000, 2, 1, 0, 0});
+        const Program& p = *changed->program;
+        QCOMPARE(p.behaviours[static_cast<std::size_t>(p.candidates[1])].name, u"wander"_qs);
+        QCOMPARE(p.behaviours[static_cast<std::size_t>(p.candidates[2])].name, u"avoid_left"_qs);
+        QCOMPARE(p.behaviours[static_cast<std::size_t>(p.candidates[5])].name, u"approach_block"_qs);
+        QCOMPARE(p.behaviours[0].conditions.size(), std::size_t(1));
+        QCOMPARE(base->program->behaviours[0].conditions.size(), std::size_t(2));
+        // and the trial runs it: wander before approach_block never reaches the block in time
+        const Evaluation a = (*evaluator)->evaluate(Genome{3000, 0, 1, 2, 1}, 5);
+        const Evaluation b = (*evaluator)->evaluate(Genome{3000, 2, 1, 0, 0}, 5);
+        QCOMPARE((*evaluator)->evaluate(Genome{3000, 2, 1, 0, 0}, 5).fitness, b.fitness);
+        QVERIFY(!a.failed && !b.failed);
+        QVERIFY(a.fitness != b.fitness);
     }
 };
 

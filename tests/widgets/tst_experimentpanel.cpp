@@ -125,6 +125,7 @@ private Q_SLOTS:
     void stopLeavesACheckpointAndTheGuiResponsive();
     void replayRepeatsTheLoggedTrial();
     void exportsWriteFiles();
+    void structureGenesAreColumnsAndReplayed();
 };
 
 void TestExperimentPanel::populationModelShowsFinishedIndividuals()
@@ -594,6 +595,36 @@ void TestExperimentPanel::exportsWriteFiles()
     const QString csv = root.filePath(QStringLiteral("out/results.csv"));
     QCOMPARE(studio.panel->exportResultsCsv(csv), std::nullopt);
     QCOMPARE(readAll(csv), readAll(studio.panel->runDirectory() + QStringLiteral("/results.csv")));
+}
+
+void TestExperimentPanel::structureGenesAreColumnsAndReplayed()
+{
+    QTemporaryDir root;
+    const QString folder = copyExample(root, QStringLiteral("gripper"));
+    QFile exp(folder + QStringLiteral("/gripper.exp"));
+    QVERIFY(exp.open(QIODevice::Append));
+    exp.write("ORDER_GENES approach_block:avoid_left:wander\n");
+    exp.close();
+    Studio studio(folder + QStringLiteral("/gripper.exp"));
+    QVERIFY(studio.opened);
+    QVERIFY(studio.controller.startGenerations(1));
+    QTRY_COMPARE_WITH_TIMEOUT(studio.finishedCount, 1, 60000);
+    PopulationModel* model = studio.panel->populationModel();
+    QCOMPARE(model->geneNames(), (QStringList{u"VAR_APPROACH_BLOCK_SPEED_COEF"_qs, u"rank:approach_block"_qs, u"rank:avoid_left"_qs, u"rank:wander"_qs}));
+    QCOMPARE(model->headerData(model->firstPartColumn() - 1, Qt::Horizontal).toString(), u"rank:wander"_qs);
+    // the replay runs each individual's own structure, as the evolution evaluated it
+    const PopulationModel::Row row = *model->rowAt(3);
+    QCOMPARE(row.genes.size(), std::size_t(4));
+    auto run = studio.controller.host()->replayRun(1, 3, row.genes);
+    QVERIFY(run);
+    auto evaluator = TrialEvaluator::create(*studio.controller.host()->experiment());
+    QVERIFY(evaluator);
+    QCOMPARE(run->setup->program->candidates, (*evaluator)->setupFor(row.genes)->program->candidates);
+    QCOMPARE((*evaluator)->evaluate(row.genes, run->seed).fitness, row.evaluation.fitness);
+    // best.var gets the numeric gene only
+    const QString best = root.filePath(QStringLiteral("best.var"));
+    QCOMPARE(studio.panel->exportBestVar(best), std::nullopt);
+    QCOMPARE(VarFile::load(best)->names(), VarFile::load(folder + QStringLiteral("/gripper.var"))->names());
 }
 
 QTEST_MAIN(TestExperimentPanel)
