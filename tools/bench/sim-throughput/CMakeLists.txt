@@ -13,10 +13,11 @@ target_link_libraries(bench_sim_throughput PRIVATE bebal::experiment bebal::sim 
                       ${BEBAL_ENKI_LIBRARY})
 set_target_properties(bench_sim_throughput PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 # Counts the beams Bebal casts: every call of bebal::RayCaster::cast(Vec2, Vec2, double) const and
-# of castBeyond(Vec2, Vec2, double, double) const and of castList goes through the wrappers in main.cpp (GNU ld,
+# of castBeyond(Vec2, Vec2, double, double) const, of castList and of castNearestFirst goes through the wrappers in main.cpp (GNU ld,
 # gold and lld know --wrap).
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_link_options(bench_sim_throughput PRIVATE "LINKER:--wrap=_ZNK5bebal9RayCaster4castENS_4Vec2ES1_d"
                       "LINKER:--wrap=_ZNK5bebal9RayCaster10castBeyondENS_4Vec2ES1_dd"
-                      "LINKER:--wrap=_ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec2ES7_d")
+                      "LINKER:--wrap=_ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec2ES7_d"
+                      "LINKER:--wrap=_ZN5bebal9RayCaster16castNearestFirstERKSt6vectorINS0_4ItemESaIS2_EERKS1_IdSaIdEEdNS_4Vec2ESB_d")
 endif()

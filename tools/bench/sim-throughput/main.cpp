@@ -33,7 +33,7 @@
 
 // Beam counter. The build links this program with -Wl,--wrap=<the symbols below>, which are
 // bebal::RayCaster::cast(Vec2, Vec2, double) const, castBeyond(Vec2, Vec2, double, double)
-// const and castList(const std::vector<Item>&, Vec2, Vec2, double): a sensor calls one of them once per beam
+// const, castList(const std::vector<Item>&, Vec2, Vec2, double) and castNearestFirst(…): a sensor calls one of them once per beam
 // (walls first, then the body grid), so counting its calls counts the beams Bebal casts. The
 // real function is declared weak: if the linker does not wrap (another toolchain, a changed
 // signature), nothing calls the wrapper, the count stays 0 and the report says so.
@@ -71,6 +71,17 @@ double __wrap__ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec
 {
     ++g_beams;
     return __real__ZN5bebal9RayCaster8castListERKSt6vectorINS0_4ItemESaIS2_EENS_4Vec2ES7_d(items, origin, dir, maxRange);
+}
+// The same list kept nearest first, with each wall's distance bound (SimRobot's sonar and laser).
+double __real__ZN5bebal9RayCaster16castNearestFirstERKSt6vectorINS0_4ItemESaIS2_EERKS1_IdSaIdEEdNS_4Vec2ESB_d(const void* items, const void* bounds, double originOffset, bebal::Vec2 origin, bebal::Vec2 dir,
+    double maxRange) __attribute__((weak));
+double __wrap__ZN5bebal9RayCaster16castNearestFirstERKSt6vectorINS0_4ItemESaIS2_EERKS1_IdSaIdEEdNS_4Vec2ESB_d(const void* items, const void* bounds, double originOffset, bebal::Vec2 origin, bebal::Vec2 dir,
+    double maxRange);
+double __wrap__ZN5bebal9RayCaster16castNearestFirstERKSt6vectorINS0_4ItemESaIS2_EERKS1_IdSaIdEEdNS_4Vec2ESB_d(const void* items, const void* bounds, double originOffset, bebal::Vec2 origin, bebal::Vec2 dir,
+    double maxRange)
+{
+    ++g_beams;
+    return __real__ZN5bebal9RayCaster16castNearestFirstERKSt6vectorINS0_4ItemESaIS2_EERKS1_IdSaIdEEdNS_4Vec2ESB_d(items, bounds, originOffset, origin, dir, maxRange);
 }
 }
 
