@@ -288,66 +288,68 @@
         <translation>procedúra</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="82"/>
+        <location filename="../widgets/itemtext.cpp" line="86"/>
         <source>custom, priority %1</source>
         <translation>vlastné, priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="82"/>
+        <location filename="../widgets/itemtext.cpp" line="86"/>
         <source>priority %1</source>
         <translation>priorita %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="85"/>
+        <location filename="../widgets/itemtext.cpp" line="89"/>
         <source>negated condition</source>
         <translation>negovaná podmienka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="85"/>
+        <location filename="../widgets/itemtext.cpp" line="89"/>
         <source>condition</source>
         <translation>podmienka</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="87"/>
+        <location filename="../widgets/itemtext.cpp" line="91"/>
         <source>call</source>
         <translation>volanie</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="93"/>
+        <location filename="../widgets/itemtext.cpp" line="97"/>
         <source>constraint %1</source>
         <translation>obmedzenie %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="94"/>
+        <location filename="../widgets/itemtext.cpp" line="98"/>
         <source>argument %1</source>
         <translation>argument %1</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="107"/>
+        <location filename="../widgets/itemtext.cpp" line="111"/>
         <source>fires when all its conditions hold and no behaviour above it fires</source>
         <translation>spustí sa, keď platia všetky jeho podmienky a nespustí sa žiadne správanie nad ním</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="108"/>
+        <location filename="../widgets/itemtext.cpp" line="112"/>
         <source>a procedure: runs its calls when another behaviour calls it</source>
         <translation>procedúra: vykoná svoje volania, keď ju zavolá iné správanie</translation>
     </message>
     <message>
-        <location filename="../widgets/itemtext.cpp" line="116"/>
+        <location filename="../widgets/itemtext.cpp" line="120"/>
         <source>runs the behaviour &apos;%1&apos; of this document</source>
         <translation>spustí správanie &apos;%1&apos; tohto dokumentu</translation>
     </message>
     <message>
         <location filename="../widgets/itemtext.cpp" line="45"/>
-        <location filename="../widgets/itemtext.cpp" line="126"/>
+        <location filename="../widgets/itemtext.cpp" line="130"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
+        <location filename="../widgets/itemtext.cpp" line="79"/>
         <source>custom, weight %1</source>
         <translation>vlastné, váha %1</translation>
     </message>
     <message>
+        <location filename="../widgets/itemtext.cpp" line="79"/>
         <source>weight %1</source>
         <translation>váha %1</translation>
     </message>
@@ -399,7 +401,7 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="73"/>
+        <location filename="../app/studio/mainwindow.cpp" line="75"/>
         <source>Bebal projects (*.exp *.xml *.var *.world *.cfg);;Experiments (*.exp);;Behaviours (*.xml);;Variables (*.var);;Stage worlds (*.world);;Player configs (*.cfg);;All files (*)</source>
         <translation>Projekty Bebal (*.exp *.xml *.var *.world *.cfg);;Experimenty (*.exp);;Správania (*.xml);;Premenné (*.var);;Svety Stage (*.world);;Konfigurácie Player (*.cfg);;Všetky súbory (*)</translation>
     </message>
@@ -507,177 +509,182 @@
 <context>
     <name>bebal::BehaviourEditor</name>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="30"/>
+        <location filename="../widgets/behavioureditor.cpp" line="34"/>
         <source>Behaviour editing</source>
         <translation>Úpravy správaní</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="49"/>
+        <location filename="../widgets/behavioureditor.cpp" line="53"/>
         <source>Filter palette…</source>
         <translation>Filtrovať paletu…</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="58"/>
+        <location filename="../widgets/behavioureditor.cpp" line="62"/>
         <source>Location</source>
         <translation>Miesto</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="58"/>
+        <location filename="../widgets/behavioureditor.cpp" line="62"/>
         <source>Message</source>
         <translation>Správa</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="68"/>
+        <location filename="../widgets/behavioureditor.cpp" line="86"/>
         <source>Tree</source>
         <translation>Strom</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="69"/>
+        <location filename="../widgets/behavioureditor.cpp" line="87"/>
         <source>XML</source>
         <translation>XML</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <location filename="../widgets/behavioureditor.cpp" line="157"/>
         <source>Add Behaviour</source>
         <translation>Pridať správanie</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="137"/>
+        <location filename="../widgets/behavioureditor.cpp" line="157"/>
         <source>Add a behaviour after the selected one</source>
         <translation>Pridať správanie za vybrané</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <location filename="../widgets/behavioureditor.cpp" line="158"/>
         <source>Add Value</source>
         <translation>Pridať hodnotu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="138"/>
+        <location filename="../widgets/behavioureditor.cpp" line="158"/>
         <source>Add a constraint or an argument to the selected condition or call</source>
         <translation>Pridať obmedzenie alebo argument k vybranej podmienke alebo volaniu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <location filename="../widgets/behavioureditor.cpp" line="159"/>
         <source>Duplicate</source>
         <translation>Duplikovať</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="139"/>
+        <location filename="../widgets/behavioureditor.cpp" line="159"/>
         <source>Copy the selected item</source>
         <translation>Skopírovať vybranú položku</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <location filename="../widgets/behavioureditor.cpp" line="160"/>
         <source>Remove</source>
         <translation>Odstrániť</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="140"/>
+        <location filename="../widgets/behavioureditor.cpp" line="160"/>
         <source>Remove the selected item and everything under it</source>
         <translation>Odstrániť vybranú položku aj všetko pod ňou</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <location filename="../widgets/behavioureditor.cpp" line="161"/>
         <source>Raise Priority</source>
         <translation>Zvýšiť prioritu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="141"/>
+        <location filename="../widgets/behavioureditor.cpp" line="161"/>
         <source>Move the selected behaviour up: it is tried earlier</source>
         <translation>Posunúť vybrané správanie vyššie: skúša sa skôr</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <location filename="../widgets/behavioureditor.cpp" line="162"/>
         <source>Lower Priority</source>
         <translation>Znížiť prioritu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="142"/>
+        <location filename="../widgets/behavioureditor.cpp" line="162"/>
         <source>Move the selected behaviour down: it is tried later</source>
         <translation>Posunúť vybrané správanie nižšie: skúša sa neskôr</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <location filename="../widgets/behavioureditor.cpp" line="163"/>
         <source>Negate</source>
         <translation>Negovať</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="143"/>
+        <location filename="../widgets/behavioureditor.cpp" line="163"/>
         <source>The condition holds when the sensor test fails</source>
         <translation>Podmienka platí, keď test senzora zlyhá</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="144"/>
+        <location filename="../widgets/behavioureditor.cpp" line="164"/>
         <source>Custom</source>
         <translation>Vlastné</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="144"/>
+        <location filename="../widgets/behavioureditor.cpp" line="164"/>
         <source>The behaviour&apos;s action is the registered C++ behaviour of that name</source>
         <translation>Akciou správania je registrované správanie v C++ s týmto názvom</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="147"/>
+        <location filename="../widgets/behavioureditor.cpp" line="167"/>
         <source>Ctrl+D</source>
         <translation>Ctrl+D</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="149"/>
+        <location filename="../widgets/behavioureditor.cpp" line="169"/>
         <source>Ctrl+Up</source>
         <translation>Ctrl+Up</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="150"/>
+        <location filename="../widgets/behavioureditor.cpp" line="170"/>
         <source>Ctrl+Down</source>
         <translation>Ctrl+Down</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="166"/>
+        <location filename="../widgets/behavioureditor.cpp" line="186"/>
         <source>Add Condition</source>
         <translation>Pridať podmienku</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="167"/>
+        <location filename="../widgets/behavioureditor.cpp" line="187"/>
         <source>Add a condition on a sensor to the selected behaviour</source>
         <translation>Pridať k vybranému správaniu podmienku na senzor</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="171"/>
+        <location filename="../widgets/behavioureditor.cpp" line="191"/>
         <source>Add Call</source>
         <translation>Pridať volanie</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="172"/>
+        <location filename="../widgets/behavioureditor.cpp" line="192"/>
         <source>Add a call of a behaviour to the selected behaviour</source>
         <translation>Pridať k vybranému správaniu volanie správania</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="228"/>
+        <location filename="../widgets/behavioureditor.cpp" line="248"/>
         <source>a candidate behaviour of this document</source>
         <translation>kandidátske správanie tohto dokumentu</translation>
     </message>
     <message>
-        <location filename="../widgets/behavioureditor.cpp" line="228"/>
+        <location filename="../widgets/behavioureditor.cpp" line="248"/>
         <source>a procedure of this document</source>
         <translation>procedúra tohto dokumentu</translation>
     </message>
     <message>
+        <location filename="../widgets/behavioureditor.cpp" line="68"/>
         <source>priority</source>
         <translation>priorita</translation>
     </message>
     <message>
+        <location filename="../widgets/behavioureditor.cpp" line="69"/>
         <source>blend</source>
         <translation>miešanie</translation>
     </message>
     <message>
+        <location filename="../widgets/behavioureditor.cpp" line="70"/>
         <source>How the behaviours whose conditions hold are arbitrated: priority (the first one fires) or blend (each adds its weighted move)</source>
         <translation>Ako sa rozhoduje medzi správaniami, ktorých podmienky platia: priorita (vykoná sa prvé) alebo miešanie (každé pridá svoj vážený pohyb)</translation>
     </message>
     <message>
+        <location filename="../widgets/behavioureditor.cpp" line="75"/>
         <source>Arbiter:</source>
         <translation>Rozhodca:</translation>
     </message>
     <message>
+        <location filename="../widgets/behavioureditor.cpp" line="386"/>
         <source>Switch arbiter to %1</source>
         <translation>Prepnúť rozhodcu na %1</translation>
     </message>
@@ -1269,22 +1276,22 @@
     <name>bebal::EvolutionHost</name>
     <message>
         <location filename="../app/studio/evolutionhost.cpp" line="69"/>
-        <location filename="../app/studio/evolutionhost.cpp" line="84"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="85"/>
         <source>an evolution is already running: stop it first</source>
         <translation>evolúcia už beží: najprv ju zastavte</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="87"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="88"/>
         <source>cannot resume &apos;%1&apos;: %2</source>
         <translation>v &apos;%1&apos; sa nedá pokračovať: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="123"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="125"/>
         <source>movement logs (LOG_MOVEMENT %1) go to %2</source>
         <translation>záznamy pohybu (LOG_MOVEMENT %1) sa ukladajú do %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/evolutionhost.cpp" line="129"/>
+        <location filename="../app/studio/evolutionhost.cpp" line="131"/>
         <source>movement log of generation %1 failed: %2</source>
         <translation>záznam pohybu generácie %1 zlyhal: %2</translation>
     </message>
@@ -1449,13 +1456,13 @@
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="52"/>
-        <location filename="../widgets/experimentpanel.cpp" line="281"/>
+        <location filename="../widgets/experimentpanel.cpp" line="285"/>
         <source>Evolve the experiment&apos;s genes: a new run in LOG_FOLDER/run_NNNN</source>
         <translation>Vyvíjať gény experimentu: nový beh v LOG_FOLDER/run_NNNN</translation>
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="53"/>
-        <location filename="../widgets/experimentpanel.cpp" line="287"/>
+        <location filename="../widgets/experimentpanel.cpp" line="291"/>
         <source>Pause</source>
         <translation>Pozastaviť</translation>
     </message>
@@ -1496,171 +1503,181 @@
     </message>
     <message>
         <location filename="../widgets/experimentpanel.cpp" line="57"/>
+        <source>Open Best Controller</source>
+        <translation>Otvoriť najlepší ovládač</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="58"/>
+        <source>Load the best individual&apos;s controller (best.xml, with its evolved structure) into the behaviour editor, unsaved</source>
+        <translation>Načítať ovládač najlepšieho jedinca (best.xml s vyvinutou štruktúrou) do editora správania, neuložený</translation>
+    </message>
+    <message>
+        <location filename="../widgets/experimentpanel.cpp" line="59"/>
         <source>Export Results CSV…</source>
         <translation>Exportovať výsledky CSV…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="57"/>
+        <location filename="../widgets/experimentpanel.cpp" line="59"/>
         <source>Save a copy of the run&apos;s results.csv</source>
         <translation>Uložiť kópiu súboru results.csv behu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="58"/>
+        <location filename="../widgets/experimentpanel.cpp" line="60"/>
         <source>Export Chart…</source>
         <translation>Exportovať graf…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="58"/>
+        <location filename="../widgets/experimentpanel.cpp" line="60"/>
         <source>Save the fitness chart as a PNG image, an SVG drawing or a CSV table</source>
         <translation>Uložiť graf fitness ako obrázok PNG, kresbu SVG alebo tabuľku CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="143"/>
+        <location filename="../widgets/experimentpanel.cpp" line="147"/>
         <source>Trends</source>
         <translation>Trendy</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="145"/>
+        <location filename="../widgets/experimentpanel.cpp" line="149"/>
         <source>Linear trend lines (least squares over the generations) on min, avg and max</source>
         <translation>Lineárne trendové čiary (metóda najmenších štvorcov cez generácie) pre min, priemer a max</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="148"/>
+        <location filename="../widgets/experimentpanel.cpp" line="152"/>
         <source>Compare Runs…</source>
         <translation>Porovnať behy…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="149"/>
+        <location filename="../widgets/experimentpanel.cpp" line="153"/>
         <source>Overlay several runs&apos; fitness, or show mean ± sd bands over seeds</source>
         <translation>Prekryť fitness viacerých behov alebo zobraziť pásma priemer ± sd cez semienka</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="151"/>
+        <location filename="../widgets/experimentpanel.cpp" line="155"/>
         <source>Heat Map…</source>
         <translation>Tepelná mapa…</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="151"/>
+        <location filename="../widgets/experimentpanel.cpp" line="155"/>
         <source>Where the robots of a run or a generation spent their time</source>
         <translation>Kde roboty behu alebo generácie trávili čas</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="188"/>
+        <location filename="../widgets/experimentpanel.cpp" line="192"/>
         <source>Evolving into %1</source>
         <translation>Evolúcia do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="189"/>
+        <location filename="../widgets/experimentpanel.cpp" line="193"/>
         <source>Resumed %1 after generation %2</source>
         <translation>Pokračovanie behu %1 po generácii %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="254"/>
+        <location filename="../widgets/experimentpanel.cpp" line="258"/>
         <source>no run yet</source>
         <translation>zatiaľ žiadny beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="260"/>
+        <location filename="../widgets/experimentpanel.cpp" line="264"/>
         <source>generation %1/%2 · individual %3/%4</source>
         <translation>generácia %1/%2 · jedinec %3/%4</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="267"/>
+        <location filename="../widgets/experimentpanel.cpp" line="271"/>
         <source> · ETA %1</source>
         <translation> · zostáva %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="269"/>
+        <location filename="../widgets/experimentpanel.cpp" line="273"/>
         <source> · paused</source>
         <translation> · pozastavené</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="271"/>
+        <location filename="../widgets/experimentpanel.cpp" line="275"/>
         <source> · stopping</source>
         <translation> · zastavuje sa</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="282"/>
+        <location filename="../widgets/experimentpanel.cpp" line="286"/>
         <source>Open an experiment (.exp) to evolve</source>
         <translation>Na evolúciu otvorte experiment (.exp)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="283"/>
+        <location filename="../widgets/experimentpanel.cpp" line="287"/>
         <source>Fix the settings first: %1</source>
         <translation>Najprv opravte nastavenia: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="287"/>
+        <location filename="../widgets/experimentpanel.cpp" line="291"/>
         <source>Continue</source>
         <translation>Pokračovať</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="298"/>
+        <location filename="../widgets/experimentpanel.cpp" line="305"/>
         <source>no generation has been evaluated yet: start a run first</source>
         <translation>zatiaľ nebola vyhodnotená žiadna generácia: najprv spustite beh</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="308"/>
+        <location filename="../widgets/experimentpanel.cpp" line="317"/>
         <source>there is no run yet: start one first</source>
         <translation>zatiaľ neexistuje žiadny beh: najprv nejaký spustite</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="312"/>
+        <location filename="../widgets/experimentpanel.cpp" line="321"/>
         <source>cannot read &apos;%1&apos;: %2</source>
         <translation>nedá sa prečítať &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="337"/>
+        <location filename="../widgets/experimentpanel.cpp" line="346"/>
         <source>Resume Run</source>
         <translation>Pokračovať v behu</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="345"/>
+        <location filename="../widgets/experimentpanel.cpp" line="354"/>
         <source>Export Best Individual</source>
         <translation>Exportovať najlepšieho jedinca</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="345"/>
+        <location filename="../widgets/experimentpanel.cpp" line="354"/>
         <source>Variables (*.var)</source>
         <translation>Premenné (*.var)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="347"/>
+        <location filename="../widgets/experimentpanel.cpp" line="356"/>
         <source>exported the best individual (fitness %1) to %2</source>
         <translation>najlepší jedinec (fitness %1) exportovaný do %2</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="353"/>
+        <location filename="../widgets/experimentpanel.cpp" line="362"/>
         <source>Export Results</source>
         <translation>Exportovať výsledky</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="353"/>
+        <location filename="../widgets/experimentpanel.cpp" line="362"/>
         <source>CSV files (*.csv)</source>
         <translation>Súbory CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="355"/>
+        <location filename="../widgets/experimentpanel.cpp" line="364"/>
         <source>exported the results to %1</source>
         <translation>výsledky exportované do %1</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="360"/>
+        <location filename="../widgets/experimentpanel.cpp" line="369"/>
         <source>PNG images (*.png)</source>
         <translation>Obrázky PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="362"/>
+        <location filename="../widgets/experimentpanel.cpp" line="371"/>
         <source>Export Chart</source>
         <translation>Exportovať graf</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="363"/>
+        <location filename="../widgets/experimentpanel.cpp" line="372"/>
         <source>PNG images (*.png);;SVG drawings (*.svg);;CSV tables (*.csv)</source>
         <translation>Obrázky PNG (*.png);;Kresby SVG (*.svg);;Tabuľky CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/experimentpanel.cpp" line="369"/>
+        <location filename="../widgets/experimentpanel.cpp" line="378"/>
         <source>exported the chart to %1</source>
         <translation>graf exportovaný do %1</translation>
     </message>
@@ -2223,267 +2240,267 @@
 <context>
     <name>bebal::MainWindow</name>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="113"/>
+        <location filename="../app/studio/mainwindow.cpp" line="115"/>
         <source>New &amp;Controller…</source>
         <translation>Nový &amp;riadiaci systém…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="114"/>
+        <location filename="../app/studio/mainwindow.cpp" line="116"/>
         <source>Start a new controller from a template for the open world (or for a world you choose)</source>
         <translation>Začať nový riadiaci systém zo šablóny pre otvorený svet (alebo pre svet, ktorý vyberiete)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="115"/>
+        <location filename="../app/studio/mainwindow.cpp" line="117"/>
         <source>New &amp;Experiment…</source>
         <translation>Nový &amp;experiment…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="116"/>
+        <location filename="../app/studio/mainwindow.cpp" line="118"/>
         <source>Write a new experiment folder for a world: robots, starter controller and GA settings</source>
         <translation>Vytvoriť nový priečinok experimentu pre svet: roboty, počiatočný riadiaci systém a nastavenia GA</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="117"/>
+        <location filename="../app/studio/mainwindow.cpp" line="119"/>
         <source>&amp;Open…</source>
         <translation>&amp;Otvoriť…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="118"/>
+        <location filename="../app/studio/mainwindow.cpp" line="120"/>
         <source>Open an experiment (.exp) or any of its files (.xml, .var, .world, .cfg)</source>
         <translation>Otvoriť experiment (.exp) alebo ktorýkoľvek z jeho súborov (.xml, .var, .world, .cfg)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="119"/>
+        <location filename="../app/studio/mainwindow.cpp" line="121"/>
         <source>Open &amp;Folder…</source>
         <translation>Otvoriť &amp;priečinok…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="120"/>
+        <location filename="../app/studio/mainwindow.cpp" line="122"/>
         <source>Open an experiment folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="121"/>
+        <location filename="../app/studio/mainwindow.cpp" line="123"/>
         <source>&amp;Reload from Disk</source>
         <translation>Znovu načítať z &amp;disku</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="122"/>
+        <location filename="../app/studio/mainwindow.cpp" line="124"/>
         <source>Open the project&apos;s files again</source>
         <translation>Znovu otvoriť súbory projektu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="123"/>
+        <location filename="../app/studio/mainwindow.cpp" line="125"/>
         <source>&amp;Save</source>
         <translation>&amp;Uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="124"/>
+        <location filename="../app/studio/mainwindow.cpp" line="126"/>
         <source>Save the changed behaviours, variables, experiment and world poses</source>
         <translation>Uložiť zmenené správania, premenné, experiment a polohy vo svete</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="125"/>
+        <location filename="../app/studio/mainwindow.cpp" line="127"/>
         <source>Save &amp;As…</source>
         <translation>Uložiť &amp;ako…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="126"/>
+        <location filename="../app/studio/mainwindow.cpp" line="128"/>
         <source>Save the behaviours, variables and experiment under a new name</source>
         <translation>Uložiť správania, premenné a experiment pod novým názvom</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="127"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>&amp;Close Project</source>
         <translation>&amp;Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="127"/>
+        <location filename="../app/studio/mainwindow.cpp" line="129"/>
         <source>Close the project</source>
         <translation>Zavrieť projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <location filename="../app/studio/mainwindow.cpp" line="130"/>
         <source>&amp;Quit</source>
         <translation>&amp;Koniec</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="128"/>
+        <location filename="../app/studio/mainwindow.cpp" line="130"/>
         <source>Quit Bebal Studio</source>
         <translation>Ukončiť Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="129"/>
+        <location filename="../app/studio/mainwindow.cpp" line="131"/>
         <source>&amp;Undo</source>
         <translation>&amp;Späť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="132"/>
+        <location filename="../app/studio/mainwindow.cpp" line="134"/>
         <source>&amp;Redo</source>
         <translation>&amp;Znova</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="135"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="135"/>
+        <location filename="../app/studio/mainwindow.cpp" line="137"/>
         <source>List the keyboard shortcuts</source>
         <translation>Zobraziť zoznam klávesových skratiek</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="136"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>&amp;About Bebal Studio</source>
         <translation>&amp;O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="136"/>
+        <location filename="../app/studio/mainwindow.cpp" line="138"/>
         <source>Version and licence</source>
         <translation>Verzia a licencia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="137"/>
+        <location filename="../app/studio/mainwindow.cpp" line="139"/>
         <source>&amp;Plugins…</source>
         <translation>&amp;Zásuvné moduly…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="137"/>
+        <location filename="../app/studio/mainwindow.cpp" line="139"/>
         <source>The plugins the studio loads at start-up</source>
         <translation>Zásuvné moduly, ktoré štúdio načíta pri spustení</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="138"/>
+        <location filename="../app/studio/mainwindow.cpp" line="140"/>
         <source>About &amp;Qt</source>
         <translation>O &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="138"/>
+        <location filename="../app/studio/mainwindow.cpp" line="140"/>
         <source>The Qt version in use</source>
         <translation>Používaná verzia Qt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="143"/>
+        <location filename="../app/studio/mainwindow.cpp" line="145"/>
         <source>Play/Pause</source>
         <translation>Spustiť/Pozastaviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="161"/>
+        <location filename="../app/studio/mainwindow.cpp" line="163"/>
         <source>Behaviours</source>
         <translation>Správania</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="162"/>
+        <location filename="../app/studio/mainwindow.cpp" line="164"/>
         <source>Variables</source>
         <translation>Premenné</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="165"/>
+        <location filename="../app/studio/mainwindow.cpp" line="167"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="170"/>
+        <location filename="../app/studio/mainwindow.cpp" line="172"/>
         <source>Robot</source>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="171"/>
+        <location filename="../app/studio/mainwindow.cpp" line="173"/>
         <source>Log</source>
         <translation>Protokol</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="172"/>
+        <location filename="../app/studio/mainwindow.cpp" line="174"/>
         <source>Experiment</source>
         <translation>Experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="183"/>
+        <location filename="../app/studio/mainwindow.cpp" line="185"/>
         <source>Timeline</source>
         <translation>Časová os</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="186"/>
+        <location filename="../app/studio/mainwindow.cpp" line="188"/>
         <source>Breakpoints</source>
         <translation>Body prerušenia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="189"/>
+        <location filename="../app/studio/mainwindow.cpp" line="191"/>
         <source>Watches</source>
         <translation>Sledovanie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="197"/>
+        <location filename="../app/studio/mainwindow.cpp" line="199"/>
         <source>File</source>
         <translation>Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="203"/>
+        <location filename="../app/studio/mainwindow.cpp" line="205"/>
         <source>View</source>
         <translation>Zobrazenie</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="220"/>
+        <location filename="../app/studio/mainwindow.cpp" line="222"/>
         <source>&amp;File</source>
         <translation>&amp;Súbor</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="224"/>
+        <location filename="../app/studio/mainwindow.cpp" line="226"/>
         <source>Open &amp;Recent</source>
         <translation>Otvoriť &amp;nedávne</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="233"/>
+        <location filename="../app/studio/mainwindow.cpp" line="235"/>
         <source>&amp;Edit</source>
         <translation>&amp;Upraviť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="238"/>
+        <location filename="../app/studio/mainwindow.cpp" line="240"/>
         <source>P&amp;references</source>
         <translation>&amp;Predvoľby</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="240"/>
+        <location filename="../app/studio/mainwindow.cpp" line="242"/>
         <source>&amp;View</source>
         <translation>&amp;Zobraziť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="248"/>
+        <location filename="../app/studio/mainwindow.cpp" line="250"/>
         <source>&amp;Simulation</source>
         <translation>Si&amp;mulácia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="255"/>
+        <location filename="../app/studio/mainwindow.cpp" line="257"/>
         <source>&amp;Help</source>
         <translation>&amp;Pomocník</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="295"/>
+        <location filename="../app/studio/mainwindow.cpp" line="297"/>
         <source>The trial is over at %1 s (reset to run it again)</source>
         <translation>Pokus skončil v čase %1 s (resetom ho spustíte znova)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="316"/>
+        <location filename="../app/studio/mainwindow.cpp" line="318"/>
         <source>x %1 m  y %2 m</source>
         <translation>x %1 m  y %2 m</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="345"/>
+        <location filename="../app/studio/mainwindow.cpp" line="347"/>
         <source>Could not save</source>
         <translation>Nepodarilo sa uložiť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="349"/>
+        <location filename="../app/studio/mainwindow.cpp" line="351"/>
         <source>saved %1</source>
         <translation>uložené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="350"/>
+        <location filename="../app/studio/mainwindow.cpp" line="352"/>
         <source>Nothing to save</source>
         <translation>Nie je čo uložiť</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/studio/mainwindow.cpp" line="350"/>
+        <location filename="../app/studio/mainwindow.cpp" line="352"/>
         <source>Saved %n file(s)</source>
         <translation>
             <numerusform>Uložený %n súbor</numerusform>
@@ -2492,49 +2509,49 @@
         </translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="382"/>
+        <location filename="../app/studio/mainwindow.cpp" line="384"/>
         <source>opened %1</source>
         <translation>otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="407"/>
+        <location filename="../app/studio/mainwindow.cpp" line="409"/>
         <source>Opened %1</source>
         <translation>Otvorené: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="412"/>
+        <location filename="../app/studio/mainwindow.cpp" line="414"/>
         <source>could not open %1:</source>
         <translation>nepodarilo sa otvoriť %1:</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="419"/>
+        <location filename="../app/studio/mainwindow.cpp" line="421"/>
         <source>Could not open</source>
         <translation>Nepodarilo sa otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="419"/>
+        <location filename="../app/studio/mainwindow.cpp" line="421"/>
         <source>%1 could not be opened; nothing was changed.</source>
         <translation>%1 sa nepodarilo otvoriť; nič sa nezmenilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="422"/>
+        <location filename="../app/studio/mainwindow.cpp" line="424"/>
         <source>
 … and %1 more</source>
         <translation>
 … a ďalších %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="435"/>
+        <location filename="../app/studio/mainwindow.cpp" line="437"/>
         <source>%1 needs plugins the studio has not loaded: %2</source>
         <translation>%1 potrebuje zásuvné moduly, ktoré štúdio nenačítalo: %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="437"/>
+        <location filename="../app/studio/mainwindow.cpp" line="439"/>
         <source>Plugins missing</source>
         <translation>Chýbajúce zásuvné moduly</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="438"/>
+        <location filename="../app/studio/mainwindow.cpp" line="440"/>
         <source>%1 names plugins in its PLUGINS line that do not exist:
 %2
 
@@ -2545,160 +2562,170 @@ Build them first (docs/extending.md); nothing was opened.</source>
 Najprv ich zostavte (docs/extending.md); nič sa neotvorilo.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="443"/>
+        <location filename="../app/studio/mainwindow.cpp" line="445"/>
         <source>Load plugins</source>
         <translation>Načítať zásuvné moduly</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="444"/>
+        <location filename="../app/studio/mainwindow.cpp" line="446"/>
         <source>%1 needs plugins the studio has not loaded:
 %2</source>
         <translation>%1 potrebuje zásuvné moduly, ktoré štúdio nenačítalo:
 %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="445"/>
+        <location filename="../app/studio/mainwindow.cpp" line="447"/>
         <source>Plugins are loaded when the studio starts. Restart the studio with them and open %1?</source>
         <translation>Zásuvné moduly sa načítavajú pri spustení štúdia. Reštartovať štúdio s nimi a otvoriť %1?</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="446"/>
+        <location filename="../app/studio/mainwindow.cpp" line="448"/>
         <source>Restart with Plugins</source>
         <translation>Reštartovať so zásuvnými modulmi</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="463"/>
+        <location filename="../app/studio/mainwindow.cpp" line="465"/>
         <source>Open</source>
         <translation>Otvoriť</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="470"/>
+        <location filename="../app/studio/mainwindow.cpp" line="472"/>
         <source>Open Experiment Folder</source>
         <translation>Otvoriť priečinok experimentu</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="481"/>
+        <location filename="../app/studio/mainwindow.cpp" line="483"/>
         <source>Save Project As</source>
         <translation>Uložiť projekt ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="481"/>
-        <location filename="../app/studio/mainwindow.cpp" line="506"/>
+        <location filename="../app/studio/mainwindow.cpp" line="483"/>
+        <location filename="../app/studio/mainwindow.cpp" line="508"/>
         <source>Experiments (*.exp)</source>
         <translation>Experimenty (*.exp)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="506"/>
+        <location filename="../app/studio/mainwindow.cpp" line="508"/>
         <source>Save the New Controller As</source>
         <translation>Uložiť nový riadiaci systém ako</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="517"/>
+        <location filename="../app/studio/mainwindow.cpp" line="519"/>
         <source>New Controller for a World</source>
         <translation>Nový riadiaci systém pre svet</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="518"/>
+        <location filename="../app/studio/mainwindow.cpp" line="520"/>
         <source>Stage worlds and Player configs (*.world *.cfg);;All files (*)</source>
         <translation>Svety Stage a konfigurácie Player (*.world *.cfg);;Všetky súbory (*)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="549"/>
+        <location filename="../app/studio/mainwindow.cpp" line="551"/>
         <source>Clear List</source>
         <translation>Vymazať zoznam</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="661"/>
+        <location filename="../app/studio/mainwindow.cpp" line="663"/>
         <source>Bebal Studio</source>
         <translation>Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="661"/>
+        <location filename="../app/studio/mainwindow.cpp" line="663"/>
         <source>%1 — Bebal Studio</source>
         <translation>%1 — Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="681"/>
+        <location filename="../app/studio/mainwindow.cpp" line="683"/>
         <source>Keyboard Shortcuts</source>
         <translation>Klávesové skratky</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="682"/>
+        <location filename="../app/studio/mainwindow.cpp" line="684"/>
         <source>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;In the world view: wheel zooms around the cursor, dragging empty space pans, clicking a robot inspects it, dragging a robot or block moves it while paused (Shift+drag turns it).&lt;/p&gt;</source>
         <translation>&lt;table&gt;%1&lt;/table&gt;&lt;p&gt;V zobrazení sveta: kolieskom myši približujete okolo kurzora, ťahaním prázdneho miesta posúvate pohľad, kliknutím na robota zobrazíte jeho senzory, ťahaním robota alebo bloku ho počas pozastavenia presuniete (Shift+ťahanie ho otáča).&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="700"/>
+        <location filename="../app/studio/mainwindow.cpp" line="702"/>
         <source>plugin list saved: it takes effect when the studio starts again</source>
         <translation>zoznam zásuvných modulov uložený: prejaví sa pri ďalšom spustení štúdia</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="709"/>
+        <location filename="../app/studio/mainwindow.cpp" line="711"/>
         <source>About Bebal Studio</source>
         <translation>O programe Bebal Studio</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="710"/>
+        <location filename="../app/studio/mainwindow.cpp" line="712"/>
         <source>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Design behaviour-based robot controllers, watch them in an embedded 2D simulator and evolve their parameters with a genetic algorithm.&lt;/p&gt;&lt;p&gt;A re-creation of the 2009 Bebal library.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Bebal Studio %1&lt;/h3&gt;&lt;p&gt;Navrhujte riadiace systémy robotov založené na správaní, sledujte ich vo vstavanom 2D simulátore a vyvíjajte ich parametre genetickým algoritmom.&lt;/p&gt;&lt;p&gt;Nová realizácia knižnice Bebal z roku 2009.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="741"/>
+        <location filename="../app/studio/mainwindow.cpp" line="743"/>
         <source>Evolution Running</source>
         <translation>Evolúcia beží</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="742"/>
+        <location filename="../app/studio/mainwindow.cpp" line="744"/>
         <source>An evolution is running. Quit anyway? It stops after the running trials; Resume… continues it from its last completed generation.</source>
         <translation>Beží evolúcia. Napriek tomu skončiť? Zastaví sa po bežiacich pokusoch; Pokračovať… v nej pokračuje od poslednej dokončenej generácie.</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="759"/>
+        <location filename="../app/studio/mainwindow.cpp" line="761"/>
         <source>Export &amp;Video…</source>
         <translation>Exportovať &amp;video…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="761"/>
+        <location filename="../app/studio/mainwindow.cpp" line="763"/>
         <source>Film the trial as the world view shows it (.mp4 or .avi)</source>
         <translation>Natočiť pokus tak, ako ho ukazuje zobrazenie sveta (.mp4 alebo .avi)</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="766"/>
+        <location filename="../app/studio/mainwindow.cpp" line="768"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Analýza</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="767"/>
+        <location filename="../app/studio/mainwindow.cpp" line="769"/>
         <source>&amp;Compare Runs…</source>
         <translation>&amp;Porovnať behy…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="773"/>
+        <location filename="../app/studio/mainwindow.cpp" line="775"/>
         <source>Trajectory &amp;Heat Map…</source>
         <translation>&amp;Tepelná mapa trajektórií…</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="788"/>
+        <location filename="../app/studio/mainwindow.cpp" line="795"/>
+        <source>could not load %1 into the editor:</source>
+        <translation>%1 sa nepodarilo načítať do editora:</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="800"/>
+        <source>loaded the best controller %1 into the editor (unsaved: Save writes it as the project&apos;s behaviours; Undo takes it back)</source>
+        <translation>najlepší ovládač %1 načítaný do editora (neuložený: Uložiť ho zapíše ako správania projektu; Späť ho vráti)</translation>
+    </message>
+    <message>
+        <location filename="../app/studio/mainwindow.cpp" line="811"/>
         <source>compare runs: %1</source>
         <translation>porovnanie behov: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="804"/>
+        <location filename="../app/studio/mainwindow.cpp" line="827"/>
         <source>heat map: %1</source>
         <translation>tepelná mapa: %1</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="815"/>
+        <location filename="../app/studio/mainwindow.cpp" line="838"/>
         <source>export video: open a world or an experiment first</source>
         <translation>export videa: najprv otvorte svet alebo experiment</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="840"/>
+        <location filename="../app/studio/mainwindow.cpp" line="863"/>
         <source>export video: %1 frames, codec %2</source>
         <translation>export videa: %1 snímok, kodek %2</translation>
     </message>
     <message>
-        <location filename="../app/studio/mainwindow.cpp" line="842"/>
+        <location filename="../app/studio/mainwindow.cpp" line="865"/>
         <source>export video: %1</source>
         <translation>export videa: %1</translation>
     </message>

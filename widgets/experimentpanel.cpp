@@ -54,6 +54,8 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
       m_stop(button(tr("Stop"), QStringLiteral("stop"), tr("Stop after the running trials; the checkpoint keeps the last completed generation"), this)),
       m_resume(button(tr("Resume…"), QStringLiteral("resume"), tr("Continue a stopped or killed run from its folder's checkpoint"), this)),
       m_exportBest(button(tr("Export Best .var…"), QStringLiteral("exportBest"), tr("Save the variables with the best individual's genes"), this)),
+      m_openBest(button(tr("Open Best Controller"), QStringLiteral("openBest"),
+                        tr("Load the best individual's controller (best.xml, with its evolved structure) into the behaviour editor, unsaved"), this)),
       m_exportCsv(button(tr("Export Results CSV…"), QStringLiteral("exportCsv"), tr("Save a copy of the run's results.csv"), this)),
       m_exportChart(button(tr("Export Chart…"), QStringLiteral("exportChart"), tr("Save the fitness chart as a PNG image, an SVG drawing or a CSV table"), this)),
       m_progress(new QProgressBar(this)), m_counters(new QLabel(this)), m_status(new QLabel(this))
@@ -95,7 +97,7 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     auto* exports = new QHBoxLayout;
     exports->addWidget(m_status, 1);
     addAnalysisControls(exports);
-    for (QPushButton* b : {m_exportBest, m_exportCsv, m_exportChart})
+    for (QPushButton* b : {m_openBest, m_exportBest, m_exportCsv, m_exportChart})
         exports->addWidget(b);
     // Everything scrolls inside the panel, so that a dock tabbed with the log can be as low as the log.
     auto* content = new QWidget;
@@ -121,6 +123,8 @@ ExperimentPanel::ExperimentPanel(QWidget* parent)
     connect(m_stop, &QPushButton::clicked, this, &ExperimentPanel::stopRequested);
     connect(m_resume, &QPushButton::clicked, this, &ExperimentPanel::chooseResumeFolder);
     connect(m_exportBest, &QPushButton::clicked, this, &ExperimentPanel::exportBestDialog);
+    connect(m_openBest, &QPushButton::clicked, this,
+            [this] { Q_EMIT openBestControllerRequested(QDir(m_info.runDirectory).filePath(QStringLiteral("best.xml"))); });
     connect(m_exportCsv, &QPushButton::clicked, this, &ExperimentPanel::exportCsvDialog);
     connect(m_exportChart, &QPushButton::clicked, this, &ExperimentPanel::exportChartDialog);
     connect(m_table, &PopulationTable::replayRequested, this, &ExperimentPanel::replayRequested);
@@ -288,6 +292,9 @@ void ExperimentPanel::updateButtons()
     m_stop->setEnabled(m_state == RunState::Running || m_state == RunState::Paused);
     m_form->setEnabled(idle);
     m_exportBest->setEnabled(m_best.generation >= 1);
+    // Only runs that evolve structure write best.xml (a parameter run's best is its best.var).
+    m_openBest->setEnabled(m_best.generation >= 1 && !m_info.runDirectory.isEmpty()
+                           && QFileInfo::exists(QDir(m_info.runDirectory).filePath(QStringLiteral("best.xml"))));
     m_exportCsv->setEnabled(!m_info.runDirectory.isEmpty());
     m_exportChart->setEnabled(m_chart->pointCount() > 0);
 }

@@ -114,6 +114,9 @@ Q_SIGNALS:
     void compareRequested(const QString& runDirectory);
     /// Open the trajectory heat map of `runDirectory` (may be empty).
     void heatMapRequested(const QString& runDirectory);
+    /// Load the run's best controller (`bestXml`: RUN/best.xml, written when structure genes
+    /// evolve) into the behaviour editor.
+    void openBestControllerRequested(const QString& bestXml);
 
 private:
     void updateButtons();
@@ -135,6 +138,7 @@ private:
     QPushButton* m_stop;
     QPushButton* m_resume;
     QPushButton* m_exportBest;
+    QPushButton* m_openBest;
     QPushButton* m_exportCsv;
     QPushButton* m_exportChart;
     QCheckBox* m_trends = nullptr;

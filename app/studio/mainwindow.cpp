@@ -8,6 +8,7 @@
 
 #include "app/studio/documentcontroller.h"
 #include "app/studio/editorpanels.h"
+#include "core/formats/textio.h"
 #include "app/studio/evolutionhost.h"
 #include "app/studio/experimentcontroller.h"
 #include "app/studio/liveprogramupdater.h"
@@ -16,6 +17,7 @@
 #include "core/control/threadhandoff.h"
 #include "core/formats/behaviourdocument.h"
 #include "widgets/behavioureditor.h"
+#include "widgets/behaviouredits.h"
 #include "widgets/breakpointpanel.h"
 #include "widgets/behaviourtreemodel.h"
 #include "widgets/experimentpanel.h"
@@ -777,6 +779,27 @@ void MainWindow::createAnalysisMenu(QMenu* file)
     connect(m_experimentPanel, &ExperimentPanel::compareRequested, this,
             [this](const QString& run) { openComparison(run.isEmpty() ? QStringList() : QStringList{run}); });
     connect(m_experimentPanel, &ExperimentPanel::heatMapRequested, this, [this](const QString& run) { openHeatMap(run); });
+    connect(m_experimentPanel, &ExperimentPanel::openBestControllerRequested, this, &MainWindow::openBestController);
+}
+
+bool MainWindow::openBestController(const QString& bestXml)
+{
+    auto text = readTextFile(bestXml);
+    if (!text) {
+        m_log->appendDiagnostics({readError(bestXml, text.error())});
+        return false;
+    }
+    // One undoable "Edit XML" over the open behaviours: unsaved until the user saves.
+    BehaviourEdits edits(*m_editors->behaviourEditor()->model());
+    if (auto applied = edits.applyXml(*text); !applied) {
+        m_log->append(QtCriticalMsg, tr("could not load %1 into the editor:").arg(QDir::toNativeSeparators(bestXml)));
+        m_log->appendDiagnostics(applied.error());
+        return false;
+    }
+    showEditorTab(QStringLiteral("tree"));
+    m_log->append(QtInfoMsg, tr("loaded the best controller %1 into the editor (unsaved: Save writes it as the project's behaviours; Undo takes it back)")
+                                 .arg(QDir::toNativeSeparators(bestXml)));
+    return true;
 }
 
 ComparisonDialog* MainWindow::openComparison(const QStringList& folders, bool show)

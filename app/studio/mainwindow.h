@@ -92,6 +92,9 @@ public:
     /// "timeline" dock (at kTimelineDockHeight); "xml" also widens the Behaviours dock so the
     /// source lines fit. False for an unknown name.
     bool showEditorTab(const QString& name);
+    /// Loads `bestXml` (a run's best.xml) into the behaviour editor as one undoable edit; false
+    /// (with the reasons in the log) if it cannot be read or parsed.
+    bool openBestController(const QString& bestXml);
 
     /// Analysis ▸ Compare Runs…: the run comparison (made on first use), with the runs of
     /// `folders` added (run folders, LOG_FOLDERs, sweep folders); shown unless `show` is false.

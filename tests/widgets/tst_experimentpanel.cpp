@@ -30,6 +30,7 @@
 #include <QSpinBox>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QFileInfo>
 #include <QTest>
 #include <QTimer>
 #include <ctime>
@@ -621,6 +622,14 @@ void TestExperimentPanel::structureGenesAreColumnsAndReplayed()
     QVERIFY(evaluator);
     QCOMPARE(run->setup->program->candidates, (*evaluator)->setupFor(row.genes)->program->candidates);
     QCOMPARE((*evaluator)->evaluate(row.genes, run->seed).fitness, row.evaluation.fitness);
+    // Open Best Controller asks for the run's best.xml (the structure run wrote it)
+    auto* openBest = studio.panel->findChild<QPushButton*>(QStringLiteral("openBest"));
+    QVERIFY(openBest && openBest->isEnabled());
+    QSignalSpy asked(studio.panel, &ExperimentPanel::openBestControllerRequested);
+    openBest->click();
+    QCOMPARE(asked.size(), 1);
+    QCOMPARE(asked.first().first().toString(), studio.panel->runDirectory() + QStringLiteral("/best.xml"));
+    QVERIFY(QFileInfo::exists(asked.first().first().toString()));
     // best.var gets the numeric gene only
     const QString best = root.filePath(QStringLiteral("best.var"));
     QCOMPARE(studio.panel->exportBestVar(best), std::nullopt);

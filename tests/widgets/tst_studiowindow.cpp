@@ -72,6 +72,7 @@ private Q_SLOTS:
     void titleShowsTheProjectAndItsModifiedState();
     void behaviourEditsReachTheSimulation();
     void xmlTabOption();
+    void openBestControllerLoadsBestXmlUndoably();
 };
 
 void TestStudioWindow::defaultLayoutAt1280x800()
@@ -225,6 +226,35 @@ void TestStudioWindow::behaviourEditsReachTheSimulation()
     w.documents()->undoStack()->undo();
     QTRY_VERIFY_WITH_TIMEOUT(!updater->isStale(), kWait);
     QCOMPARE(sent.size(), 1); // back to what runs
+}
+
+void TestStudioWindow::openBestControllerLoadsBestXmlUndoably()
+{
+    MainWindow w(Registry::createDefault(), false, false);
+    QVERIFY(w.documents()->open(example("gripper/gripper.exp")));
+    const BehaviourDocument saved = *w.documents()->behaviours();
+    // A run's best.xml: the same controller with its last behaviour moved first.
+    BehaviourDocument evolved = saved;
+    QVERIFY(evolved.behaviours.size() > 2);
+    evolved.behaviours.move(evolved.behaviours.size() - 1, 0);
+    QTemporaryDir run;
+    const QString bestXml = run.filePath(QStringLiteral("best.xml"));
+    QCOMPARE(evolved.save(bestXml), std::nullopt);
+    QVERIFY(w.openBestController(bestXml));
+    QCOMPARE(w.documents()->behaviours()->behaviours.first().name, evolved.behaviours.first().name);
+    QVERIFY(w.documents()->isDirty());
+    QVERIFY(w.logConsole()->visibleText().contains(QStringLiteral("loaded the best controller")));
+    w.documents()->undoStack()->undo();
+    QCOMPARE(w.documents()->behaviours()->behaviours.first().name, saved.behaviours.first().name);
+    // A broken or missing file changes nothing and says why.
+    QFile broken(run.filePath(QStringLiteral("broken.xml")));
+    QVERIFY(broken.open(QIODevice::WriteOnly));
+    broken.write("<bbl><Behaviours>");
+    broken.close();
+    QVERIFY(!w.openBestController(run.filePath(QStringLiteral("broken.xml"))));
+    QVERIFY(!w.openBestController(run.filePath(QStringLiteral("missing.xml"))));
+    QCOMPARE(w.documents()->behaviours()->behaviours.first().name, saved.behaviours.first().name);
+    QVERIFY(w.logConsole()->visibleText().contains(QStringLiteral("could not load")));
 }
 
 void TestStudioWindow::xmlTabOption()
