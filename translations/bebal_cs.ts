@@ -4,104 +4,109 @@
 <context>
     <name>BehaviourEdits</name>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="54"/>
+        <location filename="../widgets/behaviouredits.cpp" line="55"/>
         <source>%1 cannot be empty</source>
         <translation>chybí %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="63"/>
+        <location filename="../widgets/behaviouredits.cpp" line="64"/>
         <source>&apos;%1&apos; contains a character that XML cannot store (U+%2); remove it</source>
         <translation>&apos;%1&apos; obsahuje znak, který XML nedokáže uložit (U+%2); odstraňte jej</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="97"/>
+        <location filename="../widgets/behaviouredits.cpp" line="98"/>
         <source>select a behaviour to add the condition to</source>
         <translation>vyberte chování, ke kterému se má podmínka přidat</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="100"/>
+        <location filename="../widgets/behaviouredits.cpp" line="101"/>
         <source>unknown sensor &apos;%1&apos;%2</source>
         <translation>neznámý senzor &apos;%1&apos;%2</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="113"/>
+        <location filename="../widgets/behaviouredits.cpp" line="114"/>
         <source>select a behaviour to add the call to</source>
         <translation>vyberte chování, ke kterému se má volání přidat</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="119"/>
+        <location filename="../widgets/behaviouredits.cpp" line="120"/>
         <source>unknown behaviour &apos;%1&apos;%2</source>
         <translation>neznámé chování &apos;%1&apos;%2</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="133"/>
+        <location filename="../widgets/behaviouredits.cpp" line="134"/>
         <source>select a condition or a call to add a value to</source>
         <translation>vyberte podmínku nebo volání, ke kterému se má hodnota přidat</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="176"/>
+        <location filename="../widgets/behaviouredits.cpp" line="177"/>
         <source>a value</source>
         <translation>hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="223"/>
+        <location filename="../widgets/behaviouredits.cpp" line="224"/>
         <source>Duplicate behaviour &apos;%1&apos;</source>
         <translation>Duplikovat chování &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="228"/>
+        <location filename="../widgets/behaviouredits.cpp" line="229"/>
         <source>Duplicate condition &apos;%1&apos;</source>
         <translation>Duplikovat podmínku &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="234"/>
+        <location filename="../widgets/behaviouredits.cpp" line="235"/>
         <source>Duplicate call &apos;%1&apos;</source>
         <translation>Duplikovat volání &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="241"/>
+        <location filename="../widgets/behaviouredits.cpp" line="242"/>
         <source>Duplicate constraint &apos;%1&apos;</source>
         <translation>Duplikovat omezení &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="251"/>
+        <location filename="../widgets/behaviouredits.cpp" line="252"/>
         <source>Duplicate argument &apos;%1&apos;</source>
         <translation>Duplikovat argument &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="285"/>
+        <location filename="../widgets/behaviouredits.cpp" line="286"/>
         <source>select a constraint, an argument, a condition or a call to put &apos;%1&apos; in</source>
         <translation>vyberte omezení, argument, podmínku nebo volání, kam se má &apos;%1&apos; vložit</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="323"/>
+        <location filename="../widgets/behaviouredits.cpp" line="324"/>
         <source>Rename behaviour &apos;%1&apos; to &apos;%2&apos;</source>
         <translation>Přejmenovat chování &apos;%1&apos; na &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="340"/>
+        <location filename="../widgets/behaviouredits.cpp" line="341"/>
         <source>a behaviour name</source>
         <translation>název chování</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="343"/>
+        <location filename="../widgets/behaviouredits.cpp" line="344"/>
         <source>a sensor name</source>
         <translation>název senzoru</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="346"/>
+        <location filename="../widgets/behaviouredits.cpp" line="347"/>
         <source>the called behaviour</source>
         <translation>volané chování</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="349"/>
+        <location filename="../widgets/behaviouredits.cpp" line="350"/>
         <source>a value (a number, a variable or a constant)</source>
         <translation>hodnota (číslo, proměnná nebo konstanta)</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="395"/>
+        <location filename="../widgets/behaviouredits.cpp" line="396"/>
         <source>a type</source>
         <translation>typ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="414"/>
+        <source>a weight is a number of at least 0 or a variable name, not &apos;%1&apos;</source>
+        <translation>váha je číslo nejméně 0 nebo název proměnné, ne &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -265,7 +270,12 @@
         <translation>Odstranit negaci</translation>
     </message>
     <message>
-        <location filename="../widgets/editcommands.cpp" line="274"/>
+        <location filename="../widgets/editcommands.cpp" line="257"/>
+        <source>Set weight of &apos;%1&apos; to %2</source>
+        <translation>Nastavit váhu &apos;%1&apos; na %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="278"/>
         <source>Edit XML</source>
         <translation>Upravit XML</translation>
     </message>
@@ -745,17 +755,17 @@
 <context>
     <name>bebal::BehaviourTreeModel</name>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="649"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="665"/>
         <source>warning: %1</source>
         <translation>varování: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="706"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="724"/>
         <source>Element</source>
         <translation>Prvek</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="708"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="726"/>
         <source>Detail</source>
         <translation>Detail</translation>
     </message>

@@ -4,104 +4,109 @@
 <context>
     <name>BehaviourEdits</name>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="54"/>
+        <location filename="../widgets/behaviouredits.cpp" line="55"/>
         <source>%1 cannot be empty</source>
         <translation>chýba %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="63"/>
+        <location filename="../widgets/behaviouredits.cpp" line="64"/>
         <source>&apos;%1&apos; contains a character that XML cannot store (U+%2); remove it</source>
         <translation>&apos;%1&apos; obsahuje znak, ktorý XML nedokáže uložiť (U+%2); odstráňte ho</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="97"/>
+        <location filename="../widgets/behaviouredits.cpp" line="98"/>
         <source>select a behaviour to add the condition to</source>
         <translation>vyberte správanie, ku ktorému sa má podmienka pridať</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="100"/>
+        <location filename="../widgets/behaviouredits.cpp" line="101"/>
         <source>unknown sensor &apos;%1&apos;%2</source>
         <translation>neznámy senzor &apos;%1&apos;%2</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="113"/>
+        <location filename="../widgets/behaviouredits.cpp" line="114"/>
         <source>select a behaviour to add the call to</source>
         <translation>vyberte správanie, ku ktorému sa má volanie pridať</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="119"/>
+        <location filename="../widgets/behaviouredits.cpp" line="120"/>
         <source>unknown behaviour &apos;%1&apos;%2</source>
         <translation>neznáme správanie &apos;%1&apos;%2</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="133"/>
+        <location filename="../widgets/behaviouredits.cpp" line="134"/>
         <source>select a condition or a call to add a value to</source>
         <translation>vyberte podmienku alebo volanie, ku ktorému sa má hodnota pridať</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="176"/>
+        <location filename="../widgets/behaviouredits.cpp" line="177"/>
         <source>a value</source>
         <translation>hodnota</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="223"/>
+        <location filename="../widgets/behaviouredits.cpp" line="224"/>
         <source>Duplicate behaviour &apos;%1&apos;</source>
         <translation>Duplikovať správanie &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="228"/>
+        <location filename="../widgets/behaviouredits.cpp" line="229"/>
         <source>Duplicate condition &apos;%1&apos;</source>
         <translation>Duplikovať podmienku &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="234"/>
+        <location filename="../widgets/behaviouredits.cpp" line="235"/>
         <source>Duplicate call &apos;%1&apos;</source>
         <translation>Duplikovať volanie &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="241"/>
+        <location filename="../widgets/behaviouredits.cpp" line="242"/>
         <source>Duplicate constraint &apos;%1&apos;</source>
         <translation>Duplikovať obmedzenie &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="251"/>
+        <location filename="../widgets/behaviouredits.cpp" line="252"/>
         <source>Duplicate argument &apos;%1&apos;</source>
         <translation>Duplikovať argument &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="285"/>
+        <location filename="../widgets/behaviouredits.cpp" line="286"/>
         <source>select a constraint, an argument, a condition or a call to put &apos;%1&apos; in</source>
         <translation>vyberte obmedzenie, argument, podmienku alebo volanie, kam sa má &apos;%1&apos; vložiť</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="323"/>
+        <location filename="../widgets/behaviouredits.cpp" line="324"/>
         <source>Rename behaviour &apos;%1&apos; to &apos;%2&apos;</source>
         <translation>Premenovať správanie &apos;%1&apos; na &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="340"/>
+        <location filename="../widgets/behaviouredits.cpp" line="341"/>
         <source>a behaviour name</source>
         <translation>názov správania</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="343"/>
+        <location filename="../widgets/behaviouredits.cpp" line="344"/>
         <source>a sensor name</source>
         <translation>názov senzora</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="346"/>
+        <location filename="../widgets/behaviouredits.cpp" line="347"/>
         <source>the called behaviour</source>
         <translation>volané správanie</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="349"/>
+        <location filename="../widgets/behaviouredits.cpp" line="350"/>
         <source>a value (a number, a variable or a constant)</source>
         <translation>hodnota (číslo, premenná alebo konštanta)</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviouredits.cpp" line="395"/>
+        <location filename="../widgets/behaviouredits.cpp" line="396"/>
         <source>a type</source>
         <translation>typ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/behaviouredits.cpp" line="414"/>
+        <source>a weight is a number of at least 0 or a variable name, not &apos;%1&apos;</source>
+        <translation>váha je číslo najmenej 0 alebo názov premennej, nie &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -265,7 +270,12 @@
         <translation>Odstrániť negáciu</translation>
     </message>
     <message>
-        <location filename="../widgets/editcommands.cpp" line="274"/>
+        <location filename="../widgets/editcommands.cpp" line="257"/>
+        <source>Set weight of &apos;%1&apos; to %2</source>
+        <translation>Nastaviť váhu &apos;%1&apos; na %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/editcommands.cpp" line="278"/>
         <source>Edit XML</source>
         <translation>Upraviť XML</translation>
     </message>
@@ -745,17 +755,17 @@
 <context>
     <name>bebal::BehaviourTreeModel</name>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="649"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="665"/>
         <source>warning: %1</source>
         <translation>varovanie: %1</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="706"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="724"/>
         <source>Element</source>
         <translation>Prvok</translation>
     </message>
     <message>
-        <location filename="../widgets/behaviourtreemodel.cpp" line="708"/>
+        <location filename="../widgets/behaviourtreemodel.cpp" line="726"/>
         <source>Detail</source>
         <translation>Detail</translation>
     </message>

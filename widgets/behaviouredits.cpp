@@ -2,6 +2,7 @@
 
 #include "core/control/registry.h"
 #include "core/formats/nearestname.h"
+#include "core/formats/varfile.h"
 #include "widgets/editcommands.h"
 
 #include <QMimeData>
@@ -398,6 +399,24 @@ bool BehaviourEdits::setBehaviourType(const QModelIndex& index, const QString& i
     }
     if (m_model.attributeAt(path, BehaviourTreeModel::Attribute::Type).toString() != type)
         m_model.undoStack()->push(new SetAttributeCommand(&m_model, path, BehaviourTreeModel::Attribute::Type, type));
+    return true;
+}
+
+bool BehaviourEdits::setWeight(const QModelIndex& index, const QString& input)
+{
+    const ItemPath path = m_model.pathOf(index);
+    if (!m_model.weightEditable(path))
+        return false;
+    const QString weight = input.trimmed();
+    if (!weight.isEmpty()) {
+        const std::optional<double> number = VarFile::parseNumber(weight);
+        if (number ? !(*number >= 0) : !VarFile::isIdentifier(weight)) {
+            reject(tr("a weight is a number of at least 0 or a variable name, not '%1'").arg(weight));
+            return false;
+        }
+    }
+    if (m_model.attributeAt(path, BehaviourTreeModel::Attribute::Weight).toString() != weight)
+        m_model.undoStack()->push(new SetAttributeCommand(&m_model, path, BehaviourTreeModel::Attribute::Weight, weight));
     return true;
 }
 

@@ -58,6 +58,9 @@ public:
     bool setNegate(const QModelIndex& index, bool negate);
     /// Sets a behaviour's `type` ("" or "custom").
     bool setBehaviourType(const QModelIndex& index, const QString& type);
+    /// Sets a behaviour's blend `weight`: a number ≥ 0 or a variable name; empty = the default 1
+    /// (the attribute is removed). Refused (with a message) for anything else.
+    bool setWeight(const QModelIndex& index, const QString& weight);
 
     /// Drag and drop (BehaviourTreeModel forwards canDropMimeData / dropMimeData): a behaviour
     /// row moves between top-level rows or onto another behaviour; palette entries insert.

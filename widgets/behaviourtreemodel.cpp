@@ -530,8 +530,16 @@ QVariant BehaviourTreeModel::attributeAt(const ItemPath& path, Attribute attribu
         return path.kind == ItemKind::Condition ? QVariant(b.conditions[path.child].negate) : QVariant();
     case Attribute::Behaviour:
         return path.kind == ItemKind::Call ? QVariant(b.calls[path.child].behaviour) : QVariant();
+    case Attribute::Weight:
+        return path.kind == ItemKind::Behaviour ? QVariant(b.weight.text) : QVariant();
     }
     return {};
+}
+
+bool BehaviourTreeModel::weightEditable(const ItemPath& path) const
+{
+    return path.kind == ItemKind::Behaviour && nodeAt(path) && m_document.arbiter.trimmed() == QStringLiteral("blend")
+           && m_document.behaviours[path.behaviour].isCandidate();
 }
 
 bool BehaviourTreeModel::setAttributeAt(const ItemPath& path, Attribute attribute, const QVariant& value)
@@ -560,6 +568,11 @@ bool BehaviourTreeModel::setAttributeAt(const ItemPath& path, Attribute attribut
         if (path.kind != ItemKind::Call)
             return false;
         b.calls[path.child].behaviour = value.toString();
+        break;
+    case Attribute::Weight:
+        if (path.kind != ItemKind::Behaviour)
+            return false;
+        b.weight.text = value.toString();
         break;
     }
     documentChanged();
@@ -628,7 +641,10 @@ QVariant BehaviourTreeModel::data(const QModelIndex& index, int role) const
                        : ItemText(m_catalog, m_document, variablesOrNull()).detail(path);
     case Qt::EditRole:
         if (!element)
-            return {};
+            return weightEditable(path) ? QVariant(attributeAt(path, Attribute::Weight).toString().isEmpty()
+                                                       ? QStringLiteral("1")
+                                                       : attributeAt(path, Attribute::Weight).toString())
+                                        : QVariant();
         switch (path.kind) {
         case ItemKind::Behaviour:
             return attributeAt(path, Attribute::Name);
@@ -690,6 +706,8 @@ bool BehaviourTreeModel::setData(const QModelIndex& index, const QVariant& value
     case BehaviourTypeRole:
         return m_edits->setBehaviourType(index, value.toString());
     case Qt::EditRole:
+        if (index.column() == DetailColumn)
+            return m_edits->setWeight(index, value.toString());
         return index.column() == ElementColumn && m_edits->setText(index, value.toString());
     default:
         break;
@@ -717,7 +735,7 @@ Qt::ItemFlags BehaviourTreeModel::flags(const QModelIndex& index) const
     if (!index.isValid())
         return Qt::ItemIsDropEnabled;
     Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDropEnabled;
-    if (index.column() == ElementColumn)
+    if (index.column() == ElementColumn || (index.column() == DetailColumn && weightEditable(pathOf(index))))
         f |= Qt::ItemIsEditable;
     if (kindOf(index) == ItemKind::Behaviour)
         f |= Qt::ItemIsDragEnabled;

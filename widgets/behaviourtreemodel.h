@@ -50,6 +50,7 @@ public:
         Sensor,    ///< Condition@type (QString)
         Behaviour, ///< Call@behaviour (QString)
         Negate,    ///< Condition@negate (bool)
+        Weight,    ///< Behaviour@weight (QString: a number or a variable, "" = not written = 1)
     };
     /// Pause after the last change before the document is validated again.
     static constexpr int kValidationDelayMs = 150;
@@ -137,6 +138,8 @@ public:
     bool setValueTextAt(const ItemPath& path, const QString& text);
     [[nodiscard]] std::optional<QString> valueTextAt(const ItemPath& path) const;
     bool setAttributeAt(const ItemPath& path, Attribute attribute, const QVariant& value);
+    /// Under arbiter="blend", a candidate behaviour's weight is edited in the Detail column.
+    [[nodiscard]] bool weightEditable(const ItemPath& path) const;
     [[nodiscard]] QVariant attributeAt(const ItemPath& path, Attribute attribute) const;
     /// Replaces the whole document (the "Edit XML" command); `sourceText` as in setDocument().
     void replaceDocument(const BehaviourDocument& document, const QString& sourceText);

@@ -253,6 +253,10 @@ SetAttributeCommand::SetAttributeCommand(BehaviourTreeModel* model, const ItemPa
     case Attribute::Negate:
         setText(m_new.toBool() ? EditCommandText::tr("Negate condition") : EditCommandText::tr("Remove negation"));
         break;
+    case Attribute::Weight:
+        setText(EditCommandText::tr("Set weight of '%1' to %2")
+                    .arg(m_model->attributeAt(path, Attribute::Name).toString(), m_new.toString().isEmpty() ? QStringLiteral("1") : m_new.toString()));
+        break;
     }
 }
 

@@ -99,6 +99,39 @@ private Q_SLOTS:
         stack.redo();
         QCOMPARE(box->currentData().toString(), u"blend"_qs);
     }
+    void weightsAreEditedInTheDetailColumnUnderBlend()
+    {
+        QUndoStack stack;
+        BehaviourTreeModel model(m_registry, &stack);
+        load(model);
+        BehaviourEditor editor(&model);
+        // An edit may rebuild the tree: the index is taken afresh each time.
+        const auto detail = [&model] { return model.index(0, BehaviourTreeModel::DetailColumn); };
+        // priority: the Detail column is not editable
+        QVERIFY(!(model.flags(detail()) & Qt::ItemIsEditable));
+        QVERIFY(!model.setData(detail(), u"2"_qs, Qt::EditRole));
+        editor.setArbiter(u"blend"_qs);
+        QVERIFY(model.flags(detail()) & Qt::ItemIsEditable);
+        QCOMPARE(model.data(detail(), Qt::EditRole).toString(), u"1"_qs);
+        // a number, then a variable, each one undoable edit
+        QVERIFY(model.setData(detail(), u" 2.5 "_qs, Qt::EditRole));
+        QCOMPARE(model.document().behaviours[0].weight.text, u"2.5"_qs);
+        QCOMPARE(stack.undoText(), QStringLiteral("Set weight of '%1' to 2.5").arg(model.document().behaviours[0].name));
+        QCOMPARE(detail().data().toString(), u"weight 2.5"_qs);
+        QVERIFY(model.setData(detail(), u"VAR_AVOID_WEIGHT"_qs, Qt::EditRole));
+        QVERIFY(model.document().toXml().contains(u"weight=\"VAR_AVOID_WEIGHT\""_qs));
+        // refused: negative, not a number or a name; nothing is pushed
+        const int edits = stack.count();
+        QVERIFY(!model.setData(detail(), u"-1"_qs, Qt::EditRole));
+        QVERIFY(!model.setData(detail(), u"two words"_qs, Qt::EditRole));
+        QCOMPARE(stack.count(), edits);
+        // empty = the default 1: the attribute goes
+        QVERIFY(model.setData(detail(), QString(), Qt::EditRole));
+        QCOMPARE(model.document().behaviours[0].weight.text, QString());
+        QVERIFY(!model.document().toXml().contains(u"weight="_qs));
+        stack.undo();
+        QCOMPARE(model.document().behaviours[0].weight.text, u"VAR_AVOID_WEIGHT"_qs);
+    }
     void scenarioAddReorderUndoRedo()
     {
         QUndoStack stack;
