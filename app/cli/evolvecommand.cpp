@@ -88,7 +88,7 @@ int evolveCommand(const QStringList& args)
         return kExitBadInput;
     }
 
-    const std::shared_ptr<Registry> registry = registryForCommand(plugins, QStringList{expPath});
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins, PluginLoader::requestsFromFile(expPath));
     if (!registry)
         return kExitBadInput;
     auto loaded = loadExperiment(expPath, registry);

@@ -13,27 +13,15 @@ void addPluginOption(Options& options, QStringList* plugins)
                   u"load a plugin (repeatable; also every *.so in BEBAL_PLUGIN_PATH's folders; docs/extending.md)"_qs, plugins);
 }
 
-std::shared_ptr<Registry> registryForCommand(const QStringList& plugins, const QList<ExperimentFile>& experiments)
+std::shared_ptr<Registry> registryForCommand(const QStringList& plugins, const QList<PluginRequest>& experimentPlugins)
 {
-    QList<PluginRequest> fromExperiments;
-    for (const ExperimentFile& e : experiments)
-        fromExperiments << PluginLoader::requestsFrom(e);
     Diagnostics errors;
-    std::shared_ptr<Registry> registry = registryWithPlugins(pluginRequests(plugins, fromExperiments), errors);
+    std::shared_ptr<Registry> registry = registryWithPlugins(pluginRequests(plugins, experimentPlugins), errors);
     if (!errors.isEmpty()) {
         printDiagnostics(errors);
         return nullptr;
     }
     return registry;
-}
-
-std::shared_ptr<Registry> registryForCommand(const QStringList& plugins, const QStringList& expFiles)
-{
-    QList<ExperimentFile> experiments;
-    for (const QString& path : expFiles)
-        if (auto e = ExperimentFile::load(path))
-            experiments << std::move(*e);
-    return registryForCommand(plugins, experiments);
 }
 
 } // namespace bebal::cli

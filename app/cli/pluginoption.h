@@ -1,6 +1,6 @@
 #pragma once
 
-#include "core/formats/experimentfile.h"
+#include "core/plugin/pluginloader.h"
 
 #include <QStringList>
 #include <memory>
@@ -17,11 +17,9 @@ class Options;
 void addPluginOption(Options& options, QStringList* plugins);
 
 /// The registry a command works with: the built-ins and the plugins of its `--plugin` options,
-/// of BEBAL_PLUGIN_PATH and of the PLUGINS lines of `experiments` (pluginRequests()). Every load
-/// error is printed; then nullptr (the command exits with kExitBadInput).
-[[nodiscard]] std::shared_ptr<Registry> registryForCommand(const QStringList& plugins, const QList<ExperimentFile>& experiments = {});
-/// The same for experiments given by their .exp files (one that cannot be read names no plugins:
-/// loading it then says why).
-[[nodiscard]] std::shared_ptr<Registry> registryForCommand(const QStringList& plugins, const QStringList& expFiles);
+/// of BEBAL_PLUGIN_PATH and then `experimentPlugins` (the PLUGINS lines of the experiments it
+/// was given: PluginLoader::requestsFrom() / requestsFromFile()). Every load error is printed;
+/// then nullptr (the command exits with kExitBadInput).
+[[nodiscard]] std::shared_ptr<Registry> registryForCommand(const QStringList& plugins, const QList<PluginRequest>& experimentPlugins = {});
 
 } // namespace bebal::cli

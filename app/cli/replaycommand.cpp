@@ -111,7 +111,7 @@ int replayCommand(const QStringList& args)
         err(QStringLiteral("%1: no individual %2 (the generation has %3)").arg(genPath).arg(individual).arg(lines.size() - 1));
         return kExitBadInput;
     }
-    const std::shared_ptr<Registry> registry = registryForCommand(plugins, QStringList{expPath});
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins, PluginLoader::requestsFromFile(expPath));
     if (!registry)
         return kExitBadInput;
     auto loaded = loadExperiment(expPath, registry);

@@ -173,11 +173,11 @@ int sweepCommand(const QStringList& args)
 
     // Every setting's PLUGINS (a --set may name others); a setting that does not parse names
     // none and SweepRunner::open() reports it.
-    QList<ExperimentFile> settings;
+    QList<PluginRequest> settingPlugins;
     for (const SweepSetting& setting : std::as_const(plan.settings))
         if (auto e = settingExperiment(setting))
-            settings << std::move(*e);
-    const std::shared_ptr<Registry> registry = registryForCommand(plugins, settings);
+            settingPlugins << PluginLoader::requestsFrom(*e);
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins, settingPlugins);
     if (!registry)
         return kExitBadInput;
     auto runner = SweepRunner::open(plan, folder, registry);

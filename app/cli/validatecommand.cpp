@@ -181,11 +181,11 @@ int validateCommand(const QStringList& args)
     if (const auto exit = options.parse(args))
         return *exit;
     // The .exp files' PLUGINS are loaded for every file checked (and listed by --list).
-    QStringList experiments;
+    QList<PluginRequest> experimentPlugins;
     for (const QString& path : std::as_const(paths))
         if (QFileInfo(path).suffix().toLower() == QStringLiteral("exp"))
-            experiments << path;
-    const std::shared_ptr<Registry> registry = registryForCommand(plugins, experiments);
+            experimentPlugins << PluginLoader::requestsFromFile(path);
+    const std::shared_ptr<Registry> registry = registryForCommand(plugins, experimentPlugins);
     if (!registry)
         return kExitBadInput;
     if (list) {

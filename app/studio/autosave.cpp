@@ -84,10 +84,15 @@ bool Autosave::write(RecoverySet set)
     return true;
 }
 
-void Autosave::discard(const QString& key)
+QString Autosave::projectKey(const ProjectFiles& files)
+{
+    return QDir::cleanPath(files.experiment.isEmpty() ? files.behaviours : files.experiment);
+}
+
+void Autosave::discard(const ProjectFiles& files)
 {
     if (m_store && !m_kept)
-        m_store->remove(key);
+        m_store->remove(projectKey(files));
     m_owned = false;
     m_content.clear();
 }
@@ -133,10 +138,11 @@ Autosave::Recovery Autosave::askUser(const RecoverySet& set) const
     return Recovery::Keep;
 }
 
-std::optional<RecoverySet> Autosave::check(const QString& key, const ProjectFiles& files, std::optional<Recovery> preset)
+std::optional<RecoverySet> Autosave::check(const ProjectFiles& files, std::optional<Recovery> preset)
 {
     if (!m_store)
         return std::nullopt;
+    const QString key = projectKey(files);
     std::optional<RecoverySet> set = m_store->read(key);
     if (!set)
         return std::nullopt;
@@ -161,8 +167,7 @@ std::optional<RecoverySet> Autosave::check(const QString& key, const ProjectFile
     return std::nullopt;
 }
 
-std::optional<RecoverySet> Autosave::startupSet(const std::function<std::optional<ProjectFiles>(const QString& openedPath)>& locate,
-                                                const std::function<QString(const ProjectFiles&)>& keyOf)
+std::optional<RecoverySet> Autosave::startupSet(const std::function<std::optional<ProjectFiles>(const QString& openedPath)>& locate)
 {
     if (!m_store)
         return std::nullopt;
@@ -170,7 +175,7 @@ std::optional<RecoverySet> Autosave::startupSet(const std::function<std::optiona
         if (!QFileInfo::exists(set.openedPath))
             continue;
         const std::optional<ProjectFiles> files = locate(set.openedPath);
-        if (!files || keyOf(*files) != QDir::cleanPath(set.project))
+        if (!files || projectKey(*files) != QDir::cleanPath(set.project))
             continue;
         if (isStale(set, *files)) {
             m_store->remove(set.project);

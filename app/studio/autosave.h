@@ -58,20 +58,21 @@ public:
     /// removes this session's set instead (every edit undone). True if a set was written; a
     /// failure is a notice().
     bool write(RecoverySet set);
+    /// A project's identity for recovery: its .exp, else its .xml (clean path).
+    [[nodiscard]] static QString projectKey(const ProjectFiles& files);
     /// The project's changes are on disk or thrown away: removes its set, unless the user chose
     /// to keep one found at open (it stays until restored or discarded).
-    void discard(const QString& key);
+    void discard(const ProjectFiles& files);
     /// For a project just opened: its set, if one is there that is newer than its files and
     /// the user (or `preset`) chose to restore; the caller applies it. A stale set is removed,
     /// a discarded one deleted, a kept one left alone with autosave off for the project. Each
     /// outcome is a notice().
-    [[nodiscard]] std::optional<RecoverySet> check(const QString& key, const ProjectFiles& files, std::optional<Recovery> preset);
-    /// At start-up without a project: the newest set whose project `keyOf` still finds (the key
-    /// of the files it opens from the set's opened path, or nothing) and whose files are not
-    /// newer, if the user chose to restore it (the caller then opens set.openedPath with
-    /// Restore). Stale sets on the way and a discarded one are removed.
-    [[nodiscard]] std::optional<RecoverySet> startupSet(const std::function<std::optional<ProjectFiles>(const QString& openedPath)>& locate,
-                                                        const std::function<QString(const ProjectFiles&)>& keyOf);
+    [[nodiscard]] std::optional<RecoverySet> check(const ProjectFiles& files, std::optional<Recovery> preset);
+    /// At start-up without a project: the newest set whose project `locate` still finds (the
+    /// files it opens from the set's opened path, or nothing) and whose files are not newer, if
+    /// the user chose to restore it (the caller then opens set.openedPath with Restore). Stale
+    /// sets on the way and a discarded one are removed.
+    [[nodiscard]] std::optional<RecoverySet> startupSet(const std::function<std::optional<ProjectFiles>(const QString& openedPath)>& locate);
     /// A restored set is this session's from now on: autosave goes on over it.
     void adopt() { m_owned = true; }
     /// True if any of `files` was saved after the set was written.

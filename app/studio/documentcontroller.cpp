@@ -327,7 +327,7 @@ void DocumentController::setProject(Project project, const QString& openedPath, 
     m_autosave->startProject();
     // Before anyone sees the project: a restored set replaces documents, poses and the program.
     if (!isNew())
-        if (const std::optional<RecoverySet> set = m_autosave->check(projectKey(m_project->files), m_project->files, preset))
+        if (const std::optional<RecoverySet> set = m_autosave->check(m_project->files, preset))
             restoreRecovery(*set);
     addRecent(openedPath);
     rememberExperiment();
@@ -448,7 +448,7 @@ bool DocumentController::save()
     m_undo->setClean();
     // Everything is on disk: the autosaved copy is no longer needed (one the user chose to keep
     // from an earlier session stays until restored or discarded).
-    m_autosave->discard(projectKey(f));
+    m_autosave->discard(f);
     updateDirty();
     Q_EMIT saved(written);
     return true;
@@ -562,7 +562,7 @@ bool DocumentController::saveAs(const QString& path)
     m_undo->setClean();
     Q_EMIT saved(written);
     if (!wasNew)
-        m_autosave->discard(projectKey(f));
+        m_autosave->discard(f);
     return open(exp);
 }
 
@@ -597,7 +597,7 @@ void DocumentController::clearRecentFiles()
 
 QString DocumentController::projectKey(const ProjectFiles& files)
 {
-    return QDir::cleanPath(files.experiment.isEmpty() ? files.behaviours : files.experiment);
+    return Autosave::projectKey(files);
 }
 
 void DocumentController::setRecoveryRoot(const QString& root)
@@ -631,7 +631,7 @@ bool DocumentController::autosaveNow()
 void DocumentController::discardRecovery()
 {
     if (m_project && !isNew())
-        m_autosave->discard(projectKey(m_project->files));
+        m_autosave->discard(m_project->files);
 }
 
 void DocumentController::restoreRecovery(const RecoverySet& set)
@@ -715,12 +715,10 @@ bool DocumentController::offerStartupRecovery()
 {
     if (m_project)
         return false;
-    const auto set = m_autosave->startupSet(
-        [this](const QString& openedPath) -> std::optional<ProjectFiles> {
-            auto files = m_loader.locate(openedPath);
-            return files ? std::optional<ProjectFiles>(*files) : std::nullopt;
-        },
-        &DocumentController::projectKey);
+    const auto set = m_autosave->startupSet([this](const QString& openedPath) -> std::optional<ProjectFiles> {
+        auto files = m_loader.locate(openedPath);
+        return files ? std::optional<ProjectFiles>(*files) : std::nullopt;
+    });
     return set && openPath(set->openedPath, Recovery::Restore);
 }
 
